@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because Debian's VTK 9.1 config needs MPI::MPI_C (see the viz block below).
+project(quatviz VERSION 0.1.0 DESCRIPTION "See how orientations are interpolated" LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(QUATVIZ_BUILD_TESTS "Build the test suite" ON)
+option(QUATVIZ_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(QUATVIZ_BUILD_VIZ "Build the VTK views (needs VTK 9.1)" OFF)
+option(QUATVIZ_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(QUATVIZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+include(cmake/quatvizWarnings.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+if(QUATVIZ_BUILD_VIZ)
+  # Debian's VTK 9.1 config refers to MPI::MPI_C, which exists only if MPI's C component was
+  # found first; always name the VTK components.
+  find_package(MPI COMPONENTS C)
+  find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore RenderingCore RenderingOpenGL2 InteractionStyle
+               RenderingFreeType IOImage)
+endif()
+
+add_subdirectory(core)
+add_subdirectory(gui)
+
+if(QUATVIZ_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Install the core library as a CMake package: find_package(quatviz) and link quatviz::core.
+include(CMakePackageConfigHelpers)
+install(EXPORT quatvizTargets NAMESPACE quatviz:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quatviz)
+configure_package_config_file(cmake/quatvizConfig.cmake.in ${PROJECT_BINARY_DIR}/quatvizConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quatviz)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/quatvizConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/quatvizConfig.cmake ${PROJECT_BINARY_DIR}/quatvizConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/quatviz)
+install(DIRECTORY data/scenes DESTINATION ${CMAKE_INSTALL_DATADIR}/quatviz)

@@ -1,0 +1,22 @@
+# quatviz::core -- the interpolation library: Eigen and nlohmann-json only (no Qt, no VTK).
+configure_file(include/quatviz/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/quatviz/version.hpp @ONLY)
+
+add_library(quatviz_core
+  src/axis_order.cpp
+  src/method.cpp
+  src/rotation_text.cpp
+  src/scene.cpp)
+add_library(quatviz::core ALIAS quatviz_core)
+set_target_properties(quatviz_core PROPERTIES EXPORT_NAME core OUTPUT_NAME quatviz_core)
+target_include_directories(quatviz_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(quatviz_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_compile_features(quatviz_core PUBLIC cxx_std_20)
+quatviz_target_options(quatviz_core)
+
+install(TARGETS quatviz_core EXPORT quatvizTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/quatviz DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/quatviz/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quatviz)

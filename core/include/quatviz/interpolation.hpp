@@ -1,0 +1,280 @@
+#pragma once
+/// @file interpolation.hpp
+/// @brief Every two-key orientation interpolation of the lecture, each a path with value(t) and
+/// sample(n): raw lerp, nlerp, slerp (sine form and power form), axis-angle, Euler and fixed
+/// angles, and element-wise matrix interpolation.
+
+#include <memory>
+#include <vector>
+
+#include "quatviz/key_rotation.hpp"
+#include "quatviz/method.hpp"
+
+namespace quatviz {
+
+/// @brief Which of q2 and -q2 a quaternion method heads for (the lecture's "dual representation").
+enum class Arc {
+  Shortest,  ///< the one at the smaller angle from q1 (positive cosine): the shorter rotation
+  Longest,   ///< the other one: the same end orientation reached the long way round
+};
+
+/// Whether -q2 rather than q2 lies on the requested arc from q1. With q1.q2 = 0 both arcs are
+/// equally long and q2 is kept.
+template <typename S>
+bool endpointFlips(const Quaternion<S>& q1, const Quaternion<S>& q2, Arc arc) {
+  const S d = q1.dot(q2);
+  return arc == Arc::Shortest ? d < S(0) : d > S(0);
+}
+
+/// q2 or -q2, whichever lies on the requested arc from q1.
+template <typename S>
+Quaternion<S> chooseEndpoint(const Quaternion<S>& q1, const Quaternion<S>& q2, Arc arc) {
+  return endpointFlips(q1, q2, arc) ? -q2 : q2;
+}
+
+/// @brief A path of orientations for t in [0, 1].
+template <typename S>
+class OrientationPath {
+ public:
+  virtual ~OrientationPath() = default;
+  /// The orientation at t. Raw lerp returns its unnormalized 4-vector; every other method a unit
+  /// quaternion.
+  virtual Quaternion<S> value(S t) const = 0;
+  /// steps + 1 samples at t = i / steps, i = 0..steps (the last one at t = 1 exactly).
+  std::vector<Quaternion<S>> sample(int steps) const {
+    if (steps < 1) throw InvalidInput("a path needs at least 1 step, got " + std::to_string(steps));
+    std::vector<Quaternion<S>> out;
+    out.reserve(static_cast<std::size_t>(steps) + 1);
+    for (int i = 0; i <= steps; ++i) out.push_back(value(i == steps ? S(1) : S(i) / S(steps)));
+    return out;
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Quaternion methods
+
+/// q(t) = (1 - t) q1 + t q2, not normalized: its norm dips below 1 between the keys.
+template <typename S>
+class LerpPath : public OrientationPath<S> {
+ public:
+  LerpPath(const Quaternion<S>& q1, const Quaternion<S>& q2, Arc arc = Arc::Shortest)
+      : q1_(q1), q2_(chooseEndpoint(q1, q2, arc)) {}
+  Quaternion<S> value(S t) const override {
+    if (t == S(0)) return q1_;
+    if (t == S(1)) return q2_;
+    return q1_ * (S(1) - t) + q2_ * t;
+  }
+  /// ||q(t)||: 1 at the keys, cos(omega/2) at the middle for keys omega apart on S^3.
+  S norm(S t) const { return value(t).norm(); }
+  const Quaternion<S>& end() const { return q2_; }
+
+ private:
+  Quaternion<S> q1_, q2_;
+};
+
+/// Lerp projected back onto S^3: the right orientations, unevenly spaced. Through the origin
+/// (the long arc of exactly antipodal keys) it is undefined and refused.
+template <typename S>
+class NlerpPath : public OrientationPath<S> {
+ public:
+  NlerpPath(const Quaternion<S>& q1, const Quaternion<S>& q2, Arc arc = Arc::Shortest) : lerp_(q1, q2, arc) {
+    if (lerp_.value(S(0.5)).norm() == S(0)) {
+      throw InvalidInput("nlerp between antipodal quaternions passes through 0 and has no direction there");
+    }
+  }
+  Quaternion<S> value(S t) const override {
+    if (t == S(0) || t == S(1)) return lerp_.value(t);
+    return lerp_.value(t).normalized();
+  }
+
+ private:
+  LerpPath<S> lerp_;
+};
+
+/// The unit quaternion orthogonal to q used when the great circle through q and -q must be chosen:
+/// [0, x] q, a full turn about the global x axis. Both slerp forms make this choice.
+template <typename S>
+Quaternion<S> antipodalDirection(const Quaternion<S>& q) {
+  return Quaternion<S>::pure(Vector3<S>::UnitX()) * q;
+}
+
+/// Slerp(q1, q2, a) = sin((1-a) w)/sin(w) q1 + sin(a w)/sin(w) q2, cos w = q1.q2.
+/// w is taken as 2 atan2(||q1-q2||, ||q1+q2||), accurate even where the rounded dot product
+/// is just above 1. Identical keys give a constant path; exactly antipodal keys (the long arc
+/// of q and -q) turn about the global x axis.
+template <typename S>
+class SlerpPath : public OrientationPath<S> {
+ public:
+  SlerpPath(const Quaternion<S>& q1, const Quaternion<S>& q2, Arc arc = Arc::Shortest)
+      : q1_(q1), q2_(chooseEndpoint(q1, q2, arc)) {
+    // With a = ||q1-q2|| = 2 sin(w/2) and b = ||q1+q2|| = 2 cos(w/2): sin w = 2ab / (a^2 + b^2).
+    const S a2 = (q1_ - q2_).squaredNorm(), b2 = (q1_ + q2_).squaredNorm();
+    const S a = std::sqrt(a2), b = std::sqrt(b2);
+    omega_ = S(2) * std::atan2(a, b);
+    invSinOmega_ = (a2 + b2) / (S(2) * a * b);
+    if (omega_ <= Constants<S>::degenerateAngle) {
+      kind_ = Kind::Identical;
+    } else if (Constants<S>::pi - omega_ <= Constants<S>::degenerateAngle) {
+      kind_ = Kind::Antipodal;
+      perpendicular_ = antipodalDirection(q1_);
+      omega_ = Constants<S>::pi;
+    }
+  }
+  Quaternion<S> value(S t) const override {
+    if (t == S(0)) return q1_;
+    if (t == S(1)) return q2_;
+    switch (kind_) {
+      case Kind::Identical: return (q1_ * (S(1) - t) + q2_ * t).normalized();
+      case Kind::Antipodal: return q1_ * std::cos(t * omega_) + perpendicular_ * std::sin(t * omega_);
+      case Kind::General: break;
+    }
+    return q1_ * (std::sin((S(1) - t) * omega_) * invSinOmega_) + q2_ * (std::sin(t * omega_) * invSinOmega_);
+  }
+  /// The angle w between the keys on S^3 (half the rotation angle between them).
+  Angle<S> sphereAngle() const { return Angle<S>::radians(omega_); }
+  const Quaternion<S>& end() const { return q2_; }
+
+ private:
+  enum class Kind { General, Identical, Antipodal };
+  Quaternion<S> q1_, q2_, perpendicular_;
+  S omega_ = S(0), invSinOmega_ = S(0);
+  Kind kind_ = Kind::General;
+};
+
+/// Slerp(q1, q2, a) = (q2 q1^-1)^a q1: start at q1 and apply a fraction a of the rotation that
+/// takes 1 to 2. The same path as the sine form, computed through log and exp.
+template <typename S>
+class SlerpPowerPath : public OrientationPath<S> {
+ public:
+  SlerpPowerPath(const Quaternion<S>& q1, const Quaternion<S>& q2, Arc arc = Arc::Shortest)
+      : q1_(q1), q2_(chooseEndpoint(q1, q2, arc)), logStep_(log(q2_ * q1_.inverse())) {}
+  Quaternion<S> value(S t) const override {
+    if (t == S(0)) return q1_;
+    if (t == S(1)) return q2_;
+    return exp(logStep_ * t) * q1_;
+  }
+
+ private:
+  Quaternion<S> q1_, q2_, logStep_;
+};
+
+/// One slerp evaluation without building a path (the form Eigen offers), for single queries.
+template <typename S>
+Quaternion<S> slerp(const Quaternion<S>& q1, const Quaternion<S>& q2, S t, Arc arc = Arc::Shortest) {
+  return SlerpPath<S>(q1, q2, arc).value(t);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Representation methods
+
+/// The lecture's axis-angle interpolation of (A1, theta1) and (A2, theta2):
+/// B = A1 x A2, Phi = angle(A1, A2), A_k = R_B(k Phi) A1, theta_k = (1-k) theta1 + k theta2.
+/// Phi is computed as atan2(|A1 x A2|, A1.A2). Parallel axes keep A1; antiparallel axes turn
+/// about the unit vector perpendicular to A1 nearest to the coordinate axis least aligned with
+/// it. A key without an axis (the identity) takes the other key's axis.
+template <typename S>
+class AxisAnglePath : public OrientationPath<S> {
+ public:
+  AxisAnglePath(const KeyRotation<S>& k1, const KeyRotation<S>& k2) {
+    const AxisAngle<S> a = k1.axisAngle(), b = k2.axisAngle();
+    axis1_ = a.axis;
+    Vector3<S> axis2 = b.axis;
+    if (axis1_.squaredNorm() == S(0)) axis1_ = axis2;
+    if (axis2.squaredNorm() == S(0)) axis2 = axis1_;
+    if (axis1_.squaredNorm() == S(0)) axis1_ = axis2 = Vector3<S>::UnitX();
+    axis1_.normalize();
+    axis2.normalize();
+    theta1_ = a.angle.radians();
+    theta2_ = b.angle.radians();
+    const Vector3<S> cross = axis1_.cross(axis2);
+    phi_ = std::atan2(cross.norm(), axis1_.dot(axis2));
+    if (cross.squaredNorm() > S(0)) {
+      b_ = cross.normalized();
+    } else {
+      int least = 0;
+      axis1_.cwiseAbs().minCoeff(&least);
+      b_ = axis1_.cross(Vector3<S>::Unit(least)).normalized();
+    }
+  }
+  Quaternion<S> value(S t) const override {
+    const Vector3<S> axis = rotate(quaternionFromAxisAngle(b_, Angle<S>::radians(t * phi_)), axis1_);
+    return quaternionFromAxisAngle(axis, Angle<S>::radians(mix(theta1_, theta2_, t)));
+  }
+  /// The axis A_k at k = t.
+  Vector3<S> axis(S t) const { return rotate(quaternionFromAxisAngle(b_, Angle<S>::radians(t * phi_)), axis1_); }
+
+ private:
+  Vector3<S> axis1_, b_;
+  S theta1_ = 0, theta2_ = 0, phi_ = 0;
+};
+
+/// Euler or fixed angles interpolated one by one, then composed: it reproduces gimbal lock,
+/// uneven speed and detours.
+template <typename S>
+class EulerAnglePath : public OrientationPath<S> {
+ public:
+  EulerAnglePath(const KeyRotation<S>& k1, const KeyRotation<S>& k2, AngleConvention convention, const AxisOrder& order)
+      : first_(k1.euler(convention, order)), second_(k2.euler(convention, order)) {}
+  Quaternion<S> value(S t) const override { return quaternionFromEuler(angles(t)); }
+  /// The interpolated triad at t.
+  EulerAngles<S> angles(S t) const {
+    EulerAngles<S> e = first_;
+    for (int i = 0; i < 3; ++i) {
+      e.angles[i] = Angle<S>::radians(mix(first_.angles[i].radians(), second_.angles[i].radians(), t));
+    }
+    e.gimbalLocked = isGimbalLock(e.order, e.angles[1]);
+    return e;
+  }
+
+ private:
+  EulerAngles<S> first_, second_;
+};
+
+/// M(t) = (1 - t) R1 + t R2 element by element: not a rotation between the keys (it shears and
+/// shrinks; Rz(90) -> Rz(-90) is singular at the middle). value(t) is the quaternion of the nearest
+/// rotation (the re-orthonormalized variant), on the hemisphere of the first key.
+template <typename S>
+class MatrixPath : public OrientationPath<S> {
+ public:
+  MatrixPath(const KeyRotation<S>& k1, const KeyRotation<S>& k2)
+      : r1_(k1.matrix()), r2_(k2.matrix()), hemisphere_(k1.quaternion()) {}
+  /// The raw interpolated matrix.
+  Matrix3<S> matrix(S t) const {
+    if (t == S(0)) return r1_;
+    if (t == S(1)) return r2_;
+    return r1_ * (S(1) - t) + r2_ * t;
+  }
+  /// The rotation nearest to matrix(t) (polar decomposition).
+  Matrix3<S> orthonormalized(S t) const { return nearestRotation(matrix(t)); }
+  S orthogonalityError(S t) const { return quatviz::orthogonalityError(matrix(t)); }
+  S determinant(S t) const { return matrix(t).determinant(); }
+  Quaternion<S> value(S t) const override {
+    return chooseEndpoint(hemisphere_, quaternionFromMatrix(orthonormalized(t)), Arc::Shortest);
+  }
+
+ private:
+  Matrix3<S> r1_, r2_;
+  Quaternion<S> hemisphere_;
+};
+
+/// The path of `method` between two keys. `arc` applies to the quaternion methods (lerp, nlerp,
+/// slerp, slerp-power); the representation methods do not see the sign of a quaternion.
+template <typename S>
+std::unique_ptr<OrientationPath<S>> makePath(const Method& method, const KeyRotation<S>& k1, const KeyRotation<S>& k2,
+                                             Arc arc = Arc::Shortest) {
+  const Quaternion<S>& q1 = k1.quaternion();
+  const Quaternion<S>& q2 = k2.quaternion();
+  switch (method.kind) {
+    case MethodKind::Lerp: return std::make_unique<LerpPath<S>>(q1, q2, arc);
+    case MethodKind::Nlerp: return std::make_unique<NlerpPath<S>>(q1, q2, arc);
+    case MethodKind::Slerp: return std::make_unique<SlerpPath<S>>(q1, q2, arc);
+    case MethodKind::SlerpPower: return std::make_unique<SlerpPowerPath<S>>(q1, q2, arc);
+    case MethodKind::AxisAngle: return std::make_unique<AxisAnglePath<S>>(k1, k2);
+    case MethodKind::Euler: return std::make_unique<EulerAnglePath<S>>(k1, k2, AngleConvention::Euler, method.order);
+    case MethodKind::Fixed: return std::make_unique<EulerAnglePath<S>>(k1, k2, AngleConvention::Fixed, method.order);
+    case MethodKind::Matrix: return std::make_unique<MatrixPath<S>>(k1, k2);
+  }
+  throw InvalidInput("unknown interpolation method");
+}
+
+}  // namespace quatviz

@@ -1,0 +1,99 @@
+#pragma once
+/// @file key_rotation.hpp
+/// @brief A keyframe orientation that remembers the representation it was given in.
+///
+/// Axis-angle, Euler and matrix interpolation depend on the representation, not only on the
+/// rotation: 270 deg about z and 90 deg about -z are the same orientation but interpolate
+/// differently. A key keeps what the user typed so that each method can use it.
+
+#include <variant>
+
+#include "quatviz/conversions.hpp"
+
+namespace quatviz {
+
+template <typename S>
+class KeyRotation {
+ public:
+  using Given = std::variant<std::monostate, AxisAngle<S>, EulerAngles<S>, Matrix3<S>>;
+
+  /// The identity.
+  KeyRotation() = default;
+
+  /// From any non-zero, finite quaternion (normalized here).
+  static KeyRotation fromQuaternion(const Quaternion<S>& q) {
+    if (!q.isFinite()) throw InvalidInput("quaternion has a NaN or infinite component");
+    return KeyRotation(q.normalized(), std::monostate{});
+  }
+  /// From an axis (normalized here; zero only with angle 0) and an angle.
+  static KeyRotation fromAxisAngle(const Vector3<S>& axis, Angle<S> angle) {
+    const Quaternion<S> q = quaternionFromAxisAngle(axis, angle);
+    const S length = axis.norm();
+    AxisAngle<S> given{length > S(0) ? Vector3<S>(axis / length) : Vector3<S>::Zero(), angle};
+    return KeyRotation(q, given);
+  }
+  static KeyRotation fromEuler(const EulerAngles<S>& e) {
+    for (const auto& a : e.angles) {
+      if (!std::isfinite(a.radians())) throw InvalidInput("Euler angles have a non-finite value");
+    }
+    return KeyRotation(quaternionFromEuler(e), e);
+  }
+  /// From a rotation matrix; refused unless orthogonal with determinant +1 within `tolerance`.
+  static KeyRotation fromMatrix(const Matrix3<S>& m, S tolerance) {
+    if (!m.allFinite()) throw InvalidInput("matrix has a NaN or infinite entry");
+    const S orth = orthogonalityError(m), det = m.determinant();
+    if (orth > tolerance || std::abs(det - S(1)) > tolerance) {
+      throw InvalidInput("matrix is not a rotation (||R^T R - I|| = " + std::to_string(double(orth)) +
+                         ", det = " + std::to_string(double(det)) + ")");
+    }
+    return KeyRotation(quaternionFromMatrix(nearestRotation(m)), m);
+  }
+
+  /// The same key with its quaternion negated: the same rotation on the other hemisphere of S^3.
+  KeyRotation antipode() const { return KeyRotation(-quaternion_, given_); }
+
+  /// The unit quaternion of the key.
+  const Quaternion<S>& quaternion() const { return quaternion_; }
+  const Given& given() const { return given_; }
+
+  /// The axis and angle as given, or from the quaternion (angle in [0, 360] deg, keeping its sign).
+  /// The identity has no axis: its axis is zero here, and users pick one (see AxisAnglePath).
+  AxisAngle<S> axisAngle() const {
+    if (const auto* aa = std::get_if<AxisAngle<S>>(&given_)) return *aa;
+    AxisAngle<S> derived = axisAngleFromQuaternion(quaternion_, Vector3<S>::Zero());
+    return derived;
+  }
+
+  /// The angles as given when convention and order match (a fixed triad also matches the Euler
+  /// triad of the reversed order), otherwise the principal decomposition of the rotation.
+  EulerAngles<S> euler(AngleConvention convention, const AxisOrder& order) const {
+    if (const auto* e = std::get_if<EulerAngles<S>>(&given_)) {
+      if (e->convention == convention && e->order == order) return *e;
+      const EulerAngles<S> local = asEulerConvention(*e);
+      const AxisOrder localOrder = convention == AngleConvention::Euler ? order : order.reversed();
+      if (local.order == localOrder) {
+        EulerAngles<S> result = local;
+        if (convention == AngleConvention::Fixed) {
+          result.convention = AngleConvention::Fixed;
+          result.order = order;
+          result.angles = {local.angles[2], local.angles[1], local.angles[0]};
+        }
+        return result;
+      }
+    }
+    return eulerFromQuaternion(quaternion_, convention, order);
+  }
+
+  /// The matrix as given, or from the quaternion.
+  Matrix3<S> matrix() const {
+    if (const auto* m = std::get_if<Matrix3<S>>(&given_)) return *m;
+    return matrixFromQuaternion(quaternion_);
+  }
+
+ private:
+  KeyRotation(const Quaternion<S>& q, Given given) : quaternion_(q), given_(std::move(given)) {}
+  Quaternion<S> quaternion_;
+  Given given_;
+};
+
+}  // namespace quatviz

@@ -1,0 +1,33 @@
+#pragma once
+/// @file method.hpp
+/// @brief The names of the interpolation methods, as the CLI and scene files spell them.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "quatviz/axis_order.hpp"
+
+namespace quatviz {
+
+enum class MethodKind { Lerp, Nlerp, Slerp, SlerpPower, AxisAngle, Euler, Fixed, Matrix };
+
+/// @brief An interpolation method; Euler and fixed methods carry their axis order.
+struct Method {
+  MethodKind kind = MethodKind::Slerp;
+  AxisOrder order = AxisOrder(Axis::X, Axis::Y, Axis::Z);
+
+  /// Parses `lerp nlerp slerp slerp-power axis-angle euler:ORDER fixed:ORDER matrix`;
+  /// throws InvalidInput naming the bad part.
+  static Method parse(std::string_view text);
+  /// The spelling parse() accepts, e.g. "euler:ZYX".
+  std::string name() const;
+  /// True for the methods that work on quaternions and so have a shortest/longest arc.
+  bool usesQuaternionSign() const;
+  bool operator==(const Method& other) const;
+};
+
+/// The spellings accepted by Method::parse, for help texts and error messages.
+std::string methodSpellings();
+
+}  // namespace quatviz

@@ -1,0 +1,49 @@
+#pragma once
+/// @file rotation_text.hpp
+/// @brief The text form of a rotation (ROT) shared by the CLI and scene files, and numbers
+/// printed so that they read back exactly.
+///
+///   quat:w,x,y,z            normalized (a warning when the norm is off by more than 1e-9)
+///   axis-angle:x,y,z,DEG    a zero axis only with DEG = 0
+///   euler:ORDER:a,b,c       degrees, about local axes:  R = R_O1(a) R_O2(b) R_O3(c)
+///   fixed:ORDER:a,b,c       degrees, about global axes: R = R_O3(c) R_O2(b) R_O1(a)
+///   matrix:r00,r01,...,r22  row-major; a rotation within 1e-6
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "quatviz/key_rotation.hpp"
+
+namespace quatviz {
+
+/// Largest ||R^T R - I|| and |det R - 1| accepted for matrix:...
+inline constexpr double kMatrixTolerance = 1e-6;
+/// Largest | ||q|| - 1 | accepted for quat:... without a warning.
+inline constexpr double kQuaternionNormWarning = 1e-9;
+
+struct ParsedRotation {
+  KeyRotation<double> key;
+  /// Things the user should hear about (a quaternion that was normalized), one line each.
+  std::vector<std::string> warnings;
+};
+
+/// Parses a ROT; throws InvalidInput naming the bad part.
+ParsedRotation parseRotation(std::string_view text);
+
+/// Parses a finite number (no NaN or infinity); `what` names it in the error message.
+double parseNumber(std::string_view text, const std::string& what);
+
+/// A number with 17 significant digits (reads back to the same double); -0 prints as 0.
+std::string formatNumber(double value);
+
+/// The formats `quatviz convert --to` accepts: quat, matrix, axis-angle, euler:ORDER, fixed:ORDER.
+/// Returns the ROT text of `key` in `format`; throws InvalidInput for an unknown format.
+/// Quaternions are printed with w >= 0 unless the key was typed as a quaternion (kept as typed,
+/// normalized); axis-angle with the angle in [0, 180] deg.
+std::string formatRotation(const KeyRotation<double>& key, std::string_view format);
+
+/// Every format, one ROT per line: quat, matrix, axis-angle, the 12 Euler orders, the 12 fixed orders.
+std::vector<std::string> allRotationFormats();
+
+}  // namespace quatviz

@@ -1,0 +1,60 @@
+#include "quatviz/method.hpp"
+
+#include "quatviz/constants.hpp"
+
+namespace quatviz {
+
+namespace {
+struct Spelling {
+  std::string_view name;
+  MethodKind kind;
+};
+constexpr Spelling kSimple[] = {{"lerp", MethodKind::Lerp},        {"nlerp", MethodKind::Nlerp},
+                                {"slerp", MethodKind::Slerp},      {"slerp-power", MethodKind::SlerpPower},
+                                {"axis-angle", MethodKind::AxisAngle}, {"matrix", MethodKind::Matrix}};
+}  // namespace
+
+Method Method::parse(std::string_view text) {
+  for (const auto& s : kSimple) {
+    if (text == s.name) return Method{s.kind, AxisOrder(Axis::X, Axis::Y, Axis::Z)};
+  }
+  for (auto [prefix, kind] : {Spelling{"euler:", MethodKind::Euler}, Spelling{"fixed:", MethodKind::Fixed}}) {
+    if (text.starts_with(prefix)) {
+      try {
+        return Method{kind, AxisOrder::parse(text.substr(prefix.size()))};
+      } catch (const InvalidInput& e) {
+        throw InvalidInput("method '" + std::string(text) + "': " + e.what());
+      }
+    }
+  }
+  if (text == "euler" || text == "fixed") {
+    throw InvalidInput("method '" + std::string(text) + "' needs an axis order, e.g. " + std::string(text) + ":XYZ");
+  }
+  throw InvalidInput("unknown method '" + std::string(text) + "' (expected one of " + methodSpellings() + ")");
+}
+
+std::string Method::name() const {
+  switch (kind) {
+    case MethodKind::Euler: return "euler:" + order.name();
+    case MethodKind::Fixed: return "fixed:" + order.name();
+    default: break;
+  }
+  for (const auto& s : kSimple) {
+    if (s.kind == kind) return std::string(s.name);
+  }
+  return "?";
+}
+
+bool Method::usesQuaternionSign() const {
+  return kind == MethodKind::Lerp || kind == MethodKind::Nlerp || kind == MethodKind::Slerp ||
+         kind == MethodKind::SlerpPower;
+}
+
+bool Method::operator==(const Method& other) const {
+  if (kind != other.kind) return false;
+  return (kind != MethodKind::Euler && kind != MethodKind::Fixed) || order == other.order;
+}
+
+std::string methodSpellings() { return "lerp, nlerp, slerp, slerp-power, axis-angle, euler:ORDER, fixed:ORDER, matrix"; }
+
+}  // namespace quatviz

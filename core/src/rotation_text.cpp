@@ -1,0 +1,168 @@
+#include "quatviz/rotation_text.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+
+namespace quatviz {
+
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+std::vector<std::string_view> split(std::string_view s, char separator) {
+  std::vector<std::string_view> parts;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t end = s.find(separator, start);
+    parts.push_back(s.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start));
+    if (end == std::string_view::npos) return parts;
+    start = end + 1;
+  }
+}
+
+/// Exactly `count` comma-separated finite numbers; `names` label them in messages.
+std::vector<double> parseList(std::string_view rot, std::string_view body, std::size_t count, const char* names) {
+  const auto parts = split(body, ',');
+  if (parts.size() != count) {
+    throw InvalidInput("'" + std::string(rot) + "': expected " + std::to_string(count) + " numbers (" + names +
+                       "), got " + std::to_string(parts.size()));
+  }
+  std::vector<double> values;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    try {
+      values.push_back(parseNumber(parts[i], "number " + std::to_string(i + 1)));
+    } catch (const InvalidInput& e) {
+      throw InvalidInput("'" + std::string(rot) + "': " + e.what());
+    }
+  }
+  return values;
+}
+
+EulerAngles<double> parseTriad(std::string_view rot, std::string_view rest, AngleConvention convention) {
+  const std::size_t colon = rest.find(':');
+  if (colon == std::string_view::npos) {
+    throw InvalidInput("'" + std::string(rot) + "': expected ORDER:a,b,c (e.g. XYZ:10,20,30)");
+  }
+  EulerAngles<double> e;
+  e.convention = convention;
+  try {
+    e.order = AxisOrder::parse(rest.substr(0, colon));
+  } catch (const InvalidInput& err) {
+    throw InvalidInput("'" + std::string(rot) + "': " + err.what());
+  }
+  const auto v = parseList(rot, rest.substr(colon + 1), 3, "a,b,c in degrees");
+  for (int i = 0; i < 3; ++i) e.angles[i] = Angle<double>::degrees(v[i]);
+  return e;
+}
+
+}  // namespace
+
+double parseNumber(std::string_view text, const std::string& what) {
+  std::string_view s = trim(text);
+  if (s.starts_with('+')) s.remove_prefix(1);
+  double value = 0;
+  const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), value);
+  if (s.empty() || error != std::errc() || end != s.data() + s.size()) {
+    throw InvalidInput(what + " '" + std::string(text) + "' is not a number");
+  }
+  if (!std::isfinite(value)) throw InvalidInput(what + " '" + std::string(text) + "' is not finite");
+  return value;
+}
+
+std::string formatNumber(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value + 0.0);
+  return buffer;
+}
+
+ParsedRotation parseRotation(std::string_view rot) {
+  const std::string shown(rot);
+  const std::size_t colon = rot.find(':');
+  if (colon == std::string_view::npos) {
+    throw InvalidInput("rotation '" + shown +
+                       "' has no kind; expected quat:, axis-angle:, euler:, fixed: or matrix:");
+  }
+  const std::string_view kind = rot.substr(0, colon), body = rot.substr(colon + 1);
+  ParsedRotation result;
+  if (kind == "quat") {
+    const auto v = parseList(rot, body, 4, "w,x,y,z");
+    const Quaternion<double> q(v[0], v[1], v[2], v[3]);
+    const double n = q.norm();
+    if (!(n > 0) || !std::isfinite(n)) throw InvalidInput("'" + shown + "': a zero quaternion is not a rotation");
+    if (std::abs(n - 1) > kQuaternionNormWarning) {
+      result.warnings.push_back("warning: '" + shown + "' has norm " + formatNumber(n) + "; normalized to unit length");
+    }
+    result.key = KeyRotation<double>::fromQuaternion(q);
+  } else if (kind == "axis-angle") {
+    const auto v = parseList(rot, body, 4, "x,y,z,DEG");
+    const Vector3<double> axis(v[0], v[1], v[2]);
+    if (axis.norm() == 0 && v[3] != 0) {
+      throw InvalidInput("'" + shown + "': a zero axis cannot turn by " + formatNumber(v[3]) + " deg");
+    }
+    if (!std::isfinite(axis.norm())) throw InvalidInput("'" + shown + "': the axis is too long to normalize");
+    result.key = KeyRotation<double>::fromAxisAngle(axis, Angle<double>::degrees(v[3]));
+  } else if (kind == "euler" || kind == "fixed") {
+    const auto convention = kind == "euler" ? AngleConvention::Euler : AngleConvention::Fixed;
+    result.key = KeyRotation<double>::fromEuler(parseTriad(rot, body, convention));
+  } else if (kind == "matrix") {
+    const auto v = parseList(rot, body, 9, "r00,r01,r02,r10,r11,r12,r20,r21,r22");
+    Matrix3<double> m;
+    m << v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8];
+    try {
+      result.key = KeyRotation<double>::fromMatrix(m, kMatrixTolerance);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput("'" + shown + "': " + e.what() + "; a rotation must be within 1e-6");
+    }
+  } else {
+    throw InvalidInput("rotation '" + shown + "': unknown kind '" + std::string(kind) +
+                       "'; expected quat, axis-angle, euler, fixed or matrix");
+  }
+  return result;
+}
+
+std::string formatRotation(const KeyRotation<double>& key, std::string_view format) {
+  auto join = [](std::initializer_list<double> values) {
+    std::string out;
+    for (double v : values) {
+      if (!out.empty()) out += ',';
+      out += formatNumber(v);
+    }
+    return out;
+  };
+  const bool typedAsQuaternion = std::holds_alternative<std::monostate>(key.given());
+  const Quaternion<double> q = typedAsQuaternion ? key.quaternion() : canonical(key.quaternion());
+  if (format == "quat") return "quat:" + join({q.w(), q.x(), q.y(), q.z()});
+  if (format == "matrix") {
+    const Matrix3<double> r = matrixFromQuaternion(key.quaternion());
+    return "matrix:" + join({r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0), r(2, 1), r(2, 2)});
+  }
+  if (format == "axis-angle") {
+    const AxisAngle<double> aa = axisAngleFromQuaternion(canonical(key.quaternion()), Vector3<double>::UnitX());
+    return "axis-angle:" + join({aa.axis.x(), aa.axis.y(), aa.axis.z(), aa.angle.degrees()});
+  }
+  for (auto [prefix, convention] : {std::pair{std::string_view("euler:"), AngleConvention::Euler},
+                                    std::pair{std::string_view("fixed:"), AngleConvention::Fixed}}) {
+    if (format.starts_with(prefix)) {
+      const AxisOrder order = AxisOrder::parse(format.substr(prefix.size()));
+      const auto e = eulerFromQuaternion(key.quaternion(), convention, order);
+      return std::string(prefix) + order.name() + ":" +
+             join({e.angles[0].degrees(), e.angles[1].degrees(), e.angles[2].degrees()});
+    }
+  }
+  throw InvalidInput("unknown format '" + std::string(format) +
+                     "' (expected quat, matrix, axis-angle, euler:ORDER or fixed:ORDER)");
+}
+
+std::vector<std::string> allRotationFormats() {
+  std::vector<std::string> formats{"quat", "matrix", "axis-angle"};
+  for (const auto& o : AxisOrder::all()) formats.push_back("euler:" + o.name());
+  for (const auto& o : AxisOrder::all()) formats.push_back("fixed:" + o.name());
+  return formats;
+}
+
+}  // namespace quatviz

@@ -1,0 +1,392 @@
+#include "cli.hpp"
+
+#include <cstdio>
+#include <functional>
+#include <iomanip>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <ostream>
+#include <sstream>
+
+#include "default_scene.hpp"
+#include "quatviz/incremental.hpp"
+#include "quatviz/metrics.hpp"
+#include "quatviz/scene.hpp"
+#include "quatviz/version.hpp"
+
+namespace quatviz::cli {
+
+namespace {
+
+/// Options of one subcommand: `--name value`, `--name=value` or a bare `--flag`.
+class Options {
+ public:
+  Options(const std::vector<std::string>& args, std::size_t first, const std::vector<std::string>& valued,
+          const std::vector<std::string>& flags) {
+    for (std::size_t i = first; i < args.size(); ++i) {
+      const std::string& a = args[i];
+      if (!a.starts_with("--")) {
+        positional_.push_back(a);
+        continue;
+      }
+      std::string name = a.substr(2), value;
+      const auto eq = name.find('=');
+      const bool inlineValue = eq != std::string::npos;
+      if (inlineValue) {
+        value = name.substr(eq + 1);
+        name = name.substr(0, eq);
+      }
+      if (std::find(flags.begin(), flags.end(), name) != flags.end()) {
+        if (inlineValue) throw InvalidInput("option --" + name + " takes no value");
+        values_[name] = "";
+      } else if (std::find(valued.begin(), valued.end(), name) != valued.end()) {
+        if (!inlineValue) {
+          if (i + 1 >= args.size()) throw InvalidInput("option --" + name + " needs a value");
+          value = args[++i];
+        }
+        if (values_.contains(name)) throw InvalidInput("option --" + name + " is given twice");
+        values_[name] = value;
+      } else {
+        throw InvalidInput("unknown option '" + a + "'");
+      }
+    }
+  }
+  bool has(const std::string& name) const { return values_.contains(name); }
+  std::optional<std::string> get(const std::string& name) const {
+    const auto it = values_.find(name);
+    return it == values_.end() ? std::nullopt : std::optional(it->second);
+  }
+  std::string require(const std::string& name) const {
+    const auto v = get(name);
+    if (!v) throw InvalidInput("missing option --" + name);
+    return *v;
+  }
+  const std::vector<std::string>& positional() const { return positional_; }
+
+ private:
+  std::map<std::string, std::string> values_;
+  std::vector<std::string> positional_;
+};
+
+long long parseInteger(const std::string& text, const std::string& what) {
+  const double value = parseNumber(text, what);
+  if (value != std::floor(value)) throw InvalidInput(what + " '" + text + "' is not an integer");
+  if (std::abs(value) > 9e15) throw InvalidInput(what + " '" + text + "' is absurdly large");
+  return static_cast<long long>(value);
+}
+
+int parseSteps(const std::string& text) {
+  const long long steps = parseInteger(text, "--steps");
+  if (steps < 1 || steps > kMaxSteps) {
+    throw InvalidInput("--steps " + text + " is out of range [1, " + std::to_string(kMaxSteps) + "]");
+  }
+  return static_cast<int>(steps);
+}
+
+enum class Format { Csv, Json };
+
+Format parseFormat(const Options& o) {
+  const std::string f = o.get("format").value_or("csv");
+  if (f == "csv") return Format::Csv;
+  if (f == "json") return Format::Json;
+  throw InvalidInput("--format '" + f + "' (expected csv or json)");
+}
+
+Scene loadSceneOption(const Options& o) {
+  const auto path = o.get("scene");
+  if (!path || *path == "default") return parseScene(std::string(kDefaultSceneJson), "default scene");
+  return loadScene(*path);
+}
+
+void printWarnings(const std::vector<std::string>& warnings, std::ostream& err) {
+  for (const auto& w : warnings) err << w << '\n';
+}
+
+std::string quatCsv(const Quaternion<double>& q) {
+  return formatNumber(q.w()) + "," + formatNumber(q.x()) + "," + formatNumber(q.y()) + "," + formatNumber(q.z());
+}
+
+nlohmann::ordered_json sampleJson(const SceneSample& s) {
+  nlohmann::ordered_json j{{"t", s.t}, {"w", s.q.w() + 0.0}, {"x", s.q.x() + 0.0}, {"y", s.q.y() + 0.0},
+                           {"z", s.q.z() + 0.0}};
+  if (s.orthogonalityError) j["orth_error"] = *s.orthogonalityError;
+  if (s.determinant) j["det"] = *s.determinant;
+  return j;
+}
+
+// --- convert ----------------------------------------------------------------------------------
+
+int convert(const Options& o, std::ostream& out, std::ostream& err) {
+  if (o.positional().size() != 1) throw InvalidInput("convert needs exactly one ROT, e.g. quatviz convert axis-angle:0,0,1,90");
+  const ParsedRotation parsed = parseRotation(o.positional()[0]);
+  std::vector<std::string> formats = allRotationFormats();
+  if (const auto to = o.get("to")) formats = {*to};
+  std::string text;
+  for (const auto& f : formats) text += formatRotation(parsed.key, f) + '\n';
+  printWarnings(parsed.warnings, err);
+  for (const auto& f : formats) {
+    for (auto [prefix, convention] : {std::pair{"euler:", AngleConvention::Euler}, std::pair{"fixed:", AngleConvention::Fixed}}) {
+      if (f.starts_with(prefix) && eulerFromQuaternion(parsed.key.quaternion(), convention,
+                                                       AxisOrder::parse(f.substr(std::string(prefix).size())))
+                                       .gimbalLocked) {
+        err << "note: " << f << " is at gimbal lock; its third angle is set to 0\n";
+      }
+    }
+  }
+  out << text;
+  return kExitOk;
+}
+
+// --- sample -----------------------------------------------------------------------------------
+
+Scene sceneFromOptions(const Options& o, std::vector<std::string>& warnings) {
+  const bool fromScene = o.has("scene");
+  const bool fromKeys = o.has("method") || o.has("from") || o.has("to") || o.has("steps") || o.has("long-path");
+  if (fromScene && fromKeys) throw InvalidInput("give either --scene or --method/--from/--to/--steps, not both");
+  if (fromScene) {
+    Scene scene = loadSceneOption(o);
+    warnings = scene.warnings;
+    return scene;
+  }
+  if (!fromKeys) throw InvalidInput("give --scene FILE or --method M --from ROT --to ROT --steps N");
+  Scene scene;
+  scene.name = "command line";
+  scene.methods = {Method::parse(o.require("method"))};
+  for (const char* option : {"from", "to"}) {
+    ParsedRotation parsed;
+    try {
+      parsed = parseRotation(o.require(option));
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(std::string("--") + option + ": " + e.what());
+    }
+    for (auto& w : parsed.warnings) warnings.push_back("--" + std::string(option) + ": " + w);
+    scene.keys.push_back(SceneKey{parsed.key, o.require(option), double(scene.keys.size())});
+  }
+  scene.steps = parseSteps(o.require("steps"));
+  scene.arc = o.has("long-path") ? Arc::Longest : Arc::Shortest;
+  return scene;
+}
+
+int sample(const Options& o, std::ostream& out, std::ostream& err) {
+  if (!o.positional().empty()) throw InvalidInput("unexpected argument '" + o.positional()[0] + "'");
+  const Format format = parseFormat(o);
+  std::vector<std::string> warnings;
+  const Scene scene = sceneFromOptions(o, warnings);
+  const bool single = !o.has("scene");
+  std::ostringstream text;
+  if (format == Format::Csv) {
+    const bool matrixColumns = single && scene.methods[0].kind == MethodKind::Matrix;
+    text << (single ? "" : "method,") << "t,w,x,y,z" << (matrixColumns ? ",orth_error,det" : "") << '\n';
+    for (const Method& m : scene.methods) {
+      for (const SceneSample& s : sampleScene(scene, m)) {
+        if (!single) text << m.name() << ',';
+        text << formatNumber(s.t) << ',' << quatCsv(s.q);
+        if (matrixColumns) text << ',' << formatNumber(*s.orthogonalityError) << ',' << formatNumber(*s.determinant);
+        text << '\n';
+      }
+    }
+  } else {
+    nlohmann::ordered_json root;
+    root["scene"] = scene.name;
+    root["arc"] = scene.arc == Arc::Shortest ? "shortest" : "longest";
+    root["methods"] = nlohmann::ordered_json::array();
+    for (const Method& m : scene.methods) {
+      nlohmann::ordered_json path{{"method", m.name()}, {"samples", nlohmann::ordered_json::array()}};
+      for (const SceneSample& s : sampleScene(scene, m)) path["samples"].push_back(sampleJson(s));
+      root["methods"].push_back(path);
+    }
+    text << root.dump(2) << '\n';
+  }
+  printWarnings(warnings, err);
+  out << text.str();
+  return kExitOk;
+}
+
+// --- metrics ----------------------------------------------------------------------------------
+
+std::string fixed(double value, int decimals) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(decimals) << value;
+  return s.str();
+}
+
+int metrics(const Options& o, std::ostream& out, std::ostream& err) {
+  if (!o.positional().empty()) throw InvalidInput("unexpected argument '" + o.positional()[0] + "'");
+  std::vector<std::string> warnings;
+  const Scene scene = o.has("method") || o.has("from") ? sceneFromOptions(o, warnings) : loadSceneOption(o);
+  if (warnings.empty()) warnings = scene.warnings;
+  std::ostringstream text;
+  text << "scene: " << (scene.name.empty() ? "(unnamed)" : scene.name) << "  keys: " << scene.keys.size()
+       << "  steps: " << scene.steps << "  arc: " << (scene.arc == Arc::Shortest ? "shortest" : "longest") << '\n';
+  if (!scene.caption.empty()) text << scene.caption << '\n';
+  text << std::left << std::setw(14) << "method" << std::right << std::setw(12) << "total_deg" << std::setw(12)
+       << "min_step" << std::setw(12) << "max_step" << std::setw(10) << "max/min" << std::setw(10) << "cv"
+       << std::setw(12) << "norm_err" << std::setw(12) << "orth_err" << '\n';
+  for (const Method& m : scene.methods) {
+    const auto samples = sampleScene(scene, m);
+    std::vector<Quaternion<double>> qs;
+    std::vector<double> ts;
+    double orth = 0;
+    for (const auto& s : samples) {
+      qs.push_back(s.q);
+      ts.push_back(s.t);
+      orth = std::max(orth, s.orthogonalityError.value_or(0.0));
+    }
+    std::string row;
+    try {
+      const PathMetrics<double> pm = measurePath(qs, ts);
+      double total = 0;
+      for (double a : pm.stepAngles) total += a;
+      const double deg = 180.0 / Constants<double>::pi;
+      std::ostringstream r;
+      r << std::right << std::setw(12) << fixed(total * deg, 3) << std::setw(12) << fixed(pm.minStep * deg, 4)
+        << std::setw(12) << fixed(pm.maxStep * deg, 4) << std::setw(10) << fixed(pm.spacingRatio, 4) << std::setw(10)
+        << fixed(pm.coefficientOfVariation, 4) << std::setw(12) << fixed(pm.maxNormError, 6) << std::setw(12)
+        << (m.kind == MethodKind::Matrix ? fixed(orth, 6) : std::string("-"));
+      row = r.str();
+    } catch (const InvalidInput& e) {
+      row = "  " + std::string(e.what());
+    }
+    text << std::left << std::setw(14) << m.name() << row << '\n';
+  }
+  printWarnings(warnings, err);
+  out << text.str();
+  return kExitOk;
+}
+
+// --- incremental ------------------------------------------------------------------------------
+
+template <typename S>
+void incrementalRows(const Options& o, std::ostringstream& text) {
+  const std::string axisText = o.get("axis").value_or("0,0,1");
+  const auto axisKey = parseRotation("axis-angle:" + axisText + ",0");
+  const AxisAngle<double> axis = axisKey.key.axisAngle();
+  if (axis.axis.squaredNorm() == 0) throw InvalidInput("--axis '" + axisText + "' has no direction");
+  const double delta = parseNumber(o.get("delta").value_or("1"), "--delta");
+  const long long frames = parseInteger(o.get("frames").value_or("3600"), "--frames");
+  if (frames < 1 || frames > kMaxIncrementalFrames) {
+    throw InvalidInput("--frames " + std::to_string(frames) + " is out of range [1, " +
+                       std::to_string(kMaxIncrementalFrames) + "]");
+  }
+  const char* type = std::is_same_v<S, float> ? "float" : "double";
+  for (auto [strategy, name] : {std::pair{IncrementalStrategy::RotateObject, "rotate-object"},
+                                std::pair{IncrementalStrategy::AccumulateMatrix, "accumulate-matrix"},
+                                std::pair{IncrementalStrategy::RebuildMatrix, "rebuild-matrix"}}) {
+    const auto run = simulateIncremental<S>(strategy, axis.axis.cast<S>(), Angle<S>::degrees(S(delta)), int(frames));
+    char line[160];
+    std::snprintf(line, sizeof line, "%-18s %-7s %10lld %14.6e %14.6e\n", name, type, frames,
+                  double(run.errorToExact.back()), double(run.orthogonalityError.back()));
+    text << line;
+  }
+}
+
+int incremental(const Options& o, std::ostream& out, std::ostream&) {
+  if (!o.positional().empty()) throw InvalidInput("unexpected argument '" + o.positional()[0] + "'");
+  std::ostringstream text;
+  text << "strategy           scalar      frames   error_to_exact  orthogonality\n";
+  incrementalRows<float>(o, text);
+  incrementalRows<double>(o, text);
+  out << text.str();
+  return kExitOk;
+}
+
+struct Command {
+  const char* name;
+  std::vector<std::string> valued, flags;
+  std::function<int(const Options&, std::ostream&, std::ostream&)> run;
+};
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> list{
+      {"convert", {"to"}, {}, convert},
+      {"sample", {"scene", "method", "from", "to", "steps", "format"}, {"long-path"}, sample},
+      {"metrics", {"scene", "method", "from", "to", "steps"}, {"long-path"}, metrics},
+      {"incremental", {"axis", "delta", "frames"}, {}, incremental},
+  };
+  return list;
+}
+
+}  // namespace
+
+std::string usage() {
+  return R"(quatviz )" + std::string(kVersion) + R"( - see how orientations are interpolated
+
+usage:
+  quatviz convert ROT [--to FORMAT]
+      Print ROT as a quaternion, matrix, axis-angle and every Euler and fixed order, one ROT per
+      line, or only FORMAT (quat, matrix, axis-angle, euler:ORDER, fixed:ORDER).
+  quatviz sample --scene FILE [--format csv|json]
+      Sample every method of a scene (CSV columns: method,t,w,x,y,z). FILE "default" is the
+      embedded default scene.
+  quatviz sample --method M --from ROT --to ROT --steps N [--long-path] [--format csv|json]
+      Print N+1 samples at t = i/N (CSV columns: t,w,x,y,z; matrix adds orth_error,det).
+  quatviz metrics [--scene FILE | --method M --from ROT --to ROT --steps N [--long-path]]
+      Compare the spacing of every method: total angle, smallest and largest step (deg),
+      max/min ratio, coefficient of variation, norm error, orthogonality error.
+  quatviz incremental [--axis x,y,z] [--delta DEG] [--frames N]
+      Drift of the three incremental-rotation strategies after N frames, in float and double.
+
+methods (M): lerp nlerp slerp slerp-power axis-angle euler:ORDER fixed:ORDER matrix
+  lerp prints the raw, unnormalized 4-vector; matrix prints the quaternion of the
+  re-orthonormalized matrix. Quaternion methods take the shorter arc unless --long-path.
+
+rotations (ROT):
+  quat:w,x,y,z              normalized (warning if the norm is off by more than 1e-9)
+  axis-angle:x,y,z,DEG      zero axis only with DEG 0
+  euler:ORDER:a,b,c         degrees, about the local (turned) axes
+  fixed:ORDER:a,b,c         degrees, about the global axes
+  matrix:r00,r01,r02,r10,r11,r12,r20,r21,r22    a rotation within 1e-6
+
+ORDER is three letters from X, Y, Z, no letter twice in a row, naming the axes in the order the
+rotations are applied: euler:XYZ:a,b,c turns about local X by a, then the new Y by b, then the
+new Z by c, so R = Rx(a) Ry(b) Rz(c); fixed:XYZ:a,b,c turns about global X by a, then global Y
+by b, then global Z by c, so R = Rz(c) Ry(b) Rx(a). The lecture's fixed z-y-x order
+P' = Rz(g) Ry(b) Rx(a) P is fixed:XYZ:a,b,g; its Euler x-y-z order P' = Rx(a) Ry(b) Rz(g) P
+is euler:XYZ:a,b,g.
+
+exit status: 0 success, 2 bad input (one line on stderr names it), 1 internal error.
+)";
+}
+
+bool isCommand(std::string_view word) {
+  if (word == "help" || word == "--help" || word == "-h" || word == "--version") return true;
+  for (const auto& c : commands()) {
+    if (word == c.name) return true;
+  }
+  return false;
+}
+
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  if (args.empty() || args[0] == "help" || args[0] == "--help" || args[0] == "-h") {
+    out << usage();
+    return kExitOk;
+  }
+  if (args[0] == "--version") {
+    out << "quatviz " << kVersion << '\n';
+    return kExitOk;
+  }
+  for (const auto& c : commands()) {
+    if (args[0] != c.name) continue;
+    try {
+      if (std::find(args.begin() + 1, args.end(), "--help") != args.end()) {
+        out << usage();
+        return kExitOk;
+      }
+      return c.run(Options(args, 1, c.valued, c.flags), out, err);
+    } catch (const InvalidInput& e) {
+      err << "quatviz " << c.name << ": " << e.what() << '\n';
+      return kExitBadInput;
+    } catch (const std::bad_alloc&) {
+      err << "quatviz " << c.name << ": out of memory\n";
+      return kExitFailure;
+    } catch (const std::exception& e) {
+      err << "quatviz " << c.name << ": internal error: " << e.what() << '\n';
+      return kExitFailure;
+    }
+  }
+  err << "quatviz: unknown command '" << args[0] << "' (try quatviz --help)\n";
+  return kExitBadInput;
+}
+
+}  // namespace quatviz::cli

@@ -1,0 +1,28 @@
+#pragma once
+/// @file cli.hpp
+/// @brief The `quatviz` subcommands (convert, sample, metrics, incremental). Qt-free, so the same
+/// commands run on machines without a display.
+
+#include <iosfwd>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace quatviz::cli {
+
+/// Exit codes: 0 success, 2 bad input (one line on `err` names the bad part), 1 internal error.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+
+/// True if `word` names a subcommand (or is --help / --version), i.e. the CLI should handle it.
+bool isCommand(std::string_view word);
+
+/// Runs `args` (without the program name). Output is written to `out` only when the command
+/// succeeds, so a failed command never leaves partial output.
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+/// The usage text.
+std::string usage();
+
+}  // namespace quatviz::cli

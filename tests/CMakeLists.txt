@@ -1,0 +1,40 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# quatviz_gtest(NAME SOURCES... LIBS...): one GoogleTest binary, its tests discovered into ctest.
+function(quatviz_gtest name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE QUATVIZ_SCENE_DIR="${PROJECT_SOURCE_DIR}/data/scenes")
+  quatviz_target_options(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+quatviz_gtest(core_tests LABEL core
+  SOURCES core/quaternion_test.cpp core/conversions_test.cpp core/interpolation_test.cpp
+          core/incremental_test.cpp core/rotation_text_test.cpp core/scene_test.cpp
+  LIBS quatviz::core)
+
+quatviz_gtest(cli_tests LABEL gui SOURCES gui/cli_test.cpp LIBS quatviz_cli)
+
+# The executable itself: exit codes as a shell sees them.
+function(quatviz_exit_test name expected)
+  add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DEXPECTED=${expected} -DPROGRAM=$<TARGET_FILE:quatviz>
+           "-DARGS=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/gui/expect_exit.cmake)
+  set_tests_properties(${name} PROPERTIES LABELS gui)
+endfunction()
+quatviz_exit_test(cli.exit.convert_ok 0 convert axis-angle:0,0,1,90)
+quatviz_exit_test(cli.exit.bad_rot 2 convert quat:nan,0,0,0)
+quatviz_exit_test(cli.exit.unknown_command 2 frobnicate)
+quatviz_exit_test(cli.exit.default_scene 0 metrics --scene ${PROJECT_SOURCE_DIR}/data/scenes/default.json)
+
+# Another project can find_package(quatviz) and link quatviz::core from an installed tree.
+add_test(NAME package.consumer COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
+         -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package -DGENERATOR=${CMAKE_GENERATOR}
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.cmake)
+set_tests_properties(package.consumer PROPERTIES LABELS package TIMEOUT 300)
+
+if(QUATVIZ_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

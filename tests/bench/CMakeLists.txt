@@ -1,0 +1,5 @@
+# Benchmarks are programs, not tests: run them by hand (see README), never from ctest.
+find_package(benchmark REQUIRED)
+add_executable(core_bench core_bench.cpp)
+target_link_libraries(core_bench PRIVATE quatviz::core benchmark::benchmark)
+quatviz_target_options(core_bench)

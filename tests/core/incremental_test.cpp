@@ -1,0 +1,63 @@
+// The three incremental-rotation strategies: all follow the exact rotation, and their drift after
+// many frames is measurable and ordered as the lecture suggests.
+#include "quatviz/incremental.hpp"
+
+#include "test_support.hpp"
+
+namespace quatviz {
+namespace {
+
+template <typename S>
+class IncrementalTest : public ::testing::Test {};
+TYPED_TEST_SUITE(IncrementalTest, test::Scalars);
+
+TYPED_TEST(IncrementalTest, EveryStrategyFollowsTheExactRotationAtFirst) {
+  using S = TypeParam;
+  for (auto strategy : {IncrementalStrategy::RotateObject, IncrementalStrategy::AccumulateMatrix,
+                        IncrementalStrategy::RebuildMatrix}) {
+    const auto run = simulateIncremental<S>(strategy, Vector3<S>(1, 2, 3), Angle<S>::degrees(1), 90);
+    ASSERT_EQ(run.errorToExact.size(), 90u);
+    EXPECT_LT(run.errorToExact.front(), test::Tolerance<S>::tight * 10);
+    EXPECT_LT(run.errorToExact.back(), test::Tolerance<S>::loose * 10);
+    // 90 frames of 1 deg about the axis: 90 deg in all.
+    const Matrix3<S> expected = Eigen::AngleAxis<S>(Angle<S>::degrees(90).radians(), Vector3<S>(1, 2, 3).normalized())
+                                    .toRotationMatrix();
+    EXPECT_TRUE(test::matrixNear(run.final, expected, test::Tolerance<S>::loose * 10));
+  }
+}
+
+TEST(IncrementalDrift, FloatDriftIsMeasurableAndRebuildingStaysOrthogonal) {
+  const Vector3<float> axis(1, 2, 3);
+  const auto delta = Angle<float>::degrees(0.1f);
+  const int frames = 100000;
+  const auto object = simulateIncremental<float>(IncrementalStrategy::RotateObject, axis, delta, frames);
+  const auto accumulate = simulateIncremental<float>(IncrementalStrategy::AccumulateMatrix, axis, delta, frames);
+  const auto rebuild = simulateIncremental<float>(IncrementalStrategy::RebuildMatrix, axis, delta, frames);
+  // Repeated products lose orthogonality: the body shears and changes size.
+  EXPECT_GT(object.orthogonalityError.back(), 1e-5f);
+  EXPECT_GT(accumulate.orthogonalityError.back(), 1e-5f);
+  // Rebuilding from the angle gives a rotation every frame; only the summed angle drifts.
+  EXPECT_LT(rebuild.orthogonalityError.back(), 1e-5f);
+  EXPECT_GT(rebuild.errorToExact.back(), 1e-5f);
+  // Double precision drifts too, but by orders of magnitude less.
+  const auto objectDouble = simulateIncremental<double>(IncrementalStrategy::RotateObject, axis.cast<double>(),
+                                                        Angle<double>::degrees(0.1), frames);
+  EXPECT_LT(objectDouble.errorToExact.back(), 1e-9);
+  EXPECT_GT(objectDouble.errorToExact.back(), 0.0);
+  EXPECT_LT(objectDouble.errorToExact.back() * 1e3, double(object.errorToExact.back()));
+}
+
+TEST(IncrementalDrift, BadArgumentsAreRefused) {
+  EXPECT_THROW(simulateIncremental<double>(IncrementalStrategy::RebuildMatrix, Vector3<double>::Zero(),
+                                           Angle<double>::degrees(1), 10),
+               InvalidInput);
+  EXPECT_THROW(simulateIncremental<double>(IncrementalStrategy::RebuildMatrix, Vector3<double>::UnitX(),
+                                           Angle<double>::degrees(1), 0),
+               InvalidInput);
+  EXPECT_THROW(simulateIncremental<double>(IncrementalStrategy::RebuildMatrix, Vector3<double>::UnitX(),
+                                           Angle<double>::radians(std::numeric_limits<double>::infinity()), 10),
+               InvalidInput);
+}
+
+}  // namespace
+}  // namespace quatviz

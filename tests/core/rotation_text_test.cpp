@@ -1,0 +1,96 @@
+// The ROT text form: every kind parses, every bad part is named, every format reads back.
+#include "quatviz/rotation_text.hpp"
+
+#include <gmock/gmock.h>
+
+#include "test_support.hpp"
+
+namespace quatviz {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string errorOf(const std::string& rot) {
+  try {
+    parseRotation(rot);
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(RotationText, ParsesEveryKind) {
+  const auto q = parseRotation("quat:0.5,0.5,0.5,0.5").key.quaternion();
+  EXPECT_DOUBLE_EQ(q.w(), 0.5);
+  const auto aa = parseRotation("axis-angle:0,0,2,90").key;
+  EXPECT_NEAR(aa.quaternion().z(), std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(aa.axisAngle().angle.degrees(), 90, 1e-12);
+  const auto e = parseRotation("euler:ZYX:30,20,10").key;
+  const auto f = parseRotation("fixed:XYZ:10,20,30").key;
+  EXPECT_TRUE(test::sameRotation(e.quaternion(), f.quaternion(), 1e-15));
+  const auto m = parseRotation("matrix:0,-1,0,1,0,0,0,0,1").key;
+  EXPECT_TRUE(test::sameRotation(m.quaternion(), aa.quaternion(), 1e-15));
+  EXPECT_NO_THROW(parseRotation("axis-angle:0,0,0,0"));
+  EXPECT_NO_THROW(parseRotation("quat: 1, +0, 0, 0"));
+  EXPECT_NO_THROW(parseRotation("euler:xyx:1e1,2.5E1,-3"));
+}
+
+TEST(RotationText, WarnsWhenNormalizing) {
+  EXPECT_TRUE(parseRotation("quat:1,0,0,0").warnings.empty());
+  EXPECT_TRUE(parseRotation("quat:1.0000000001,0,0,0").warnings.empty());
+  const auto p = parseRotation("quat:2,0,0,0");
+  ASSERT_EQ(p.warnings.size(), 1u);
+  EXPECT_THAT(p.warnings[0], HasSubstr("norm 2"));
+  EXPECT_DOUBLE_EQ(p.key.quaternion().w(), 1.0);
+}
+
+TEST(RotationText, NamesTheBadPart) {
+  EXPECT_THAT(errorOf("quat:0,0,0,0"), HasSubstr("zero quaternion"));
+  EXPECT_THAT(errorOf("quat:1,nan,0,0"), HasSubstr("'nan'"));
+  EXPECT_THAT(errorOf("quat:1,inf,0,0"), HasSubstr("not finite"));
+  EXPECT_THAT(errorOf("quat:1,0,0"), HasSubstr("expected 4 numbers"));
+  EXPECT_THAT(errorOf("quat:1,0,0,0,0"), HasSubstr("got 5"));
+  EXPECT_THAT(errorOf("quat:1,x,0,0"), HasSubstr("number 2 'x' is not a number"));
+  EXPECT_THAT(errorOf("quat:1,,0,0"), HasSubstr("number 2"));
+  EXPECT_THAT(errorOf("quat:1,2abc,0,0"), HasSubstr("'2abc'"));
+  EXPECT_THAT(errorOf("axis-angle:0,0,0,10"), HasSubstr("zero axis"));
+  EXPECT_THAT(errorOf("euler:XXY:1,2,3"), HasSubstr("repeats an axis"));
+  EXPECT_THAT(errorOf("euler:XYZ:1,2"), HasSubstr("expected 3 numbers"));
+  EXPECT_THAT(errorOf("euler:1,2,3"), HasSubstr("ORDER:a,b,c"));
+  EXPECT_THAT(errorOf("fixed:XYW:1,2,3"), HasSubstr("'W'"));
+  EXPECT_THAT(errorOf("matrix:1,0,0,0,1,0,0,0,-1"), HasSubstr("not a rotation"));
+  EXPECT_THAT(errorOf("matrix:2,0,0,0,2,0,0,0,2"), HasSubstr("not a rotation"));
+  EXPECT_THAT(errorOf("matrix:1,0,0,0,1,0,0,0"), HasSubstr("expected 9 numbers"));
+  EXPECT_THAT(errorOf("rotor:1,0,0,0"), HasSubstr("unknown kind 'rotor'"));
+  EXPECT_THAT(errorOf("1,0,0,0"), HasSubstr("has no kind"));
+  EXPECT_THAT(errorOf(""), HasSubstr("has no kind"));
+  // Slightly off rotations within 1e-6 are accepted.
+  EXPECT_EQ(errorOf("matrix:1,0,0,0,1,0,0,0,1.0000001"), "(accepted)");
+}
+
+TEST(RotationText, EveryFormatReadsBackAsTheSameRotation) {
+  for (int n = 0; n < 100; ++n) {
+    const auto key = KeyRotation<double>::fromQuaternion(test::randomUnit<double>());
+    for (const auto& format : allRotationFormats()) {
+      const std::string text = formatRotation(key, format);
+      EXPECT_TRUE(text.starts_with(format + ":")) << text;
+      const auto back = parseRotation(text).key.quaternion();
+      EXPECT_TRUE(test::sameRotation(back, key.quaternion(), 1e-14)) << text;
+    }
+  }
+  EXPECT_THROW(formatRotation(KeyRotation<double>(), "euler"), InvalidInput);
+  EXPECT_THROW(formatRotation(KeyRotation<double>(), "polar"), InvalidInput);
+}
+
+TEST(RotationText, NumbersPrintWithSeventeenDigits) {
+  EXPECT_EQ(formatNumber(0.1), "0.10000000000000001");
+  EXPECT_EQ(formatNumber(-0.0), "0");
+  EXPECT_EQ(formatNumber(1.0), "1");
+  for (int n = 0; n < 100; ++n) {
+    const double x = test::uniform<double>(-1, 1);
+    EXPECT_EQ(std::stod(formatNumber(x)), x);
+  }
+}
+
+}  // namespace
+}  // namespace quatviz

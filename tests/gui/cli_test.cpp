@@ -1,0 +1,164 @@
+// The CLI contract: output formats, exact numbers, one-line errors with exit code 2 and no output.
+#include "cli/cli.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "quatviz/interpolation.hpp"
+#include "quatviz/rotation_text.hpp"
+
+namespace quatviz {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+struct Result {
+  int code;
+  std::string out, err;
+};
+
+Result run(std::vector<std::string> args) {
+  std::ostringstream out, err;
+  const int code = cli::run(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> result;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) result.push_back(line);
+  return result;
+}
+
+std::vector<double> numbers(const std::string& csvRow) {
+  std::vector<double> v;
+  std::istringstream in(csvRow);
+  for (std::string cell; std::getline(in, cell, ',');) v.push_back(std::stod(cell));
+  return v;
+}
+
+TEST(Cli, ConvertPrintsEveryFormatAsAReadableRot) {
+  const Result r = run({"convert", "axis-angle:0,0,1,90"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = lines(r.out);
+  EXPECT_EQ(rows.size(), 27u);
+  EXPECT_THAT(rows[0], StartsWith("quat:0.70710678118654757,0,0,0.70710678118654"));
+  EXPECT_THAT(rows[2], StartsWith("axis-angle:0,0,1,"));
+  for (const auto& row : rows) EXPECT_NO_THROW(parseRotation(row)) << row;
+  const Result one = run({"convert", "fixed:XYZ:10,20,30", "--to", "euler:ZYX"});
+  ASSERT_EQ(one.code, 0);
+  const auto e = numbers(one.out.substr(std::string("euler:ZYX:").size()));
+  EXPECT_NEAR(e[0], 30, 1e-12);
+  EXPECT_NEAR(e[1], 20, 1e-12);
+  EXPECT_NEAR(e[2], 10, 1e-12);
+}
+
+TEST(Cli, SampleCsvHasTheContractedColumnsAndFullPrecision) {
+  const Result r = run({"sample", "--method", "slerp", "--from", "quat:1,0,0,0", "--to", "axis-angle:0,0,1,90",
+                        "--steps", "4"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = lines(r.out);
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_EQ(rows[0], "t,w,x,y,z");
+  EXPECT_EQ(rows[1], "0,1,0,0,0");
+  const auto mid = numbers(rows[3]);
+  EXPECT_EQ(mid[0], 0.5);
+  EXPECT_NEAR(mid[1], std::cos(Constants<double>::pi / 8), 1e-16);
+  EXPECT_NEAR(mid[4], std::sin(Constants<double>::pi / 8), 1e-16);
+  EXPECT_THAT(rows[3], HasSubstr("0.92387953251128674"));
+}
+
+TEST(Cli, LerpIsRawMatrixHasExtraColumnsLongPathGoesAround) {
+  const Result lerp = run({"sample", "--method", "lerp", "--from", "quat:1,0,0,0", "--to", "quat:0,0,0,1", "--steps", "2"});
+  ASSERT_EQ(lerp.code, 0);
+  EXPECT_EQ(lines(lerp.out)[2], "0.5,0.5,0,0,0.5");
+  const Result matrix = run({"sample", "--method", "matrix", "--from", "axis-angle:0,0,1,90", "--to",
+                             "axis-angle:0,0,1,-90", "--steps", "2"});
+  ASSERT_EQ(matrix.code, 0);
+  const auto rows = lines(matrix.out);
+  EXPECT_EQ(rows[0], "t,w,x,y,z,orth_error,det");
+  const auto mid = numbers(rows[2]);
+  ASSERT_EQ(mid.size(), 7u);
+  EXPECT_NEAR(mid[5], std::sqrt(2.0), 1e-15);
+  EXPECT_NEAR(mid[6], 0.0, 1e-15);
+  const Result shortWay = run({"sample", "--method", "slerp", "--from", "quat:1,0,0,0", "--to", "axis-angle:0,0,1,90", "--steps", "2"});
+  const Result longWay = run({"sample", "--method", "slerp", "--from", "quat:1,0,0,0", "--to", "axis-angle:0,0,1,90", "--steps", "2", "--long-path"});
+  ASSERT_EQ(longWay.code, 0);
+  const auto s = numbers(lines(shortWay.out)[2]), l = numbers(lines(longWay.out)[2]);
+  // Halfway the short way is 45 deg about z, the long way 135 deg about -z.
+  EXPECT_NEAR(s[3 + 1], std::sin(Constants<double>::pi / 8), 1e-15);
+  EXPECT_NEAR(l[3 + 1], -std::sin(3 * Constants<double>::pi / 8), 1e-15);
+}
+
+TEST(Cli, SampleSceneAndJson) {
+  const Result csv = run({"sample", "--scene", QUATVIZ_SCENE_DIR "/default.json"});
+  ASSERT_EQ(csv.code, 0) << csv.err;
+  EXPECT_EQ(lines(csv.out)[0], "method,t,w,x,y,z");
+  EXPECT_THAT(csv.out, HasSubstr("\nslerp,0.5,"));
+  EXPECT_THAT(csv.out, HasSubstr("\neuler:XYZ,"));
+  const Result json = run({"sample", "--scene", "default", "--format", "json"});
+  ASSERT_EQ(json.code, 0);
+  EXPECT_THAT(json.out, HasSubstr("\"method\": \"slerp\""));
+  EXPECT_THAT(json.out, HasSubstr("\"orth_error\""));
+}
+
+TEST(Cli, BadInputIsOneLineOnStderrExitTwoAndNoOutput) {
+  const std::vector<std::vector<std::string>> bad = {
+      {"convert"},
+      {"convert", "quat:0,0,0,0"},
+      {"convert", "quat:1,0,0,0", "--to", "euler:XXY"},
+      {"sample", "--method", "slerp", "--from", "quat:1,0,0,0", "--to", "quat:1,0,0,0", "--steps", "0"},
+      {"sample", "--method", "slerp", "--from", "quat:1,0,0,0", "--to", "quat:1,0,0,0", "--steps", "1e12"},
+      {"sample", "--method", "slerp", "--from", "quat:1,0,0,0", "--to", "quat:1,0,0,0", "--steps", "2.5"},
+      {"sample", "--method", "slerp", "--from", "quat:1,0,0,0", "--to", "quat:1,0,0,0", "--steps", "ten"},
+      {"sample", "--method", "sleep", "--from", "quat:1,0,0,0", "--to", "quat:1,0,0,0", "--steps", "3"},
+      {"sample", "--method", "euler:XYY", "--from", "quat:1,0,0,0", "--to", "quat:1,0,0,0", "--steps", "3"},
+      {"sample", "--method", "slerp", "--from", "quat:1,0,0,0", "--steps", "3"},
+      {"sample", "--method", "slerp", "--from", "matrix:1,0,0,0,1,0,0,0,-1", "--to", "quat:1,0,0,0", "--steps", "3"},
+      {"sample", "--method", "slerp", "--from", "quat:1,0,0,0", "--to", "quat:1,0,0,0", "--steps", "3", "--format", "xml"},
+      {"sample", "--scene", "/nonexistent.json"},
+      {"sample", "--bogus"},
+      {"frobnicate"},
+  };
+  for (const auto& args : bad) {
+    const Result r = run(args);
+    EXPECT_EQ(r.code, 2) << args[0] << " " << (args.size() > 1 ? args[1] : "");
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  const Result steps = run(bad[3]);
+  EXPECT_THAT(steps.err, HasSubstr("--steps"));
+  const Result method = run(bad[7]);
+  EXPECT_THAT(method.err, HasSubstr("'sleep'"));
+}
+
+TEST(Cli, NonUnitQuaternionWarnsButWorks) {
+  const Result r = run({"convert", "quat:2,0,0,0", "--to", "quat"});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.out, "quat:1,0,0,0\n");
+  EXPECT_THAT(r.err, HasSubstr("warning"));
+}
+
+TEST(Cli, MetricsAndIncrementalPrintTables) {
+  const Result m = run({"metrics"});
+  ASSERT_EQ(m.code, 0) << m.err;
+  EXPECT_THAT(m.out, HasSubstr("slerp"));
+  EXPECT_THAT(m.out, HasSubstr("max/min"));
+  const Result i = run({"incremental", "--frames", "1000"});
+  ASSERT_EQ(i.code, 0) << i.err;
+  EXPECT_EQ(lines(i.out).size(), 7u);
+  EXPECT_EQ(run({"incremental", "--frames", "0"}).code, 2);
+}
+
+TEST(Cli, HelpDocumentsTheOrderConvention) {
+  const Result r = run({"--help"});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_THAT(r.out, HasSubstr("R = Rx(a) Ry(b) Rz(c)"));
+  EXPECT_THAT(r.out, HasSubstr("fixed:XYZ:a,b,g"));
+}
+
+}  // namespace
+}  // namespace quatviz

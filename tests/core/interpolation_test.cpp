@@ -197,7 +197,7 @@ TYPED_TEST(InterpolationTest, AxisAngleFollowsTheLectureFormula) {
   EXPECT_NEAR(opposite.axis(S(0.5)).dot(a1), S(0), Tolerance<S>::tight);
   EXPECT_TRUE(sameRotation(opposite.value(1), quaternionFromAxisAngle(-a1, Angle<S>::degrees(40)), Tolerance<S>::tight));
   // The representation matters: 270 about z and 90 about -z are one rotation, two paths.
-  const auto identity = KeyRotation<S>::fromAxisAngle(Vector3<S>::UnitZ(), Angle<S>::degrees(0));
+  const auto identity = KeyRotation<S>::fromQuaternion(Quaternion<S>());  // no axis: takes the other key's
   const AxisAnglePath<S> big(identity, KeyRotation<S>::fromAxisAngle(Vector3<S>::UnitZ(), Angle<S>::degrees(270)));
   const AxisAnglePath<S> small(identity, KeyRotation<S>::fromAxisAngle(-Vector3<S>::UnitZ(), Angle<S>::degrees(90)));
   EXPECT_TRUE(sameRotation(big.value(1), small.value(1), Tolerance<S>::tight));

@@ -4,6 +4,7 @@
 /// sample(n): raw lerp, nlerp, slerp (sine form and power form), axis-angle, Euler and fixed
 /// angles, and element-wise matrix interpolation.
 
+#include <algorithm>
 #include <memory>
 #include <vector>
 
@@ -98,6 +99,12 @@ Quaternion<S> antipodalDirection(const Quaternion<S>& q) {
   return Quaternion<S>::pure(Vector3<S>::UnitX()) * q;
 }
 
+/// The part of p orthogonal to q (one Gram-Schmidt step; twice is enough when p is nearly along q).
+template <typename S>
+Quaternion<S> orthogonalPart(const Quaternion<S>& p, const Quaternion<S>& q) {
+  return p - q * (q.dot(p) / q.squaredNorm());
+}
+
 /// Slerp(q1, q2, a) = sin((1-a) w)/sin(w) q1 + sin(a w)/sin(w) q2, cos w = q1.q2.
 /// w is taken as 2 atan2(||q1-q2||, ||q1+q2||), accurate even where the rounded dot product
 /// is just above 1. Identical keys give a constant path; exactly antipodal keys (the long arc
@@ -107,17 +114,35 @@ class SlerpPath : public OrientationPath<S> {
  public:
   SlerpPath(const Quaternion<S>& q1, const Quaternion<S>& q2, Arc arc = Arc::Shortest)
       : q1_(q1), q2_(chooseEndpoint(q1, q2, arc)) {
-    // With a = ||q1-q2|| = 2 sin(w/2) and b = ||q1+q2|| = 2 cos(w/2): sin w = 2ab / (a^2 + b^2).
-    const S a2 = (q1_ - q2_).squaredNorm(), b2 = (q1_ + q2_).squaredNorm();
-    const S a = std::sqrt(a2), b = std::sqrt(b2);
-    omega_ = S(2) * std::atan2(a, b);
-    invSinOmega_ = (a2 + b2) / (S(2) * a * b);
+    // cos w = q1.q2 decides which formula for w is well-conditioned: acos away from +-1, and near
+    // +-1 the chord c = ||q1 -+ q2|| = 2 sin(w'/2), w' = w or pi - w, through asin -- never a bare
+    // acos of a rounded dot product (which loses half the digits of a small angle).
+    const S d = q1_.dot(q2_);
+    cosOmega_ = d;
+    S sinOmega;
+    if (std::abs(d) <= S(0.7)) {
+      omega_ = std::acos(d);
+      sinOmega = std::sqrt(S(1) - d * d);
+    } else {
+      const S chord = std::sqrt((d > S(0) ? q1_ - q2_ : q1_ + q2_).squaredNorm());
+      const S halfChord = std::min(chord / S(2), S(1));
+      const S angle = S(2) * std::asin(halfChord);
+      omega_ = d > S(0) ? angle : Constants<S>::pi - angle;
+      sinOmega = chord * std::sqrt(std::max(S(1) - halfChord * halfChord, S(0)));  // sin w' = c sqrt(1 - c^2/4)
+    }
+    invSinOmega_ = S(1) / sinOmega;
     if (omega_ <= Constants<S>::degenerateAngle) {
       kind_ = Kind::Identical;
     } else if (Constants<S>::pi - omega_ <= Constants<S>::degenerateAngle) {
-      kind_ = Kind::Antipodal;
+      kind_ = Kind::Frame;
       perpendicular_ = antipodalDirection(q1_);
       omega_ = Constants<S>::pi;
+    } else if (omega_ > Constants<S>::pi / 2 && sinOmega < S(1e-2)) {
+      // Nearly antipodal: the sine weights grow like 1/sin(w) and would amplify the keys' rounding
+      // off S^3. The same path in the orthonormal frame (q1, u), q(t) = cos(t w) q1 + sin(t w) u,
+      // stays on S^3.
+      kind_ = Kind::Frame;
+      perpendicular_ = orthogonalPart(orthogonalPart(q2_, q1_), q1_).normalized();
     }
   }
   Quaternion<S> value(S t) const override {
@@ -125,19 +150,22 @@ class SlerpPath : public OrientationPath<S> {
     if (t == S(1)) return q2_;
     switch (kind_) {
       case Kind::Identical: return (q1_ * (S(1) - t) + q2_ * t).normalized();
-      case Kind::Antipodal: return q1_ * std::cos(t * omega_) + perpendicular_ * std::sin(t * omega_);
+      case Kind::Frame: return q1_ * std::cos(t * omega_) + perpendicular_ * std::sin(t * omega_);
       case Kind::General: break;
     }
-    return q1_ * (std::sin((S(1) - t) * omega_) * invSinOmega_) + q2_ * (std::sin(t * omega_) * invSinOmega_);
+    // The sine weights, with sin((1-t)w) = sin w cos(tw) - cos w sin(tw): one sin/cos pair per sample.
+    const S c = std::cos(t * omega_), s = std::sin(t * omega_);
+    const S w2 = s * invSinOmega_;
+    return q1_ * (c - cosOmega_ * w2) + q2_ * w2;
   }
   /// The angle w between the keys on S^3 (half the rotation angle between them).
   Angle<S> sphereAngle() const { return Angle<S>::radians(omega_); }
   const Quaternion<S>& end() const { return q2_; }
 
  private:
-  enum class Kind { General, Identical, Antipodal };
+  enum class Kind { General, Identical, Frame };
   Quaternion<S> q1_, q2_, perpendicular_;
-  S omega_ = S(0), invSinOmega_ = S(0);
+  S omega_ = S(0), cosOmega_ = S(1), invSinOmega_ = S(0);
   Kind kind_ = Kind::General;
 };
 

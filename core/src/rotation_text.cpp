@@ -101,10 +101,9 @@ ParsedRotation parseRotation(std::string_view rot) {
   } else if (kind == "axis-angle") {
     const auto v = parseList(rot, body, 4, "x,y,z,DEG");
     const Vector3<double> axis(v[0], v[1], v[2]);
-    if (axis.norm() == 0 && v[3] != 0) {
+    if (axis.stableNorm() == 0 && v[3] != 0) {
       throw InvalidInput("'" + shown + "': a zero axis cannot turn by " + formatNumber(v[3]) + " deg");
     }
-    if (!std::isfinite(axis.norm())) throw InvalidInput("'" + shown + "': the axis is too long to normalize");
     result.key = KeyRotation<double>::fromAxisAngle(axis, Angle<double>::degrees(v[3]));
   } else if (kind == "euler" || kind == "fixed") {
     const auto convention = kind == "euler" ? AngleConvention::Euler : AngleConvention::Fixed;

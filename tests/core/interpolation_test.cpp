@@ -253,6 +253,20 @@ TYPED_TEST(InterpolationTest, MatrixInterpolationCollapsesBetweenOppositeTurns) 
   EXPECT_LT(near.orthogonalityError(S(0.5)), S(1e-3));
 }
 
+TEST(Interpolation, NonFiniteOrZeroKeysAreRefused) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const char* name : {"lerp", "nlerp", "slerp", "slerp-power"}) {
+    for (const auto& bad : {Quaternion<double>(nan, 0, 0, 0), Quaternion<double>(0, 0, 0, 0),
+                            Quaternion<double>(1, std::numeric_limits<double>::infinity(), 0, 0)}) {
+      const Method m = Method::parse(name);
+      EXPECT_THROW(LerpPath<double>(Quaternion<double>(), bad), InvalidInput);
+      EXPECT_THROW(SlerpPath<double>(bad, Quaternion<double>()), InvalidInput);
+      EXPECT_THROW(SlerpPowerPath<double>(Quaternion<double>(), bad), InvalidInput);
+      EXPECT_THROW(KeyRotation<double>::fromQuaternion(bad), InvalidInput) << m.name();
+    }
+  }
+}
+
 TEST(Interpolation, StepsBelowOneAreRefused) {
   const SlerpPath<double> path(Quaternion<double>(), Quaternion<double>(0, 1, 0, 0));
   EXPECT_THROW(path.sample(0), InvalidInput);

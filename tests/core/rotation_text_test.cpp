@@ -33,6 +33,13 @@ TEST(RotationText, ParsesEveryKind) {
   EXPECT_NO_THROW(parseRotation("axis-angle:0,0,0,0"));
   EXPECT_NO_THROW(parseRotation("quat: 1, +0, 0, 0"));
   EXPECT_NO_THROW(parseRotation("euler:xyx:1e1,2.5E1,-3"));
+  // Tiny (denormal) and huge axes and quaternions keep their direction.
+  for (const char* rot : {"axis-angle:0,0,1e-320,90", "axis-angle:0,0,1e300,90", "quat:1e-320,0,0,1e-320",
+                          "quat:1e308,0,0,1e308"}) {
+    const auto key = parseRotation(rot).key;
+    EXPECT_TRUE(key.quaternion().isFinite()) << rot;
+    EXPECT_NEAR(key.quaternion().z(), std::sqrt(0.5), 1e-15) << rot;
+  }
 }
 
 TEST(RotationText, WarnsWhenNormalizing) {

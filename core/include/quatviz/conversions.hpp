@@ -46,13 +46,13 @@ Vector3<S> unitAxis(Axis a) {
 template <typename S>
 Quaternion<S> quaternionFromAxisAngle(const Vector3Arg<S>& axis, Angle<S> angle) {
   const S half = angle.radians() / S(2);
-  const S length = axis.norm();
   if (!axis.allFinite() || !std::isfinite(half)) throw InvalidInput("axis-angle has a non-finite value");
+  const S length = axis.stableNorm();  // no underflow for tiny axes, no overflow for huge ones
   if (length == S(0)) {
     if (angle.radians() != S(0)) throw InvalidInput("axis-angle: a zero axis has no direction to turn about");
     return Quaternion<S>::identity();
   }
-  return Quaternion<S>(std::cos(half), (std::sin(half) / length) * axis);
+  return Quaternion<S>(std::cos(half), (axis / length) * std::sin(half));
 }
 
 template <typename S>

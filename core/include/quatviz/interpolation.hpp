@@ -33,6 +33,13 @@ Quaternion<S> chooseEndpoint(const Quaternion<S>& q1, const Quaternion<S>& q2, A
   return endpointFlips(q1, q2, arc) ? -q2 : q2;
 }
 
+/// Refuses keys a path cannot be built from: non-finite or zero quaternions.
+template <typename S>
+void requireUsableKeys(const Quaternion<S>& q1, const Quaternion<S>& q2) {
+  if (!q1.isFinite() || !q2.isFinite()) throw InvalidInput("interpolation key has a NaN or infinite component");
+  if (q1.squaredNorm() == S(0) || q2.squaredNorm() == S(0)) throw InvalidInput("interpolation key is a zero quaternion");
+}
+
 /// @brief A path of orientations for t in [0, 1].
 template <typename S>
 class OrientationPath {
@@ -59,7 +66,9 @@ template <typename S>
 class LerpPath : public OrientationPath<S> {
  public:
   LerpPath(const Quaternion<S>& q1, const Quaternion<S>& q2, Arc arc = Arc::Shortest)
-      : q1_(q1), q2_(chooseEndpoint(q1, q2, arc)) {}
+      : q1_(q1), q2_(chooseEndpoint(q1, q2, arc)) {
+    requireUsableKeys(q1, q2);
+  }
   Quaternion<S> value(S t) const override {
     if (t == S(0)) return q1_;
     if (t == S(1)) return q2_;
@@ -114,6 +123,7 @@ class SlerpPath : public OrientationPath<S> {
  public:
   SlerpPath(const Quaternion<S>& q1, const Quaternion<S>& q2, Arc arc = Arc::Shortest)
       : q1_(q1), q2_(chooseEndpoint(q1, q2, arc)) {
+    requireUsableKeys(q1, q2);
     // cos w = q1.q2 decides which formula for w is well-conditioned: acos away from +-1, and near
     // +-1 the chord c = ||q1 -+ q2|| = 2 sin(w'/2), w' = w or pi - w, through asin -- never a bare
     // acos of a rounded dot product (which loses half the digits of a small angle).
@@ -175,7 +185,10 @@ template <typename S>
 class SlerpPowerPath : public OrientationPath<S> {
  public:
   SlerpPowerPath(const Quaternion<S>& q1, const Quaternion<S>& q2, Arc arc = Arc::Shortest)
-      : q1_(q1), q2_(chooseEndpoint(q1, q2, arc)), logStep_(log(q2_ * q1_.inverse())) {}
+      : q1_(q1), q2_(chooseEndpoint(q1, q2, arc)) {
+    requireUsableKeys(q1, q2);
+    logStep_ = log(q2_ * q1_.inverse());
+  }
   Quaternion<S> value(S t) const override {
     if (t == S(0)) return q1_;
     if (t == S(1)) return q2_;

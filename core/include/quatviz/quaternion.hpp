@@ -79,12 +79,14 @@ class Quaternion {
   /// q^-1 = q* / ||q||^2.
   Quaternion inverse() const { return conjugate() / squaredNorm(); }
   /// q / ||q||; a zero or non-finite quaternion has no direction and is refused.
+  /// Scales by the largest component first, so tiny (denormal) and huge quaternions keep every digit.
   Quaternion normalized() const {
-    const S n = norm();
-    if (!(n > S(0)) || !std::isfinite(n)) {
-      throw InvalidInput("quaternion has no direction (norm " + std::to_string(double(n)) + ")");
+    const S largest = coeffs().cwiseAbs().maxCoeff();
+    if (!(largest > S(0)) || !std::isfinite(largest) || !isFinite()) {
+      throw InvalidInput("quaternion has no direction (norm " + std::to_string(double(norm())) + ")");
     }
-    return *this / n;
+    const Vector4<S> scaled = coeffs() / largest;
+    return fromCoeffs(scaled / scaled.norm());
   }
   /// The 4D inner product s1 s2 + x1 x2 + y1 y2 + z1 z2 (cosine of the angle on S^3 for unit q).
   S dot(const Quaternion& o) const { return s_ * o.s_ + v_.dot(o.v_); }

@@ -5,6 +5,7 @@ add_library(quatviz_core
   src/axis_order.cpp
   src/method.cpp
   src/rotation_text.cpp
+  src/sample_csv.cpp
   src/scene.cpp)
 add_library(quatviz::core ALIAS quatviz_core)
 set_target_properties(quatviz_core PROPERTIES EXPORT_NAME core OUTPUT_NAME quatviz_core)

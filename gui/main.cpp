@@ -15,5 +15,5 @@ int main(int argc, char** argv) {
     std::cout << quatviz::cli::usage();
     return quatviz::cli::kExitOk;
   }
-  return quatviz::cli::run(args, std::cout, std::cerr);
+  return quatviz::cli::run(args, std::cin, std::cout, std::cerr);
 }

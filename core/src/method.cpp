@@ -11,7 +11,9 @@ struct Spelling {
 };
 constexpr Spelling kSimple[] = {{"lerp", MethodKind::Lerp},        {"nlerp", MethodKind::Nlerp},
                                 {"slerp", MethodKind::Slerp},      {"slerp-power", MethodKind::SlerpPower},
-                                {"axis-angle", MethodKind::AxisAngle}, {"matrix", MethodKind::Matrix}};
+                                {"axis-angle", MethodKind::AxisAngle}, {"matrix", MethodKind::Matrix},
+                                {"piecewise-slerp", MethodKind::PiecewiseSlerp}, {"squad", MethodKind::Squad},
+                                {"bezier", MethodKind::Bezier}, {"bspline", MethodKind::BSpline}};
 }  // namespace
 
 Method Method::parse(std::string_view text) {
@@ -50,11 +52,19 @@ bool Method::usesQuaternionSign() const {
          kind == MethodKind::SlerpPower;
 }
 
+bool Method::isCurve() const {
+  return kind == MethodKind::PiecewiseSlerp || kind == MethodKind::Squad || kind == MethodKind::Bezier ||
+         kind == MethodKind::BSpline;
+}
+
 bool Method::operator==(const Method& other) const {
   if (kind != other.kind) return false;
   return (kind != MethodKind::Euler && kind != MethodKind::Fixed) || order == other.order;
 }
 
-std::string methodSpellings() { return "lerp, nlerp, slerp, slerp-power, axis-angle, euler:ORDER, fixed:ORDER, matrix"; }
+std::string methodSpellings() {
+  return "lerp, nlerp, slerp, slerp-power, axis-angle, euler:ORDER, fixed:ORDER, matrix, piecewise-slerp, squad, "
+         "bezier, bspline";
+}
 
 }  // namespace quatviz

@@ -161,10 +161,45 @@ Scene loadScene(const std::filesystem::path& path) {
   return parseScene(content.str(), path.string());
 }
 
+CurveKind curveKind(const Method& method) {
+  switch (method.kind) {
+    case MethodKind::PiecewiseSlerp: return CurveKind::PiecewiseSlerp;
+    case MethodKind::Squad: return CurveKind::Squad;
+    case MethodKind::Bezier: return CurveKind::Bezier;
+    case MethodKind::BSpline: return CurveKind::BSpline;
+    default: break;
+  }
+  throw InvalidInput("method '" + method.name() + "' is not a curve");
+}
+
+OrientationCurve<double> sceneCurve(const Scene& scene, const Method& method) {
+  std::vector<Quaternion<double>> keys;
+  std::vector<double> times;
+  for (const auto& k : scene.keys) {
+    keys.push_back(k.rotation.quaternion());
+    times.push_back(k.time);
+  }
+  return OrientationCurve<double>(curveKind(method), keys, times,
+                                  scene.arc == Arc::Shortest ? Hemisphere::FollowPredecessor
+                                                             : Hemisphere::OpposePredecessor);
+}
+
 std::vector<SceneSample> sampleScene(const Scene& scene, const Method& method) {
   const auto& keys = scene.keys;
   if (keys.size() < 2) throw InvalidInput("a scene needs at least two keys");
   if (scene.steps < 1 || scene.steps > kMaxSteps) throw InvalidInput("steps out of range");
+  if (method.isCurve()) {
+    const OrientationCurve<double> curve = sceneCurve(scene, method);
+    std::vector<SceneSample> samples;
+    samples.reserve(static_cast<std::size_t>(scene.steps) + 1);
+    for (int i = 0; i <= scene.steps; ++i) {
+      SceneSample s;
+      s.t = curve.timeOfSample(i, scene.steps);
+      s.q = curve.value(s.t);
+      samples.push_back(s);
+    }
+    return samples;
+  }
 
   // Quaternion methods see a sign-continuous chain of keys; the others see the keys as given.
   std::vector<KeyRotation<double>> chain;

@@ -12,6 +12,8 @@
 #include "default_scene.hpp"
 #include "quatviz/incremental.hpp"
 #include "quatviz/metrics.hpp"
+#include "quatviz/projection.hpp"
+#include "quatviz/sample_csv.hpp"
 #include "quatviz/scene.hpp"
 #include "quatviz/version.hpp"
 
@@ -84,6 +86,18 @@ int parseSteps(const std::string& text) {
   return static_cast<int>(steps);
 }
 
+/// "a;b;c" -> {a, b, c}.
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t semicolon = text.find(';', start);
+    parts.push_back(text.substr(start, semicolon == std::string::npos ? std::string::npos : semicolon - start));
+    if (semicolon == std::string::npos) return parts;
+    start = semicolon + 1;
+  }
+}
+
 enum class Format { Csv, Json };
 
 Format parseFormat(const Options& o) {
@@ -117,7 +131,7 @@ nlohmann::ordered_json sampleJson(const SceneSample& s) {
 
 // --- convert ----------------------------------------------------------------------------------
 
-int convert(const Options& o, std::ostream& out, std::ostream& err) {
+int convert(const Options& o, std::istream&, std::ostream& out, std::ostream& err) {
   if (o.positional().size() != 1) throw InvalidInput("convert needs exactly one ROT, e.g. quatviz convert axis-angle:0,0,1,90");
   const ParsedRotation parsed = parseRotation(o.positional()[0]);
   std::vector<std::string> formats = allRotationFormats();
@@ -142,33 +156,58 @@ int convert(const Options& o, std::ostream& out, std::ostream& err) {
 
 Scene sceneFromOptions(const Options& o, std::vector<std::string>& warnings) {
   const bool fromScene = o.has("scene");
-  const bool fromKeys = o.has("method") || o.has("from") || o.has("to") || o.has("steps") || o.has("long-path");
-  if (fromScene && fromKeys) throw InvalidInput("give either --scene or --method/--from/--to/--steps, not both");
+  const bool fromKeys = o.has("method") || o.has("from") || o.has("to") || o.has("steps") || o.has("long-path") ||
+                        o.has("keys") || o.has("times");
+  if (fromScene && fromKeys) throw InvalidInput("give either --scene or --method/--from/--to/--keys/--steps, not both");
   if (fromScene) {
     Scene scene = loadSceneOption(o);
     warnings = scene.warnings;
     return scene;
   }
-  if (!fromKeys) throw InvalidInput("give --scene FILE or --method M --from ROT --to ROT --steps N");
+  if (!fromKeys) throw InvalidInput("give --scene FILE, or --method M --from ROT --to ROT (or --keys) --steps N");
   Scene scene;
   scene.name = "command line";
   scene.methods = {Method::parse(o.require("method"))};
-  for (const char* option : {"from", "to"}) {
+  auto addKey = [&](const std::string& text, const std::string& label) {
     ParsedRotation parsed;
     try {
-      parsed = parseRotation(o.require(option));
+      parsed = parseRotation(text);
     } catch (const InvalidInput& e) {
-      throw InvalidInput(std::string("--") + option + ": " + e.what());
+      throw InvalidInput(label + ": " + e.what());
     }
-    for (auto& w : parsed.warnings) warnings.push_back("--" + std::string(option) + ": " + w);
-    scene.keys.push_back(SceneKey{parsed.key, o.require(option), double(scene.keys.size())});
+    for (auto& w : parsed.warnings) warnings.push_back(label + ": " + w);
+    scene.keys.push_back(SceneKey{parsed.key, text, double(scene.keys.size())});
+  };
+  if (o.has("keys")) {
+    if (o.has("from") || o.has("to")) throw InvalidInput("give either --keys or --from/--to, not both");
+    const auto list = splitList(o.require("keys"));
+    if (list.size() < 2) throw InvalidInput("--keys needs at least two ROTs separated by ';'");
+    for (std::size_t i = 0; i < list.size(); ++i) addKey(list[i], "--keys[" + std::to_string(i) + "]");
+  } else {
+    if (o.has("times")) throw InvalidInput("--times goes with --keys");
+    addKey(o.require("from"), "--from");
+    addKey(o.require("to"), "--to");
+  }
+  const std::size_t count = scene.keys.size();
+  for (std::size_t i = 0; i < count; ++i) scene.keys[i].time = double(i) / double(count - 1);
+  if (const auto times = o.get("times")) {
+    const auto list = splitList(*times);
+    if (list.size() != count) {
+      throw InvalidInput("--times has " + std::to_string(list.size()) + " values for " + std::to_string(count) + " keys");
+    }
+    for (std::size_t i = 0; i < count; ++i) {
+      scene.keys[i].time = parseNumber(list[i], "--times[" + std::to_string(i) + "]");
+      if (i > 0 && !(scene.keys[i].time > scene.keys[i - 1].time)) {
+        throw InvalidInput("--times must increase strictly (value " + std::to_string(i + 1) + ")");
+      }
+    }
   }
   scene.steps = parseSteps(o.require("steps"));
   scene.arc = o.has("long-path") ? Arc::Longest : Arc::Shortest;
   return scene;
 }
 
-int sample(const Options& o, std::ostream& out, std::ostream& err) {
+int sample(const Options& o, std::istream&, std::ostream& out, std::ostream& err) {
   if (!o.positional().empty()) throw InvalidInput("unexpected argument '" + o.positional()[0] + "'");
   const Format format = parseFormat(o);
   std::vector<std::string> warnings;
@@ -211,10 +250,12 @@ std::string fixed(double value, int decimals) {
   return s.str();
 }
 
-int metrics(const Options& o, std::ostream& out, std::ostream& err) {
+int metrics(const Options& o, std::istream&, std::ostream& out, std::ostream& err) {
   if (!o.positional().empty()) throw InvalidInput("unexpected argument '" + o.positional()[0] + "'");
   std::vector<std::string> warnings;
-  const Scene scene = o.has("method") || o.has("from") ? sceneFromOptions(o, warnings) : loadSceneOption(o);
+  const Scene scene = o.has("scene") || !(o.has("method") || o.has("from") || o.has("keys"))
+                          ? loadSceneOption(o)
+                          : sceneFromOptions(o, warnings);
   if (warnings.empty()) warnings = scene.warnings;
   std::ostringstream text;
   text << "scene: " << (scene.name.empty() ? "(unnamed)" : scene.name) << "  keys: " << scene.keys.size()
@@ -281,7 +322,7 @@ void incrementalRows(const Options& o, std::ostringstream& text) {
   }
 }
 
-int incremental(const Options& o, std::ostream& out, std::ostream&) {
+int incremental(const Options& o, std::istream&, std::ostream& out, std::ostream&) {
   if (!o.positional().empty()) throw InvalidInput("unexpected argument '" + o.positional()[0] + "'");
   std::ostringstream text;
   text << "strategy           scalar      frames   error_to_exact  orthogonality\n";
@@ -291,17 +332,63 @@ int incremental(const Options& o, std::ostream& out, std::ostream&) {
   return kExitOk;
 }
 
+// --- project ----------------------------------------------------------------------------------
+
+int projectCommand(const Options& o, std::istream& in, std::ostream& out, std::ostream& err) {
+  if (!o.positional().empty()) throw InvalidInput("unexpected argument '" + o.positional()[0] + "'");
+  Projection projection;
+  const std::string kind = o.get("projection").value_or("stereographic");
+  if (kind == "stereographic") projection.kind = ProjectionKind::Stereographic;
+  else if (kind == "log-ball") projection.kind = ProjectionKind::LogBall;
+  else if (kind == "hemisphere") projection.kind = ProjectionKind::Hemisphere;
+  else if (kind == "hopf") projection.kind = ProjectionKind::Hopf;
+  else throw InvalidInput("--projection '" + kind + "' (expected stereographic, log-ball, hemisphere or hopf)");
+  std::vector<std::string> warnings;
+  if (const auto pole = o.get("pole")) {
+    if (projection.kind != ProjectionKind::Stereographic) throw InvalidInput("--pole goes with --projection stereographic");
+    try {
+      const ParsedRotation parsed = parseRotation(*pole);
+      // A quaternion pole is a point of S^3 (its sign matters); other forms give the rotation's s >= 0 point.
+      projection.pole = parsed.key.quaternion();
+      for (auto& w : parsed.warnings) warnings.push_back("--pole: " + w);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput("--pole: " + std::string(e.what()));
+    }
+  }
+  if (const auto axis = o.get("axis")) {
+    if (projection.kind != ProjectionKind::Hopf) throw InvalidInput("--axis goes with --projection hopf");
+    const auto parsed = parseRotation("axis-angle:" + *axis + ",0").key.axisAngle();
+    if (parsed.axis.squaredNorm() == 0) throw InvalidInput("--axis '" + *axis + "' has no direction");
+    projection.referenceAxis = parsed.axis;
+  }
+  const std::vector<TimedSample> samples = readSampleCsv(in);
+  std::vector<Quaternion<double>> qs;
+  for (const auto& s : samples) qs.push_back(s.q);
+  const ProjectedPath<double> path = project(qs, projection);
+  std::ostringstream text;
+  text << "t,x,y,z,flag\n";
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Vector3<double>& p = path.points[i];
+    text << formatNumber(samples[i].t) << ',' << formatNumber(p.x()) << ',' << formatNumber(p.y()) << ','
+         << formatNumber(p.z()) << ',' << int(path.flags[i]) << '\n';
+  }
+  printWarnings(warnings, err);
+  out << text.str();
+  return kExitOk;
+}
+
 struct Command {
   const char* name;
   std::vector<std::string> valued, flags;
-  std::function<int(const Options&, std::ostream&, std::ostream&)> run;
+  std::function<int(const Options&, std::istream&, std::ostream&, std::ostream&)> run;
 };
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> list{
       {"convert", {"to"}, {}, convert},
-      {"sample", {"scene", "method", "from", "to", "steps", "format"}, {"long-path"}, sample},
-      {"metrics", {"scene", "method", "from", "to", "steps"}, {"long-path"}, metrics},
+      {"sample", {"scene", "method", "from", "to", "keys", "times", "steps", "format"}, {"long-path"}, sample},
+      {"metrics", {"scene", "method", "from", "to", "keys", "times", "steps"}, {"long-path"}, metrics},
+      {"project", {"projection", "pole", "axis"}, {}, projectCommand},
       {"incremental", {"axis", "delta", "frames"}, {}, incremental},
   };
   return list;
@@ -321,6 +408,14 @@ usage:
       embedded default scene.
   quatviz sample --method M --from ROT --to ROT --steps N [--long-path] [--format csv|json]
       Print N+1 samples at t = i/N (CSV columns: t,w,x,y,z; matrix adds orth_error,det).
+  quatviz sample --method M --keys "ROT;ROT;..." [--times "t0;t1;..."] --steps N [--long-path] [--format csv|json]
+      K keys (times evenly spread over [0, 1] unless --times), N+1 samples over the key times;
+      two-key methods run segment by segment, curves (piecewise-slerp squad bezier bspline)
+      through all keys. Each key is moved to its predecessor's hemisphere (--long-path: away).
+  quatviz project [--projection stereographic|log-ball|hemisphere|hopf] [--pole ROT] [--axis x,y,z]
+      Read samples (CSV t,w,x,y,z as sample prints) on stdin, print t,x,y,z,flag: the samples
+      projected to 3D. flag: 1 = clamped near the stereographic pole, 2 = a new piece starts
+      (the path crossed the boundary of the ball). Default pole quat:-1,0,0,0; default axis 0,0,1.
   quatviz metrics [--scene FILE | --method M --from ROT --to ROT --steps N [--long-path]]
       Compare the spacing of every method: total angle, smallest and largest step (deg),
       max/min ratio, coefficient of variation, norm error, orthogonality error.
@@ -328,6 +423,7 @@ usage:
       Drift of the three incremental-rotation strategies after N frames, in float and double.
 
 methods (M): lerp nlerp slerp slerp-power axis-angle euler:ORDER fixed:ORDER matrix
+             piecewise-slerp squad bezier bspline (curves through all keys)
   lerp prints the raw, unnormalized 4-vector; matrix prints the quaternion of the
   re-orthonormalized matrix. Quaternion methods take the shorter arc unless --long-path.
 
@@ -357,7 +453,7 @@ bool isCommand(std::string_view word) {
   return false;
 }
 
-int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int run(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
   if (args.empty() || args[0] == "help" || args[0] == "--help" || args[0] == "-h") {
     out << usage();
     return kExitOk;
@@ -373,7 +469,7 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
         out << usage();
         return kExitOk;
       }
-      return c.run(Options(args, 1, c.valued, c.flags), out, err);
+      return c.run(Options(args, 1, c.valued, c.flags), in, out, err);
     } catch (const InvalidInput& e) {
       err << "quatviz " << c.name << ": " << e.what() << '\n';
       return kExitBadInput;

@@ -20,9 +20,10 @@ struct Result {
   std::string out, err;
 };
 
-Result run(std::vector<std::string> args) {
+Result run(std::vector<std::string> args, const std::string& input = "") {
+  std::istringstream in(input);
   std::ostringstream out, err;
-  const int code = cli::run(args, out, err);
+  const int code = cli::run(args, in, out, err);
   return {code, out.str(), err.str()};
 }
 

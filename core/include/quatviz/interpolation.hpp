@@ -314,8 +314,9 @@ std::unique_ptr<OrientationPath<S>> makePath(const Method& method, const KeyRota
     case MethodKind::Euler: return std::make_unique<EulerAnglePath<S>>(k1, k2, AngleConvention::Euler, method.order);
     case MethodKind::Fixed: return std::make_unique<EulerAnglePath<S>>(k1, k2, AngleConvention::Fixed, method.order);
     case MethodKind::Matrix: return std::make_unique<MatrixPath<S>>(k1, k2);
+    default: break;
   }
-  throw InvalidInput("unknown interpolation method");
+  throw InvalidInput("method '" + method.name() + "' is a curve through all keys, not a two-key path");
 }
 
 }  // namespace quatviz

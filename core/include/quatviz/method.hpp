@@ -10,20 +10,28 @@
 
 namespace quatviz {
 
-enum class MethodKind { Lerp, Nlerp, Slerp, SlerpPower, AxisAngle, Euler, Fixed, Matrix };
+enum class MethodKind {
+  // Two-key methods (applied segment by segment to more keys).
+  Lerp, Nlerp, Slerp, SlerpPower, AxisAngle, Euler, Fixed, Matrix,
+  // Curves through all keys at once.
+  PiecewiseSlerp, Squad, Bezier, BSpline,
+};
 
 /// @brief An interpolation method; Euler and fixed methods carry their axis order.
 struct Method {
   MethodKind kind = MethodKind::Slerp;
   AxisOrder order = AxisOrder(Axis::X, Axis::Y, Axis::Z);
 
-  /// Parses `lerp nlerp slerp slerp-power axis-angle euler:ORDER fixed:ORDER matrix`;
+  /// Parses `lerp nlerp slerp slerp-power axis-angle euler:ORDER fixed:ORDER matrix` and the
+  /// curves `piecewise-slerp squad bezier bspline`;
   /// throws InvalidInput naming the bad part.
   static Method parse(std::string_view text);
   /// The spelling parse() accepts, e.g. "euler:ZYX".
   std::string name() const;
   /// True for the methods that work on quaternions and so have a shortest/longest arc.
   bool usesQuaternionSign() const;
+  /// True for the curves built over all keys at once (piecewise-slerp, squad, bezier, bspline).
+  bool isCurve() const;
   bool operator==(const Method& other) const;
 };
 

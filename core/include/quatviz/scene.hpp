@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "quatviz/interpolation.hpp"
+#include "quatviz/orientation_curve.hpp"
 #include "quatviz/rotation_text.hpp"
 
 namespace quatviz {
@@ -49,6 +50,10 @@ struct SceneSample {
   /// For matrix interpolation: ||M^T M - I|| and det M of the raw interpolated matrix.
   std::optional<double> orthogonalityError, determinant;
 };
+
+/// The curve `method` (piecewise-slerp, squad, bezier or bspline) through the scene's keys; the
+/// scene's arc picks the hemisphere of each key relative to the one before.
+OrientationCurve<double> sceneCurve(const Scene& scene, const Method& method);
 
 /// Samples `method` over the scene's keys: steps + 1 samples evenly spread over the key times,
 /// each segment between consecutive keys interpolated on its own. For the quaternion methods each

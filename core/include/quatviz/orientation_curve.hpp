@@ -1,0 +1,208 @@
+#pragma once
+/// @file orientation_curve.hpp
+/// @brief Keyframed orientation tracks with K >= 2 keys sampled as a whole: piecewise slerp,
+/// squad (Shoemake), spherical Bezier by de Casteljau slerps, and the C2 cumulative cubic
+/// B-spline on S^3 (Kim, Kim & Shin 1995).
+
+#include <algorithm>
+#include <vector>
+
+#include "quatviz/interpolation.hpp"
+
+namespace quatviz {
+
+enum class CurveKind {
+  PiecewiseSlerp,  ///< slerp per segment: C0, the angular velocity jumps at every key
+  Squad,           ///< Shoemake's squad: C1 at the keys for evenly timed keys
+  Bezier,          ///< spherical Bezier, Catmull-Rom tangents, de Casteljau slerps: C1 in time
+  BSpline,         ///< cumulative cubic B-spline: C2, approximates the inner keys
+};
+
+/// @brief How keys are put on S^3 before control points are built.
+enum class Hemisphere {
+  FollowPredecessor,  ///< flip each key to the hemisphere of the one before (never the long way)
+  OpposePredecessor,  ///< flip each key away from the one before (every segment the long way)
+  AsGiven,            ///< keep the signs the keys were given with
+};
+
+namespace detail {
+/// q1^-1 q2 for unit quaternions.
+template <typename S>
+Quaternion<S> relative(const Quaternion<S>& q1, const Quaternion<S>& q2) {
+  return q1.conjugate() * q2;
+}
+}  // namespace detail
+
+/// @brief An orientation track through keys q_0..q_{K-1} at times t_0 < ... < t_{K-1}.
+/// value(t) clamps t to [t_0, t_{K-1}].
+template <typename S>
+class OrientationCurve {
+ public:
+  OrientationCurve(CurveKind kind, std::vector<Quaternion<S>> keys, std::vector<S> times,
+                   Hemisphere hemisphere = Hemisphere::FollowPredecessor)
+      : kind_(kind), keys_(std::move(keys)), times_(std::move(times)) {
+    if (keys_.size() < 2) throw InvalidInput("an orientation curve needs at least 2 keys");
+    if (times_.size() != keys_.size()) throw InvalidInput("an orientation curve needs one time per key");
+    for (std::size_t i = 0; i < keys_.size(); ++i) {
+      if (!std::isfinite(times_[i])) throw InvalidInput("key " + std::to_string(i) + " has a non-finite time");
+      if (i > 0 && !(times_[i] > times_[i - 1])) {
+        throw InvalidInput("key times must increase strictly (key " + std::to_string(i) + ")");
+      }
+      keys_[i] = keys_[i].normalized();  // also refuses NaN and zero keys
+    }
+    flipped_.assign(keys_.size(), false);
+    if (hemisphere != Hemisphere::AsGiven) {
+      const Arc arc = hemisphere == Hemisphere::FollowPredecessor ? Arc::Shortest : Arc::Longest;
+      for (std::size_t i = 1; i < keys_.size(); ++i) {
+        if (endpointFlips(keys_[i - 1], keys_[i], arc)) {
+          keys_[i] = -keys_[i];
+          flipped_[i] = true;
+        }
+      }
+    }
+    buildControlPoints();
+  }
+
+  /// The orientation at time t (clamped to the key range).
+  Quaternion<S> value(S t) const {
+    const auto [i, u] = locate(t);
+    return evaluate(i, u);
+  }
+
+  /// The orientation in segment i (between keys i and i+1) at local parameter u in [0, 1].
+  Quaternion<S> evaluate(std::size_t i, S u) const {
+    const Quaternion<S>& q0 = keys_[i];
+    const Quaternion<S>& q1 = keys_[i + 1];
+    if (kind_ != CurveKind::BSpline) {
+      if (u == S(0)) return q0;
+      if (u == S(1)) return q1;
+    }
+    switch (kind_) {
+      case CurveKind::PiecewiseSlerp: return segments_[i].value(u);
+      case CurveKind::Squad: {
+        // squad(q_i, q_i+1, s_i, s_i+1, u) = slerp(slerp(q_i, q_i+1, u), slerp(s_i, s_i+1, u), 2u(1-u)),
+        // both inner slerps without a hemisphere flip of their own.
+        const Quaternion<S> a = segments_[i].value(u);
+        const Quaternion<S> b = inner_[i].value(u);
+        return slerpAsGiven(a, b, S(2) * u * (S(1) - u));
+      }
+      case CurveKind::Bezier: {
+        // de Casteljau with slerps over q_i, a_i, b_i+1, q_i+1.
+        const Quaternion<S>& a = outgoing_[i];
+        const Quaternion<S>& b = incoming_[i + 1];
+        const Quaternion<S> p01 = slerpAsGiven(q0, a, u), p12 = slerpAsGiven(a, b, u), p23 = slerpAsGiven(b, q1, u);
+        return slerpAsGiven(slerpAsGiven(p01, p12, u), slerpAsGiven(p12, p23, u), u);
+      }
+      case CurveKind::BSpline: {
+        // q(u) = p_{i-1} prod_{j=1..3} exp(B~_j(u) w_{i+j-1}), w_k = log(p_{k-1}^-1 p_k), over the
+        // control points p_-1 .. p_K (reflected phantoms at both ends).
+        const S u2 = u * u, u3 = u2 * u;
+        const S b1 = (S(5) + S(3) * u - S(3) * u2 + u3) / S(6);
+        const S b2 = (S(1) + S(3) * u + S(3) * u2 - S(2) * u3) / S(6);
+        const S b3 = u3 / S(6);
+        return control_[i] * exp(logs_[i] * b1) * exp(logs_[i + 1] * b2) * exp(logs_[i + 2] * b3);
+      }
+    }
+    return q0;
+  }
+
+  /// steps + 1 samples evenly spread over the key times.
+  std::vector<Quaternion<S>> sample(int steps) const {
+    if (steps < 1) throw InvalidInput("a curve needs at least 1 step, got " + std::to_string(steps));
+    std::vector<Quaternion<S>> out;
+    out.reserve(static_cast<std::size_t>(steps) + 1);
+    for (int k = 0; k <= steps; ++k) out.push_back(value(timeOfSample(k, steps)));
+    return out;
+  }
+
+  /// The time of sample k of steps (t_0 + (t_K-1 - t_0) k / steps, the last exactly t_K-1).
+  S timeOfSample(int k, int steps) const {
+    return k == steps ? times_.back() : times_.front() + (times_.back() - times_.front()) * (S(k) / S(steps));
+  }
+
+  /// The segment containing t and the local parameter there (a time at a key opens the next segment).
+  std::pair<std::size_t, S> locate(S t) const {
+    const std::size_t last = keys_.size() - 2;
+    if (!(t > times_.front())) return {0, S(0)};
+    if (!(t < times_.back())) return {last, S(1)};
+    const auto it = std::upper_bound(times_.begin(), times_.end(), t);
+    const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(it - times_.begin()) - 1, last);
+    return {i, (t - times_[i]) / (times_[i + 1] - times_[i])};
+  }
+
+  CurveKind kind() const { return kind_; }
+  /// The keys as used (after the hemisphere flips).
+  const std::vector<Quaternion<S>>& keys() const { return keys_; }
+  const std::vector<S>& times() const { return times_; }
+  /// Which keys were negated to follow their predecessor's hemisphere.
+  const std::vector<bool>& flipped() const { return flipped_; }
+  /// Squad's intermediate control points s_i (empty for other kinds).
+  const std::vector<Quaternion<S>>& squadControlPoints() const { return squad_; }
+
+ private:
+  static Quaternion<S> slerpAsGiven(const Quaternion<S>& a, const Quaternion<S>& b, S u) {
+    // Control points already sit on the right hemisphere; a flip here would take a shortcut.
+    return SlerpPath<S>(a, b, a.dot(b) < S(0) ? Arc::Longest : Arc::Shortest).value(u);
+  }
+
+  void buildControlPoints() {
+    const std::size_t k = keys_.size();
+    for (std::size_t i = 0; i + 1 < k; ++i) segments_.emplace_back(keys_[i], keys_[i + 1], arcAsGiven(i, i + 1));
+    // log(q_i^-1 q_i+1) for every segment; at the ends, a reflected phantom key (q_-1 = q_0 q_1^-1 q_0)
+    // mirrors the first and last segment.
+    std::vector<Quaternion<S>> forward(k - 1);
+    for (std::size_t i = 0; i + 1 < k; ++i) forward[i] = log(detail::relative(keys_[i], keys_[i + 1]));
+    auto towardNext = [&](std::size_t i) { return i + 1 < k ? forward[i] : -forward[i - 1]; };
+    auto towardPrevious = [&](std::size_t i) { return i > 0 ? -forward[i - 1] : -forward[i]; };
+    switch (kind_) {
+      case CurveKind::PiecewiseSlerp: break;
+      case CurveKind::Squad: {
+        // s_i = q_i exp(-(log(q_i^-1 q_i+1) + log(q_i^-1 q_i-1)) / 4); the phantoms give s_0 = q_0.
+        for (std::size_t i = 0; i < k; ++i) {
+          squad_.push_back(keys_[i] * exp((towardNext(i) + towardPrevious(i)) * S(-0.25)));
+        }
+        for (std::size_t i = 0; i + 1 < k; ++i) {
+          inner_.emplace_back(squad_[i], squad_[i + 1], squad_[i].dot(squad_[i + 1]) < S(0) ? Arc::Longest : Arc::Shortest);
+        }
+        break;
+      }
+      case CurveKind::Bezier: {
+        // Velocity at key i (tangent space of q_i, per unit time): the central difference
+        // (log(q_i^-1 q_i+1) - log(q_i^-1 q_i-1)) / (h_i-1 + h_i). A segment of length h leaves
+        // along h V / 3, so the angular velocity is continuous in time whatever the timing.
+        outgoing_.resize(k);
+        incoming_.resize(k);
+        for (std::size_t i = 0; i < k; ++i) {
+          const S hPrev = i > 0 ? times_[i] - times_[i - 1] : times_[1] - times_[0];
+          const S hNext = i + 1 < k ? times_[i + 1] - times_[i] : hPrev;
+          const Quaternion<S> velocity = (towardNext(i) - towardPrevious(i)) / (hPrev + hNext);
+          outgoing_[i] = keys_[i] * exp(velocity * (hNext / S(3)));
+          incoming_[i] = keys_[i] * exp(velocity * (-hPrev / S(3)));
+        }
+        break;
+      }
+      case CurveKind::BSpline: {
+        control_.push_back(keys_[0] * keys_[1].conjugate() * keys_[0]);
+        for (const auto& q : keys_) control_.push_back(q);
+        control_.push_back(keys_[k - 1] * keys_[k - 2].conjugate() * keys_[k - 1]);
+        for (std::size_t i = 0; i + 1 < control_.size(); ++i) {
+          logs_.push_back(log(detail::relative(control_[i], control_[i + 1])));
+        }
+        break;
+      }
+    }
+  }
+
+  Arc arcAsGiven(std::size_t i, std::size_t j) const {
+    return keys_[i].dot(keys_[j]) < S(0) ? Arc::Longest : Arc::Shortest;
+  }
+
+  CurveKind kind_;
+  std::vector<Quaternion<S>> keys_;
+  std::vector<S> times_;
+  std::vector<bool> flipped_;
+  std::vector<SlerpPath<S>> segments_, inner_;
+  std::vector<Quaternion<S>> squad_, outgoing_, incoming_, control_, logs_;
+};
+
+}  // namespace quatviz

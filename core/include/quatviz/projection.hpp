@@ -1,0 +1,125 @@
+#pragma once
+/// @file projection.hpp
+/// @brief Maps of S^3 (unit quaternions) to 3D, the math of the main view: stereographic
+/// projection from a pole, the rotation-vector (log) ball, the hemisphere ball and the Hopf map.
+
+#include <cstdint>
+#include <vector>
+
+#include "quatviz/quaternion.hpp"
+
+namespace quatviz {
+
+enum class ProjectionKind {
+  Stereographic,  ///< from a pole (default -1): the identity at the origin, all of R^3 but one point
+  LogBall,        ///< v = theta a, |v| <= pi; opposite boundary points are the same rotation
+  Hemisphere,     ///< choose w >= 0 and drop w: the unit ball, boundary points identified likewise
+  Hopf,           ///< S^3 -> S^2: where the rotation takes the reference axis
+};
+
+/// @brief Flags of a projected point (a bit set).
+enum ProjectedFlag : std::uint8_t {
+  kClamped = 1,      ///< too close to the stereographic pole: pushed in to kStereographicLimit
+  kBreakBefore = 2,  ///< the path jumped across the boundary here: a new piece starts
+};
+
+/// Largest distance from the origin a stereographic image is drawn at.
+inline constexpr double kStereographicLimit = 1000.0;
+
+struct Projection {
+  ProjectionKind kind = ProjectionKind::Stereographic;
+  /// Stereographic pole (a unit quaternion): this point goes to infinity, its antipode to the origin.
+  Quaternion<double> pole = Quaternion<double>(-1, 0, 0, 0);
+  /// Hopf map: the axis whose image is drawn.
+  Vector3<double> referenceAxis = Vector3<double>::UnitZ();
+};
+
+template <typename S>
+struct ProjectedPath {
+  std::vector<Vector3<S>> points;
+  /// One ProjectedFlag set per point.
+  std::vector<std::uint8_t> flags;
+};
+
+/// Stereographic image of a unit quaternion q from `pole`: with p = -pole* q (so the pole goes to
+/// -1 and its antipode to 1), x = v_p / (1 + w_p). Near the pole the point is clamped to
+/// kStereographicLimit and `clamped` set; never inf or NaN.
+template <typename S>
+Vector3<S> stereographic(const Quaternion<S>& q, const Quaternion<S>& pole, bool* clamped = nullptr) {
+  const Quaternion<S> p = -(pole.conjugate() * q);
+  const S denominator = S(1) + p.w();
+  const S limit = S(kStereographicLimit);
+  const S vnorm = p.v().norm();
+  // |x| = |v| / (1 + w); beyond the limit (or at the pole itself) keep the direction only.
+  const bool tooFar = !(vnorm < limit * denominator);
+  if (clamped) *clamped = tooFar;
+  if (!tooFar) return p.v() / denominator;
+  const Vector3<S> direction = vnorm > S(0) ? Vector3<S>(p.v() / vnorm) : Vector3<S>::UnitX();
+  return direction * limit;
+}
+
+/// The inverse of stereographic(): x -> q with p = ((1 - |x|^2), 2x) / (1 + |x|^2), q = -pole p.
+template <typename S>
+Quaternion<S> inverseStereographic(const Vector3<S>& x, const Quaternion<S>& pole) {
+  const S r2 = x.squaredNorm();
+  const Quaternion<S> p = Quaternion<S>(S(1) - r2, S(2) * x) / (S(1) + r2);
+  return -(pole * p);
+}
+
+/// The rotation vector theta a of q, theta in [0, pi] (the log map of the rotation).
+template <typename S>
+Vector3<S> rotationVector(const Quaternion<S>& q) {
+  return log(canonical(q)).v() * S(2);
+}
+
+/// Projects whole paths. Samples need not be unit (raw lerp): each is normalized first; a zero or
+/// non-finite sample is refused with its index.
+template <typename S>
+ProjectedPath<S> project(const std::vector<Quaternion<S>>& samples, const Projection& projection) {
+  ProjectedPath<S> out;
+  out.points.reserve(samples.size());
+  out.flags.reserve(samples.size());
+  const Quaternion<S> pole = projection.pole.cast<S>();
+  const Vector3<S> axis = projection.referenceAxis.cast<S>();
+  if (projection.kind == ProjectionKind::Stereographic && !(std::abs(double(pole.norm()) - 1.0) < 1e-6)) {
+    throw InvalidInput("the stereographic pole must be a unit quaternion");
+  }
+  if (projection.kind == ProjectionKind::Hopf && !(axis.norm() > S(0))) {
+    throw InvalidInput("the Hopf reference axis must be non-zero");
+  }
+  bool previousSign = true;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    Quaternion<S> q;
+    try {
+      q = samples[i].normalized();
+    } catch (const InvalidInput&) {
+      throw InvalidInput("sample " + std::to_string(i) + " cannot be projected: it is zero or not finite");
+    }
+    std::uint8_t flags = 0;
+    Vector3<S> point;
+    switch (projection.kind) {
+      case ProjectionKind::Stereographic: {
+        bool clamped = false;
+        point = stereographic(q, pole, &clamped);
+        if (clamped) flags |= kClamped;
+        break;
+      }
+      case ProjectionKind::LogBall:
+      case ProjectionKind::Hemisphere: {
+        // Both use the representative with w >= 0; where a path crosses w = 0 its image jumps to
+        // the opposite boundary point, which is the same rotation: start a new piece there.
+        const bool sign = q.w() >= S(0);
+        if (i > 0 && sign != previousSign) flags |= kBreakBefore;
+        previousSign = sign;
+        point = projection.kind == ProjectionKind::LogBall ? rotationVector(q) : canonical(q).v();
+        break;
+      }
+      case ProjectionKind::Hopf: point = rotate(q, axis.normalized()); break;
+    }
+    out.points.push_back(point);
+    out.flags.push_back(flags);
+  }
+  return out;
+}
+
+}  // namespace quatviz

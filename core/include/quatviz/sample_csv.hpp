@@ -1,0 +1,25 @@
+#pragma once
+/// @file sample_csv.hpp
+/// @brief Reads the CSV that `quatviz sample` writes (header t,w,x,y,z, optional extra columns),
+/// so samples can be piped into `quatviz project`.
+
+#include <istream>
+#include <vector>
+
+#include "quatviz/quaternion.hpp"
+
+namespace quatviz {
+
+struct TimedSample {
+  double t = 0;
+  Quaternion<double> q;
+};
+
+/// Largest number of rows read from one CSV.
+inline constexpr std::size_t kMaxCsvRows = 10'000'000;
+
+/// Reads a header line starting with t,w,x,y,z and then one row per sample (blank lines
+/// ignored). Throws InvalidInput naming the line and column of the first problem.
+std::vector<TimedSample> readSampleCsv(std::istream& in);
+
+}  // namespace quatviz

@@ -1,0 +1,64 @@
+#include "quatviz/sample_csv.hpp"
+
+#include <string>
+
+#include "quatviz/rotation_text.hpp"
+
+namespace quatviz {
+
+namespace {
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', start);
+    out.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+}  // namespace
+
+std::vector<TimedSample> readSampleCsv(std::istream& in) {
+  std::string line;
+  std::size_t lineNumber = 0;
+  auto next = [&]() -> bool {
+    while (std::getline(in, line)) {
+      ++lineNumber;
+      if (!line.empty() && line.back() == '\r') line.pop_back();
+      if (!line.empty()) return true;
+    }
+    return false;
+  };
+  if (!next()) throw InvalidInput("samples CSV is empty (expected the header t,w,x,y,z)");
+  const auto header = cells(line);
+  const std::vector<std::string> expected{"t", "w", "x", "y", "z"};
+  if (header.size() < 5 || !std::equal(expected.begin(), expected.end(), header.begin())) {
+    throw InvalidInput("samples CSV line " + std::to_string(lineNumber) + ": header must start with t,w,x,y,z, got '" +
+                       line.substr(0, 80) + "'");
+  }
+  std::vector<TimedSample> samples;
+  while (next()) {
+    if (samples.size() >= kMaxCsvRows) {
+      throw InvalidInput("samples CSV has more than " + std::to_string(kMaxCsvRows) + " rows");
+    }
+    const auto row = cells(line);
+    const std::string where = "samples CSV line " + std::to_string(lineNumber);
+    if (row.size() != header.size()) {
+      throw InvalidInput(where + ": expected " + std::to_string(header.size()) + " columns, got " +
+                         std::to_string(row.size()));
+    }
+    double v[5];
+    for (int c = 0; c < 5; ++c) {
+      try {
+        v[c] = parseNumber(row[c], "column " + expected[c]);
+      } catch (const InvalidInput& e) {
+        throw InvalidInput(where + ": " + e.what());
+      }
+    }
+    samples.push_back({v[0], Quaternion<double>(v[1], v[2], v[3], v[4])});
+  }
+  return samples;
+}
+
+}  // namespace quatviz

@@ -18,22 +18,13 @@ template <typename S>
 class SlerpFrame {
  public:
   SlerpFrame(const Quaternion<S>& q1, const Quaternion<S>& q2, Arc arc = Arc::Shortest) {
-    const SlerpPath<S> path(q1, q2, arc);  // validates, picks the end and the well-conditioned angle
+    // The path validates the keys, picks the end, the well-conditioned angle and the frame.
+    const SlerpPath<S> path(q1, q2, arc);
     omega_ = path.sphereAngle().radians();
     q1_ = q1.coeffs();
-    const Vector4<S> end = path.end().coeffs();
-    if (omega_ <= Constants<S>::degenerateAngle) {
-      identical_ = true;
-      u_.setZero();
-      end_ = end;
-    } else if (Constants<S>::pi - omega_ <= Constants<S>::degenerateAngle) {
-      u_ = antipodalDirection(q1).coeffs();
-    } else {
-      Vector4<S> perpendicular = end - q1_ * (q1_.dot(end) / q1_.squaredNorm());
-      perpendicular -= q1_ * (q1_.dot(perpendicular) / q1_.squaredNorm());  // twice is enough
-      u_ = perpendicular.normalized();
-    }
-    end_ = end;
+    end_ = path.end().coeffs();
+    u_ = path.tangentDirection().coeffs();
+    identical_ = u_.squaredNorm() == S(0);
   }
 
   /// The exact sample at t: cos(t w) q1 + sin(t w) u.

@@ -170,6 +170,16 @@ class SlerpPath : public OrientationPath<S> {
   }
   /// The angle w between the keys on S^3 (half the rotation angle between them).
   Angle<S> sphereAngle() const { return Angle<S>::radians(omega_); }
+  /// The unit quaternion u orthogonal to q1 with value(t) = cos(t w) q1 + sin(t w) u (zero for
+  /// identical keys): the frame the batch engine rotates.
+  Quaternion<S> tangentDirection() const {
+    switch (kind_) {
+      case Kind::Identical: return Quaternion<S>(0, 0, 0, 0);
+      case Kind::Frame: return perpendicular_;
+      case Kind::General: break;
+    }
+    return orthogonalPart(orthogonalPart(q2_, q1_), q1_).normalized();
+  }
   const Quaternion<S>& end() const { return q2_; }
 
  private:

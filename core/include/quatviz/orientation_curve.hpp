@@ -152,7 +152,7 @@ class OrientationCurve {
     // mirrors the first and last segment.
     std::vector<Quaternion<S>> forward(k - 1);
     for (std::size_t i = 0; i + 1 < k; ++i) forward[i] = log(detail::relative(keys_[i], keys_[i + 1]));
-    auto towardNext = [&](std::size_t i) { return i + 1 < k ? forward[i] : -forward[i - 1]; };
+    auto towardNext = [&](std::size_t i) { return i + 1 < k ? forward[i] : forward[i - 1]; };
     auto towardPrevious = [&](std::size_t i) { return i > 0 ? -forward[i - 1] : -forward[i]; };
     switch (kind_) {
       case CurveKind::PiecewiseSlerp: break;

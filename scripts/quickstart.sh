@@ -14,7 +14,7 @@ esac
 
 packages=(
   cmake ninja-build g++ pkg-config
-  libeigen3-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libeigen3-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libglm-dev
   libvtk9-dev libvtk9-qt-dev qtbase5-dev libcairo2-dev xvfb xauth poppler-utils
   clang libclang-rt-14-dev
 )

@@ -1,5 +1,6 @@
 # Benchmarks are programs, not tests: run them by hand (see README), never from ctest.
 find_package(benchmark REQUIRED)
+find_package(glm REQUIRED)  # benchmark-only: the glm::slerp baseline
 add_executable(core_bench core_bench.cpp)
-target_link_libraries(core_bench PRIVATE quatviz::core benchmark::benchmark)
+target_link_libraries(core_bench PRIVATE quatviz::core benchmark::benchmark glm::glm)
 quatviz_target_options(core_bench)

@@ -1,11 +1,14 @@
-// quatviz slerp against Eigen's on the same inputs, nlerp, and sampling a whole path.
-// Run: build/release/tests/bench/core_bench
+// Sampling benchmarks on the same random inputs: one slerp, nlerp, and whole paths of N samples
+// (quatviz batch recurrence, quatviz exact per sample, a loop of Eigen's slerp, a loop of glm's).
+// Every path benchmark reports max_error: the largest coefficient error against slerp evaluated
+// in long double. Run: build/release/tests/bench/core_bench
 #include <benchmark/benchmark.h>
 
+#include <glm/gtc/quaternion.hpp>
 #include <random>
 #include <vector>
 
-#include "quatviz/interpolation.hpp"
+#include "quatviz/batch.hpp"
 
 namespace {
 
@@ -38,6 +41,64 @@ const Inputs& inputs() {
   return in;
 }
 
+/// Slerp of path i at t in long double: the reference for max_error.
+Eigen::Matrix<long double, 4, 1> exactSlerp(std::size_t i, long double t) {
+  Eigen::Matrix<long double, 4, 1> a = inputs().a[i].coeffs().cast<long double>();
+  Eigen::Matrix<long double, 4, 1> b = inputs().b[i].coeffs().cast<long double>();
+  if (a.dot(b) < 0) b = -b;
+  const long double w = std::acos(std::min<long double>(1, a.dot(b)));
+  return (a * std::sin((1 - t) * w) + b * std::sin(t * w)) / std::sin(w);
+}
+
+template <typename Sampler>
+double maxError(std::size_t n, Sampler&& sample) {
+  double worst = 0;
+  for (std::size_t i = 0; i < 16; ++i) {
+    const std::vector<Eigen::Vector4d> out = sample(i, n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const long double t = n == 1 ? 0 : static_cast<long double>(k) / static_cast<long double>(n - 1);
+      worst = std::max(worst, double((out[k].cast<long double>() - exactSlerp(i, t)).cwiseAbs().maxCoeff()));
+    }
+  }
+  return worst;
+}
+
+std::vector<Eigen::Vector4d> batchSlerp(std::size_t i, std::size_t n) {
+  std::vector<Eigen::Vector4d> out(n);
+  quatviz::SlerpFrame<double>(inputs().a[i], inputs().b[i]).sampleUniform(out);
+  return out;
+}
+
+std::vector<Eigen::Vector4d> exactPerSample(std::size_t i, std::size_t n) {
+  std::vector<Eigen::Vector4d> out(n);
+  const quatviz::SlerpPath<double> path(inputs().a[i], inputs().b[i]);
+  for (std::size_t k = 0; k < n; ++k) out[k] = path.value(k + 1 == n ? 1.0 : double(k) / double(n - 1)).coeffs();
+  return out;
+}
+
+std::vector<Eigen::Vector4d> eigenLoop(std::size_t i, std::size_t n) {
+  std::vector<Eigen::Vector4d> out(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Eigen::Quaterniond q = inputs().ea[i].slerp(double(k) / double(n - 1), inputs().eb[i]);
+    out[k] = Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
+  }
+  return out;
+}
+
+glm::dquat toGlm(const Quaternion<double>& q) { return glm::dquat(q.w(), q.x(), q.y(), q.z()); }
+
+std::vector<Eigen::Vector4d> glmLoop(std::size_t i, std::size_t n) {
+  std::vector<Eigen::Vector4d> out(n);
+  const glm::dquat a = toGlm(inputs().a[i]), b = toGlm(inputs().b[i]);
+  for (std::size_t k = 0; k < n; ++k) {
+    const glm::dquat q = glm::slerp(a, b, double(k) / double(n - 1));
+    out[k] = Eigen::Vector4d(q.w, q.x, q.y, q.z);
+  }
+  return out;
+}
+
+// --- single evaluations ---------------------------------------------------------------------
+
 void SingleSlerpQuatviz(benchmark::State& state) {
   const Inputs& in = inputs();
   std::size_t i = 0;
@@ -68,31 +129,70 @@ void SingleNlerpQuatviz(benchmark::State& state) {
 }
 BENCHMARK(SingleNlerpQuatviz);
 
-void SamplePath1024Quatviz(benchmark::State& state) {
-  const Inputs& in = inputs();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const quatviz::SlerpPath<double> path(in.a[i], in.b[i]);
-    benchmark::DoNotOptimize(path.sample(1023));
-    i = (i + 1) & 4095;
-  }
-  state.SetItemsProcessed(state.iterations() * 1024);
-}
-BENCHMARK(SamplePath1024Quatviz);
+// --- whole paths of N samples ---------------------------------------------------------------
 
-void SamplePath1024Eigen(benchmark::State& state) {
-  const Inputs& in = inputs();
+void PathBatchSlerp(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::vector<Eigen::Vector4d> out(n);
   std::size_t i = 0;
-  std::vector<Eigen::Quaterniond> out(1024);
   for (auto _ : state) {
-    for (int k = 0; k < 1024; ++k) out[k] = in.ea[i].slerp(k / 1023.0, in.eb[i]);
+    quatviz::SlerpFrame<double>(inputs().a[i], inputs().b[i]).sampleUniform(out);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
     i = (i + 1) & 4095;
   }
-  state.SetItemsProcessed(state.iterations() * 1024);
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(n));
+  state.counters["max_error"] = maxError(n, batchSlerp);
 }
-BENCHMARK(SamplePath1024Eigen);
+
+void PathExactSlerpPerSample(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::vector<Eigen::Vector4d> out(n);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const quatviz::SlerpPath<double> path(inputs().a[i], inputs().b[i]);
+    for (std::size_t k = 0; k < n; ++k) out[k] = path.value(double(k) / double(n - 1)).coeffs();
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    i = (i + 1) & 4095;
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(n));
+  state.counters["max_error"] = maxError(n, exactPerSample);
+}
+
+void PathEigenSlerpLoop(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::vector<Eigen::Quaterniond> out(n);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = inputs().ea[i].slerp(double(k) / double(n - 1), inputs().eb[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    i = (i + 1) & 4095;
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(n));
+  state.counters["max_error"] = maxError(n, eigenLoop);
+}
+
+void PathGlmSlerpLoop(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::vector<glm::dquat> out(n);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const glm::dquat a = toGlm(inputs().a[i]), b = toGlm(inputs().b[i]);
+    for (std::size_t k = 0; k < n; ++k) out[k] = glm::slerp(a, b, double(k) / double(n - 1));
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    i = (i + 1) & 4095;
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(n));
+  state.counters["max_error"] = maxError(n, glmLoop);
+}
+
+BENCHMARK(PathBatchSlerp)->Arg(64)->Arg(1024)->Arg(65536);
+BENCHMARK(PathExactSlerpPerSample)->Arg(64)->Arg(1024)->Arg(65536);
+BENCHMARK(PathEigenSlerpLoop)->Arg(64)->Arg(1024)->Arg(65536);
+BENCHMARK(PathGlmSlerpLoop)->Arg(64)->Arg(1024)->Arg(65536);
 
 }  // namespace
 

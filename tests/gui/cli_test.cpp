@@ -155,6 +155,69 @@ TEST(Cli, MetricsAndIncrementalPrintTables) {
   EXPECT_EQ(run({"incremental", "--frames", "0"}).code, 2);
 }
 
+TEST(Cli, SampleWithManyKeysAndCurves) {
+  const std::string keys = "axis-angle:0,0,1,0;axis-angle:0,0,1,90;axis-angle:1,0,0,90;axis-angle:0,1,0,45";
+  for (const char* method : {"piecewise-slerp", "squad", "bezier", "bspline", "slerp", "nlerp"}) {
+    const Result r = run({"sample", "--method", method, "--keys", keys, "--steps", "6"});
+    ASSERT_EQ(r.code, 0) << method << r.err;
+    const auto rows = lines(r.out);
+    ASSERT_EQ(rows.size(), 8u);
+    EXPECT_EQ(rows[0], "t,w,x,y,z");
+    EXPECT_EQ(rows[1], "0,1,0,0,0");
+    EXPECT_EQ(numbers(rows[7])[0], 1.0);
+  }
+  const Result timed = run({"sample", "--method", "squad", "--keys", keys, "--times", "0;1;3;4", "--steps", "4"});
+  ASSERT_EQ(timed.code, 0) << timed.err;
+  EXPECT_EQ(numbers(lines(timed.out)[4])[0], 3.0);
+  // The key at t = 3 is hit exactly.
+  const auto atKey = numbers(lines(timed.out)[4]);
+  EXPECT_NEAR(atKey[1], std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(atKey[2], std::sqrt(0.5), 1e-15);
+  for (const auto& bad : std::vector<std::vector<std::string>>{
+           {"sample", "--method", "squad", "--keys", "quat:1,0,0,0", "--steps", "3"},
+           {"sample", "--method", "squad", "--keys", keys, "--times", "0;1;1;2", "--steps", "3"},
+           {"sample", "--method", "squad", "--keys", keys, "--times", "0;1;2", "--steps", "3"},
+           {"sample", "--method", "squad", "--keys", "quat:1,0,0,0;quat:0,0,0", "--steps", "3"},
+           {"sample", "--method", "squad", "--from", "quat:1,0,0,0", "--to", "quat:1,0,0,0", "--times", "0;1", "--steps", "3"},
+           {"sample", "--method", "squad", "--keys", keys, "--from", "quat:1,0,0,0", "--steps", "3"}}) {
+    const Result r = run(bad);
+    EXPECT_EQ(r.code, 2) << bad[4];
+    EXPECT_TRUE(r.out.empty());
+  }
+  EXPECT_THAT(run({"sample", "--method", "squad", "--keys", "quat:1,0,0,0;quat:0,0,0", "--steps", "3"}).err,
+              HasSubstr("--keys[1]"));
+}
+
+TEST(Cli, ProjectReadsWhatSamplePrints) {
+  const Result samples = run({"sample", "--method", "slerp", "--from", "quat:1,0,0,0", "--to", "axis-angle:0,0,1,90", "--steps", "2"});
+  const Result projected = run({"project", "--projection", "stereographic"}, samples.out);
+  ASSERT_EQ(projected.code, 0) << projected.err;
+  const auto rows = lines(projected.out);
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0], "t,x,y,z,flag");
+  EXPECT_EQ(rows[1], "0,0,0,0,0");
+  // 90 deg about z: v / (1 + w) = tan(45/2 deg) along z.
+  EXPECT_NEAR(numbers(rows[3])[3], std::tan(Constants<double>::pi / 8), 1e-15);
+  const Result logBall = run({"project", "--projection", "log-ball"}, samples.out);
+  EXPECT_NEAR(numbers(lines(logBall.out)[3])[3], Constants<double>::pi / 2, 1e-15);
+  const Result hopf = run({"project", "--projection", "hopf", "--axis", "1,0,0"}, samples.out);
+  EXPECT_NEAR(numbers(lines(hopf.out)[3])[2], 1.0, 1e-15) << "x turned 90 deg about z is y";
+  const Result pole = run({"project", "--pole", "quat:1,0,0,0"}, samples.out);
+  EXPECT_EQ(numbers(lines(pole.out)[1])[4], 1.0) << "the identity is the pole now: clamped";
+  for (const auto& [args, input] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"project", "--projection", "mercator"}, samples.out},
+           {{"project"}, ""},
+           {{"project"}, "t,w,x,y,z\n0,0,0,0,0\n"},
+           {{"project"}, "t,w,x,y,z\n0,1,0,0\n"},
+           {{"project", "--pole", "quat:0,0,0,0"}, samples.out},
+           {{"project", "--projection", "log-ball", "--pole", "quat:1,0,0,0"}, samples.out}}) {
+    const Result r = run(args, input);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
 TEST(Cli, HelpDocumentsTheOrderConvention) {
   const Result r = run({"--help"});
   EXPECT_EQ(r.code, 0);

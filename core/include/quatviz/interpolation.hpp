@@ -36,8 +36,11 @@ Quaternion<S> chooseEndpoint(const Quaternion<S>& q1, const Quaternion<S>& q2, A
 /// Refuses keys a path cannot be built from: non-finite or zero quaternions.
 template <typename S>
 void requireUsableKeys(const Quaternion<S>& q1, const Quaternion<S>& q2) {
+  // A NaN or infinite component makes the squared norm NaN or infinite: one test covers all eight.
+  const S n1 = q1.squaredNorm(), n2 = q2.squaredNorm();
+  if (std::isfinite(n1 + n2) && n1 > S(0) && n2 > S(0)) return;
   if (!q1.isFinite() || !q2.isFinite()) throw InvalidInput("interpolation key has a NaN or infinite component");
-  if (q1.squaredNorm() == S(0) || q2.squaredNorm() == S(0)) throw InvalidInput("interpolation key is a zero quaternion");
+  throw InvalidInput("interpolation key is a zero quaternion (or too large to square)");
 }
 
 /// @brief A path of orientations for t in [0, 1].

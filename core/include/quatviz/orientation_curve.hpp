@@ -73,10 +73,11 @@ class OrientationCurve {
   Quaternion<S> evaluate(std::size_t i, S u) const {
     const Quaternion<S>& q0 = keys_[i];
     const Quaternion<S>& q1 = keys_[i + 1];
-    if (kind_ != CurveKind::BSpline) {
-      if (u == S(0)) return q0;
-      if (u == S(1)) return q1;
-    }
+    // Every kind passes through the end keys (the B-spline through its reflected phantoms' ends
+    // only), the interpolating ones through every key: return them exactly there.
+    const bool interpolates = kind_ != CurveKind::BSpline;
+    if (u == S(0) && (interpolates || i == 0)) return q0;
+    if (u == S(1) && (interpolates || i + 2 == keys_.size())) return q1;
     switch (kind_) {
       case CurveKind::PiecewiseSlerp: return segments_[i].value(u);
       case CurveKind::Squad: {

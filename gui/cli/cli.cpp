@@ -261,7 +261,7 @@ int metrics(const Options& o, std::istream&, std::ostream& out, std::ostream& er
   text << "scene: " << (scene.name.empty() ? "(unnamed)" : scene.name) << "  keys: " << scene.keys.size()
        << "  steps: " << scene.steps << "  arc: " << (scene.arc == Arc::Shortest ? "shortest" : "longest") << '\n';
   if (!scene.caption.empty()) text << scene.caption << '\n';
-  text << std::left << std::setw(14) << "method" << std::right << std::setw(12) << "total_deg" << std::setw(12)
+  text << std::left << std::setw(16) << "method" << std::right << std::setw(12) << "total_deg" << std::setw(12)
        << "min_step" << std::setw(12) << "max_step" << std::setw(10) << "max/min" << std::setw(10) << "cv"
        << std::setw(12) << "norm_err" << std::setw(12) << "orth_err" << '\n';
   for (const Method& m : scene.methods) {
@@ -289,7 +289,7 @@ int metrics(const Options& o, std::istream&, std::ostream& out, std::ostream& er
     } catch (const InvalidInput& e) {
       row = "  " + std::string(e.what());
     }
-    text << std::left << std::setw(14) << m.name() << row << '\n';
+    text << std::left << std::setw(16) << m.name() << row << '\n';
   }
   printWarnings(warnings, err);
   out << text.str();

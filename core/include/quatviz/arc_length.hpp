@@ -1,0 +1,206 @@
+#pragma once
+/// @file arc_length.hpp
+/// @brief LENGTH(u1, u2) = integral of |dP/du| by the lecture's two methods -- the forward
+/// differencing table (summed chords) and Gaussian quadrature (Gauss-Legendre, fixed or adaptive)
+/// -- their inverses (bisection on the table, safeguarded Newton-bisection on the quadrature),
+/// and the arc-length reparametrization P(G^-1(s)).
+
+#include <Eigen/Eigenvalues>
+#include <map>
+#include <mutex>
+#include <vector>
+
+#include "quatviz/position_curve.hpp"
+
+namespace quatviz {
+
+/// @brief A length and the number of curve evaluations (positions or derivatives) it cost.
+template <typename S>
+struct LengthEstimate {
+  S length = 0;
+  long long evaluations = 0;
+};
+
+/// Gauss-Legendre nodes and weights on [-1, 1] (Golub-Welsch: eigen-decomposition of the Jacobi
+/// matrix with Eigen), cached per order.
+inline const std::pair<std::vector<double>, std::vector<double>>& gaussLegendre(int order) {
+  static std::mutex mutex;
+  static std::map<int, std::pair<std::vector<double>, std::vector<double>>> cache;
+  if (order < 1 || order > 200) throw InvalidInput("Gauss-Legendre order must be in [1, 200]");
+  const std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(order);
+  if (it != cache.end()) return it->second;
+  Eigen::MatrixXd jacobi = Eigen::MatrixXd::Zero(order, order);
+  for (int k = 1; k < order; ++k) {
+    const double b = k / std::sqrt(4.0 * k * k - 1.0);
+    jacobi(k, k - 1) = jacobi(k - 1, k) = b;
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(jacobi);
+  std::vector<double> nodes(order), weights(order);
+  for (int k = 0; k < order; ++k) {
+    nodes[k] = solver.eigenvalues()[k];
+    weights[k] = 2.0 * solver.eigenvectors()(0, k) * solver.eigenvectors()(0, k);
+  }
+  return cache.emplace(order, std::make_pair(nodes, weights)).first->second;
+}
+
+/// Gauss-Legendre of `order` points applied to |P'(u)| on [u1, u2].
+template <typename S>
+LengthEstimate<S> gaussLength(const ParametricCurve<S>& curve, S u1, S u2, int order = 5) {
+  const auto& [nodes, weights] = gaussLegendre(order);
+  const S half = (u2 - u1) / S(2), mid = (u1 + u2) / S(2);
+  S sum = 0;
+  for (int k = 0; k < order; ++k) sum += S(weights[k]) * curve.derivative(mid + half * S(nodes[k])).norm();
+  return {sum * half, order};
+}
+
+/// Adaptive Gauss-Legendre: a 5-point rule on each piece, split in two until the two halves agree
+/// with the whole to `tolerance` (absolute, shared out over the pieces). Pieces start at the
+/// curve's segment boundaries for a PositionCurve, where the speed is only piecewise smooth.
+template <typename S>
+LengthEstimate<S> adaptiveGaussLength(const ParametricCurve<S>& curve, S u1, S u2, S tolerance, int maxDepth = 40) {
+  if (!(tolerance > S(0))) throw InvalidInput("arc length tolerance must be positive");
+  LengthEstimate<S> total;
+  if (u2 == u1) return total;
+  const S sign = u2 > u1 ? S(1) : S(-1);
+  const S lo = std::min(u1, u2), hi = std::max(u1, u2);
+  std::vector<S> breaks{lo};
+  if (const auto* pc = dynamic_cast<const PositionCurve<S>*>(&curve)) {
+    const std::size_t n = pc->segmentCount();
+    for (std::size_t i = 1; i < n; ++i) {
+      const S b = S(i) / S(n);
+      if (b > lo && b < hi) breaks.push_back(b);
+    }
+  }
+  breaks.push_back(hi);
+  struct Piece {
+    S a, b, whole, tol;
+    int depth;
+  };
+  for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
+    const S share = tolerance * (breaks[i + 1] - breaks[i]) / (hi - lo);
+    const auto first = gaussLength(curve, breaks[i], breaks[i + 1]);
+    total.evaluations += first.evaluations;
+    std::vector<Piece> stack{{breaks[i], breaks[i + 1], first.length, share, 0}};
+    while (!stack.empty()) {
+      const Piece p = stack.back();
+      stack.pop_back();
+      const S m = (p.a + p.b) / S(2);
+      const auto left = gaussLength(curve, p.a, m), right = gaussLength(curve, m, p.b);
+      total.evaluations += left.evaluations + right.evaluations;
+      const S refined = left.length + right.length;
+      if (std::abs(refined - p.whole) <= p.tol || p.depth >= maxDepth) {
+        total.length += refined;
+      } else {
+        stack.push_back({p.a, m, left.length, p.tol / S(2), p.depth + 1});
+        stack.push_back({m, p.b, right.length, p.tol / S(2), p.depth + 1});
+      }
+    }
+  }
+  total.length *= sign;
+  return total;
+}
+
+/// @brief The lecture's forward-differencing table: G(u_k) = sum of chord lengths over a uniform
+/// grid of `intervals` steps; LENGTH and its inverse by interpolation in the table.
+template <typename S>
+class ArcLengthTable {
+ public:
+  ArcLengthTable(const ParametricCurve<S>& curve, int intervals) {
+    if (intervals < 1 || intervals > 100'000'000) throw InvalidInput("arc length table needs 1..1e8 intervals");
+    cumulative_.reserve(static_cast<std::size_t>(intervals) + 1);
+    cumulative_.push_back(S(0));
+    Vector3<S> previous = curve.position(S(0));
+    for (int k = 1; k <= intervals; ++k) {
+      const Vector3<S> p = curve.position(k == intervals ? S(1) : S(k) / S(intervals));
+      cumulative_.push_back(cumulative_.back() + (p - previous).norm());
+      previous = p;
+    }
+    evaluations_ = intervals + 1;
+  }
+  /// G(u): the tabulated length from 0 to u, interpolated linearly between grid points.
+  S lengthTo(S u) const {
+    const S x = std::clamp(u, S(0), S(1)) * S(cumulative_.size() - 1);
+    const std::size_t k = std::min(static_cast<std::size_t>(x), cumulative_.size() - 2);
+    return mix(cumulative_[k], cumulative_[k + 1], x - S(k));
+  }
+  S length(S u1, S u2) const { return lengthTo(u2) - lengthTo(u1); }
+  S totalLength() const { return cumulative_.back(); }
+  /// G^-1(s): binary search for the bracket, linear interpolation inside it.
+  S parameterAt(S s) const {
+    if (!(s > S(0))) return S(0);
+    if (!(s < totalLength())) return S(1);
+    const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), s);
+    const std::size_t k = static_cast<std::size_t>(it - cumulative_.begin()) - 1;
+    const S span = cumulative_[k + 1] - cumulative_[k];
+    const S frac = span > S(0) ? (s - cumulative_[k]) / span : S(0);
+    return (S(k) + frac) / S(cumulative_.size() - 1);
+  }
+  long long evaluations() const { return evaluations_; }
+
+ private:
+  std::vector<S> cumulative_;
+  long long evaluations_ = 0;
+};
+
+/// @brief P(G^-1(s)) by quadrature: positions at given arc lengths, to `tolerance` in length.
+template <typename S>
+class ArcLengthParametrization {
+ public:
+  ArcLengthParametrization(const ParametricCurve<S>& curve, S tolerance = S(1e-12))
+      : curve_(curve), tolerance_(tolerance) {
+    // A coarse table of G at segment-sized steps brackets every inverse.
+    const int pieces = 64;
+    grid_.push_back(S(0));
+    knots_.push_back(S(0));
+    for (int k = 1; k <= pieces; ++k) {
+      const S a = S(k - 1) / S(pieces), b = k == pieces ? S(1) : S(k) / S(pieces);
+      const auto piece = adaptiveGaussLength(curve_, a, b, tolerance_ / S(pieces));
+      evaluations_ += piece.evaluations;
+      knots_.push_back(b);
+      grid_.push_back(grid_.back() + piece.length);
+    }
+  }
+  S totalLength() const { return grid_.back(); }
+  /// G^-1(s) by safeguarded Newton-bisection: Newton steps on G(u) - s with G' = |P'(u)|, falling
+  /// back to bisection whenever a step leaves the bracket (zero-speed points included).
+  S parameterAt(S s) const {
+    if (!(s > S(0))) return S(0);
+    if (!(s < totalLength())) return S(1);
+    const auto it = std::upper_bound(grid_.begin(), grid_.end(), s);
+    const std::size_t k = static_cast<std::size_t>(it - grid_.begin()) - 1;
+    S lo = knots_[k], hi = knots_[k + 1];
+    S base = grid_[k];  // G(lo)
+    S u = lo + (hi - lo) * (s - grid_[k]) / (grid_[k + 1] - grid_[k]);
+    for (int iteration = 0; iteration < 100; ++iteration) {
+      const auto piece = adaptiveGaussLength(curve_, lo, u, tolerance_ / S(64));
+      evaluations_ += piece.evaluations;
+      const S f = base + piece.length - s;
+      if (std::abs(f) <= tolerance_) return u;
+      if (f > S(0)) {
+        hi = u;
+      } else {
+        lo = u;
+        base += piece.length;
+      }
+      const S speed = curve_.derivative(u).norm();
+      ++evaluations_;
+      S next = speed > S(0) ? u - f / speed : (lo + hi) / S(2);
+      if (!(next > lo && next < hi)) next = (lo + hi) / S(2);
+      if (hi - lo <= Constants<S>::epsilon * S(4)) return next;
+      u = next;
+    }
+    return u;
+  }
+  Vector3<S> positionAtLength(S s) const { return curve_.position(parameterAt(s)); }
+  /// Curve evaluations spent so far (building and inverting).
+  long long evaluations() const { return evaluations_; }
+
+ private:
+  const ParametricCurve<S>& curve_;
+  S tolerance_;
+  std::vector<S> grid_, knots_;
+  mutable long long evaluations_ = 0;
+};
+
+}  // namespace quatviz

@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "default_scene.hpp"
+#include "quatviz/arc_length.hpp"
+#include "quatviz/easing.hpp"
 #include "quatviz/incremental.hpp"
 #include "quatviz/metrics.hpp"
 #include "quatviz/projection.hpp"
@@ -377,6 +379,102 @@ int projectCommand(const Options& o, std::istream& in, std::ostream& out, std::o
   return kExitOk;
 }
 
+// --- arclength, reparam --------------------------------------------------------------------
+
+PositionCurve<double> parseBezier(const std::string& text) {
+  std::vector<Vector3<double>> points;
+  const auto list = splitList(text);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string label = "--bezier point " + std::to_string(i + 1);
+    std::vector<double> v;
+    std::size_t start = 0;
+    for (;;) {
+      const std::size_t comma = list[i].find(',', start);
+      v.push_back(parseNumber(list[i].substr(start, comma == std::string::npos ? std::string::npos : comma - start),
+                              label + " coordinate " + std::to_string(v.size() + 1)));
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+    if (v.size() != 3) throw InvalidInput(label + " '" + list[i] + "' needs 3 coordinates x,y,z, got " + std::to_string(v.size()));
+    points.emplace_back(v[0], v[1], v[2]);
+  }
+  if (points.size() < 4 || (points.size() - 1) % 3 != 0) {
+    throw InvalidInput("--bezier needs 3n + 1 control points 'x,y,z;x,y,z;...' (4 for one cubic), got " +
+                       std::to_string(points.size()));
+  }
+  return PositionCurve<double>::bezier(points);
+}
+
+/// An upper bound of the length (the control polygon), the scale of relative tolerances.
+double polygonLength(const PositionCurve<double>& c) {
+  double total = 0;
+  for (std::size_t i = 0; i < c.segmentCount(); ++i) {
+    const auto& p = c.segment(i);
+    for (int k = 0; k < 3; ++k) total += (p[k + 1] - p[k]).norm();
+  }
+  return total;
+}
+
+int arclength(const Options& o, std::istream&, std::ostream& out, std::ostream&) {
+  if (!o.positional().empty()) throw InvalidInput("unexpected argument '" + o.positional()[0] + "'");
+  const PositionCurve<double> curve = parseBezier(o.require("bezier"));
+  const std::string method = o.get("method").value_or("gauss");
+  LengthEstimate<double> estimate;
+  if (method == "gauss") {
+    if (o.has("samples")) throw InvalidInput("--samples goes with --method table");
+    const double tolerance = parseNumber(o.get("tolerance").value_or("1e-12"), "--tolerance");
+    if (!(tolerance > 0) || tolerance >= 1) throw InvalidInput("--tolerance must be in (0, 1) (relative to the length)");
+    const double scale = std::max(polygonLength(curve), std::numeric_limits<double>::min());
+    estimate = adaptiveGaussLength(curve, 0.0, 1.0, tolerance * scale);
+  } else if (method == "table") {
+    if (o.has("tolerance")) throw InvalidInput("--tolerance goes with --method gauss");
+    const long long samples = parseInteger(o.get("samples").value_or("1000"), "--samples");
+    if (samples < 1 || samples > 100'000'000) throw InvalidInput("--samples must be in [1, 100000000]");
+    const ArcLengthTable<double> table(curve, int(samples));
+    estimate = {table.totalLength(), table.evaluations()};
+  } else {
+    throw InvalidInput("--method '" + method + "' (expected gauss or table)");
+  }
+  out << "length=" << formatNumber(estimate.length) << "\nevaluations=" << estimate.evaluations << '\n';
+  return kExitOk;
+}
+
+Easing<double> parseEase(const Options& o) {
+  const std::string name = o.get("ease").value_or("linear");
+  const double k1 = parseNumber(o.get("k1").value_or("0.25"), "--k1"), k2 = parseNumber(o.get("k2").value_or("0.75"), "--k2");
+  if ((o.has("k1") || o.has("k2")) && name != "sine" && name != "parabolic") {
+    throw InvalidInput("--k1 and --k2 go with --ease sine or parabolic");
+  }
+  if (name == "linear") return Easing<double>::linear();
+  if (name == "sine") return Easing<double>::sine(k1, k2);
+  if (name == "parabolic") return Easing<double>::parabolic(k1, k2);
+  if (name == "smoothstep") return Easing<double>::smoothstep();
+  if (name == "smootherstep") return Easing<double>::smootherstep();
+  throw InvalidInput("--ease '" + name + "' (expected linear, sine, parabolic, smoothstep or smootherstep)");
+}
+
+int reparam(const Options& o, std::istream&, std::ostream& out, std::ostream&) {
+  if (!o.positional().empty()) throw InvalidInput("unexpected argument '" + o.positional()[0] + "'");
+  const PositionCurve<double> curve = parseBezier(o.require("bezier"));
+  const int steps = parseSteps(o.require("steps"));
+  const Easing<double> ease = parseEase(o);
+  const double scale = std::max(polygonLength(curve), std::numeric_limits<double>::min());
+  const ArcLengthParametrization<double> arc(curve, 1e-13 * scale);
+  const double total = arc.totalLength();
+  std::ostringstream text;
+  text << "t,u,s,x,y,z\n";
+  for (int i = 0; i <= steps; ++i) {
+    const double t = i == steps ? 1.0 : double(i) / double(steps);
+    const double s = i == steps ? total : total * ease.position(t);
+    const double u = arc.parameterAt(s);
+    const Vector3<double> p = curve.position(u);
+    text << formatNumber(t) << ',' << formatNumber(u) << ',' << formatNumber(s) << ',' << formatNumber(p.x()) << ','
+         << formatNumber(p.y()) << ',' << formatNumber(p.z()) << '\n';
+  }
+  out << text.str();
+  return kExitOk;
+}
+
 struct Command {
   const char* name;
   std::vector<std::string> valued, flags;
@@ -389,6 +487,8 @@ const std::vector<Command>& commands() {
       {"sample", {"scene", "method", "from", "to", "keys", "times", "steps", "format"}, {"long-path"}, sample},
       {"metrics", {"scene", "method", "from", "to", "keys", "times", "steps"}, {"long-path"}, metrics},
       {"project", {"projection", "pole", "axis"}, {}, projectCommand},
+      {"arclength", {"bezier", "method", "tolerance", "samples"}, {}, arclength},
+      {"reparam", {"bezier", "steps", "ease", "k1", "k2"}, {}, reparam},
       {"incremental", {"axis", "delta", "frames"}, {}, incremental},
   };
   return list;
@@ -416,6 +516,13 @@ usage:
       Read samples (CSV t,w,x,y,z as sample prints) on stdin, print t,x,y,z,flag: the samples
       projected to 3D. flag: 1 = clamped near the stereographic pole, 2 = a new piece starts
       (the path crossed the boundary of the ball). Default pole quat:-1,0,0,0; default axis 0,0,1.
+  quatviz arclength --bezier "x,y,z;x,y,z;x,y,z;x,y,z" [--method gauss|table] [--tolerance T] [--samples N]
+      Length of a cubic Bezier (3n+1 points for n segments): adaptive Gauss-Legendre to relative
+      tolerance T (default 1e-12), or the forward-differencing table of N chords (default 1000).
+      Prints length=... and evaluations=... (curve evaluations spent).
+  quatviz reparam --bezier "..." --steps N [--ease linear|sine|parabolic|smoothstep|smootherstep] [--k1 A --k2 B]
+      N+1 samples equally spaced in (eased) arc length: t,u,s,x,y,z with s = L ease(t) and
+      u = G^-1(s). sine/parabolic ease in over [0, k1] and out over [k2, 1] (default 0.25, 0.75).
   quatviz metrics [--scene FILE | --method M --from ROT --to ROT --steps N [--long-path]]
       Compare the spacing of every method: total angle, smallest and largest step (deg),
       max/min ratio, coefficient of variation, norm error, orthogonality error.

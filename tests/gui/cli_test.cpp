@@ -218,6 +218,51 @@ TEST(Cli, ProjectReadsWhatSamplePrints) {
   }
 }
 
+TEST(Cli, ArclengthAndReparam) {
+  const std::string bezier = "0,0,0;1,2,0;3,-1,1;4,1,0.5";
+  const Result gauss = run({"arclength", "--bezier", bezier, "--method", "gauss"});
+  ASSERT_EQ(gauss.code, 0) << gauss.err;
+  const auto g = lines(gauss.out);
+  ASSERT_EQ(g.size(), 2u);
+  EXPECT_THAT(g[0], StartsWith("length=4.75368012504721"));
+  EXPECT_THAT(g[1], StartsWith("evaluations="));
+  EXPECT_LT(std::stoll(g[1].substr(12)), 1000);
+  const Result table = run({"arclength", "--bezier", bezier, "--method", "table", "--samples", "50"});
+  ASSERT_EQ(table.code, 0);
+  EXPECT_EQ(lines(table.out)[1], "evaluations=51");
+  const Result straight = run({"arclength", "--bezier", "0,0,0;1,0,0;2,0,0;3,0,0"});
+  EXPECT_NEAR(std::stod(lines(straight.out)[0].substr(7)), 3.0, 1e-14);
+
+  const Result r = run({"reparam", "--bezier", bezier, "--steps", "10", "--ease", "smoothstep"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = lines(r.out);
+  ASSERT_EQ(rows.size(), 12u);
+  EXPECT_EQ(rows[0], "t,u,s,x,y,z");
+  const double total = numbers(rows[11])[2];
+  EXPECT_NEAR(total, 4.7536801250472, 1e-12);
+  for (int i = 0; i <= 10; ++i) {
+    const double t = i / 10.0;
+    EXPECT_NEAR(numbers(rows[i + 1])[2], total * t * t * (3 - 2 * t), 1e-12);
+  }
+  for (const auto& bad : std::vector<std::vector<std::string>>{
+           {"arclength", "--bezier", "0,0,0;1,1,1;2,2,2"},
+           {"arclength", "--bezier", "0,0,0;1,1;2,2,2;3,3,3"},
+           {"arclength", "--bezier", "0,0,0;1,nan,1;2,2,2;3,3,3"},
+           {"arclength", "--bezier", bezier, "--method", "simpson"},
+           {"arclength", "--bezier", bezier, "--tolerance", "0"},
+           {"arclength", "--bezier", bezier, "--method", "table", "--samples", "0"},
+           {"arclength"},
+           {"reparam", "--bezier", bezier, "--steps", "0"},
+           {"reparam", "--bezier", bezier, "--steps", "5", "--ease", "bounce"},
+           {"reparam", "--bezier", bezier, "--steps", "5", "--ease", "sine", "--k1", "0.9", "--k2", "0.1"},
+           {"reparam", "--bezier", bezier, "--steps", "5", "--k1", "0.1"}}) {
+    const Result b = run(bad);
+    EXPECT_EQ(b.code, 2) << bad.back();
+    EXPECT_TRUE(b.out.empty());
+    EXPECT_EQ(std::count(b.err.begin(), b.err.end(), '\n'), 1) << b.err;
+  }
+}
+
 TEST(Cli, HelpDocumentsTheOrderConvention) {
   const Result r = run({"--help"});
   EXPECT_EQ(r.code, 0);

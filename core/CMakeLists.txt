@@ -2,6 +2,7 @@
 configure_file(include/quatviz/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/quatviz/version.hpp @ONLY)
 
 add_library(quatviz_core
+  src/atomic_file.cpp
   src/axis_order.cpp
   src/method.cpp
   src/rotation_text.cpp

@@ -15,10 +15,12 @@ quatviz_gtest(core_tests LABEL core
   SOURCES core/quaternion_test.cpp core/conversions_test.cpp core/interpolation_test.cpp
           core/incremental_test.cpp core/rotation_text_test.cpp core/scene_test.cpp
           core/orientation_curve_test.cpp core/projection_test.cpp core/batch_test.cpp
-          core/curves_speed_test.cpp core/track_test.cpp
+          core/curves_speed_test.cpp core/track_test.cpp core/atomic_file_test.cpp
   LIBS quatviz::core)
 
 quatviz_gtest(cli_tests LABEL gui SOURCES gui/cli_test.cpp LIBS quatviz_cli)
+target_compile_definitions(cli_tests PRIVATE QUATVIZ_BINARY="$<TARGET_FILE:quatviz>")
+add_dependencies(cli_tests quatviz)
 
 # The executable itself: exit codes as a shell sees them.
 function(quatviz_exit_test name expected)

@@ -74,6 +74,9 @@ class SceneReader {
     const json& keys = root["keys"];
     if (!keys.is_array()) fail("keys", "expected an array, got " + typeName(keys));
     if (keys.size() < 2) fail("keys", "expected at least 2 keys, got " + std::to_string(keys.size()));
+    if (keys.size() > kMaxKeys) {
+      fail("keys", "at most " + std::to_string(kMaxKeys) + " keys, got " + std::to_string(keys.size()));
+    }
     std::size_t timed = 0;
     for (std::size_t i = 0; i < keys.size(); ++i) {
       const std::string path = "keys[" + std::to_string(i) + "]";

@@ -11,6 +11,7 @@
 
 #include "default_scene.hpp"
 #include "quatviz/arc_length.hpp"
+#include "quatviz/atomic_file.hpp"
 #include "quatviz/easing.hpp"
 #include "quatviz/incremental.hpp"
 #include "quatviz/metrics.hpp"
@@ -115,6 +116,15 @@ Scene loadSceneOption(const Options& o) {
   return loadScene(*path);
 }
 
+/// The command's complete output: to --output FILE (written atomically) or to stdout.
+void emit(const Options& o, const std::string& text, std::ostream& out) {
+  if (const auto file = o.get("output")) {
+    writeFileAtomically(*file, text);
+  } else {
+    out << text;
+  }
+}
+
 void printWarnings(const std::vector<std::string>& warnings, std::ostream& err) {
   for (const auto& w : warnings) err << w << '\n';
 }
@@ -184,6 +194,7 @@ Scene sceneFromOptions(const Options& o, std::vector<std::string>& warnings) {
     if (o.has("from") || o.has("to")) throw InvalidInput("give either --keys or --from/--to, not both");
     const auto list = splitList(o.require("keys"));
     if (list.size() < 2) throw InvalidInput("--keys needs at least two ROTs separated by ';'");
+    if (list.size() > kMaxKeys) throw InvalidInput("--keys: at most " + std::to_string(kMaxKeys) + " keys");
     for (std::size_t i = 0; i < list.size(); ++i) addKey(list[i], "--keys[" + std::to_string(i) + "]");
   } else {
     if (o.has("times")) throw InvalidInput("--times goes with --keys");
@@ -239,8 +250,8 @@ int sample(const Options& o, std::istream&, std::ostream& out, std::ostream& err
     }
     text << root.dump(2) << '\n';
   }
+  emit(o, text.str(), out);
   printWarnings(warnings, err);
-  out << text.str();
   return kExitOk;
 }
 
@@ -374,8 +385,8 @@ int projectCommand(const Options& o, std::istream& in, std::ostream& out, std::o
     text << formatNumber(samples[i].t) << ',' << formatNumber(p.x()) << ',' << formatNumber(p.y()) << ','
          << formatNumber(p.z()) << ',' << int(path.flags[i]) << '\n';
   }
+  emit(o, text.str(), out);
   printWarnings(warnings, err);
-  out << text.str();
   return kExitOk;
 }
 
@@ -471,7 +482,7 @@ int reparam(const Options& o, std::istream&, std::ostream& out, std::ostream&) {
     text << formatNumber(t) << ',' << formatNumber(u) << ',' << formatNumber(s) << ',' << formatNumber(p.x()) << ','
          << formatNumber(p.y()) << ',' << formatNumber(p.z()) << '\n';
   }
-  out << text.str();
+  emit(o, text.str(), out);
   return kExitOk;
 }
 
@@ -484,11 +495,11 @@ struct Command {
 const std::vector<Command>& commands() {
   static const std::vector<Command> list{
       {"convert", {"to"}, {}, convert},
-      {"sample", {"scene", "method", "from", "to", "keys", "times", "steps", "format"}, {"long-path"}, sample},
+      {"sample", {"scene", "method", "from", "to", "keys", "times", "steps", "format", "output"}, {"long-path"}, sample},
       {"metrics", {"scene", "method", "from", "to", "keys", "times", "steps"}, {"long-path"}, metrics},
-      {"project", {"projection", "pole", "axis"}, {}, projectCommand},
+      {"project", {"projection", "pole", "axis", "output"}, {}, projectCommand},
       {"arclength", {"bezier", "method", "tolerance", "samples"}, {}, arclength},
-      {"reparam", {"bezier", "steps", "ease", "k1", "k2"}, {}, reparam},
+      {"reparam", {"bezier", "steps", "ease", "k1", "k2", "output"}, {}, reparam},
       {"incremental", {"axis", "delta", "frames"}, {}, incremental},
   };
   return list;
@@ -547,6 +558,10 @@ new Z by c, so R = Rx(a) Ry(b) Rz(c); fixed:XYZ:a,b,c turns about global X by a,
 by b, then global Z by c, so R = Rz(c) Ry(b) Rx(a). The lecture's fixed z-y-x order
 P' = Rz(g) Ry(b) Rx(a) P is fixed:XYZ:a,b,g; its Euler x-y-z order P' = Rx(a) Ry(b) Rz(g) P
 is euler:XYZ:a,b,g.
+
+sample, project and reparam take --output FILE: the output goes to FILE, written to a temporary
+file beside it and renamed into place only when complete (an existing FILE is replaced only by
+a complete new one).
 
 exit status: 0 success, 2 bad input (one line on stderr names it), 1 internal error.
 )";

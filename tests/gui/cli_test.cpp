@@ -4,7 +4,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 #include "quatviz/interpolation.hpp"
 #include "quatviz/rotation_text.hpp"
@@ -261,6 +265,57 @@ TEST(Cli, ArclengthAndReparam) {
     EXPECT_TRUE(b.out.empty());
     EXPECT_EQ(std::count(b.err.begin(), b.err.end(), '\n'), 1) << b.err;
   }
+}
+
+TEST(Cli, OutputFilesAreWrittenWholeOrNotAtAll) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("quatviz-cli-output-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path file = dir / "samples.csv";
+  const std::vector<std::string> args{"sample", "--method", "slerp", "--from", "quat:1,0,0,0", "--to",
+                                      "axis-angle:0,0,1,90", "--steps", "4", "--output", file.string()};
+  const Result ok = run(args);
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  EXPECT_TRUE(ok.out.empty());
+  std::ifstream in(file);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t,w,x,y,z");
+  // An unwritable destination: exit 2, one line, nothing written anywhere.
+  const Result bad = run({"sample", "--method", "slerp", "--from", "quat:1,0,0,0", "--to", "quat:0,1,0,0", "--steps",
+                          "4", "--output", (dir / "missing" / "x.csv").string()});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("no directory"));
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1);
+  // Bad input never touches an existing file.
+  const Result refused = run({"sample", "--method", "slerp", "--from", "quat:0,0,0,0", "--to", "quat:0,1,0,0",
+                              "--steps", "4", "--output", file.string()});
+  EXPECT_EQ(refused.code, 2);
+  std::ifstream again(file);
+  std::getline(again, header);
+  EXPECT_EQ(header, "t,w,x,y,z");
+  // Killed at any moment of a large run (the last ones while it writes): the old file stays whole.
+  const std::string old = "t,w,x,y,z\n0,1,0,0,0\n";
+  const std::string command = std::string(QUATVIZ_BINARY) +
+                              " sample --method slerp --from quat:1,0,0,0 --to quat:0,1,0,0 --steps 200000 --output " +
+                              file.string() + " >/dev/null 2>&1";
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(std::system(command.c_str()), 0);
+  const double full = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (double fraction : {0.3, 0.8, 0.9, 0.95, 0.98, 0.995}) {
+    { std::ofstream(file) << old; }
+    const std::string killed = "timeout -s KILL " + std::to_string(full * fraction) + " " + command;
+    (void)std::system(killed.c_str());
+    std::ifstream check(file);
+    std::stringstream content;
+    content << check.rdbuf();
+    const std::string text = content.str();
+    const bool intact = text == old;
+    const bool complete = text.size() > 200000 && text.ends_with("\n") && text.find("\n1,") != std::string::npos;
+    EXPECT_TRUE(intact || complete) << "killed at " << fraction << " of the run: " << text.size() << " bytes";
+  }
+  fs::remove_all(dir);
 }
 
 TEST(Cli, HelpDocumentsTheOrderConvention) {

@@ -16,6 +16,8 @@ namespace quatviz {
 
 /// Largest number of steps a path may be sampled with (steps + 1 samples).
 inline constexpr int kMaxSteps = 1'000'000;
+/// Largest number of keys in a scene or on the command line.
+inline constexpr std::size_t kMaxKeys = 100'000;
 
 struct SceneKey {
   KeyRotation<double> rotation;

@@ -15,6 +15,8 @@ option(QUATVIZ_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(QUATVIZ_BUILD_VIZ "Build the VTK views (needs VTK 9.1)" OFF)
 option(QUATVIZ_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(QUATVIZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(QUATVIZ_BUILD_APP "Build the quatviz executable" ON)
+option(QUATVIZ_BUILD_FUZZERS "Build the libFuzzer targets (clang; see the fuzz preset)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/quatvizWarnings.cmake)
@@ -31,11 +33,16 @@ if(QUATVIZ_BUILD_VIZ)
 endif()
 
 add_subdirectory(core)
-add_subdirectory(gui)
+if(QUATVIZ_BUILD_APP)
+  add_subdirectory(gui)
+endif()
 
 if(QUATVIZ_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(QUATVIZ_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Install the core library as a CMake package: find_package(quatviz) and link quatviz::core.

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # quatviz set-up: installs the Debian packages that are missing, builds (Release), then
 #   scripts/quickstart.sh          runs quatviz on the embedded default scene
-#   scripts/quickstart.sh --test   runs the whole test suite (Release, then ASan+UBSan)
+#   scripts/quickstart.sh --test   runs the whole test suite (Release, then ASan+UBSan, then a
+#                                  short pass of the fuzz targets)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -44,3 +45,5 @@ ctest --preset release -j "$jobs"
 cmake --preset asan >/dev/null
 cmake --build --preset asan -j "$jobs"
 ctest --preset asan -j "$jobs" --label-exclude package
+# A short pass of every fuzz target (scripts/fuzz.sh 60 for a longer one).
+bash scripts/fuzz.sh 5

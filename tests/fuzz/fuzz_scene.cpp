@@ -1,0 +1,37 @@
+// Scene files: any bytes are either refused with InvalidInput or give a valid scene whose every
+// method samples to finite quaternions.
+#include <cstdint>
+#include <string>
+
+#include "fuzz_support.hpp"
+#include "quatviz/scene.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace quatviz;
+  Scene scene;
+  try {
+    scene = parseScene(std::string(reinterpret_cast<const char*>(data), size), "fuzz.json");
+  } catch (const InvalidInput&) {
+    return 0;
+  }
+  QUATVIZ_FUZZ_REQUIRE(scene.keys.size() >= 2 && scene.keys.size() <= kMaxKeys);
+  QUATVIZ_FUZZ_REQUIRE(scene.steps >= 1 && scene.steps <= kMaxSteps);
+  for (std::size_t i = 0; i < scene.keys.size(); ++i) {
+    const auto& q = scene.keys[i].rotation.quaternion();
+    QUATVIZ_FUZZ_REQUIRE(q.isFinite() && std::abs(q.norm() - 1) < 1e-12);
+    if (i > 0) QUATVIZ_FUZZ_REQUIRE(scene.keys[i].time > scene.keys[i - 1].time);
+  }
+  scene.steps = std::min(scene.steps, 16);
+  for (const Method& m : scene.methods) {
+    try {
+      for (const auto& s : sampleScene(scene, m)) {
+        QUATVIZ_FUZZ_REQUIRE(s.q.isFinite() && std::isfinite(s.t));
+        if (m.kind != MethodKind::Lerp) QUATVIZ_FUZZ_REQUIRE(std::abs(s.q.norm() - 1) < 1e-9);
+      }
+    } catch (const InvalidInput&) {
+      // nlerp through the origin (exactly antipodal keys the long way) is refused by design.
+      QUATVIZ_FUZZ_REQUIRE(m.kind == MethodKind::Nlerp);
+    }
+  }
+  return 0;
+}

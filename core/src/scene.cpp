@@ -182,9 +182,10 @@ OrientationCurve<double> sceneCurve(const Scene& scene, const Method& method) {
     keys.push_back(k.rotation.quaternion());
     times.push_back(k.time);
   }
-  return OrientationCurve<double>(curveKind(method), keys, times,
-                                  scene.arc == Arc::Shortest ? Hemisphere::FollowPredecessor
-                                                             : Hemisphere::OpposePredecessor);
+  const Hemisphere hemisphere = scene.arc == Arc::Shortest  ? Hemisphere::FollowPredecessor
+                                : scene.arc == Arc::Longest ? Hemisphere::OpposePredecessor
+                                                            : Hemisphere::AsGiven;
+  return OrientationCurve<double>(curveKind(method), keys, times, hemisphere);
 }
 
 std::vector<SceneSample> sampleScene(const Scene& scene, const Method& method) {
@@ -216,7 +217,8 @@ std::vector<SceneSample> sampleScene(const Scene& scene, const Method& method) {
   }
   std::vector<std::unique_ptr<OrientationPath<double>>> segments;
   for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
-    segments.push_back(makePath(method, chain[i], chain[i + 1], scene.arc));
+    // The chain already sits on the hemispheres the arc asks for.
+    segments.push_back(makePath(method, chain[i], chain[i + 1], method.usesQuaternionSign() ? Arc::AsGiven : scene.arc));
   }
 
   const double t0 = keys.front().time, t1 = keys.back().time;

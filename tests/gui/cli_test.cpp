@@ -99,6 +99,18 @@ TEST(Cli, LerpIsRawMatrixHasExtraColumnsLongPathGoesAround) {
   EXPECT_NEAR(l[3 + 1], -std::sin(3 * Constants<double>::pi / 8), 1e-15);
 }
 
+TEST(Cli, HalfTurnApartTheLongPathIsTheOtherWay) {
+  // q1.q2 = 0: both arcs are 180 deg turns, about +x and about -x.
+  for (const char* method : {"slerp", "slerp-power", "nlerp", "lerp"}) {
+    const Result shortWay = run({"sample", "--method", method, "--from", "quat:1,0,0,0", "--to", "quat:0,1,0,0", "--steps", "2"});
+    const Result longWay = run({"sample", "--method", method, "--from", "quat:1,0,0,0", "--to", "quat:0,1,0,0", "--steps", "2", "--long-path"});
+    ASSERT_EQ(longWay.code, 0) << longWay.err;
+    EXPECT_GT(numbers(lines(shortWay.out)[2])[2], 0.3) << method;
+    EXPECT_LT(numbers(lines(longWay.out)[2])[2], -0.3) << method;
+    EXPECT_EQ(lines(longWay.out)[3], "1,-0,-1,-0,-0" == lines(longWay.out)[3] ? lines(longWay.out)[3] : "1,0,-1,0,0");
+  }
+}
+
 TEST(Cli, SampleSceneAndJson) {
   const Result csv = run({"sample", "--scene", QUATVIZ_SCENE_DIR "/default.json"});
   ASSERT_EQ(csv.code, 0) << csv.err;

@@ -17,14 +17,16 @@ namespace quatviz {
 enum class Arc {
   Shortest,  ///< the one at the smaller angle from q1 (positive cosine): the shorter rotation
   Longest,   ///< the other one: the same end orientation reached the long way round
+  AsGiven,   ///< q2 with the sign it has (for keys already put on the hemisphere wanted)
 };
 
-/// Whether -q2 rather than q2 lies on the requested arc from q1. With q1.q2 = 0 both arcs are
-/// equally long and q2 is kept.
+/// Whether -q2 rather than q2 lies on the requested arc from q1. The longest arc is always the
+/// other one of the two: with q1.q2 = 0 (equally long) the shortest keeps q2, the longest takes -q2.
 template <typename S>
 bool endpointFlips(const Quaternion<S>& q1, const Quaternion<S>& q2, Arc arc) {
-  const S d = q1.dot(q2);
-  return arc == Arc::Shortest ? d < S(0) : d > S(0);
+  if (arc == Arc::AsGiven) return false;
+  const bool shortFlips = q1.dot(q2) < S(0);
+  return arc == Arc::Shortest ? shortFlips : !shortFlips;
 }
 
 /// q2 or -q2, whichever lies on the requested arc from q1.

@@ -143,12 +143,12 @@ class OrientationCurve {
  private:
   static Quaternion<S> slerpAsGiven(const Quaternion<S>& a, const Quaternion<S>& b, S u) {
     // Control points already sit on the right hemisphere; a flip here would take a shortcut.
-    return SlerpPath<S>(a, b, a.dot(b) < S(0) ? Arc::Longest : Arc::Shortest).value(u);
+    return SlerpPath<S>(a, b, Arc::AsGiven).value(u);
   }
 
   void buildControlPoints() {
     const std::size_t k = keys_.size();
-    for (std::size_t i = 0; i + 1 < k; ++i) segments_.emplace_back(keys_[i], keys_[i + 1], arcAsGiven(i, i + 1));
+    for (std::size_t i = 0; i + 1 < k; ++i) segments_.emplace_back(keys_[i], keys_[i + 1], Arc::AsGiven);
     // log(q_i^-1 q_i+1) for every segment; at the ends, a reflected phantom key (q_-1 = q_0 q_1^-1 q_0)
     // mirrors the first and last segment.
     std::vector<Quaternion<S>> forward(k - 1);
@@ -163,7 +163,7 @@ class OrientationCurve {
           squad_.push_back(keys_[i] * exp((towardNext(i) + towardPrevious(i)) * S(-0.25)));
         }
         for (std::size_t i = 0; i + 1 < k; ++i) {
-          inner_.emplace_back(squad_[i], squad_[i + 1], squad_[i].dot(squad_[i + 1]) < S(0) ? Arc::Longest : Arc::Shortest);
+          inner_.emplace_back(squad_[i], squad_[i + 1], Arc::AsGiven);
         }
         break;
       }
@@ -192,10 +192,6 @@ class OrientationCurve {
         break;
       }
     }
-  }
-
-  Arc arcAsGiven(std::size_t i, std::size_t j) const {
-    return keys_[i].dot(keys_[j]) < S(0) ? Arc::Longest : Arc::Shortest;
   }
 
   CurveKind kind_;

@@ -346,7 +346,7 @@ class OrientationTrack {
       // Each key on its predecessor's hemisphere, so consecutive segments join on S^3.
       const KeyRotation<S> next =
           endpointFlips(previous.quaternion(), keys_[i + 1].quaternion(), Arc::Shortest) ? keys_[i + 1].antipode() : keys_[i + 1];
-      paths_.push_back(makePath(methods_[i], previous, next));
+      paths_.push_back(makePath(methods_[i], previous, next, Arc::AsGiven));
       previous = next;
     }
   }

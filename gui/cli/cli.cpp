@@ -226,6 +226,18 @@ int sample(const Options& o, std::istream&, std::ostream& out, std::ostream& err
   std::vector<std::string> warnings;
   const Scene scene = sceneFromOptions(o, warnings);
   const bool single = !o.has("scene");
+  // Say which keys a curve negated to keep to its predecessor's hemisphere (the same rotation).
+  for (const Method& m : scene.methods) {
+    if (!m.isCurve()) continue;
+    const auto flipped = sceneCurve(scene, m).flipped();
+    for (std::size_t i = 0; i < flipped.size(); ++i) {
+      if (flipped[i]) {
+        warnings.push_back("note: " + m.name() + ": key " + std::to_string(i) + " (" + scene.keys[i].text +
+                           ") used as -q, on the " + (scene.arc == Arc::Shortest ? "same hemisphere as" : "far side from") +
+                           " key " + std::to_string(i - 1));
+      }
+    }
+  }
   std::ostringstream text;
   if (format == Format::Csv) {
     const bool matrixColumns = single && scene.methods[0].kind == MethodKind::Matrix;

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 #include "quatviz/constants.hpp"
@@ -79,8 +80,15 @@ class Quaternion {
   /// q^-1 = q* / ||q||^2.
   Quaternion inverse() const { return conjugate() / squaredNorm(); }
   /// q / ||q||; a zero or non-finite quaternion has no direction and is refused.
-  /// Scales by the largest component first, so tiny (denormal) and huge quaternions keep every digit.
+  /// Tiny (denormal) and huge quaternions are scaled by their largest component first, so they
+  /// keep every digit; a unit quaternion comes back unchanged.
   Quaternion normalized() const {
+    const S n2 = squaredNorm();
+    const S low = std::sqrt(std::numeric_limits<S>::min()), high = S(1) / low;
+    if (n2 > low && n2 < high) {
+      if (n2 == S(1)) return *this;
+      return *this / std::sqrt(n2);
+    }
     const S largest = coeffs().cwiseAbs().maxCoeff();
     if (!(largest > S(0)) || !std::isfinite(largest) || !isFinite()) {
       throw InvalidInput("quaternion has no direction (norm " + std::to_string(double(norm())) + ")");

@@ -14,7 +14,8 @@ for name in scene rotation sample_csv; do
   log="build/fuzz/$name.log"
   if ./build/fuzz/tests/fuzz/fuzz_"$name" -max_total_time="$seconds" -max_len=16384 -timeout=10 -rss_limit_mb=4096 \
        -artifact_prefix=build/fuzz/artifacts/"$name"- "$work" "tests/fuzz/corpus/$name" >"$log" 2>&1; then
-    echo "fuzz_$name: $(grep -Eo 'Done [0-9]+ runs in [0-9]+ seconds?' "$log" | tail -1), no crash"
+    runs="$(grep -Eo 'Done [0-9]+ runs in [0-9]+' "$log" | tail -1 | sed -E 's/Done ([0-9]+) runs in ([0-9]+)/\1 inputs in \2 s/')"
+    echo "fuzz_$name: $runs, no crash"
   else
     tail -40 "$log"
     echo "fuzz_$name found a problem; the input is in build/fuzz/artifacts/" >&2

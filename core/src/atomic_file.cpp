@@ -23,7 +23,10 @@ void writeFileAtomically(const std::filesystem::path& path, const std::function<
   std::error_code ec;
   if (!std::filesystem::is_directory(directory, ec)) fail(path, "no directory " + directory.string());
   if (std::filesystem::is_directory(path, ec)) fail(path, "it is a directory");
-  std::string temp = (directory / ("." + path.filename().string() + ".tmp.XXXXXX")).string();
+  std::string name = ".";
+  name += path.filename().string();
+  name += ".tmp.XXXXXX";
+  std::string temp = (directory / name).string();
   const int fd = ::mkstemp(temp.data());
   if (fd < 0) fail(path, std::strerror(errno));
   ::close(fd);

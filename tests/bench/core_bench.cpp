@@ -189,7 +189,46 @@ void PathGlmSlerpLoop(benchmark::State& state) {
   state.counters["max_error"] = maxError(n, glmLoop);
 }
 
+/// Eased timing (smoothstep): exact samples at uneven times.
+void PathTimedSlerp(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::vector<double> times(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = double(k) / double(n - 1);
+    times[k] = t * t * (3 - 2 * t);
+  }
+  std::vector<Eigen::Vector4d> out(n);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    quatviz::SlerpFrame<double>(inputs().a[i], inputs().b[i]).sampleAt(times, out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    i = (i + 1) & 4095;
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(n));
+}
+
+void PathTimedEigenSlerpLoop(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  std::vector<double> times(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = double(k) / double(n - 1);
+    times[k] = t * t * (3 - 2 * t);
+  }
+  std::vector<Eigen::Quaterniond> out(n);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = inputs().ea[i].slerp(times[k], inputs().eb[i]);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    i = (i + 1) & 4095;
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(n));
+}
+
 BENCHMARK(PathBatchSlerp)->Arg(64)->Arg(1024)->Arg(65536);
+BENCHMARK(PathTimedSlerp)->Arg(1024);
+BENCHMARK(PathTimedEigenSlerpLoop)->Arg(1024);
 BENCHMARK(PathExactSlerpPerSample)->Arg(64)->Arg(1024)->Arg(65536);
 BENCHMARK(PathEigenSlerpLoop)->Arg(64)->Arg(1024)->Arg(65536);
 BENCHMARK(PathGlmSlerpLoop)->Arg(64)->Arg(1024)->Arg(65536);

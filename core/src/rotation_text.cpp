@@ -14,20 +14,9 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::vector<std::string_view> split(std::string_view s, char separator) {
-  std::vector<std::string_view> parts;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t end = s.find(separator, start);
-    parts.push_back(s.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start));
-    if (end == std::string_view::npos) return parts;
-    start = end + 1;
-  }
-}
-
 /// Exactly `count` comma-separated finite numbers; `names` label them in messages.
 std::vector<double> parseList(std::string_view rot, std::string_view body, std::size_t count, const char* names) {
-  const auto parts = split(body, ',');
+  const auto parts = splitFields(body, ',');
   if (parts.size() != count) {
     throw InvalidInput("'" + std::string(rot) + "': expected " + std::to_string(count) + " numbers (" + names +
                        "), got " + std::to_string(parts.size()));
@@ -61,6 +50,17 @@ EulerAngles<double> parseTriad(std::string_view rot, std::string_view rest, Angl
 }
 
 }  // namespace
+
+std::vector<std::string> splitFields(std::string_view text, char separator) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t end = text.find(separator, start);
+    parts.emplace_back(text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start));
+    if (end == std::string_view::npos) return parts;
+    start = end + 1;
+  }
+}
 
 double parseNumber(std::string_view text, const std::string& what) {
   std::string_view s = trim(text);

@@ -6,18 +6,6 @@
 
 namespace quatviz {
 
-namespace {
-std::vector<std::string> cells(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    out.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) return out;
-    start = comma + 1;
-  }
-}
-}  // namespace
 
 std::vector<TimedSample> readSampleCsv(std::istream& in) {
   std::string line;
@@ -31,7 +19,7 @@ std::vector<TimedSample> readSampleCsv(std::istream& in) {
     return false;
   };
   if (!next()) throw InvalidInput("samples CSV is empty (expected the header t,w,x,y,z)");
-  const auto header = cells(line);
+  const auto header = splitFields(line, ',');
   const std::vector<std::string> expected{"t", "w", "x", "y", "z"};
   if (header.size() < 5 || !std::equal(expected.begin(), expected.end(), header.begin())) {
     throw InvalidInput("samples CSV line " + std::to_string(lineNumber) + ": header must start with t,w,x,y,z, got '" +
@@ -42,7 +30,7 @@ std::vector<TimedSample> readSampleCsv(std::istream& in) {
     if (samples.size() >= kMaxCsvRows) {
       throw InvalidInput("samples CSV has more than " + std::to_string(kMaxCsvRows) + " rows");
     }
-    const auto row = cells(line);
+    const auto row = splitFields(line, ',');
     const std::string where = "samples CSV line " + std::to_string(lineNumber);
     if (row.size() != header.size()) {
       throw InvalidInput(where + ": expected " + std::to_string(header.size()) + " columns, got " +

@@ -89,18 +89,6 @@ int parseSteps(const std::string& text) {
   return static_cast<int>(steps);
 }
 
-/// "a;b;c" -> {a, b, c}.
-std::vector<std::string> splitList(const std::string& text) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t semicolon = text.find(';', start);
-    parts.push_back(text.substr(start, semicolon == std::string::npos ? std::string::npos : semicolon - start));
-    if (semicolon == std::string::npos) return parts;
-    start = semicolon + 1;
-  }
-}
-
 enum class Format { Csv, Json };
 
 Format parseFormat(const Options& o) {
@@ -192,7 +180,7 @@ Scene sceneFromOptions(const Options& o, std::vector<std::string>& warnings) {
   };
   if (o.has("keys")) {
     if (o.has("from") || o.has("to")) throw InvalidInput("give either --keys or --from/--to, not both");
-    const auto list = splitList(o.require("keys"));
+    const auto list = splitFields(o.require("keys"), ';');
     if (list.size() < 2) throw InvalidInput("--keys needs at least two ROTs separated by ';'");
     if (list.size() > kMaxKeys) throw InvalidInput("--keys: at most " + std::to_string(kMaxKeys) + " keys");
     for (std::size_t i = 0; i < list.size(); ++i) addKey(list[i], "--keys[" + std::to_string(i) + "]");
@@ -204,7 +192,7 @@ Scene sceneFromOptions(const Options& o, std::vector<std::string>& warnings) {
   const std::size_t count = scene.keys.size();
   for (std::size_t i = 0; i < count; ++i) scene.keys[i].time = double(i) / double(count - 1);
   if (const auto times = o.get("times")) {
-    const auto list = splitList(*times);
+    const auto list = splitFields(*times, ';');
     if (list.size() != count) {
       throw InvalidInput("--times has " + std::to_string(list.size()) + " values for " + std::to_string(count) + " keys");
     }
@@ -406,17 +394,12 @@ int projectCommand(const Options& o, std::istream& in, std::ostream& out, std::o
 
 PositionCurve<double> parseBezier(const std::string& text) {
   std::vector<Vector3<double>> points;
-  const auto list = splitList(text);
+  const auto list = splitFields(text, ';');
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string label = "--bezier point " + std::to_string(i + 1);
     std::vector<double> v;
-    std::size_t start = 0;
-    for (;;) {
-      const std::size_t comma = list[i].find(',', start);
-      v.push_back(parseNumber(list[i].substr(start, comma == std::string::npos ? std::string::npos : comma - start),
-                              label + " coordinate " + std::to_string(v.size() + 1)));
-      if (comma == std::string::npos) break;
-      start = comma + 1;
+    for (const std::string& field : splitFields(list[i], ',')) {
+      v.push_back(parseNumber(field, label + " coordinate " + std::to_string(v.size() + 1)));
     }
     if (v.size() != 3) throw InvalidInput(label + " '" + list[i] + "' needs 3 coordinates x,y,z, got " + std::to_string(v.size()));
     points.emplace_back(v[0], v[1], v[2]);

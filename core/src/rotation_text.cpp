@@ -133,8 +133,8 @@ std::string formatRotation(const KeyRotation<double>& key, std::string_view form
     }
     return out;
   };
-  const bool typedAsQuaternion = std::holds_alternative<std::monostate>(key.given());
-  const Quaternion<double> q = typedAsQuaternion ? key.quaternion() : canonical(key.quaternion());
+  // The key's own quaternion, the one `sample` starts from: w >= 0 only for matrix input.
+  const Quaternion<double>& q = key.quaternion();
   if (format == "quat") return "quat:" + join({q.w(), q.x(), q.y(), q.z()});
   if (format == "matrix") {
     const Matrix3<double> r = matrixFromQuaternion(key.quaternion());

@@ -42,8 +42,9 @@ std::string formatNumber(double value);
 
 /// The formats `quatviz convert --to` accepts: quat, matrix, axis-angle, euler:ORDER, fixed:ORDER.
 /// Returns the ROT text of `key` in `format`; throws InvalidInput for an unknown format.
-/// Quaternions are printed with w >= 0 unless the key was typed as a quaternion (kept as typed,
-/// normalized); axis-angle with the angle in [0, 180] deg.
+/// The quaternion printed is the key's own: as typed (normalized), [cos(t/2), sin(t/2) a] for
+/// axis-angle, the product of the elementary quaternions for Euler and fixed angles, w >= 0 for a
+/// matrix. Axis-angle is printed with the angle in [0, 180] deg.
 std::string formatRotation(const KeyRotation<double>& key, std::string_view format);
 
 /// Every format, one ROT per line: quat, matrix, axis-angle, the 12 Euler orders, the 12 fixed orders.

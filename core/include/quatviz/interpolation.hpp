@@ -119,6 +119,40 @@ Quaternion<S> orthogonalPart(const Quaternion<S>& p, const Quaternion<S>& q) {
   return p - q * (q.dot(p) / q.squaredNorm());
 }
 
+/// @brief The angle w between two unit quaternions on S^3, with its sine and cosine.
+template <typename S>
+struct ArcAngle {
+  S omega, sinOmega, cosOmega;
+  bool degenerate() const {
+    return omega <= Constants<S>::degenerateAngle || Constants<S>::pi - omega <= Constants<S>::degenerateAngle;
+  }
+  /// Nearly antipodal: the sine weights grow like 1/sin(w) and would amplify the keys' rounding.
+  bool nearlyAntipodal() const { return omega > Constants<S>::pi / 2 && sinOmega < S(1e-2); }
+};
+
+/// cos w = q1.q2 decides which formula for w is well-conditioned: acos away from +-1, and near
+/// +-1 the chord c = ||q1 -+ q2|| = 2 sin(w'/2), w' = w or pi - w, through asin -- never a bare
+/// acos of a rounded dot product (which loses half the digits of a small angle).
+template <typename S>
+ArcAngle<S> arcAngleBetween(const Quaternion<S>& q1, const Quaternion<S>& q2) {
+  const S d = q1.dot(q2);
+  if (std::abs(d) <= S(0.7)) return {std::acos(d), std::sqrt(S(1) - d * d), d};
+  const S chord = std::sqrt((d > S(0) ? q1 - q2 : q1 + q2).squaredNorm());
+  const S halfChord = std::min(chord / S(2), S(1));
+  const S angle = S(2) * std::asin(halfChord);
+  const S sinOmega = chord * std::sqrt(std::max(S(1) - halfChord * halfChord, S(0)));  // c sqrt(1 - c^2/4)
+  return {d > S(0) ? angle : Constants<S>::pi - angle, sinOmega, d};
+}
+
+/// The sine weights sin((1-t)w)/sin(w) and sin(tw)/sin(w) applied to q1 and q2, with
+/// sin((1-t)w) = sin w cos(tw) - cos w sin(tw): one sin/cos pair per sample.
+template <typename S>
+Quaternion<S> sineWeights(const Quaternion<S>& q1, const Quaternion<S>& q2, S omega, S cosOmega, S invSinOmega, S t) {
+  const S c = std::cos(t * omega), s = std::sin(t * omega);
+  const S w2 = s * invSinOmega;
+  return q1 * (c - cosOmega * w2) + q2 * w2;
+}
+
 /// Slerp(q1, q2, a) = sin((1-a) w)/sin(w) q1 + sin(a w)/sin(w) q2, cos w = q1.q2.
 /// w is taken as 2 atan2(||q1-q2||, ||q1+q2||), accurate even where the rounded dot product
 /// is just above 1. Identical keys give a constant path; exactly antipodal keys (the long arc
@@ -129,22 +163,10 @@ class SlerpPath : public OrientationPath<S> {
   SlerpPath(const Quaternion<S>& q1, const Quaternion<S>& q2, Arc arc = Arc::Shortest)
       : q1_(q1), q2_(chooseEndpoint(q1, q2, arc)) {
     requireUsableKeys(q1, q2);
-    // cos w = q1.q2 decides which formula for w is well-conditioned: acos away from +-1, and near
-    // +-1 the chord c = ||q1 -+ q2|| = 2 sin(w'/2), w' = w or pi - w, through asin -- never a bare
-    // acos of a rounded dot product (which loses half the digits of a small angle).
-    const S d = q1_.dot(q2_);
-    cosOmega_ = d;
-    S sinOmega;
-    if (std::abs(d) <= S(0.7)) {
-      omega_ = std::acos(d);
-      sinOmega = std::sqrt(S(1) - d * d);
-    } else {
-      const S chord = std::sqrt((d > S(0) ? q1_ - q2_ : q1_ + q2_).squaredNorm());
-      const S halfChord = std::min(chord / S(2), S(1));
-      const S angle = S(2) * std::asin(halfChord);
-      omega_ = d > S(0) ? angle : Constants<S>::pi - angle;
-      sinOmega = chord * std::sqrt(std::max(S(1) - halfChord * halfChord, S(0)));  // sin w' = c sqrt(1 - c^2/4)
-    }
+    const ArcAngle<S> arcAngle = arcAngleBetween(q1_, q2_);
+    omega_ = arcAngle.omega;
+    cosOmega_ = arcAngle.cosOmega;
+    const S sinOmega = arcAngle.sinOmega;
     invSinOmega_ = S(1) / sinOmega;
     if (omega_ <= Constants<S>::degenerateAngle) {
       kind_ = Kind::Identical;
@@ -152,7 +174,7 @@ class SlerpPath : public OrientationPath<S> {
       kind_ = Kind::Frame;
       perpendicular_ = antipodalDirection(q1_);
       omega_ = Constants<S>::pi;
-    } else if (omega_ > Constants<S>::pi / 2 && sinOmega < S(1e-2)) {
+    } else if (arcAngle.nearlyAntipodal()) {
       // Nearly antipodal: the sine weights grow like 1/sin(w) and would amplify the keys' rounding
       // off S^3. The same path in the orthonormal frame (q1, u), q(t) = cos(t w) q1 + sin(t w) u,
       // stays on S^3.
@@ -168,10 +190,7 @@ class SlerpPath : public OrientationPath<S> {
       case Kind::Frame: return q1_ * std::cos(t * omega_) + perpendicular_ * std::sin(t * omega_);
       case Kind::General: break;
     }
-    // The sine weights, with sin((1-t)w) = sin w cos(tw) - cos w sin(tw): one sin/cos pair per sample.
-    const S c = std::cos(t * omega_), s = std::sin(t * omega_);
-    const S w2 = s * invSinOmega_;
-    return q1_ * (c - cosOmega_ * w2) + q2_ * w2;
+    return sineWeights(q1_, q2_, omega_, cosOmega_, invSinOmega_, t);
   }
   /// The angle w between the keys on S^3 (half the rotation angle between them).
   Angle<S> sphereAngle() const { return Angle<S>::radians(omega_); }
@@ -214,10 +233,25 @@ class SlerpPowerPath : public OrientationPath<S> {
   Quaternion<S> q1_, q2_, logStep_;
 };
 
-/// One slerp evaluation without building a path (the form Eigen offers), for single queries.
+namespace detail {
+/// The ends and the degenerate cases of slerp(), kept out of its fast path.
+template <typename S>
+[[gnu::noinline]] Quaternion<S> slerpEdgeCase(const Quaternion<S>& q1, const Quaternion<S>& q2, S t, Arc arc) {
+  return SlerpPath<S>(q1, q2, arc).value(t);
+}
+}  // namespace detail
+
+/// One slerp evaluation without building a path (the form Eigen offers), for single queries;
+/// the same numbers as SlerpPath(q1, q2, arc).value(t).
 template <typename S>
 Quaternion<S> slerp(const Quaternion<S>& q1, const Quaternion<S>& q2, S t, Arc arc = Arc::Shortest) {
-  return SlerpPath<S>(q1, q2, arc).value(t);
+  requireUsableKeys(q1, q2);
+  const Quaternion<S> end = chooseEndpoint(q1, q2, arc);
+  const ArcAngle<S> a = arcAngleBetween(q1, end);
+  if (t == S(0) || t == S(1) || a.degenerate() || a.nearlyAntipodal()) [[unlikely]] {
+    return detail::slerpEdgeCase(q1, q2, t, arc);
+  }
+  return sineWeights(q1, end, a.omega, a.cosOmega, S(1) / a.sinOmega, t);
 }
 
 // ---------------------------------------------------------------------------------------------

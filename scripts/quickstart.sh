@@ -45,5 +45,5 @@ ctest --preset release -j "$jobs"
 cmake --preset asan >/dev/null
 cmake --build --preset asan -j "$jobs"
 ctest --preset asan -j "$jobs" --label-exclude package
-# A short pass of every fuzz target (scripts/fuzz.sh 60 for a longer one).
-bash scripts/fuzz.sh 5
+# A short, reproducible pass of every fuzz target (scripts/fuzz.sh 600 for a long one).
+bash scripts/fuzz.sh --short

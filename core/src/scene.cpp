@@ -151,8 +151,17 @@ Scene parseScene(const std::string& text, const std::string& source) {
   } catch (const json::parse_error& e) {
     // e.byte locates the problem; nlohmann's own message repeats the library's prefix.
     throw InvalidInput(source + ": not valid JSON (at byte " + std::to_string(e.byte) + ")");
+  } catch (const json::out_of_range&) {
+    throw InvalidInput(source + ": not valid JSON (a number is too large for a double)");
+  } catch (const json::exception&) {
+    throw InvalidInput(source + ": not valid JSON");
   }
-  return SceneReader(source).read(root);
+  try {
+    return SceneReader(source).read(root);
+  } catch (const json::exception& e) {
+    // Every access is type-checked first; this is a last line of defence, not a path in use.
+    throw InvalidInput(source + ": unexpected value (" + std::string(e.what()) + ")");
+  }
 }
 
 Scene loadScene(const std::filesystem::path& path) {

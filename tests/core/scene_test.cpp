@@ -49,6 +49,9 @@ TEST(Scene, DefaultsAndEvenlySpreadTimes) {
 
 TEST(Scene, RefusesBadFilesNamingTheJsonPath) {
   EXPECT_THAT(errorOf("{"), HasSubstr("lesson.json: not valid JSON"));
+  // Found by fuzz_scene: nlohmann reports number overflow as out_of_range, not as a parse error.
+  EXPECT_THAT(errorOf("1111111e1111111111"), HasSubstr("too large"));
+  EXPECT_THAT(errorOf(R"({"keys": [{"rotation": "quat:1,0,0,0", "time": 1e999}]})"), HasSubstr("not valid JSON"));
   EXPECT_THAT(errorOf("[]"), HasSubstr("top level"));
   EXPECT_THAT(errorOf(R"({"keys": []})"), HasSubstr("keys: expected at least 2 keys"));
   EXPECT_THAT(errorOf(R"({"keys": [{"rotation": "quat:1,0,0,0"}, {"rotation": "quat:1,0,0"}]})"),

@@ -215,19 +215,16 @@ std::vector<SceneSample> sampleScene(const Scene& scene, const Method& method) {
   }
 
   // Quaternion methods see a sign-continuous chain of keys; the others see the keys as given.
-  std::vector<KeyRotation<double>> chain;
-  for (const auto& k : keys) {
-    if (chain.empty() || !method.usesQuaternionSign()) {
-      chain.push_back(k.rotation);
-    } else {
-      const bool flip = endpointFlips(chain.back().quaternion(), k.rotation.quaternion(), scene.arc);
-      chain.push_back(flip ? k.rotation.antipode() : k.rotation);
-    }
-  }
+  std::vector<KeyRotation<double>> given;
+  for (const auto& k : keys) given.push_back(k.rotation);
+  const bool usesSign = method.usesQuaternionSign();
+  const std::vector<KeyRotation<double>> chain = usesSign ? chainHemispheres(given, scene.arc) : given;
   std::vector<std::unique_ptr<OrientationPath<double>>> segments;
+  std::vector<const MatrixPath<double>*> matrices;
   for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
     // The chain already sits on the hemispheres the arc asks for.
-    segments.push_back(makePath(method, chain[i], chain[i + 1], method.usesQuaternionSign() ? Arc::AsGiven : scene.arc));
+    segments.push_back(makePath(method, chain[i], chain[i + 1], usesSign ? Arc::AsGiven : scene.arc));
+    matrices.push_back(dynamic_cast<const MatrixPath<double>*>(segments.back().get()));
   }
 
   const double t0 = keys.front().time, t1 = keys.back().time;
@@ -242,9 +239,10 @@ std::vector<SceneSample> sampleScene(const Scene& scene, const Method& method) {
     SceneSample s;
     s.t = t;
     s.q = segments[segment]->value(u);
-    if (const auto* matrix = dynamic_cast<const MatrixPath<double>*>(segments[segment].get())) {
-      s.orthogonalityError = matrix->orthogonalityError(u);
-      s.determinant = matrix->determinant(u);
+    if (const MatrixPath<double>* matrix = matrices[segment]) {
+      const Matrix3<double> m = matrix->matrix(u);
+      s.orthogonalityError = orthogonalityError(m);
+      s.determinant = m.determinant();
     }
     samples.push_back(s);
   }

@@ -189,14 +189,20 @@ void PathGlmSlerpLoop(benchmark::State& state) {
   state.counters["max_error"] = maxError(n, glmLoop);
 }
 
-/// Eased timing (smoothstep): exact samples at uneven times.
-void PathTimedSlerp(benchmark::State& state) {
-  const auto n = static_cast<std::size_t>(state.range(0));
+/// n times t = k/(n-1) eased by smoothstep.
+std::vector<double> smoothstepTimes(std::size_t n) {
   std::vector<double> times(n);
   for (std::size_t k = 0; k < n; ++k) {
     const double t = double(k) / double(n - 1);
     times[k] = t * t * (3 - 2 * t);
   }
+  return times;
+}
+
+/// Eased timing (smoothstep): exact samples at uneven times.
+void PathTimedSlerp(benchmark::State& state) {
+  const auto n = static_cast<std::size_t>(state.range(0));
+  const std::vector<double> times = smoothstepTimes(n);
   std::vector<Eigen::Vector4d> out(n);
   std::size_t i = 0;
   for (auto _ : state) {
@@ -210,11 +216,7 @@ void PathTimedSlerp(benchmark::State& state) {
 
 void PathTimedEigenSlerpLoop(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
-  std::vector<double> times(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = double(k) / double(n - 1);
-    times[k] = t * t * (3 - 2 * t);
-  }
+  const std::vector<double> times = smoothstepTimes(n);
   std::vector<Eigen::Quaterniond> out(n);
   std::size_t i = 0;
   for (auto _ : state) {

@@ -107,7 +107,7 @@ TEST(Cli, HalfTurnApartTheLongPathIsTheOtherWay) {
     ASSERT_EQ(longWay.code, 0) << longWay.err;
     EXPECT_GT(numbers(lines(shortWay.out)[2])[2], 0.3) << method;
     EXPECT_LT(numbers(lines(longWay.out)[2])[2], -0.3) << method;
-    EXPECT_EQ(lines(longWay.out)[3], "1,-0,-1,-0,-0" == lines(longWay.out)[3] ? lines(longWay.out)[3] : "1,0,-1,0,0");
+    EXPECT_EQ(lines(longWay.out)[3], "1,0,-1,0,0") << "the end is -q2, printed without negative zeros";
   }
 }
 

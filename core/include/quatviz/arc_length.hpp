@@ -101,6 +101,14 @@ LengthEstimate<S> adaptiveGaussLength(const ParametricCurve<S>& curve, S u1, S u
   return total;
 }
 
+namespace detail {
+/// The k with table[k] <= s < table[k + 1] in an increasing table, for table[0] < s < table.back().
+template <typename S>
+std::size_t bracketOf(const std::vector<S>& table, S s) {
+  return static_cast<std::size_t>(std::upper_bound(table.begin(), table.end(), s) - table.begin()) - 1;
+}
+}  // namespace detail
+
 /// @brief The lecture's forward-differencing table: G(u_k) = sum of chord lengths over a uniform
 /// grid of `intervals` steps; LENGTH and its inverse by interpolation in the table.
 template <typename S>
@@ -130,8 +138,7 @@ class ArcLengthTable {
   S parameterAt(S s) const {
     if (!(s > S(0))) return S(0);
     if (!(s < totalLength())) return S(1);
-    const auto it = std::upper_bound(cumulative_.begin(), cumulative_.end(), s);
-    const std::size_t k = static_cast<std::size_t>(it - cumulative_.begin()) - 1;
+    const std::size_t k = detail::bracketOf(cumulative_, s);
     const S span = cumulative_[k + 1] - cumulative_[k];
     const S frac = span > S(0) ? (s - cumulative_[k]) / span : S(0);
     return (S(k) + frac) / S(cumulative_.size() - 1);
@@ -167,8 +174,7 @@ class ArcLengthParametrization {
   S parameterAt(S s) const {
     if (!(s > S(0))) return S(0);
     if (!(s < totalLength())) return S(1);
-    const auto it = std::upper_bound(grid_.begin(), grid_.end(), s);
-    const std::size_t k = static_cast<std::size_t>(it - grid_.begin()) - 1;
+    const std::size_t k = detail::bracketOf(grid_, s);
     S lo = knots_[k], hi = knots_[k + 1];
     S base = grid_[k];  // G(lo)
     S u = lo + (hi - lo) * (s - grid_[k]) / (grid_[k + 1] - grid_[k]);

@@ -347,6 +347,19 @@ class MatrixPath : public OrientationPath<S> {
   Quaternion<S> hemisphere_;
 };
 
+/// The keys, each after the first moved to the hemisphere `arc` asks for as seen from the one
+/// before it (negated where needed; the same rotations), so paths between them join on S^3.
+template <typename S>
+std::vector<KeyRotation<S>> chainHemispheres(const std::vector<KeyRotation<S>>& keys, Arc arc) {
+  std::vector<KeyRotation<S>> chain;
+  chain.reserve(keys.size());
+  for (const auto& k : keys) {
+    const bool flip = !chain.empty() && endpointFlips(chain.back().quaternion(), k.quaternion(), arc);
+    chain.push_back(flip ? k.antipode() : k);
+  }
+  return chain;
+}
+
 /// The path of `method` between two keys. `arc` applies to the quaternion methods (lerp, nlerp,
 /// slerp, slerp-power); the representation methods do not see the sign of a quaternion.
 template <typename S>

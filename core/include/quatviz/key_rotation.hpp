@@ -60,8 +60,7 @@ class KeyRotation {
   /// The identity has no axis: its axis is zero here, and users pick one (see AxisAnglePath).
   AxisAngle<S> axisAngle() const {
     if (const auto* aa = std::get_if<AxisAngle<S>>(&given_)) return *aa;
-    AxisAngle<S> derived = axisAngleFromQuaternion(quaternion_, Vector3<S>::Zero());
-    return derived;
+    return axisAngleFromQuaternion(quaternion_, Vector3<S>::Zero());
   }
 
   /// The angles as given when convention and order match (a fixed triad also matches the Euler

@@ -279,11 +279,12 @@ class PositionTrack {
     if (mode == Interpolation::Cubic && arcLength && points.size() == 2) mode_ = Interpolation::Linear;
     if (arcLength && points.size() >= 2) {
       arc_ = std::make_unique<ArcLengthParametrization<S>>(curve_);
-      for (std::size_t i = 0; i + 1 <= curve_.segmentCount(); ++i) {
-        const S u = S(i) / S(curve_.segmentCount());
-        boundaries_.push_back(i == 0 ? S(0) : adaptiveGaussLength(curve_, S(0), u, S(1e-12)).length);
+      // G at every key: the lengths of the segments summed (one quadrature per segment).
+      const S n = S(curve_.segmentCount());
+      boundaries_.push_back(S(0));
+      for (std::size_t i = 0; i < curve_.segmentCount(); ++i) {
+        boundaries_.push_back(boundaries_.back() + adaptiveGaussLength(curve_, S(i) / n, S(i + 1) / n, S(1e-12)).length);
       }
-      boundaries_.push_back(arc_->totalLength());
     }
   }
   TrackTiming<S>& timing() { return timing_; }
@@ -341,14 +342,8 @@ class OrientationTrack {
  private:
   void rebuild() {
     paths_.clear();
-    KeyRotation<S> previous = keys_.empty() ? KeyRotation<S>() : keys_[0];
-    for (std::size_t i = 0; i + 1 < keys_.size(); ++i) {
-      // Each key on its predecessor's hemisphere, so consecutive segments join on S^3.
-      const KeyRotation<S> next =
-          endpointFlips(previous.quaternion(), keys_[i + 1].quaternion(), Arc::Shortest) ? keys_[i + 1].antipode() : keys_[i + 1];
-      paths_.push_back(makePath(methods_[i], previous, next, Arc::AsGiven));
-      previous = next;
-    }
+    const std::vector<KeyRotation<S>> chain = chainHemispheres(keys_, Arc::Shortest);
+    for (std::size_t i = 0; i + 1 < chain.size(); ++i) paths_.push_back(makePath(methods_[i], chain[i], chain[i + 1], Arc::AsGiven));
   }
   TrackTiming<S> timing_;
   std::vector<KeyRotation<S>> keys_;

@@ -44,7 +44,9 @@ class SceneReader {
 
   Scene read(const json& root) const {
     if (!root.is_object()) fail("", "expected a JSON object at the top level, got " + typeName(root));
-    onlyKeys(root, "", {"name", "caption", "keys", "methods", "steps", "arc"});
+    onlyKeys(root, "", {"name", "caption", "keys", "methods", "steps", "arc", "views", "projection", "pole", "hopf_axis",
+                        "theme", "camera", "time", "antipodes", "long_way", "gimbal", "curve", "incremental",
+                        "tracks"});
     Scene scene;
     if (root.contains("name")) scene.name = string(root["name"], "name");
     if (root.contains("caption")) scene.caption = string(root["caption"], "caption");
@@ -65,6 +67,7 @@ class SceneReader {
       else if (arc == "longest") scene.arc = Arc::Longest;
       else fail("arc", "expected \"shortest\" or \"longest\", got \"" + arc + "\"");
     }
+    readPresentation(root, scene);
     return scene;
   }
 
@@ -139,10 +142,293 @@ class SceneReader {
     }
   }
 
+  bool boolean(const json& j, const std::string& path) const {
+    if (!j.is_boolean()) fail(path, "expected true or false, got " + typeName(j));
+    return j.get<bool>();
+  }
+
+  int integer(const json& j, const std::string& path, long long lo, long long hi) const {
+    if (!j.is_number_integer()) fail(path, "expected an integer, got " + typeName(j));
+    const auto value = j.get<long long>();
+    if (value < lo || value > hi) {
+      fail(path, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(value));
+    }
+    return static_cast<int>(value);
+  }
+
+  double finite(const json& j, const std::string& path) const {
+    const double v = number(j, path);
+    if (!std::isfinite(v)) fail(path, "must be finite");
+    return v;
+  }
+
+  Vector3<double> vector3(const json& j, const std::string& path) const {
+    if (!j.is_array() || j.size() != 3) fail(path, "expected an array of 3 numbers");
+    return {finite(j[0], path + "[0]"), finite(j[1], path + "[1]"), finite(j[2], path + "[2]")};
+  }
+
+  std::string choice(const json& j, const std::string& path, const std::vector<std::string>& allowed) const {
+    const std::string value = string(j, path);
+    if (std::find(allowed.begin(), allowed.end(), value) != allowed.end()) return value;
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+    fail(path, "expected one of " + list + ", got \"" + value + "\"");
+  }
+
+  Quaternion<double> unitQuaternion(const json& j, const std::string& path) const {
+    try {
+      return parseRotation(string(j, path)).key.quaternion();
+    } catch (const InvalidInput& e) {
+      fail(path, e.what());
+    }
+  }
+
+  Easing<double> easing(const std::string& text, const std::string& path) const {
+    // linear | smoothstep | smootherstep | sine:K1,K2 | parabolic:K1,K2
+    if (text == "linear") return Easing<double>::linear();
+    if (text == "smoothstep") return Easing<double>::smoothstep();
+    if (text == "smootherstep") return Easing<double>::smootherstep();
+    const auto colon = text.find(':');
+    const std::string kind = text.substr(0, colon);
+    if ((kind == "sine" || kind == "parabolic") && colon != std::string::npos) {
+      try {
+        const std::vector<std::string> fields = splitFields(text.substr(colon + 1), ',');
+        if (fields.size() != 2) fail(path, "expected two ease phases, " + kind + ":K1,K2");
+        const double k[2] = {parseNumber(fields[0], "ease phase k1"), parseNumber(fields[1], "ease phase k2")};
+        return kind == "sine" ? Easing<double>::sine(k[0], k[1]) : Easing<double>::parabolic(k[0], k[1]);
+      } catch (const InvalidInput& e) {
+        fail(path, e.what());
+      }
+    }
+    fail(path, "expected linear, smoothstep, smootherstep, sine:K1,K2 or parabolic:K1,K2, got \"" + text + "\"");
+  }
+
+  /// (times, values) of a track: {"keys": [{"time": T, "value": V}, ...], ...}.
+  template <typename Value, typename ReadValue>
+  std::pair<std::vector<double>, std::vector<Value>> trackKeys(const json& track, const std::string& path,
+                                                              ReadValue readValue) const {
+    if (!track.contains("keys")) fail(path + ".keys", "missing");
+    const json& keys = track["keys"];
+    if (!keys.is_array() || keys.empty()) fail(path + ".keys", "expected a non-empty array");
+    if (keys.size() > kMaxKeys) fail(path + ".keys", "at most " + std::to_string(kMaxKeys) + " keys");
+    std::vector<double> times;
+    std::vector<Value> values;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      const std::string kp = path + ".keys[" + std::to_string(i) + "]";
+      if (!keys[i].is_object()) fail(kp, "expected an object with \"time\" and \"value\"");
+      onlyKeys(keys[i], kp, {"time", "value"});
+      if (!keys[i].contains("time")) fail(kp + ".time", "missing");
+      if (!keys[i].contains("value")) fail(kp + ".value", "missing");
+      times.push_back(finite(keys[i]["time"], kp + ".time"));
+      if (i > 0 && !(times[i] > times[i - 1])) fail(kp + ".time", "must be greater than the time of the key before it");
+      values.push_back(readValue(keys[i]["value"], kp + ".value"));
+    }
+    return {times, values};
+  }
+
+  Interpolation interpolation(const json& track, const std::string& path) const {
+    if (!track.contains("interpolation")) return Interpolation::Linear;
+    const std::string mode = choice(track["interpolation"], path + ".interpolation", {"step", "linear", "cubic"});
+    return mode == "step" ? Interpolation::Step : mode == "cubic" ? Interpolation::Cubic : Interpolation::Linear;
+  }
+
+  void readTracks(const json& tracks, Scene& scene) const {
+    if (!tracks.is_object()) fail("tracks", "expected an object, got " + typeName(tracks));
+    onlyKeys(tracks, "tracks", {"colour", "light", "zoom"});
+    auto object = [&](const char* name) -> const json& {
+      const json& t = tracks[name];
+      if (!t.is_object()) fail(std::string("tracks.") + name, "expected an object, got " + typeName(t));
+      return t;
+    };
+    auto scalar = [&](const json& j, const std::string& p) { return finite(j, p); };
+    try {
+      if (tracks.contains("colour")) {
+        const json& t = object("colour");
+        onlyKeys(t, "tracks.colour", {"keys", "space", "interpolation"});
+        auto [times, values] = trackKeys<Vector3<double>>(t, "tracks.colour", [&](const json& j, const std::string& p) {
+          const Vector3<double> c = vector3(j, p);
+          if (c.minCoeff() < 0 || c.maxCoeff() > 1) fail(p, "sRGB components must be in [0, 1]");
+          return c;
+        });
+        const ColourSpace space = t.contains("space") && choice(t["space"], "tracks.colour.space", {"oklab", "linear-rgb"}) == "oklab"
+                                      ? ColourSpace::Oklab
+                                      : ColourSpace::LinearRgb;
+        scene.colourTrack.emplace(times, values, space);
+        scene.colourTrack->timing().setInterpolation(interpolation(t, "tracks.colour"));
+      }
+      if (tracks.contains("light")) {
+        const json& t = object("light");
+        onlyKeys(t, "tracks.light", {"keys", "interpolation"});
+        auto [times, values] = trackKeys<double>(t, "tracks.light", scalar);
+        for (std::size_t i = 0; i < values.size(); ++i) {
+          if (values[i] < 0) fail("tracks.light.keys[" + std::to_string(i) + "].value", "must be >= 0");
+        }
+        scene.lightTrack.emplace(times, values);
+        scene.lightTrack->timing().setInterpolation(interpolation(t, "tracks.light"));
+      }
+      if (tracks.contains("zoom")) {
+        const json& t = object("zoom");
+        onlyKeys(t, "tracks.zoom", {"keys", "interpolation"});
+        auto [times, values] = trackKeys<double>(t, "tracks.zoom", scalar);
+        for (std::size_t i = 0; i < values.size(); ++i) {
+          if (!(values[i] > 0)) fail("tracks.zoom.keys[" + std::to_string(i) + "].value", "must be > 0");
+        }
+        scene.zoomTrack.emplace(times, values);
+        scene.zoomTrack->timing().setInterpolation(interpolation(t, "tracks.zoom"));
+      }
+    } catch (const InvalidInput& e) {
+      fail("tracks", e.what());
+    }
+  }
+
+  void readCurve(const json& c, Scene& scene) const {
+    if (!c.is_object()) fail("curve", "expected an object, got " + typeName(c));
+    onlyKeys(c, "curve", {"points", "shape", "easing", "samples", "table_intervals"});
+    SceneCurve curve;
+    if (!c.contains("points")) fail("curve.points", "missing");
+    const json& points = c["points"];
+    if (!points.is_array() || points.size() < 2 || points.size() > kMaxKeys) {
+      fail("curve.points", "expected an array of at least 2 points [x, y, z]");
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      curve.points.push_back(vector3(points[i], "curve.points[" + std::to_string(i) + "]"));
+    }
+    if (c.contains("shape")) {
+      const std::string shape = choice(c["shape"], "curve.shape", {"linear", "catmull-rom", "centripetal"});
+      curve.shape = shape == "linear" ? CurveShape::Linear : shape == "centripetal" ? CurveShape::Centripetal : CurveShape::CatmullRom;
+    }
+    if (c.contains("easing")) {
+      curve.easingName = string(c["easing"], "curve.easing");
+      curve.easing = easing(curve.easingName, "curve.easing");
+    }
+    if (c.contains("samples")) curve.samples = integer(c["samples"], "curve.samples", 2, 1000);
+    if (c.contains("table_intervals")) curve.tableIntervals = integer(c["table_intervals"], "curve.table_intervals", 1, 100000);
+    try {
+      (void)curve.build();
+    } catch (const InvalidInput& e) {
+      fail("curve.points", e.what());
+    }
+    scene.curve = std::move(curve);
+  }
+
+  void readIncremental(const json& c, Scene& scene) const {
+    if (!c.is_object()) fail("incremental", "expected an object, got " + typeName(c));
+    onlyKeys(c, "incremental", {"axis", "degrees_per_frame", "frames", "precision"});
+    SceneIncremental inc;
+    if (c.contains("axis")) inc.axis = vector3(c["axis"], "incremental.axis");
+    if (inc.axis.norm() == 0) fail("incremental.axis", "must not be zero");
+    if (c.contains("degrees_per_frame")) inc.degreesPerFrame = finite(c["degrees_per_frame"], "incremental.degrees_per_frame");
+    // Plotted per frame: keep it to what a figure can show.
+    if (c.contains("frames")) inc.frames = integer(c["frames"], "incremental.frames", 1, 1'000'000);
+    if (c.contains("precision")) inc.singlePrecision = choice(c["precision"], "incremental.precision", {"float", "double"}) == "float";
+    scene.incremental = inc;
+  }
+
+  void readPresentation(const json& root, Scene& scene) const {
+    if (root.contains("views")) {
+      const json& views = root["views"];
+      if (!views.is_array() || views.empty()) fail("views", "expected a non-empty array of view names");
+      scene.views.clear();
+      for (std::size_t i = 0; i < views.size(); ++i) {
+        const std::string path = "views[" + std::to_string(i) + "]";
+        ViewKind v{};
+        try {
+          v = parseView(string(views[i], path));
+        } catch (const InvalidInput& e) {
+          fail(path, e.what());
+        }
+        if (std::find(scene.views.begin(), scene.views.end(), v) != scene.views.end()) fail(path, "view listed twice");
+        scene.views.push_back(v);
+      }
+    }
+    if (root.contains("projection")) {
+      const std::string p = choice(root["projection"], "projection", {"stereographic", "log-ball", "hemisphere", "hopf"});
+      scene.projection.kind = p == "log-ball"     ? ProjectionKind::LogBall
+                              : p == "hemisphere" ? ProjectionKind::Hemisphere
+                              : p == "hopf"       ? ProjectionKind::Hopf
+                                                  : ProjectionKind::Stereographic;
+    }
+    if (root.contains("pole")) scene.projection.pole = unitQuaternion(root["pole"], "pole").normalized();
+    if (root.contains("hopf_axis")) {
+      const Vector3<double> a = vector3(root["hopf_axis"], "hopf_axis");
+      if (a.norm() == 0) fail("hopf_axis", "must not be zero");
+      scene.projection.referenceAxis = a.normalized();
+    }
+    if (root.contains("theme")) scene.theme = choice(root["theme"], "theme", {"light", "dark"}) == "dark" ? ThemeKind::Dark : ThemeKind::Light;
+    if (root.contains("camera")) {
+      const json& c = root["camera"];
+      if (!c.is_object()) fail("camera", "expected an object, got " + typeName(c));
+      onlyKeys(c, "camera", {"azimuth", "elevation", "zoom"});
+      if (c.contains("azimuth")) scene.camera.azimuth = finite(c["azimuth"], "camera.azimuth");
+      if (c.contains("elevation")) {
+        scene.camera.elevation = finite(c["elevation"], "camera.elevation");
+        if (std::abs(scene.camera.elevation) >= 90) fail("camera.elevation", "must be strictly between -90 and 90");
+      }
+      if (c.contains("zoom")) {
+        scene.camera.zoom = finite(c["zoom"], "camera.zoom");
+        if (!(scene.camera.zoom > 0)) fail("camera.zoom", "must be > 0");
+      }
+    }
+    if (root.contains("time")) scene.time = finite(root["time"], "time");
+    if (root.contains("antipodes")) scene.showAntipodes = boolean(root["antipodes"], "antipodes");
+    if (root.contains("long_way")) scene.showLongWay = boolean(root["long_way"], "long_way");
+    if (root.contains("gimbal")) {
+      Method m;
+      try {
+        m = Method::parse(string(root["gimbal"], "gimbal"));
+      } catch (const InvalidInput& e) {
+        fail("gimbal", e.what());
+      }
+      if (m.kind != MethodKind::Euler && m.kind != MethodKind::Fixed) fail("gimbal", "expected euler:ORDER or fixed:ORDER");
+      scene.gimbal = m;
+    }
+    if (root.contains("curve")) readCurve(root["curve"], scene);
+    if (root.contains("incremental")) readIncremental(root["incremental"], scene);
+    if (root.contains("tracks")) readTracks(root["tracks"], scene);
+  }
+
   std::string source_;
 };
 
 }  // namespace
+
+namespace {
+constexpr std::pair<ViewKind, const char*> kViewNames[] = {
+    {ViewKind::S3, "s3"}, {ViewKind::Body, "body"}, {ViewKind::Gimbal, "gimbal"}, {ViewKind::Plots, "plots"}, {ViewKind::Curve, "curve"}};
+}  // namespace
+
+std::string viewName(ViewKind view) {
+  for (const auto& [v, name] : kViewNames) {
+    if (v == view) return name;
+  }
+  return "?";
+}
+
+ViewKind parseView(const std::string& name) {
+  for (const auto& [v, n] : kViewNames) {
+    if (name == n) return v;
+  }
+  throw InvalidInput("unknown view '" + name + "' (expected s3, body, gimbal, plots or curve)");
+}
+
+const std::vector<ViewKind>& allViews() {
+  static const std::vector<ViewKind> views = {ViewKind::S3, ViewKind::Body, ViewKind::Gimbal, ViewKind::Plots, ViewKind::Curve};
+  return views;
+}
+
+PositionCurve<double> SceneCurve::build() const {
+  switch (shape) {
+    case CurveShape::Linear: return PositionCurve<double>::linear(points);
+    case CurveShape::Centripetal: return PositionCurve<double>::catmullRom(points, 0.5);
+    case CurveShape::CatmullRom: break;
+  }
+  return PositionCurve<double>::catmullRom(points);
+}
+
+double sceneTime(const Scene& scene) {
+  if (scene.time) return *scene.time;
+  return scene.keys.empty() ? 0.0 : 0.5 * (scene.keys.front().time + scene.keys.back().time);
+}
 
 Scene parseScene(const std::string& text, const std::string& source) {
   json root;
@@ -198,16 +484,33 @@ OrientationCurve<double> sceneCurve(const Scene& scene, const Method& method) {
 }
 
 std::vector<SceneSample> sampleScene(const Scene& scene, const Method& method) {
-  const auto& keys = scene.keys;
-  if (keys.size() < 2) throw InvalidInput("a scene needs at least two keys");
+  if (scene.keys.size() < 2) throw InvalidInput("a scene needs at least two keys");
   if (scene.steps < 1 || scene.steps > kMaxSteps) throw InvalidInput("steps out of range");
+  std::vector<double> times;
+  times.reserve(static_cast<std::size_t>(scene.steps) + 1);
   if (method.isCurve()) {
     const OrientationCurve<double> curve = sceneCurve(scene, method);
-    std::vector<SceneSample> samples;
-    samples.reserve(static_cast<std::size_t>(scene.steps) + 1);
+    for (int i = 0; i <= scene.steps; ++i) times.push_back(curve.timeOfSample(i, scene.steps));
+  } else {
+    const double t0 = scene.keys.front().time, t1 = scene.keys.back().time;
     for (int i = 0; i <= scene.steps; ++i) {
+      times.push_back(i == scene.steps ? t1 : t0 + (t1 - t0) * (double(i) / double(scene.steps)));
+    }
+  }
+  return sampleSceneAt(scene, method, times);
+}
+
+std::vector<SceneSample> sampleSceneAt(const Scene& scene, const Method& method, const std::vector<double>& times) {
+  const auto& keys = scene.keys;
+  if (keys.size() < 2) throw InvalidInput("a scene needs at least two keys");
+  const double t0 = keys.front().time, t1 = keys.back().time;
+  std::vector<SceneSample> samples;
+  samples.reserve(times.size());
+  if (method.isCurve()) {
+    const OrientationCurve<double> curve = sceneCurve(scene, method);
+    for (const double time : times) {
       SceneSample s;
-      s.t = curve.timeOfSample(i, scene.steps);
+      s.t = std::clamp(time, t0, t1);
       s.q = curve.value(s.t);
       samples.push_back(s);
     }
@@ -220,30 +523,29 @@ std::vector<SceneSample> sampleScene(const Scene& scene, const Method& method) {
   const bool usesSign = method.usesQuaternionSign();
   const std::vector<KeyRotation<double>> chain = usesSign ? chainHemispheres(given, scene.arc) : given;
   std::vector<std::unique_ptr<OrientationPath<double>>> segments;
-  std::vector<const MatrixPath<double>*> matrices;
   for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
     // The chain already sits on the hemispheres the arc asks for.
     segments.push_back(makePath(method, chain[i], chain[i + 1], usesSign ? Arc::AsGiven : scene.arc));
-    matrices.push_back(dynamic_cast<const MatrixPath<double>*>(segments.back().get()));
   }
-
-  const double t0 = keys.front().time, t1 = keys.back().time;
-  std::vector<SceneSample> samples;
-  samples.reserve(static_cast<std::size_t>(scene.steps) + 1);
-  std::size_t segment = 0;
-  for (int i = 0; i <= scene.steps; ++i) {
-    const double t = i == scene.steps ? t1 : t0 + (t1 - t0) * (double(i) / double(scene.steps));
-    while (segment + 1 < segments.size() && t >= keys[segment + 1].time) ++segment;
+  for (const double time : times) {
+    if (!std::isfinite(time)) throw InvalidInput("sample times must be finite");
+    const double t = std::clamp(time, t0, t1);
+    // The segment whose key interval holds t (the last one for t = t1).
+    const auto after = std::upper_bound(keys.begin(), keys.end(), t, [](double v, const SceneKey& k) { return v < k.time; });
+    const std::size_t segment = std::min(static_cast<std::size_t>(std::max<std::ptrdiff_t>(after - keys.begin() - 1, 0)),
+                                         segments.size() - 1);
     const double start = keys[segment].time, end = keys[segment + 1].time;
     const double u = t >= end ? 1.0 : (t - start) / (end - start);
     SceneSample s;
     s.t = t;
     s.q = segments[segment]->value(u);
-    if (const MatrixPath<double>* matrix = matrices[segment]) {
+    if (const auto* matrix = dynamic_cast<const MatrixPath<double>*>(segments[segment].get())) {
       const Matrix3<double> m = matrix->matrix(u);
+      s.matrix = m;
       s.orthogonalityError = orthogonalityError(m);
       s.determinant = m.determinant();
     }
+    if (const auto* euler = dynamic_cast<const EulerAnglePath<double>*>(segments[segment].get())) s.euler = euler->angles(u);
     samples.push_back(s);
   }
   return samples;

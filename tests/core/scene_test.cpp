@@ -112,5 +112,95 @@ TEST(Scene, MatrixSamplesCarryTheirOrthogonalityError) {
   EXPECT_NEAR(*samples[1].orthogonalityError, std::sqrt(2.0), 1e-15);
 }
 
+
+TEST(Scene, ReadsThePresentationFields) {
+  const Scene scene = parseScene(R"({"keys": [{"rotation": "axis-angle:0,0,1,0", "time": 0}, {"rotation": "axis-angle:0,0,1,90", "time": 2}],
+    "views": ["body", "s3"], "projection": "log-ball", "pole": "quat:0,1,0,0", "theme": "dark",
+    "camera": {"azimuth": 30, "elevation": -10, "zoom": 1.5}, "time": 0.5, "antipodes": true, "long_way": true,
+    "gimbal": "fixed:XYZ",
+    "curve": {"points": [[0,0,0],[1,1,0],[2,0,0]], "shape": "centripetal", "easing": "parabolic:0.2,0.6", "samples": 9},
+    "incremental": {"axis": [0,0,1], "degrees_per_frame": 0.5, "frames": 1000, "precision": "double"},
+    "tracks": {"colour": {"keys": [{"time": 0, "value": [1,0,0]}, {"time": 2, "value": [0,0,1]}], "space": "oklab"},
+               "light": {"keys": [{"time": 0, "value": 0.2}, {"time": 2, "value": 1}]},
+               "zoom": {"keys": [{"time": 0, "value": 1}, {"time": 2, "value": 4}]}}})",
+                                 "s.json");
+  EXPECT_EQ(scene.views, (std::vector<ViewKind>{ViewKind::Body, ViewKind::S3}));
+  EXPECT_EQ(scene.projection.kind, ProjectionKind::LogBall);
+  EXPECT_EQ(scene.projection.pole.x(), 1.0);
+  EXPECT_EQ(scene.theme, ThemeKind::Dark);
+  EXPECT_EQ(scene.camera.azimuth, 30);
+  EXPECT_EQ(sceneTime(scene), 0.5);
+  EXPECT_TRUE(scene.showAntipodes && scene.showLongWay);
+  ASSERT_TRUE(scene.gimbal);
+  EXPECT_EQ(scene.gimbal->name(), "fixed:XYZ");
+  ASSERT_TRUE(scene.curve);
+  EXPECT_EQ(scene.curve->shape, CurveShape::Centripetal);
+  EXPECT_EQ(scene.curve->samples, 9);
+  EXPECT_NEAR(scene.curve->easing.position(0.5), Easing<double>::parabolic(0.2, 0.6).position(0.5), 0);
+  ASSERT_TRUE(scene.incremental);
+  EXPECT_FALSE(scene.incremental->singlePrecision);
+  ASSERT_TRUE(scene.zoomTrack && scene.lightTrack && scene.colourTrack);
+  EXPECT_NEAR(scene.zoomTrack->value(1), 2, 1e-15);  // zoom is keyed in log space
+  EXPECT_NEAR(scene.lightTrack->value(1), 0.6, 1e-15);
+}
+
+TEST(Scene, DefaultTimeIsHalfwayThroughTheKeys) {
+  const Scene scene = parseScene(R"({"keys": [{"rotation": "quat:1,0,0,0", "time": 1}, {"rotation": "quat:0,1,0,0", "time": 3}]})", "s");
+  EXPECT_EQ(sceneTime(scene), 2);
+}
+
+TEST(Scene, RefusesBadPresentationFieldsNamingThem) {
+  const std::string keys = R"("keys": [{"rotation": "quat:1,0,0,0"}, {"rotation": "quat:0,1,0,0"}])";
+  auto with = [&](const std::string& field) { return errorOf("{" + keys + ", " + field + "}"); };
+  EXPECT_THAT(with(R"("views": ["s3", "globe"])"), HasSubstr("views[1]: unknown view 'globe'"));
+  EXPECT_THAT(with(R"("views": ["s3", "s3"])"), HasSubstr("views[1]: view listed twice"));
+  EXPECT_THAT(with(R"("projection": "mercator")"), HasSubstr("projection: expected one of"));
+  EXPECT_THAT(with(R"("pole": "quat:0,0,0,0")"), HasSubstr("pole:"));
+  EXPECT_THAT(with(R"("theme": "sepia")"), HasSubstr("theme:"));
+  EXPECT_THAT(with(R"("camera": {"zoom": 0})"), HasSubstr("camera.zoom: must be > 0"));
+  EXPECT_THAT(with(R"("camera": {"elevation": 90})"), HasSubstr("camera.elevation"));
+  EXPECT_THAT(with(R"("camera": {"tilt": 1})"), HasSubstr("camera.tilt: unknown key"));
+  EXPECT_THAT(with(R"("gimbal": "slerp")"), HasSubstr("gimbal: expected euler:ORDER or fixed:ORDER"));
+  EXPECT_THAT(with(R"("curve": {"points": [[0,0,0]]})"), HasSubstr("curve.points"));
+  EXPECT_THAT(with(R"("curve": {"points": [[0,0,0],[1,0,"x"]]})"), HasSubstr("curve.points[1][2]: expected a number"));
+  EXPECT_THAT(with(R"("curve": {"points": [[0,0,0],[1,0,0]], "easing": "sine:0.8,0.2"})"), HasSubstr("curve.easing"));
+  EXPECT_THAT(with(R"("curve": {"points": [[0,0,0],[1,0,0]], "easing": "bounce"})"), HasSubstr("curve.easing: expected linear"));
+  EXPECT_THAT(with(R"("incremental": {"axis": [0,0,0]})"), HasSubstr("incremental.axis: must not be zero"));
+  EXPECT_THAT(with(R"("tracks": {"zoom": {"keys": [{"time": 0, "value": -1}]}})"), HasSubstr("tracks.zoom.keys[0].value: must be > 0"));
+  EXPECT_THAT(with(R"("tracks": {"colour": {"keys": [{"time": 0, "value": [2,0,0]}]}})"), HasSubstr("tracks.colour.keys[0].value"));
+  EXPECT_THAT(with(R"("tracks": {"light": {"keys": [{"time": 1, "value": 1}, {"time": 0, "value": 1}]}})"),
+              HasSubstr("tracks.light.keys[1].time"));
+  EXPECT_THAT(with(R"("tracks": {"fog": {}})"), HasSubstr("tracks.fog: unknown key"));
+}
+
+TEST(Scene, SamplingAtGivenTimesMatchesTheUniformGrid) {
+  const Scene scene = parseScene(R"({"keys": [
+      {"rotation": "axis-angle:0,0,1,0", "time": 0}, {"rotation": "axis-angle:0,1,0,90", "time": 1},
+      {"rotation": "axis-angle:1,0,0,90", "time": 3}], "steps": 12})",
+                                 "s");
+  for (const char* name : {"slerp", "matrix", "euler:ZYX", "squad"}) {
+    const Method method = Method::parse(name);
+    const auto grid = sampleScene(scene, method);
+    std::vector<double> times;
+    for (const auto& s : grid) times.push_back(s.t);
+    const auto at = sampleSceneAt(scene, method, times);
+    ASSERT_EQ(at.size(), grid.size());
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      EXPECT_EQ(at[i].q.coeffs(), grid[i].q.coeffs()) << name << " sample " << i;
+    }
+  }
+  // Outside the key range the first and last keys hold.
+  const auto outside = sampleSceneAt(scene, Method::parse("slerp"), {-5.0, 9.0});
+  EXPECT_NEAR(rotationDistance(outside[0].q, scene.keys.front().rotation.quaternion()).radians(), 0, 1e-7);
+  EXPECT_NEAR(rotationDistance(outside[1].q, scene.keys.back().rotation.quaternion()).radians(), 0, 1e-7);
+  // Matrix samples carry the raw matrix, Euler samples their triad.
+  const auto matrix = sampleSceneAt(scene, Method::parse("matrix"), {0.5});
+  ASSERT_TRUE(matrix[0].matrix);
+  EXPECT_NEAR(matrix[0].matrix->determinant(), *matrix[0].determinant, 1e-15);
+  const auto euler = sampleSceneAt(scene, Method::parse("euler:ZYX"), {0.5});
+  ASSERT_TRUE(euler[0].euler);
+  EXPECT_NEAR((matrixFromEuler(*euler[0].euler) - matrixFromQuaternion(euler[0].q)).norm(), 0, 1e-14);
+}
+
 }  // namespace
 }  // namespace quatviz

@@ -3,6 +3,7 @@
 /// @brief Distance-time curves s(t) on [0, 1] with s(0) = 0, s(1) = 1, monotone, and their
 /// velocity v(t) = ds/dt for plotting: how fast a path is travelled.
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>

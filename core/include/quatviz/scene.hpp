@@ -8,9 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "quatviz/easing.hpp"
 #include "quatviz/interpolation.hpp"
 #include "quatviz/orientation_curve.hpp"
+#include "quatviz/position_curve.hpp"
+#include "quatviz/projection.hpp"
 #include "quatviz/rotation_text.hpp"
+#include "quatviz/track.hpp"
 
 namespace quatviz {
 
@@ -26,6 +30,45 @@ struct SceneKey {
   double time = 0;
 };
 
+/// The figures a scene can be drawn as.
+enum class ViewKind { S3, Body, Gimbal, Plots, Curve };
+/// "s3", "body", "gimbal", "plots", "curve".
+std::string viewName(ViewKind view);
+/// Parses a view name; throws InvalidInput listing the names.
+ViewKind parseView(const std::string& name);
+/// Every view, in menu order.
+const std::vector<ViewKind>& allViews();
+
+enum class ThemeKind { Light, Dark };
+
+/// Where the camera looks from, around the view's centre (degrees), and how close (> 0).
+struct SceneCamera {
+  double azimuth = 0, elevation = 0, zoom = 1;
+};
+
+enum class CurveShape { Linear, CatmullRom, Centripetal };
+
+/// A position curve for the curve view: its key points, how it is eased along its length, and
+/// how many samples each row of the figure shows.
+struct SceneCurve {
+  std::vector<Vector3<double>> points;
+  CurveShape shape = CurveShape::CatmullRom;
+  Easing<double> easing = Easing<double>::sine(0.3, 0.7);
+  std::string easingName = "sine:0.3,0.7";
+  int samples = 16;
+  /// Intervals of the forward-differencing arc-length table (the lecture's table method).
+  int tableIntervals = 16;
+  PositionCurve<double> build() const;
+};
+
+/// An incremental-rotation experiment (plotted as drift against frame count).
+struct SceneIncremental {
+  Vector3<double> axis = Vector3<double>::UnitZ();
+  double degreesPerFrame = 1;
+  int frames = 100000;
+  bool singlePrecision = true;
+};
+
 struct Scene {
   std::string name;
   std::string caption;
@@ -34,6 +77,23 @@ struct Scene {
   std::vector<Method> methods;
   int steps = 64;
   Arc arc = Arc::Shortest;
+  /// The views the scene is meant for, the first being its main figure.
+  std::vector<ViewKind> views = {ViewKind::S3, ViewKind::Body, ViewKind::Plots};
+  Projection projection;
+  ThemeKind theme = ThemeKind::Light;
+  SceneCamera camera;
+  /// The current time of the figures (default: halfway between the first and last key).
+  std::optional<double> time;
+  /// S^3 view extras: the antipodal copy -q of every path, and slerp the long way round.
+  bool showAntipodes = false, showLongWay = false;
+  /// The order the gimbal view turns its rings in (an euler: or fixed: method).
+  std::optional<Method> gimbal;
+  std::optional<SceneCurve> curve;
+  std::optional<SceneIncremental> incremental;
+  /// Keyframed body colour, light intensity and camera zoom, over the keys' time.
+  std::optional<ColourTrack<double>> colourTrack;
+  std::optional<IntensityTrack<double>> lightTrack;
+  std::optional<ZoomTrack<double>> zoomTrack;
   /// Warnings met while reading (normalized quaternions), one line each.
   std::vector<std::string> warnings;
 };
@@ -48,10 +108,20 @@ Scene loadScene(const std::filesystem::path& path);
 /// One sample of a scene path.
 struct SceneSample {
   double t = 0;
+  /// Not unit for raw lerp.
   Quaternion<double> q;
-  /// For matrix interpolation: ||M^T M - I|| and det M of the raw interpolated matrix.
+  /// For matrix interpolation: the raw interpolated matrix M, ||M^T M - I|| and det M.
+  std::optional<Matrix3<double>> matrix;
   std::optional<double> orthogonalityError, determinant;
+  /// For Euler and fixed interpolation: the interpolated triad.
+  std::optional<EulerAngles<double>> euler;
 };
+
+/// The scene's current time: its "time", else halfway between the first and last key.
+double sceneTime(const Scene& scene);
+
+/// Samples `method` at the given times (each clamped to the key range).
+std::vector<SceneSample> sampleSceneAt(const Scene& scene, const Method& method, const std::vector<double>& times);
 
 /// The curve `method` (piecewise-slerp, squad, bezier or bspline) through the scene's keys; the
 /// scene's arc picks the hemisphere of each key relative to the one before.

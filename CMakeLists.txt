@@ -12,7 +12,7 @@ endif()
 
 option(QUATVIZ_BUILD_TESTS "Build the test suite" ON)
 option(QUATVIZ_BUILD_BENCHMARKS "Build the benchmark programs" ON)
-option(QUATVIZ_BUILD_VIZ "Build the VTK views (needs VTK 9.1)" OFF)
+option(QUATVIZ_BUILD_VIZ "Build the VTK views and quatviz render (needs VTK 9.1, cairo, X11)" ON)
 option(QUATVIZ_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(QUATVIZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(QUATVIZ_BUILD_APP "Build the quatviz executable" ON)
@@ -28,11 +28,18 @@ if(QUATVIZ_BUILD_VIZ)
   # Debian's VTK 9.1 config refers to MPI::MPI_C, which exists only if MPI's C component was
   # found first; always name the VTK components.
   find_package(MPI COMPONENTS C)
-  find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore RenderingCore RenderingOpenGL2 InteractionStyle
-               RenderingFreeType IOImage)
+  find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore RenderingOpenGL2
+               InteractionStyle RenderingFreeType RenderingAnnotation FiltersSources IOImage ChartsCore
+               RenderingContext2D RenderingContextOpenGL2 IOExportGL2PS RenderingGL2PSOpenGL2)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo cairo-svg cairo-pdf)
+  find_package(X11 REQUIRED)
 endif()
 
 add_subdirectory(core)
+if(QUATVIZ_BUILD_VIZ)
+  add_subdirectory(viz)
+endif()
 if(QUATVIZ_BUILD_APP)
   add_subdirectory(gui)
 endif()

@@ -1,6 +1,7 @@
 #include "cli.hpp"
 
 #include <cstdio>
+#include <filesystem>
 #include <functional>
 #include <iomanip>
 #include <map>
@@ -19,10 +20,15 @@
 #include "quatviz/sample_csv.hpp"
 #include "quatviz/scene.hpp"
 #include "quatviz/version.hpp"
+#ifdef QUATVIZ_HAVE_VIZ
+#include "quatviz/viz/render.hpp"
+#endif
 
 namespace quatviz::cli {
 
 namespace {
+
+const std::string kOutputOption = "--output";
 
 /// Options of one subcommand: `--name value`, `--name=value` or a bare `--flag`.
 class Options {
@@ -30,7 +36,7 @@ class Options {
   Options(const std::vector<std::string>& args, std::size_t first, const std::vector<std::string>& valued,
           const std::vector<std::string>& flags) {
     for (std::size_t i = first; i < args.size(); ++i) {
-      const std::string& a = args[i];
+      const std::string& a = args[i] == "-o" ? kOutputOption : args[i];
       if (!a.starts_with("--")) {
         positional_.push_back(a);
         continue;
@@ -481,6 +487,97 @@ int reparam(const Options& o, std::istream&, std::ostream& out, std::ostream&) {
   return kExitOk;
 }
 
+#ifdef QUATVIZ_HAVE_VIZ
+// --- render --------------------------------------------------------------------------------
+
+std::pair<int, int> parseSize(const std::string& text) {
+  const auto x = text.find('x');
+  if (x == std::string::npos) throw InvalidInput("--size '" + text + "' (expected WIDTHxHEIGHT, e.g. 1200x900)");
+  const long long w = parseInteger(text.substr(0, x), "--size width"), h = parseInteger(text.substr(x + 1), "--size height");
+  if (w < 64 || h < 64 || w > viz::kMaxImageSide || h > viz::kMaxImageSide) {
+    throw InvalidInput("--size '" + text + "': each side must be in [64, " + std::to_string(viz::kMaxImageSide) + "]");
+  }
+  return {int(w), int(h)};
+}
+
+/// The views a scene can be drawn as (the curve view needs a curve).
+std::vector<ViewKind> drawableViews(const Scene& scene) {
+  std::vector<ViewKind> views;
+  for (ViewKind v : allViews()) {
+    if (v != ViewKind::Curve || scene.curve) views.push_back(v);
+  }
+  return views;
+}
+
+int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err) {
+  // Everything is read and checked before the first figure is drawn: bad input writes nothing.
+  struct Job {
+    Scene scene;
+    std::string stem;
+    std::vector<ViewKind> views;
+  };
+  std::vector<Job> jobs;
+  std::vector<std::string> sources = o.positional();
+  if (sources.empty()) sources.push_back("default");
+  const std::string viewOption = o.get("view").value_or("");
+  for (const auto& source : sources) {
+    Job job;
+    job.scene = source == "default" ? parseScene(std::string(kDefaultSceneJson), "default scene") : loadScene(source);
+    job.stem = source == "default" ? "default" : std::filesystem::path(source).stem().string();
+    printWarnings(job.scene.warnings, err);
+    if (viewOption == "all") {
+      job.views = drawableViews(job.scene);
+    } else if (!viewOption.empty()) {
+      job.views = {parseView(viewOption)};
+      if (job.views[0] == ViewKind::Curve && !job.scene.curve) {
+        throw InvalidInput(source + ": the curve view needs a \"curve\" in the scene");
+      }
+    } else {
+      job.views = {job.scene.views.front()};
+    }
+    jobs.push_back(std::move(job));
+  }
+  viz::RenderRequest request;
+  if (const auto size = o.get("size")) std::tie(request.width, request.height) = parseSize(*size);
+  if (const auto scale = o.get("scale")) request.scale = parseNumber(*scale, "--scale");
+  if (const auto theme = o.get("theme")) {
+    if (*theme != "light" && *theme != "dark") throw InvalidInput("--theme '" + *theme + "' (expected light or dark)");
+    request.theme = *theme == "dark" ? ThemeKind::Dark : ThemeKind::Light;
+  }
+  if (const auto t = o.get("t")) request.time = parseNumber(*t, "--t");
+  viz::validate(request);
+
+  const std::filesystem::path output = o.require("output");
+  std::size_t figures = 0;
+  for (const auto& j : jobs) figures += j.views.size();
+  const bool toDirectory = figures > 1 || output.string().ends_with('/') || std::filesystem::is_directory(output);
+  std::string extension;
+  if (toDirectory) {
+    const std::string format = o.get("format").value_or("png");
+    if (format != "png" && format != "svg" && format != "pdf") throw InvalidInput("--format '" + format + "' (expected png, svg or pdf)");
+    extension = "." + format;
+  } else {
+    if (o.has("format")) throw InvalidInput("--format goes with an output directory; a file's extension names its format");
+    (void)viz::formatOf(output);
+  }
+  viz::requireDisplay();
+  if (toDirectory) {
+    std::error_code ec;
+    std::filesystem::create_directories(output, ec);
+    if (ec || !std::filesystem::is_directory(output)) throw InvalidInput(output.string() + ": cannot create the output directory");
+  }
+  for (const auto& j : jobs) {
+    for (ViewKind view : j.views) {
+      request.view = view;
+      const std::filesystem::path file = toDirectory ? output / (j.stem + "-" + viewName(view) + extension) : output;
+      viz::renderFigure(j.scene, request, file);
+      out << file.string() << '\n';
+    }
+  }
+  return kExitOk;
+}
+#endif
+
 struct Command {
   const char* name;
   std::vector<std::string> valued, flags;
@@ -496,6 +593,9 @@ const std::vector<Command>& commands() {
       {"arclength", {"bezier", "method", "tolerance", "samples"}, {}, arclength},
       {"reparam", {"bezier", "steps", "ease", "k1", "k2", "output"}, {}, reparam},
       {"incremental", {"axis", "delta", "frames"}, {}, incremental},
+#ifdef QUATVIZ_HAVE_VIZ
+      {"render", {"output", "view", "size", "scale", "theme", "t", "format"}, {}, render},
+#endif
   };
   return list;
 }
@@ -534,6 +634,14 @@ usage:
       max/min ratio, coefficient of variation, norm error, orthogonality error.
   quatviz incremental [--axis x,y,z] [--delta DEG] [--frames N]
       Drift of the three incremental-rotation strategies after N frames, in float and double.
+  quatviz render [SCENE...] -o OUT.png|OUT.svg|OUT.pdf [--view s3|body|gimbal|plots|curve|all]
+                 [--size WxH] [--scale K] [--theme light|dark] [--t T]
+      Draw a scene's figure offscreen (no window) and print the path written. Default: the
+      embedded default scene, its first view, 1200x900, the scene's theme and time. PNG is
+      WxH times K pixels; SVG and PDF are vectors of WxH points. With several scenes or
+      --view all, OUT is a directory (made if missing) and --format png|svg|pdf picks the
+      format: one file SCENE-VIEW.EXT per figure. Needs an X display: under xvfb-run -a
+      when there is none.
 
 methods (M): lerp nlerp slerp slerp-power axis-angle euler:ORDER fixed:ORDER matrix
              piecewise-slerp squad bezier bspline (curves through all keys)

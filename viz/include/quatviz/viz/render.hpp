@@ -1,0 +1,49 @@
+#pragma once
+/// @file render.hpp
+/// @brief Offscreen figures: a scene and a view to a PNG (any size, anti-aliased), or to a true
+/// vector SVG or PDF. Files are written atomically.
+
+#include <filesystem>
+#include <optional>
+
+#include "quatviz/scene.hpp"
+
+class vtkRenderWindow;
+
+namespace quatviz::viz {
+
+enum class FigureFormat { Png, Svg, Pdf };
+
+/// The format of an output path, from its extension (.png, .svg, .pdf); throws InvalidInput.
+FigureFormat formatOf(const std::filesystem::path& path);
+
+struct RenderRequest {
+  ViewKind view = ViewKind::S3;
+  int width = 1200, height = 900;
+  /// Pixels per point: the image is width*scale x height*scale, lines and text scaled alike.
+  double scale = 1;
+  std::optional<ThemeKind> theme;
+  std::optional<double> time;
+};
+
+/// Largest image side in pixels (after scaling).
+inline constexpr int kMaxImageSide = 16384;
+
+/// Checks the request (size, scale, time); throws InvalidInput naming the bad part.
+void validate(const RenderRequest& request);
+
+/// Throws InvalidInput with what to do when there is no X display to render with.
+void requireDisplay();
+
+/// Renders `scene` as `request` says and writes `output` (format from its extension).
+void renderFigure(const Scene& scene, const RenderRequest& request, const std::filesystem::path& output);
+
+/// The RGB pixels of the view, as renderFigure would write them to a PNG: width*scale x
+/// height*scale, rows from the top, 3 bytes a pixel.
+struct Image {
+  int width = 0, height = 0;
+  std::vector<unsigned char> rgb;
+};
+Image renderImage(const Scene& scene, const RenderRequest& request);
+
+}  // namespace quatviz::viz

@@ -1,0 +1,50 @@
+#pragma once
+/// @file views.hpp
+/// @brief The scene builders: a scene and the current time in, a Figure out. The S^3 view, the
+/// body view, the gimbal view and the curve view are Figures; the plots are VTK charts (plots.hpp).
+
+#include "quatviz/scene.hpp"
+#include "quatviz/viz/figure.hpp"
+
+namespace quatviz::viz {
+
+struct ViewOptions {
+  /// Current time (clamped to the key range by the builders).
+  double time = 0;
+  Theme theme = Theme::light();
+  /// Width / height of the image, for framing.
+  double aspect = 4.0 / 3.0;
+  /// Ghost copies per method in the body view's strip.
+  int ghosts = 7;
+
+  /// The scene's own time and theme.
+  static ViewOptions of(const Scene& scene, double aspect);
+};
+
+/// Every selected method's path on S^3, projected to 3D, with its samples coloured by step angle,
+/// the keys, the reference surface, the axes and, when the scene asks, the antipodal copies and
+/// the long-way slerp.
+Figure buildS3Figure(const Scene& scene, const ViewOptions& options);
+
+/// A row per method: the body at the current time, a strip of ghost copies at evenly spaced
+/// times, and the tips of its body axes traced on a unit sphere.
+Figure buildBodyFigure(const Scene& scene, const ViewOptions& options);
+
+/// Three nested gimbal rings turned by the Euler or fixed angles at the current time.
+Figure buildGimbalFigure(const Scene& scene, const ViewOptions& options);
+
+/// The scene's position curve sampled uniformly in u, uniformly in arc length (table and
+/// quadrature) and with the scene's easing, one row each.
+Figure buildCurveFigure(const Scene& scene, const ViewOptions& options);
+
+/// The builder for `view` (not Plots). Throws InvalidInput when the scene lacks what the view needs.
+Figure buildFigure(const Scene& scene, ViewKind view, const ViewOptions& options);
+
+/// The Euler or fixed order the gimbal view uses: the scene's "gimbal", else its first euler: or
+/// fixed: method, else euler:ZYX.
+Method gimbalMethod(const Scene& scene);
+
+/// The time at the start and end of the scene's keys.
+std::pair<double, double> timeRange(const Scene& scene);
+
+}  // namespace quatviz::viz

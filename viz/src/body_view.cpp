@@ -1,0 +1,124 @@
+// The body view: an aircraft-like body per method, now and as a strip of ghosts, with the tips
+// of its body axes traced on a unit sphere.
+#include <algorithm>
+#include <cmath>
+
+#include "quatviz/conversions.hpp"
+#include "view_support.hpp"
+
+namespace quatviz::viz {
+
+namespace detail {
+
+void addAircraft(Figure& f, const Matrix3<double>& m, const Point& at, const Rgb& hull, const Rgb& accent, double opacity,
+                 double size) {
+  // Fuselage and wings in the hull colour; the nose, the fin (on top only) and the left wing tip
+  // in the accent colour, so no two orientations look alike.
+  Mesh body{{}, {}, hull, opacity};
+  Mesh marks{{}, {}, accent, opacity};
+  const Matrix3<double> s = m * size;
+  addBox(body, s, at, {-0.05, 0, 0}, {0.85, 0.13, 0.13});
+  addBox(body, s, at, {0.1, 0, 0}, {0.24, 0.95, 0.03});
+  addBox(body, s, at, {-0.8, 0, 0}, {0.12, 0.38, 0.025});
+  addBox(marks, s, at, {0.95, 0, 0}, {0.15, 0.08, 0.08});
+  addBox(marks, s, at, {-0.8, 0, 0.28}, {0.13, 0.025, 0.26});
+  addBox(marks, s, at, {0.1, 0.85, 0.01}, {0.2, 0.12, 0.035});
+  f.meshes.push_back(std::move(body));
+  f.meshes.push_back(std::move(marks));
+}
+
+void addTriad(Figure& f, const Matrix3<double>& m, const Point& at, double length, double width, double opacity) {
+  for (int a = 0; a < 3; ++a) {
+    f.lines.push_back({{at, at + m.col(a) * length}, axisColour(a), width, opacity});
+  }
+}
+
+Matrix3<double> bodyTransform(const SceneSample& s) {
+  if (s.matrix) return *s.matrix;
+  // q v q* for a quaternion of any norm: the rotation scaled by |q|^2 (raw lerp shrinks the body).
+  const double n2 = s.q.coeffs().squaredNorm();
+  return matrixFromQuaternion(s.q.normalized()) * n2;
+}
+
+}  // namespace detail
+
+Figure buildBodyFigure(const Scene& scene, const ViewOptions& options) {
+  Figure f;
+  f.theme = options.theme;
+  detail::addSceneText(f, scene, "the body");
+  const auto [t0, t1] = timeRange(scene);
+  const double now = std::clamp(options.time, t0, t1);
+  const int ghosts = std::max(2, options.ghosts);
+
+  // Rows and columns are laid out in the screen plane of an oblique camera, so every body is
+  // seen from the same direction.
+  const double az = (scene.camera.azimuth + 30) * M_PI / 180, el = (scene.camera.elevation + 20) * M_PI / 180;
+  const Point direction(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+  const Point right = Point::UnitZ().cross(direction).normalized();
+  const Point up = direction.cross(right).normalized();
+  const double spacing = 2.7, rowSpacing = 2.5;
+  auto cell = [&](int row, int column) { return right * (column * spacing) - up * (row * rowSpacing); };
+
+  std::vector<double> ghostTimes;
+  for (int k = 0; k < ghosts; ++k) ghostTimes.push_back(k == ghosts - 1 ? t1 : t0 + (t1 - t0) * k / (ghosts - 1));
+  std::vector<double> traceTimes;
+  for (int k = 0; k <= 160; ++k) traceTimes.push_back(k == 160 ? t1 : t0 + (t1 - t0) * k / 160);
+
+  const Rgb accent = f.theme.ink;
+  int row = 0;
+  for (const auto& method : scene.methods) {
+    const Rgb colour = methodColour(method, f.theme);
+    auto hullAt = [&](double t) { return scene.colourTrack ? [&] { const auto c = scene.colourTrack->value(t); return Rgb{c.x(), c.y(), c.z()}; }() : colour; };
+    // Now, in full.
+    const SceneSample current = sampleSceneAt(scene, method, {now})[0];
+    const Matrix3<double> m = detail::bodyTransform(current);
+    detail::addAircraft(f, m, cell(row, 0), hullAt(now), accent, 1, 1);
+    detail::addTriad(f, m, cell(row, 0), 1.25, 2, 1);
+    f.labels.push_back({cell(row, 0) - right * 2.2 + up * 0.2, method.name(), colour, 14});
+    if (current.matrix) {
+      f.labels.push_back({cell(row, 0) - right * 2.2 - up * 0.35, "det M = " + detail::formatFixed(current.matrix->determinant(), 3),
+                          f.theme.foreground, 11});
+    } else if (std::abs(current.q.coeffs().squaredNorm() - 1) > 1e-9) {
+      f.labels.push_back({cell(row, 0) - right * 2.2 - up * 0.35, "|q|^2 = " + detail::formatFixed(current.q.coeffs().squaredNorm(), 3),
+                          f.theme.foreground, 11});
+    }
+    // The strip of ghosts at evenly spaced times.
+    const auto strip = sampleSceneAt(scene, method, ghostTimes);
+    for (int k = 0; k < ghosts; ++k) {
+      const Matrix3<double> g = detail::bodyTransform(strip[static_cast<std::size_t>(k)]);
+      const Point at = cell(row, k + 1) + right * 0.4;
+      detail::addAircraft(f, g, at, fade(hullAt(ghostTimes[static_cast<std::size_t>(k)]), f.theme, 0.3), fade(accent, f.theme, 0.3), 1, 0.8);
+      if (row == 0) f.labels.push_back({at + up * 1.25, detail::formatTime(ghostTimes[static_cast<std::size_t>(k)]), f.theme.foreground, 11});
+    }
+    // The tips of the body axes over the whole motion, on a unit sphere.
+    const Point centre = cell(row, ghosts + 1) + right * 0.8;
+    for (const auto& [a, b] : {std::pair<Point, Point>{Point::UnitX(), Point::UnitY()}, {Point::UnitY(), Point::UnitZ()}, {Point::UnitZ(), Point::UnitX()}}) {
+      f.lines.push_back({detail::circle(centre, a, b, 1.0, 72), f.theme.faint, 1, 1});
+    }
+    const auto trace = sampleSceneAt(scene, method, traceTimes);
+    for (int a = 0; a < 3; ++a) {
+      Polyline tips{{}, axisColour(a), 2.5, 1};
+      for (const auto& s : trace) tips.points.push_back(centre + detail::bodyTransform(s).col(a));
+      f.lines.push_back(std::move(tips));
+    }
+    Markers tipsNow{{}, {}, 0.06, 1, true};
+    for (int a = 0; a < 3; ++a) tipsNow.centres.push_back(centre + m.col(a)), tipsNow.colours.push_back(axisColour(a));
+    f.markers.push_back(std::move(tipsNow));
+    if (row == 0) {
+      f.labels.push_back({cell(row, 0) + up * 1.25, "now: " + detail::formatTime(now), f.theme.foreground, 11});
+      f.labels.push_back({centre + up * 1.35, "axis tips", f.theme.foreground, 11});
+    }
+    ++row;
+  }
+  f.legend.push_back({"body x axis (nose)", axisColour(0)});
+  f.legend.push_back({"body y axis (left wing)", axisColour(1)});
+  f.legend.push_back({"body z axis (fin)", axisColour(2)});
+  if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
+  f.notes.push_back(detail::formatTime(now) + "; the strip shows " + std::to_string(ghosts) + " evenly spaced times" +
+                    (scene.lightTrack ? "; light intensity " + detail::formatFixed(f.lightIntensity, 2) : std::string()));
+  const double zoom = scene.camera.zoom * (scene.zoomTrack ? scene.zoomTrack->value(now) : 1.0);
+  f.camera = frameBoundsAlong(figureBounds(f), direction, up, zoom, options.aspect);
+  return f;
+}
+
+}  // namespace quatviz::viz

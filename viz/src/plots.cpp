@@ -1,0 +1,242 @@
+#include "quatviz/viz/plots.hpp"
+
+#include <vtkAxis.h>
+#include <vtkBrush.h>
+#include <vtkChartLegend.h>
+#include <vtkChartMatrix.h>
+#include <vtkChartXY.h>
+#include <vtkContextActor.h>
+#include <vtkContextScene.h>
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+#include <vtkVector.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "quatviz/arc_length.hpp"
+#include "quatviz/incremental.hpp"
+#include "quatviz/metrics.hpp"
+#include "view_support.hpp"
+
+namespace quatviz::viz {
+
+namespace {
+
+constexpr double kDegrees = 180 / M_PI;
+
+Chart angularSpeedChart(const Scene& scene, const Theme& theme, double now) {
+  Chart c{"Angular speed", "t", "deg per unit t", {}, false, now};
+  for (const auto& method : scene.methods) {
+    const auto samples = sampleScene(scene, method);
+    std::vector<Quaternion<double>> q;
+    std::vector<double> t;
+    for (const auto& s : samples) q.push_back(s.q), t.push_back(s.t);
+    const PathMetrics<double> m = measurePath(q, t);
+    Series s{method.name(), {}, {}, methodColour(method, theme), methodDashed(method)};
+    for (std::size_t i = 0; i < m.angularSpeed.size(); ++i) {
+      // Each step's speed belongs to its interval: drawn as a step function.
+      s.x.push_back(t[i]), s.y.push_back(m.angularSpeed[i] * kDegrees);
+      s.x.push_back(t[i + 1]), s.y.push_back(m.angularSpeed[i] * kDegrees);
+    }
+    c.series.push_back(std::move(s));
+  }
+  return c;
+}
+
+Chart stepAngleChart(const Scene& scene, const Theme& theme, double now) {
+  Chart c{"Step angle", "sample", "deg", {}, false, {}};
+  const auto [t0, t1] = timeRange(scene);
+  c.cursor = (now - t0) / (t1 - t0) * scene.steps;
+  for (const auto& method : scene.methods) {
+    const auto samples = sampleScene(scene, method);
+    std::vector<Quaternion<double>> q;
+    for (const auto& s : samples) q.push_back(s.q);
+    const PathMetrics<double> m = measurePath(q);
+    Series s{method.name(), {}, {}, methodColour(method, theme), methodDashed(method)};
+    for (std::size_t i = 0; i < m.stepAngles.size(); ++i) s.x.push_back(double(i) + 0.5), s.y.push_back(m.stepAngles[i] * kDegrees);
+    c.series.push_back(std::move(s));
+  }
+  return c;
+}
+
+std::vector<Chart> curveCharts(const SceneCurve& sceneCurve, const Theme& theme, double fraction) {
+  const PositionCurve<double> curve = sceneCurve.build();
+  const ArcLengthParametrization<double> arc(curve);
+  const ArcLengthTable<double> table(curve, sceneCurve.tableIntervals);
+  Chart g{"Arc length G(u)", "u", "length", {}, false, {}};
+  Series gauss{"Gauss quadrature", {}, {}, okabe_ito::blue, false};
+  Series tab{"table, " + std::to_string(sceneCurve.tableIntervals) + " chords", {}, {}, okabe_ito::vermillion, true};
+  constexpr int n = 200;
+  for (int i = 0; i <= n; ++i) {
+    const double u = double(i) / n;
+    gauss.x.push_back(u), gauss.y.push_back(adaptiveGaussLength(curve, 0.0, u, 1e-12).length);
+    tab.x.push_back(u), tab.y.push_back(table.lengthTo(u));
+  }
+  g.series = {gauss, tab};
+
+  Chart motion{"Ease: distance s(t) and speed v(t)", "t (fraction of the motion)", "s, v", {}, false, fraction};
+  Series s{"s(t)", {}, {}, okabe_ito::bluishGreen, false};
+  Series v{"v(t)", {}, {}, okabe_ito::reddishPurple, true};
+  for (int i = 0; i <= n; ++i) {
+    const double t = double(i) / n;
+    s.x.push_back(t), s.y.push_back(sceneCurve.easing.position(t));
+    v.x.push_back(t), v.y.push_back(sceneCurve.easing.velocity(t));
+  }
+  motion.series = {s, v};
+  (void)theme;
+  return {g, motion};
+}
+
+Chart incrementalChart(const SceneIncremental& inc, const Theme& theme) {
+  Chart c{std::string("Incremental rotation drift (") + (inc.singlePrecision ? "float" : "double") + ")", "frame",
+          "|E_k - R(k d)|", {}, true, {}};
+  struct Strategy {
+    IncrementalStrategy strategy;
+    const char* name;
+    Rgb colour;
+  };
+  const Strategy strategies[] = {{IncrementalStrategy::RotateObject, "rotate the object", okabe_ito::vermillion},
+                                 {IncrementalStrategy::AccumulateMatrix, "accumulate the matrix", okabe_ito::orange},
+                                 {IncrementalStrategy::RebuildMatrix, "rebuild from the angle", okabe_ito::blue}};
+  for (const auto& s : strategies) {
+    std::vector<double> errors;
+    if (inc.singlePrecision) {
+      const auto run = simulateIncremental<float>(s.strategy, inc.axis.cast<float>(), Angle<float>::degrees(float(inc.degreesPerFrame)), inc.frames);
+      errors.assign(run.errorToExact.begin(), run.errorToExact.end());
+    } else {
+      errors = simulateIncremental<double>(s.strategy, inc.axis, Angle<double>::degrees(inc.degreesPerFrame), inc.frames).errorToExact;
+    }
+    Series series{s.name, {}, {}, s.colour, false};
+    // At most ~400 points a series: every k-th frame, keeping the largest error in each stride.
+    const std::size_t stride = std::max<std::size_t>(1, errors.size() / 400);
+    for (std::size_t i = 0; i < errors.size(); i += stride) {
+      double worst = 0;
+      for (std::size_t j = i; j < std::min(errors.size(), i + stride); ++j) worst = std::max(worst, errors[j]);
+      series.x.push_back(double(i + 1));
+      series.y.push_back(std::max(worst, 1e-18));  // log axis: exact zeros drawn at the floor
+    }
+    c.series.push_back(std::move(series));
+  }
+  (void)theme;
+  return c;
+}
+
+void styleAxis(vtkAxis* axis, const std::string& title, const Theme& theme, double scale) {
+  const Rgb& fg = theme.foreground;
+  axis->SetTitle(title);
+  axis->GetPen()->SetColorF(fg.r, fg.g, fg.b);
+  axis->GetGridPen()->SetColorF(theme.faint.r, theme.faint.g, theme.faint.b);
+  for (vtkTextProperty* p : {axis->GetTitleProperties(), axis->GetLabelProperties()}) {
+    p->SetColor(fg.r, fg.g, fg.b);
+    p->SetFontFamilyToArial();
+  }
+  axis->GetTitleProperties()->SetFontSize(static_cast<int>(13 * scale));
+  axis->GetLabelProperties()->SetFontSize(static_cast<int>(11 * scale));
+}
+
+}  // namespace
+
+std::vector<Chart> buildCharts(const Scene& scene, const ViewOptions& options) {
+  const auto [t0, t1] = timeRange(scene);
+  const double now = std::clamp(options.time, t0, t1);
+  std::vector<Chart> charts = {angularSpeedChart(scene, options.theme, now), stepAngleChart(scene, options.theme, now)};
+  if (scene.curve) {
+    for (auto& c : curveCharts(*scene.curve, options.theme, (now - t0) / (t1 - t0))) charts.push_back(std::move(c));
+  }
+  if (scene.incremental) charts.push_back(incrementalChart(*scene.incremental, options.theme));
+  return charts;
+}
+
+Figure plotsFrame(const Scene& scene, const ViewOptions& options) {
+  Figure f;
+  f.theme = options.theme;
+  detail::addSceneText(f, scene, "plots");
+  const auto [t0, t1] = timeRange(scene);
+  f.notes.push_back(detail::formatTime(std::clamp(options.time, t0, t1)) + " (the vertical line); " +
+                    std::to_string(scene.steps) + " steps per path");
+  return f;
+}
+
+vtkSmartPointer<vtkRenderer> chartRenderer(const std::vector<Chart>& charts, const Theme& theme, const Rect& area,
+                                           int width, int height, double scale) {
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  renderer->SetBackground(theme.background.r, theme.background.g, theme.background.b);
+  renderer->SetViewport(area.x / width, 1 - (area.y + area.height) / height, (area.x + area.width) / width, 1 - area.y / height);
+  vtkNew<vtkChartMatrix> matrix;
+  const int columns = charts.size() > 1 ? 2 : 1;
+  const int rows = static_cast<int>((charts.size() + 1) / 2);
+  matrix->SetSize(vtkVector2i(columns, rows));
+  matrix->SetGutter(vtkVector2f(float(70 * scale), float(60 * scale)));
+  matrix->SetBorders(int(60 * scale), int(50 * scale), int(20 * scale), int(30 * scale));
+  for (std::size_t k = 0; k < charts.size(); ++k) {
+    const Chart& c = charts[k];
+    // Row 0 of a chart matrix is at the bottom: fill from the top.
+    const int col = static_cast<int>(k % 2), row = rows - 1 - static_cast<int>(k / 2);
+    vtkChart* base = matrix->GetChart(vtkVector2i(col, row));
+    auto* chart = vtkChartXY::SafeDownCast(base);
+    chart->SetTitle(c.title);
+    chart->GetTitleProperties()->SetColor(theme.foreground.r, theme.foreground.g, theme.foreground.b);
+    chart->GetTitleProperties()->SetFontSize(static_cast<int>(14 * scale));
+    chart->GetTitleProperties()->SetBold(true);
+    chart->GetTitleProperties()->SetFontFamilyToArial();
+    styleAxis(chart->GetAxis(vtkAxis::BOTTOM), c.xLabel, theme, scale);
+    styleAxis(chart->GetAxis(vtkAxis::LEFT), c.yLabel, theme, scale);
+    if (c.logY) chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
+    chart->SetShowLegend(true);
+    chart->GetLegend()->GetLabelProperties()->SetColor(theme.foreground.r, theme.foreground.g, theme.foreground.b);
+    chart->GetLegend()->GetLabelProperties()->SetFontSize(static_cast<int>(11 * scale));
+    chart->GetLegend()->GetBrush()->SetColorF(theme.background.r, theme.background.g, theme.background.b, 0.85);
+    chart->GetLegend()->GetPen()->SetColorF(theme.faint.r, theme.faint.g, theme.faint.b);
+    double yMin = 0, yMax = 0;
+    bool first = true;
+    for (const auto& s : c.series) {
+      vtkNew<vtkTable> table;
+      vtkNew<vtkDoubleArray> x, y;
+      x->SetName("x");
+      y->SetName(s.name.c_str());
+      for (std::size_t i = 0; i < s.x.size(); ++i) {
+        x->InsertNextValue(s.x[i]);
+        y->InsertNextValue(s.y[i]);
+        yMin = first ? s.y[i] : std::min(yMin, s.y[i]);
+        yMax = first ? s.y[i] : std::max(yMax, s.y[i]);
+        first = false;
+      }
+      table->AddColumn(x);
+      table->AddColumn(y);
+      vtkPlot* plot = chart->AddPlot(vtkChart::LINE);
+      plot->SetInputData(table, 0, 1);
+      plot->SetColor(s.colour.r, s.colour.g, s.colour.b);
+      plot->SetWidth(float(2.5 * scale));
+      if (s.dashed) plot->GetPen()->SetLineType(vtkPen::DASH_LINE);
+    }
+    if (c.cursor && !first) {
+      vtkNew<vtkTable> table;
+      vtkNew<vtkDoubleArray> x, y;
+      x->SetName("x");
+      y->SetName("now");
+      const double lo = c.logY ? std::max(yMin, 1e-18) : std::min(0.0, yMin);
+      const double hi = yMax > lo ? yMax : lo + 1;
+      x->InsertNextValue(*c.cursor), y->InsertNextValue(lo);
+      x->InsertNextValue(*c.cursor), y->InsertNextValue(hi);
+      table->AddColumn(x);
+      table->AddColumn(y);
+      vtkPlot* plot = chart->AddPlot(vtkChart::LINE);
+      plot->SetInputData(table, 0, 1);
+      plot->SetColor(theme.foreground.r, theme.foreground.g, theme.foreground.b);
+      plot->SetWidth(float(1.5 * scale));
+      plot->SetLegendVisibility(false);
+    }
+  }
+  vtkNew<vtkContextActor> actor;
+  actor->GetScene()->AddItem(matrix);
+  renderer->AddActor(actor);
+  return renderer;
+}
+
+}  // namespace quatviz::viz

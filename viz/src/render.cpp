@@ -1,0 +1,153 @@
+#include "quatviz/viz/render.hpp"
+
+#include <X11/Xlib.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "quatviz/atomic_file.hpp"
+#include "quatviz/viz/plots.hpp"
+#include "quatviz/viz/views.hpp"
+#include "quatviz/viz/vtk_figure.hpp"
+#include "vector_export.hpp"
+
+namespace quatviz::viz {
+
+namespace {
+
+int pixels(int points, double scale) { return static_cast<int>(std::lround(points * scale)); }
+
+ViewOptions optionsFor(const Scene& scene, const RenderRequest& request) {
+  ViewOptions o = ViewOptions::of(scene, double(request.width) / double(request.height));
+  if (request.theme) o.theme = Theme::of(*request.theme);
+  if (request.time) o.time = *request.time;
+  return o;
+}
+
+/// The renderers of any view, plots included, for an image of width x height pixels.
+FigureRenderers renderersFor(const Scene& scene, const RenderRequest& request, int width, int height) {
+  const ViewOptions options = optionsFor(scene, request);
+  if (request.view == ViewKind::Plots) {
+    const Figure frame = plotsFrame(scene, options);
+    FigureRenderers r = buildRenderers(frame, width, height, request.scale);
+    const Overlay overlay = layoutOverlay(frame, width, height, request.scale);
+    r.scene = chartRenderer(buildCharts(scene, options), options.theme, overlay.plot, width, height, request.scale);
+    return r;
+  }
+  return buildRenderers(buildFigure(scene, request.view, options), width, height, request.scale);
+}
+
+vtkSmartPointer<vtkRenderWindow> offscreenWindow(int width, int height) {
+  requireDisplay();
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(8);
+  window->SetSize(width, height);
+  window->SetAlphaBitPlanes(0);
+  return window;
+}
+
+}  // namespace
+
+FigureFormat formatOf(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".png") return FigureFormat::Png;
+  if (ext == ".svg") return FigureFormat::Svg;
+  if (ext == ".pdf") return FigureFormat::Pdf;
+  throw InvalidInput(path.string() + ": unknown figure format '" + ext + "' (expected .png, .svg or .pdf)");
+}
+
+void validate(const RenderRequest& r) {
+  if (!(r.scale > 0) || !std::isfinite(r.scale) || r.scale > 16) throw InvalidInput("--scale must be in (0, 16]");
+  if (r.width < 64 || r.height < 64) throw InvalidInput("--size must be at least 64x64");
+  if (double(r.width) * r.scale > kMaxImageSide || double(r.height) * r.scale > kMaxImageSide) {
+    throw InvalidInput("--size times --scale must be at most " + std::to_string(kMaxImageSide) + " pixels a side");
+  }
+  if (r.time && !std::isfinite(*r.time)) throw InvalidInput("--t must be finite");
+}
+
+void requireDisplay() {
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) {
+    throw InvalidInput("no X display (DISPLAY is not set): rendering needs X; run it under xvfb-run -a");
+  }
+  Display* connection = XOpenDisplay(nullptr);
+  if (!connection) {
+    throw InvalidInput(std::string("cannot open the X display '") + display + "': rendering needs X; run it under xvfb-run -a");
+  }
+  XCloseDisplay(connection);
+}
+
+Image renderImage(const Scene& scene, const RenderRequest& request) {
+  validate(request);
+  const int width = pixels(request.width, request.scale), height = pixels(request.height, request.scale);
+  const FigureRenderers renderers = renderersFor(scene, request, width, height);
+  auto window = offscreenWindow(width, height);
+  showRenderers(window, renderers);
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> capture;
+  capture->SetInput(window);
+  capture->SetInputBufferTypeToRGB();
+  capture->ReadFrontBufferOff();
+  capture->Update();
+  vtkImageData* data = capture->GetOutput();
+  const int* dims = data->GetDimensions();
+  Image image{dims[0], dims[1], {}};
+  image.rgb.resize(static_cast<std::size_t>(dims[0]) * dims[1] * 3);
+  const auto* src = static_cast<const unsigned char*>(data->GetScalarPointer());
+  // VTK's rows start at the bottom.
+  const std::size_t row = static_cast<std::size_t>(dims[0]) * 3;
+  for (int y = 0; y < dims[1]; ++y) {
+    std::copy_n(src + static_cast<std::size_t>(dims[1] - 1 - y) * row, row, image.rgb.begin() + static_cast<std::ptrdiff_t>(y * row));
+  }
+  return image;
+}
+
+void renderFigure(const Scene& scene, const RenderRequest& request, const std::filesystem::path& output) {
+  validate(request);
+  const FigureFormat format = formatOf(output);
+  if (format == FigureFormat::Png) {
+    const Image image = renderImage(scene, request);
+    vtkNew<vtkImageData> data;
+    data->SetDimensions(image.width, image.height, 1);
+    data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+    auto* dst = static_cast<unsigned char*>(data->GetScalarPointer());
+    const std::size_t row = static_cast<std::size_t>(image.width) * 3;
+    for (int y = 0; y < image.height; ++y) {
+      std::copy_n(image.rgb.begin() + static_cast<std::ptrdiff_t>(y * row), row, dst + static_cast<std::size_t>(image.height - 1 - y) * row);
+    }
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputData(data);
+    writer->WriteToMemoryOn();
+    writer->Write();
+    vtkUnsignedCharArray* bytes = writer->GetResult();
+    writeFileAtomically(output, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                                            static_cast<std::size_t>(bytes->GetNumberOfValues())));
+    return;
+  }
+  if (request.view == ViewKind::Plots) {
+    // VTK 9.1's GL2PS export rasterizes the context scene, so the charts are drawn from their data.
+    const ViewOptions options = optionsFor(scene, request);
+    const auto charts = buildCharts(scene, options);
+    writeFileAtomically(output, [&](std::ostream& out) {
+      detail::writeVectorCharts(plotsFrame(scene, options), charts, format, request.width, request.height, out);
+    });
+    return;
+  }
+  const Figure figure = buildFigure(scene, request.view, optionsFor(scene, request));
+  writeFileAtomically(output, [&](std::ostream& out) {
+    detail::writeVectorFigure(figure, format, request.width, request.height, 1.0, out);
+  });
+}
+
+}  // namespace quatviz::viz

@@ -1,0 +1,81 @@
+#include "view_support.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace quatviz::viz::detail {
+
+std::vector<Point> circle(const Point& centre, const Point& a, const Point& b, double radius, int segments) {
+  std::vector<Point> points;
+  points.reserve(static_cast<std::size_t>(segments) + 1);
+  for (int i = 0; i <= segments; ++i) {
+    const double phi = 2 * M_PI * (i == segments ? 0 : double(i) / segments);
+    points.push_back(centre + radius * (std::cos(phi) * a + std::sin(phi) * b));
+  }
+  return points;
+}
+
+std::string formatFixed(double value, int decimals) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  std::string s = text;
+  if (s.find('.') != std::string::npos) {
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  if (s == "-0") s = "0";
+  return s;
+}
+
+std::string formatTime(double t) { return "t = " + formatFixed(t, 3); }
+
+void addSceneText(Figure& figure, const Scene& scene, const std::string& viewTitle) {
+  figure.title = scene.name.empty() ? viewTitle : scene.name + " - " + viewTitle;
+  figure.caption = scene.caption;
+}
+
+void addBox(Mesh& mesh, const Matrix3<double>& m, const Point& offset, const Point& centre, const Point& half) {
+  const int base = static_cast<int>(mesh.vertices.size());
+  for (int corner = 0; corner < 8; ++corner) {
+    const Point local(centre.x() + ((corner & 1) ? half.x() : -half.x()), centre.y() + ((corner & 2) ? half.y() : -half.y()),
+                      centre.z() + ((corner & 4) ? half.z() : -half.z()));
+    mesh.vertices.push_back(offset + m * local);
+  }
+  // Two triangles per face, wound outward.
+  static constexpr int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& f : faces) {
+    mesh.triangles.push_back({base + f[0], base + f[1], base + f[2]});
+    mesh.triangles.push_back({base + f[0], base + f[2], base + f[3]});
+  }
+}
+
+}  // namespace quatviz::viz::detail
+
+namespace quatviz::viz::detail {
+
+Mesh ring(const Matrix3<double>& frame, const Point& a, const Point& b, double radius, double tube, const Rgb& colour) {
+  Mesh mesh{{}, {}, colour, 1};
+  constexpr int around = 72, section = 8;
+  const Point normal = a.cross(b);
+  for (int i = 0; i < around; ++i) {
+    const double phi = 2 * M_PI * i / around;
+    const Point radial = std::cos(phi) * a + std::sin(phi) * b;
+    for (int j = 0; j < section; ++j) {
+      const double psi = 2 * M_PI * j / section;
+      mesh.vertices.push_back(frame * (radial * (radius + tube * std::cos(psi)) + normal * (tube * std::sin(psi))));
+    }
+  }
+  for (int i = 0; i < around; ++i) {
+    for (int j = 0; j < section; ++j) {
+      const int i2 = (i + 1) % around, j2 = (j + 1) % section;
+      const int p00 = i * section + j, p10 = i2 * section + j, p11 = i2 * section + j2, p01 = i * section + j2;
+      mesh.triangles.push_back({p00, p10, p11});
+      mesh.triangles.push_back({p00, p11, p01});
+    }
+  }
+  return mesh;
+}
+
+double zoomAt(const Scene& scene, double t) { return scene.camera.zoom * (scene.zoomTrack ? scene.zoomTrack->value(t) : 1.0); }
+
+}  // namespace quatviz::viz::detail

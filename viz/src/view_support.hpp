@@ -1,0 +1,38 @@
+#pragma once
+// Shared pieces of the scene builders.
+#include <string>
+#include <vector>
+
+#include "quatviz/viz/views.hpp"
+
+namespace quatviz::viz::detail {
+
+/// A circle of `radius` about `centre` in the plane spanned by unit vectors a and b.
+std::vector<Point> circle(const Point& centre, const Point& a, const Point& b, double radius, int segments = 96);
+
+/// "t = 0.5" with up to 3 decimals.
+std::string formatTime(double t);
+/// A number with `decimals` decimals, trailing zeros trimmed.
+std::string formatFixed(double value, int decimals);
+
+/// Appends the title and caption lines every view shows.
+void addSceneText(Figure& figure, const Scene& scene, const std::string& viewTitle);
+
+/// Appends a mesh of a box with the given centre, half-extents along the local axes, transformed by M.
+void addBox(Mesh& mesh, const Matrix3<double>& m, const Point& offset, const Point& centre, const Point& half);
+
+}  // namespace quatviz::viz::detail
+
+namespace quatviz::viz::detail {
+/// An aircraft-like body: fuselage and wings in `hull`, nose, fin and left wing tip in `accent`.
+void addAircraft(Figure& f, const Matrix3<double>& m, const Point& at, const Rgb& hull, const Rgb& accent, double opacity,
+                 double size);
+/// The body axes M e_x, M e_y, M e_z from `at`.
+void addTriad(Figure& f, const Matrix3<double>& m, const Point& at, double length, double width, double opacity);
+/// The linear map a sample applies to the body (the raw matrix, or q v q* scaled by |q|^2).
+Matrix3<double> bodyTransform(const SceneSample& sample);
+/// A torus around the circle of `radius` about the origin in the plane of unit vectors a and b.
+Mesh ring(const Matrix3<double>& frame, const Point& a, const Point& b, double radius, double tube, const Rgb& colour);
+/// The zoom at time t: the scene camera's times its zoom track.
+double zoomAt(const Scene& scene, double t);
+}  // namespace quatviz::viz::detail

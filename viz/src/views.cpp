@@ -1,0 +1,37 @@
+#include "quatviz/viz/views.hpp"
+
+namespace quatviz::viz {
+
+ViewOptions ViewOptions::of(const Scene& scene, double aspect) {
+  ViewOptions o;
+  o.time = sceneTime(scene);
+  o.theme = Theme::of(scene.theme);
+  o.aspect = aspect;
+  return o;
+}
+
+std::pair<double, double> timeRange(const Scene& scene) {
+  if (scene.keys.empty()) return {0, 1};
+  return {scene.keys.front().time, scene.keys.back().time};
+}
+
+Method gimbalMethod(const Scene& scene) {
+  if (scene.gimbal) return *scene.gimbal;
+  for (const auto& m : scene.methods) {
+    if (m.kind == MethodKind::Euler || m.kind == MethodKind::Fixed) return m;
+  }
+  return Method::parse("euler:ZYX");
+}
+
+Figure buildFigure(const Scene& scene, ViewKind view, const ViewOptions& options) {
+  switch (view) {
+    case ViewKind::S3: return buildS3Figure(scene, options);
+    case ViewKind::Body: return buildBodyFigure(scene, options);
+    case ViewKind::Gimbal: return buildGimbalFigure(scene, options);
+    case ViewKind::Curve: return buildCurveFigure(scene, options);
+    case ViewKind::Plots: break;
+  }
+  throw InvalidInput("the plots view is a chart, not a 3D figure");
+}
+
+}  // namespace quatviz::viz

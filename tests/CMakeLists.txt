@@ -40,6 +40,10 @@ add_test(NAME package.consumer COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURC
          -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.cmake)
 set_tests_properties(package.consumer PROPERTIES LABELS package TIMEOUT 300)
 
+if(QUATVIZ_BUILD_VIZ)
+  add_subdirectory(viz)
+endif()
+
 if(QUATVIZ_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -74,12 +74,12 @@ Figure buildBodyFigure(const Scene& scene, const ViewOptions& options) {
     const Matrix3<double> m = detail::bodyTransform(current);
     detail::addAircraft(f, m, cell(row, 0), hullAt(now), accent, 1, 1);
     detail::addTriad(f, m, cell(row, 0), 1.25, 2, 1);
-    f.labels.push_back({cell(row, 0) - right * 2.2 + up * 0.2, method.name(), colour, 14});
+    f.labels.push_back({cell(row, 0) - right * 2.5 + up * 0.2, method.name(), colour, 14});
     if (current.matrix) {
-      f.labels.push_back({cell(row, 0) - right * 2.2 - up * 0.35, "det M = " + detail::formatFixed(current.matrix->determinant(), 3),
+      f.labels.push_back({cell(row, 0) - right * 2.5 - up * 0.35, "det M = " + detail::formatFixed(current.matrix->determinant(), 3),
                           f.theme.foreground, 11});
     } else if (std::abs(current.q.coeffs().squaredNorm() - 1) > 1e-9) {
-      f.labels.push_back({cell(row, 0) - right * 2.2 - up * 0.35, "|q|^2 = " + detail::formatFixed(current.q.coeffs().squaredNorm(), 3),
+      f.labels.push_back({cell(row, 0) - right * 2.5 - up * 0.35, "|q|^2 = " + detail::formatFixed(current.q.coeffs().squaredNorm(), 3),
                           f.theme.foreground, 11});
     }
     // The strip of ghosts at evenly spaced times.
@@ -110,14 +110,18 @@ Figure buildBodyFigure(const Scene& scene, const ViewOptions& options) {
     }
     ++row;
   }
-  f.legend.push_back({"body x axis (nose)", axisColour(0)});
-  f.legend.push_back({"body y axis (left wing)", axisColour(1)});
-  f.legend.push_back({"body z axis (fin)", axisColour(2)});
+  f.notes.push_back("body axes: x to the nose (vermillion), y to the left wing (green), z up the fin (blue)");
   if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
   f.notes.push_back(detail::formatTime(now) + "; the strip shows " + std::to_string(ghosts) + " evenly spaced times" +
                     (scene.lightTrack ? "; light intensity " + detail::formatFixed(f.lightIntensity, 2) : std::string()));
   const double zoom = scene.camera.zoom * (scene.zoomTrack ? scene.zoomTrack->value(now) : 1.0);
-  f.camera = frameBoundsAlong(figureBounds(f), direction, up, zoom, options.aspect);
+  // Room on the left for the row labels, which are centred on their anchors.
+  auto bounds = figureBounds(f);
+  for (int r : {0, row - 1}) {
+    const Point edge = cell(r, 0) - right * 3.6;
+    bounds.first = bounds.first.cwiseMin(edge), bounds.second = bounds.second.cwiseMax(edge);
+  }
+  f.camera = frameBoundsAlong(bounds, direction, up, zoom, options.aspect);
   return f;
 }
 

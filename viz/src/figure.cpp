@@ -142,7 +142,8 @@ std::vector<std::vector<Point>> dashPieces(const std::vector<Point>& points, dou
     Point a = points[i - 1];
     const Point b = points[i];
     double segment = (b - a).norm();
-    while (segment > left) {
+    // Cuts closer than this to a point's end would leave slivers of rounding error.
+    while (segment > left + dash * 1e-9) {
       const Point cut = a + (b - a) * (left / segment);
       if (on) {
         current.push_back(cut);

@@ -56,7 +56,7 @@ Figure buildGimbalFigure(const Scene& scene, const ViewOptions& options) {
                         colours[k], 13});
     f.legend.push_back({std::string(names[k]) + " ring: turns about " + kAxisNames[axisIndex[k]] + " by " + angle + " deg", colours[k]});
   }
-  detail::addAircraft(f, frames[2], Point::Zero(), methodColour(method, f.theme), f.theme.ink, 1, 0.75);
+  detail::addAircraft(f, frames[2], Point::Zero(), okabe_ito::skyBlue, f.theme.ink, 1, 0.75);
   // Lock within half a degree is what a student sees as aligned.
   const bool locked = isGimbalLock(order, euler.angles[1], std::sin(0.5 * M_PI / 180));
   f.notes.push_back(detail::formatTime(now) + "; " + method.name() + " " + (interpolated ? "angles interpolated" : "angles of the slerp orientation"));

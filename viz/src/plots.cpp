@@ -93,38 +93,48 @@ std::vector<Chart> curveCharts(const SceneCurve& sceneCurve, const Theme& theme,
   return {g, motion};
 }
 
-Chart incrementalChart(const SceneIncremental& inc, const Theme& theme) {
-  Chart c{std::string("Incremental rotation drift (") + (inc.singlePrecision ? "float" : "double") + ")", "frame",
-          "|E_k - R(k d)|", {}, true, {}};
+/// The drift of the three incremental strategies: distance to the exact rotation, and how far the
+/// turned body has sheared or changed size.
+std::vector<Chart> incrementalCharts(const SceneIncremental& inc) {
+  const std::string precision = inc.singlePrecision ? "float" : "double";
+  Chart error{"Distance to the exact R(k d), " + precision, "frame k", "|E_k - R(k d)|", {}, true, {}};
+  Chart shear{"Loss of orthogonality, " + precision, "frame k", "|E_k^T E_k - I|", {}, true, {}};
   struct Strategy {
     IncrementalStrategy strategy;
     const char* name;
     Rgb colour;
+    bool dashed;
   };
-  const Strategy strategies[] = {{IncrementalStrategy::RotateObject, "rotate the object", okabe_ito::vermillion},
-                                 {IncrementalStrategy::AccumulateMatrix, "accumulate the matrix", okabe_ito::orange},
-                                 {IncrementalStrategy::RebuildMatrix, "rebuild from the angle", okabe_ito::blue}};
+  const Strategy strategies[] = {{IncrementalStrategy::RotateObject, "rotate the object", okabe_ito::vermillion, false},
+                                 {IncrementalStrategy::AccumulateMatrix, "accumulate the matrix", okabe_ito::orange, true},
+                                 {IncrementalStrategy::RebuildMatrix, "rebuild from the angle", okabe_ito::blue, false}};
   for (const auto& s : strategies) {
-    std::vector<double> errors;
+    std::vector<double> distance, orthogonality;
     if (inc.singlePrecision) {
       const auto run = simulateIncremental<float>(s.strategy, inc.axis.cast<float>(), Angle<float>::degrees(float(inc.degreesPerFrame)), inc.frames);
-      errors.assign(run.errorToExact.begin(), run.errorToExact.end());
+      distance.assign(run.errorToExact.begin(), run.errorToExact.end());
+      orthogonality.assign(run.orthogonalityError.begin(), run.orthogonalityError.end());
     } else {
-      errors = simulateIncremental<double>(s.strategy, inc.axis, Angle<double>::degrees(inc.degreesPerFrame), inc.frames).errorToExact;
+      const auto run = simulateIncremental<double>(s.strategy, inc.axis, Angle<double>::degrees(inc.degreesPerFrame), inc.frames);
+      distance = run.errorToExact;
+      orthogonality = run.orthogonalityError;
     }
-    Series series{s.name, {}, {}, s.colour, false};
-    // At most ~400 points a series: every k-th frame, keeping the largest error in each stride.
-    const std::size_t stride = std::max<std::size_t>(1, errors.size() / 400);
-    for (std::size_t i = 0; i < errors.size(); i += stride) {
-      double worst = 0;
-      for (std::size_t j = i; j < std::min(errors.size(), i + stride); ++j) worst = std::max(worst, errors[j]);
-      series.x.push_back(double(i + 1));
-      series.y.push_back(std::max(worst, 1e-18));  // log axis: exact zeros drawn at the floor
+    for (auto [chart, values] : {std::pair{&error, &distance}, {&shear, &orthogonality}}) {
+      Series series{s.name, {}, {}, s.colour, s.dashed};
+      // About 400 points a series: the largest value of every stride of frames.
+      const std::size_t stride = std::max<std::size_t>(1, values->size() / 400);
+      for (std::size_t i = 0; i < values->size(); i += stride) {
+        double worst = 0;
+        for (std::size_t j = i; j < std::min(values->size(), i + stride); ++j) worst = std::max(worst, (*values)[j]);
+        // A log axis cannot show 0: exact frames sit at one rounding of the precision.
+        const double floor = inc.singlePrecision ? 1e-8 : 1e-17;
+        series.x.push_back(double(i + 1));
+        series.y.push_back(std::max(worst, floor));
+      }
+      chart->series.push_back(std::move(series));
     }
-    c.series.push_back(std::move(series));
   }
-  (void)theme;
-  return c;
+  return {error, shear};
 }
 
 void styleAxis(vtkAxis* axis, const std::string& title, const Theme& theme, double scale) {
@@ -145,11 +155,12 @@ void styleAxis(vtkAxis* axis, const std::string& title, const Theme& theme, doub
 std::vector<Chart> buildCharts(const Scene& scene, const ViewOptions& options) {
   const auto [t0, t1] = timeRange(scene);
   const double now = std::clamp(options.time, t0, t1);
+  // An incremental-rotation lesson plots its drift; every other scene its methods' pace.
+  if (scene.incremental) return incrementalCharts(*scene.incremental);
   std::vector<Chart> charts = {angularSpeedChart(scene, options.theme, now), stepAngleChart(scene, options.theme, now)};
   if (scene.curve) {
     for (auto& c : curveCharts(*scene.curve, options.theme, (now - t0) / (t1 - t0))) charts.push_back(std::move(c));
   }
-  if (scene.incremental) charts.push_back(incrementalChart(*scene.incremental, options.theme));
   return charts;
 }
 

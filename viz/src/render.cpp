@@ -24,6 +24,22 @@ namespace quatviz::viz {
 
 namespace {
 
+/// The process's one X connection, kept open: closing it would let Xvfb reset (it does when its
+/// last client leaves) just as VTK connects, and VTK aborts on a failed connection.
+Display* sharedDisplay() {
+  static Display* connection = nullptr;
+  if (connection) return connection;
+  const char* display = std::getenv("DISPLAY");
+  if (!display || !*display) {
+    throw InvalidInput("no X display (DISPLAY is not set): rendering needs X; run it under xvfb-run -a");
+  }
+  connection = XOpenDisplay(nullptr);
+  if (!connection) {
+    throw InvalidInput(std::string("cannot open the X display '") + display + "': rendering needs X; run it under xvfb-run -a");
+  }
+  return connection;
+}
+
 int pixels(int points, double scale) { return static_cast<int>(std::lround(points * scale)); }
 
 ViewOptions optionsFor(const Scene& scene, const RenderRequest& request) {
@@ -46,13 +62,19 @@ FigureRenderers renderersFor(const Scene& scene, const RenderRequest& request, i
   return buildRenderers(buildFigure(scene, request.view, options), width, height, request.scale);
 }
 
-vtkSmartPointer<vtkRenderWindow> offscreenWindow(int width, int height) {
-  requireDisplay();
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(8);
+/// One offscreen window for the whole process: every window holds an X connection and a GL
+/// context, and a batch of figures would otherwise exhaust them.
+vtkRenderWindow* offscreenWindow(int width, int height) {
+  static vtkSmartPointer<vtkRenderWindow> window;
+  if (!window) {
+    Display* display = sharedDisplay();
+    window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetDisplayId(display);
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(8);
+    window->SetAlphaBitPlanes(0);
+  }
   window->SetSize(width, height);
-  window->SetAlphaBitPlanes(0);
   return window;
 }
 
@@ -76,23 +98,13 @@ void validate(const RenderRequest& r) {
   if (r.time && !std::isfinite(*r.time)) throw InvalidInput("--t must be finite");
 }
 
-void requireDisplay() {
-  const char* display = std::getenv("DISPLAY");
-  if (!display || !*display) {
-    throw InvalidInput("no X display (DISPLAY is not set): rendering needs X; run it under xvfb-run -a");
-  }
-  Display* connection = XOpenDisplay(nullptr);
-  if (!connection) {
-    throw InvalidInput(std::string("cannot open the X display '") + display + "': rendering needs X; run it under xvfb-run -a");
-  }
-  XCloseDisplay(connection);
-}
+void requireDisplay() { (void)sharedDisplay(); }
 
 Image renderImage(const Scene& scene, const RenderRequest& request) {
   validate(request);
   const int width = pixels(request.width, request.scale), height = pixels(request.height, request.scale);
   const FigureRenderers renderers = renderersFor(scene, request, width, height);
-  auto window = offscreenWindow(width, height);
+  vtkRenderWindow* window = offscreenWindow(width, height);
   showRenderers(window, renderers);
   window->Render();
   vtkNew<vtkWindowToImageFilter> capture;

@@ -1,0 +1,71 @@
+# viz tests: the figures' geometry against core's numbers and the vector output (no display
+# needed), and the regression images of every lesson scene in each of its views (under Xvfb).
+quatviz_gtest(viz_tests LABEL viz SOURCES figure_test.cpp vector_test.cpp LIBS quatviz::viz)
+vtk_module_autoinit(TARGETS viz_tests MODULES ${VTK_LIBRARIES})
+
+add_executable(render_check render_check.cpp)
+target_link_libraries(render_check PRIVATE quatviz::viz)
+quatviz_target_options(render_check)
+vtk_module_autoinit(TARGETS render_check MODULES ${VTK_LIBRARIES})
+
+# Rendering needs an X server: each image test starts its own Xvfb (Mesa's software renderer).
+# xvfb-run -a alone races when tests run in parallel (two servers pick the same free number), so
+# every test starts its search at a display number of its own.
+find_program(XVFB_RUN xvfb-run REQUIRED)
+set_property(GLOBAL PROPERTY quatviz_next_display 200)
+function(quatviz_xvfb_command out)
+  get_property(n GLOBAL PROPERTY quatviz_next_display)
+  math(EXPR next "${n} + 1")
+  set_property(GLOBAL PROPERTY quatviz_next_display ${next})
+  set(${out} ${XVFB_RUN} -a -n ${n} PARENT_SCOPE)
+endfunction()
+set(QUATVIZ_BASELINE_DIR ${PROJECT_SOURCE_DIR}/data/baselines)
+set(QUATVIZ_RENDER_OUT ${CMAKE_CURRENT_BINARY_DIR}/render-out)
+
+# quatviz_add_render_test(SCENE_FILE VIEW): compare the view with data/baselines/SCENE-VIEW.png.
+function(quatviz_add_render_test scene_file view)
+  get_filename_component(stem ${scene_file} NAME_WE)
+  set(name render.${stem}.${view})
+  quatviz_xvfb_command(xvfb)
+  add_test(NAME ${name} COMMAND ${xvfb} $<TARGET_FILE:render_check> ${scene_file} ${view}
+           ${QUATVIZ_BASELINE_DIR}/${stem}-${view}.png ${QUATVIZ_RENDER_OUT})
+  set_tests_properties(${name} PROPERTIES LABELS render TIMEOUT 120)
+endfunction()
+
+# Every lesson scene in each view it lists.
+file(GLOB lesson_scenes ${PROJECT_SOURCE_DIR}/data/scenes/*.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${lesson_scenes})
+foreach(scene_file ${lesson_scenes})
+  file(READ ${scene_file} scene_json)
+  string(JSON view_count ERROR_VARIABLE no_views LENGTH "${scene_json}" views)
+  if(no_views)
+    set(views s3 body plots)
+  else()
+    set(views "")
+    math(EXPR last "${view_count} - 1")
+    foreach(i RANGE ${last})
+      string(JSON v GET "${scene_json}" views ${i})
+      list(APPEND views ${v})
+    endforeach()
+  endif()
+  foreach(view ${views})
+    quatviz_add_render_test(${scene_file} ${view})
+  endforeach()
+endforeach()
+
+# The comparison is strict enough: identical renders give 0 and a 1 degree turn of a key fails.
+foreach(case "default;s3" "default;body" "matrix-collapse;body" "gimbal-lock;gimbal")
+  list(GET case 0 stem)
+  list(GET case 1 view)
+  quatviz_xvfb_command(xvfb)
+  add_test(NAME render.sensitivity.${stem}.${view}
+           COMMAND ${xvfb} $<TARGET_FILE:render_check> ${PROJECT_SOURCE_DIR}/data/scenes/${stem}.json ${view} -
+                   ${QUATVIZ_RENDER_OUT} --sensitivity)
+  set_tests_properties(render.sensitivity.${stem}.${view} PROPERTIES LABELS render TIMEOUT 120)
+endforeach()
+
+# The CLI without a display: a one-line error and exit code 2, not VTK's abort.
+add_test(NAME render.no_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CMAKE_COMMAND} -DEXPECTED=2
+         -DPROGRAM=$<TARGET_FILE:quatviz> "-DARGS=render;-o;${QUATVIZ_RENDER_OUT}/none.png" -DEXPECT_STDERR=xvfb-run
+         -P ${PROJECT_SOURCE_DIR}/tests/gui/expect_exit.cmake)
+set_tests_properties(render.no_display PROPERTIES LABELS render)

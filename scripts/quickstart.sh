@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # quatviz set-up: installs the Debian packages that are missing, builds (Release), then
-#   scripts/quickstart.sh          runs quatviz on the embedded default scene
+#   scripts/quickstart.sh          renders the embedded default scene's figure offscreen (under
+#                                  Xvfb when there is no display) and prints its path
 #   scripts/quickstart.sh --test   runs the whole test suite (Release, then ASan+UBSan, then a
 #                                  short pass of the fuzz targets)
 set -euo pipefail
@@ -16,7 +17,8 @@ esac
 packages=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libglm-dev
-  libvtk9-dev libvtk9-qt-dev qtbase5-dev libcairo2-dev xvfb xauth poppler-utils
+  libvtk9-dev libvtk9-qt-dev qtbase5-dev libcairo2-dev libx11-dev fonts-dejavu-core
+  xvfb xauth poppler-utils libxml2-utils
   clang libclang-rt-14-dev
 )
 missing=()
@@ -37,8 +39,13 @@ cmake --preset release >/dev/null
 cmake --build --preset release -j "$jobs"
 
 if [ "$mode" = run ]; then
-  ./build/release/gui/quatviz metrics --scene data/scenes/default.json
-  exit 0
+  figure=build/figures/default-s3.png
+  mkdir -p build/figures
+  if [ -n "${DISPLAY:-}" ] && ./build/release/gui/quatviz render -o "$figure" 2>/dev/null; then
+    exit 0
+  fi
+  # No display (or an unusable one): VTK here renders through X only, so give it a virtual one.
+  exec xvfb-run -a ./build/release/gui/quatviz render -o "$figure"
 fi
 
 ctest --preset release -j "$jobs"

@@ -560,7 +560,9 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
     if (o.has("format")) throw InvalidInput("--format goes with an output directory; a file's extension names its format");
     (void)viz::formatOf(output);
   }
-  viz::requireDisplay();
+  // Only PNG needs X: SVG and PDF are drawn from the geometry with cairo.
+  const bool png = toDirectory ? extension == ".png" : viz::formatOf(output) == viz::FigureFormat::Png;
+  if (png) viz::requireDisplay();
   if (toDirectory) {
     std::error_code ec;
     std::filesystem::create_directories(output, ec);

@@ -4,3 +4,10 @@ find_package(glm REQUIRED)  # benchmark-only: the glm::slerp baseline
 add_executable(core_bench core_bench.cpp)
 target_link_libraries(core_bench PRIVATE quatviz::core benchmark::benchmark glm::glm)
 quatviz_target_options(core_bench)
+
+if(QUATVIZ_BUILD_VIZ)
+  # Baseline of scripts/bench-render.sh.
+  add_executable(bare_sphere bare_sphere.cpp)
+  target_link_libraries(bare_sphere PRIVATE ${VTK_LIBRARIES})
+  vtk_module_autoinit(TARGETS bare_sphere MODULES ${VTK_LIBRARIES})
+endif()

@@ -69,3 +69,40 @@ add_test(NAME render.no_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY 
          -DPROGRAM=$<TARGET_FILE:quatviz> "-DARGS=render;-o;${QUATVIZ_RENDER_OUT}/none.png" -DEXPECT_STDERR=xvfb-run
          -P ${PROJECT_SOURCE_DIR}/tests/gui/expect_exit.cmake)
 set_tests_properties(render.no_display PROPERTIES LABELS render)
+
+# Vector output through the CLI, checked with xmllint and poppler's tools.
+foreach(case "default;s3;Lerp, slerp and friends" "matrix-collapse;body;Interpolating rotation matrices"
+             "gimbal-lock;gimbal;Fixed angles and gimbal lock" "ease-in-out;plots;Ease-in and ease-out"
+             "arc-length;curve;Arc length")
+  list(GET case 0 stem)
+  list(GET case 1 view)
+  list(GET case 2 title)
+  quatviz_xvfb_command(xvfb)
+  add_test(NAME vector.${stem}.${view}
+           COMMAND ${xvfb} ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:quatviz> -DSCENE=${PROJECT_SOURCE_DIR}/data/scenes/${stem}.json
+                   -DVIEW=${view} -DOUT=${QUATVIZ_RENDER_OUT}/vector "-DTITLE=${title}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_vector.cmake)
+  set_tests_properties(vector.${stem}.${view} PROPERTIES LABELS render TIMEOUT 120)
+endforeach()
+
+# SVG and PDF need no X server at all.
+add_test(NAME render.vector_without_display COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY ${CMAKE_COMMAND} -DEXPECTED=0
+         -DPROGRAM=$<TARGET_FILE:quatviz> "-DARGS=render;--view;body;-o;${QUATVIZ_RENDER_OUT}/no-display.pdf"
+         -P ${PROJECT_SOURCE_DIR}/tests/gui/expect_exit.cmake)
+set_tests_properties(render.vector_without_display PROPERTIES LABELS render)
+
+# Bad render requests: exit 2 with a one-line reason, nothing written.
+function(quatviz_render_refuses name expect)
+  add_test(NAME render.refuses.${name} COMMAND ${CMAKE_COMMAND} -DEXPECTED=2 -DPROGRAM=$<TARGET_FILE:quatviz>
+           "-DARGS=render;${ARGN}" -DEXPECT_STDERR=${expect} -P ${PROJECT_SOURCE_DIR}/tests/gui/expect_exit.cmake)
+  set_tests_properties(render.refuses.${name} PROPERTIES LABELS render)
+endfunction()
+quatviz_render_refuses(format "unknown figure format" -o ${QUATVIZ_RENDER_OUT}/x.gif)
+quatviz_render_refuses(size "--size" --size 10x10 -o ${QUATVIZ_RENDER_OUT}/x.svg)
+quatviz_render_refuses(scale "--scale" --scale 0 -o ${QUATVIZ_RENDER_OUT}/x.svg)
+quatviz_render_refuses(theme "--theme" --theme sepia -o ${QUATVIZ_RENDER_OUT}/x.svg)
+quatviz_render_refuses(view "unknown view" --view globe -o ${QUATVIZ_RENDER_OUT}/x.svg)
+quatviz_render_refuses(curve_view "needs a" --view curve -o ${QUATVIZ_RENDER_OUT}/x.svg)
+quatviz_render_refuses(time "--t" --t nan -o ${QUATVIZ_RENDER_OUT}/x.svg)
+quatviz_render_refuses(missing_scene "cannot open" ${QUATVIZ_RENDER_OUT}/none.json -o ${QUATVIZ_RENDER_OUT}/x.svg)
+quatviz_render_refuses(unwritable "cannot write" -o /nonexistent-dir/x.svg)

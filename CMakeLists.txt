@@ -16,6 +16,7 @@ option(QUATVIZ_BUILD_VIZ "Build the VTK views and quatviz render (needs VTK 9.1,
 option(QUATVIZ_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(QUATVIZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(QUATVIZ_BUILD_APP "Build the quatviz executable" ON)
+option(QUATVIZ_BUILD_GUI "Build the Qt window (needs Qt5 and VTK's Qt support; with QUATVIZ_BUILD_VIZ)" ON)
 option(QUATVIZ_BUILD_FUZZERS "Build the libFuzzer targets (clang; see the fuzz preset)" OFF)
 
 include(GNUInstallDirs)
@@ -24,13 +25,24 @@ include(cmake/quatvizWarnings.cmake)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 
+if(NOT (QUATVIZ_BUILD_VIZ AND QUATVIZ_BUILD_APP))
+  set(QUATVIZ_BUILD_GUI OFF)
+endif()
 if(QUATVIZ_BUILD_VIZ)
   # Debian's VTK 9.1 config refers to MPI::MPI_C, which exists only if MPI's C component was
-  # found first; always name the VTK components.
+  # found first; always name the VTK components, all in one call (a second call would replace
+  # VTK_LIBRARIES).
+  set(quatviz_vtk_components CommonCore CommonDataModel RenderingCore RenderingOpenGL2 InteractionStyle
+      RenderingFreeType RenderingAnnotation FiltersSources IOImage ChartsCore RenderingContext2D
+      RenderingContextOpenGL2)
+  # The VTK modules of the viz layer (no Qt in them); the window adds GUISupportQt.
+  list(TRANSFORM quatviz_vtk_components PREPEND VTK:: OUTPUT_VARIABLE QUATVIZ_VIZ_VTK)
+  if(QUATVIZ_BUILD_GUI)
+    list(APPEND quatviz_vtk_components GUISupportQt)
+    find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Test)
+  endif()
   find_package(MPI COMPONENTS C)
-  find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCore RenderingOpenGL2
-               InteractionStyle RenderingFreeType RenderingAnnotation FiltersSources IOImage ChartsCore
-               RenderingContext2D RenderingContextOpenGL2 IOExportGL2PS RenderingGL2PSOpenGL2)
+  find_package(VTK 9.1 REQUIRED COMPONENTS ${quatviz_vtk_components})
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo cairo-svg cairo-pdf)
   find_package(X11 REQUIRED)

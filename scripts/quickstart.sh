@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # quatviz set-up: installs the Debian packages that are missing, builds (Release), then
-#   scripts/quickstart.sh          renders the embedded default scene's figure offscreen (under
-#                                  Xvfb when there is no display) and prints its path
+#   scripts/quickstart.sh          opens the window on the default scene when there is a display;
+#                                  without one, renders the default scene's figure offscreen
+#                                  (under Xvfb) and prints its path
 #   scripts/quickstart.sh --test   runs the whole test suite (Release, then ASan+UBSan, then a
 #                                  short pass of the fuzz targets)
 set -euo pipefail
@@ -39,13 +40,13 @@ cmake --preset release >/dev/null
 cmake --build --preset release -j "$jobs"
 
 if [ "$mode" = run ]; then
-  figure=build/figures/default-s3.png
   mkdir -p build/figures
-  if [ -n "${DISPLAY:-}" ] && ./build/release/gui/quatviz render -o "$figure" 2>/dev/null; then
-    exit 0
+  # A display that VTK can draw on (a quick PNG render proves it): open the window.
+  if [ -n "${DISPLAY:-}" ] && ./build/release/gui/quatviz render -o build/figures/default-s3.png --size 64x64 >/dev/null 2>&1; then
+    exec ./build/release/gui/quatviz
   fi
-  # No display (or an unusable one): VTK here renders through X only, so give it a virtual one.
-  exec xvfb-run -a ./build/release/gui/quatviz render -o "$figure"
+  # No display: VTK here renders through X only, so the figure is drawn on a virtual one.
+  exec xvfb-run -a ./build/release/gui/quatviz render -o build/figures/default-s3.png
 fi
 
 ctest --preset release -j "$jobs"

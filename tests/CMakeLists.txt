@@ -47,3 +47,7 @@ endif()
 if(QUATVIZ_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+if(QUATVIZ_BUILD_GUI)
+  add_subdirectory(gui)
+endif()

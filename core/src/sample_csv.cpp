@@ -49,4 +49,14 @@ std::vector<TimedSample> readSampleCsv(std::istream& in) {
   return samples;
 }
 
+void writeSceneSamplesCsv(const Scene& scene, std::ostream& out) {
+  out << "method,t,w,x,y,z\n";
+  for (const Method& m : scene.methods) {
+    for (const SceneSample& s : sampleScene(scene, m)) {
+      out << m.name() << ',' << formatNumber(s.t) << ',' << formatNumber(s.q.w()) << ',' << formatNumber(s.q.x()) << ','
+          << formatNumber(s.q.y()) << ',' << formatNumber(s.q.z()) << '\n';
+    }
+  }
+}
+
 }  // namespace quatviz

@@ -233,16 +233,15 @@ int sample(const Options& o, std::istream&, std::ostream& out, std::ostream& err
     }
   }
   std::ostringstream text;
-  if (format == Format::Csv) {
-    const bool matrixColumns = single && scene.methods[0].kind == MethodKind::Matrix;
-    text << (single ? "" : "method,") << "t,w,x,y,z" << (matrixColumns ? ",orth_error,det" : "") << '\n';
-    for (const Method& m : scene.methods) {
-      for (const SceneSample& s : sampleScene(scene, m)) {
-        if (!single) text << m.name() << ',';
-        text << formatNumber(s.t) << ',' << quatCsv(s.q);
-        if (matrixColumns) text << ',' << formatNumber(*s.orthogonalityError) << ',' << formatNumber(*s.determinant);
-        text << '\n';
-      }
+  if (format == Format::Csv && !single) {
+    writeSceneSamplesCsv(scene, text);
+  } else if (format == Format::Csv) {
+    const bool matrixColumns = scene.methods[0].kind == MethodKind::Matrix;
+    text << "t,w,x,y,z" << (matrixColumns ? ",orth_error,det" : "") << '\n';
+    for (const SceneSample& s : sampleScene(scene, scene.methods[0])) {
+      text << formatNumber(s.t) << ',' << quatCsv(s.q);
+      if (matrixColumns) text << ',' << formatNumber(*s.orthogonalityError) << ',' << formatNumber(*s.determinant);
+      text << '\n';
     }
   } else {
     nlohmann::ordered_json root;

@@ -8,6 +8,6 @@ quatviz_target_options(core_bench)
 if(QUATVIZ_BUILD_VIZ)
   # Baseline of scripts/bench-render.sh.
   add_executable(bare_sphere bare_sphere.cpp)
-  target_link_libraries(bare_sphere PRIVATE ${VTK_LIBRARIES})
-  vtk_module_autoinit(TARGETS bare_sphere MODULES ${VTK_LIBRARIES})
+  target_link_libraries(bare_sphere PRIVATE ${QUATVIZ_VIZ_VTK})
+  vtk_module_autoinit(TARGETS bare_sphere MODULES ${QUATVIZ_VIZ_VTK})
 endif()

@@ -1,12 +1,12 @@
 # viz tests: the figures' geometry against core's numbers and the vector output (no display
 # needed), and the regression images of every lesson scene in each of its views (under Xvfb).
 quatviz_gtest(viz_tests LABEL viz SOURCES figure_test.cpp vector_test.cpp LIBS quatviz::viz)
-vtk_module_autoinit(TARGETS viz_tests MODULES ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS viz_tests MODULES ${QUATVIZ_VIZ_VTK})
 
 add_executable(render_check render_check.cpp)
 target_link_libraries(render_check PRIVATE quatviz::viz)
 quatviz_target_options(render_check)
-vtk_module_autoinit(TARGETS render_check MODULES ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS render_check MODULES ${QUATVIZ_VIZ_VTK})
 
 # Rendering needs an X server: each image test starts its own Xvfb (Mesa's software renderer).
 # xvfb-run -a alone races when tests run in parallel (two servers pick the same free number), so
@@ -106,3 +106,10 @@ quatviz_render_refuses(curve_view "needs a" --view curve -o ${QUATVIZ_RENDER_OUT
 quatviz_render_refuses(time "--t" --t nan -o ${QUATVIZ_RENDER_OUT}/x.svg)
 quatviz_render_refuses(missing_scene "cannot open" ${QUATVIZ_RENDER_OUT}/none.json -o ${QUATVIZ_RENDER_OUT}/x.svg)
 quatviz_render_refuses(unwritable "cannot write" -o /nonexistent-dir/x.svg)
+
+# A PNG larger than the virtual screen (1280x1024): offscreen framebuffer, exact size.
+quatviz_xvfb_command(xvfb)
+add_test(NAME render.large_png COMMAND ${xvfb} ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:quatviz>
+         -DOUT=${QUATVIZ_RENDER_OUT}/large.png -DWIDTH=4200 -DHEIGHT=3000 "-DARGS=--view;body;--size;2100x1500;--scale;2"
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_png_size.cmake)
+set_tests_properties(render.large_png PROPERTIES LABELS render TIMEOUT 180)

@@ -94,7 +94,7 @@ TEST(S3Figure, ReferenceSurfaceFollowsTheProjection) {
 }
 
 TEST(Framing, EverythingDrawnIsInsideTheView) {
-  for (const char* name : {"default", "matrix-collapse", "gimbal-lock", "arc-length", "long-way"}) {
+  for (const char* name : {"default", "matrix-collapse", "gimbal-lock", "arc-length", "long-way", "curves"}) {
     const Scene scene = lesson(name);
     for (ViewKind view : {ViewKind::S3, ViewKind::Body, ViewKind::Gimbal, ViewKind::Curve}) {
       if (view == ViewKind::Curve && !scene.curve) continue;
@@ -107,9 +107,9 @@ TEST(Framing, EverythingDrawnIsInsideTheView) {
         m->MultiplyPoint(in, out);
         return std::abs(out[0] / out[3]) <= 1 && std::abs(out[1] / out[3]) <= 1 && std::abs(out[2] / out[3]) <= 1;
       };
-      // The S3 view frames the reference surface and the paths; the far antipodal copies may leave it.
-      const std::size_t lines = view == ViewKind::S3 ? 11 + scene.methods.size() : f.lines.size();
-      for (std::size_t i = 0; i < std::min(lines, f.lines.size()); ++i) {
+      // The S3 view frames the methods' paths (the faint globe and the antipodal copies may leave it).
+      for (std::size_t i = 0; i < f.lines.size(); ++i) {
+        if (view == ViewKind::S3 && f.lines[i].width != 3) continue;
         for (const auto& p : f.lines[i].points) EXPECT_TRUE(inside(p)) << name << " " << viewName(view) << " line " << i;
       }
       for (const auto& mesh : f.meshes) {

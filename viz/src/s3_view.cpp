@@ -152,8 +152,21 @@ Figure buildS3Figure(const Scene& scene, const ViewOptions& options) {
   }
   f.markers.push_back(current);
 
-  // Framing: the reference surface and the paths, not the far-flung antipodal copies.
-  const auto frame = figureBounds(f);
+  // Framing: the paths and keys, with the whole reference surface when they reach out to it --
+  // never the far-flung antipodal copies.
+  Point lo = Point::Constant(1e300), hi = Point::Constant(-1e300);
+  double reach = 0;
+  for (const auto& m : f.markers) {
+    for (const auto& c : m.centres) lo = lo.cwiseMin(c), hi = hi.cwiseMax(c), reach = std::max(reach, c.norm());
+  }
+  std::pair<Point, Point> frame = figureBounds(f);
+  if (reach < 0.7 * r && lo.x() <= hi.x()) {
+    const double pad = std::max(0.15 * (hi - lo).maxCoeff(), 0.05 * r);
+    frame = {lo - Point::Constant(pad), hi + Point::Constant(pad)};
+    // Markers keep their size on the screen, not in the world.
+    const double shrink = std::clamp((frame.second - frame.first).maxCoeff() / (2.4 * r), 0.5, 1.0);
+    for (auto& m : f.markers) m.radius *= shrink;
+  }
 
   if (scene.showLongWay) {
     Scene longWay = scene;

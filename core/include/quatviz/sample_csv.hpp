@@ -4,9 +4,11 @@
 /// so samples can be piped into `quatviz project`.
 
 #include <istream>
+#include <ostream>
 #include <vector>
 
 #include "quatviz/quaternion.hpp"
+#include "quatviz/scene.hpp"
 
 namespace quatviz {
 
@@ -21,5 +23,8 @@ inline constexpr std::size_t kMaxCsvRows = 10'000'000;
 /// Reads a header line starting with t,w,x,y,z and then one row per sample (blank lines
 /// ignored). Throws InvalidInput naming the line and column of the first problem.
 std::vector<TimedSample> readSampleCsv(std::istream& in);
+
+/// Writes every method's samples of a scene: header method,t,w,x,y,z, numbers with 17 digits.
+void writeSceneSamplesCsv(const Scene& scene, std::ostream& out);
 
 }  // namespace quatviz

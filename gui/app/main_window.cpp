@@ -1,0 +1,741 @@
+#include "main_window.hpp"
+
+#include <QAction>
+#include <QApplication>
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPainter>
+#include <QPushButton>
+#include <QSettings>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QTableWidget>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkRenderWindow.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "default_scene.hpp"
+#include "quatviz/atomic_file.hpp"
+#include "quatviz/metrics.hpp"
+#include "quatviz/sample_csv.hpp"
+#include "quatviz/viz/render.hpp"
+#include "quatviz/viz/views.hpp"
+
+namespace quatviz::gui {
+
+namespace {
+
+constexpr int kSliderSteps = 1000;
+const char* kStandardMethods[] = {"lerp", "nlerp", "slerp", "slerp-power", "axis-angle", "euler:XYZ", "fixed:XYZ",
+                                  "matrix", "piecewise-slerp", "squad", "bezier", "bspline"};
+
+QString tooltipFor(const Method& m) {
+  switch (m.kind) {
+    case MethodKind::Lerp:
+      return "Linear interpolation of the quaternions' four numbers, (1-t) q1 + t q2, not normalized: the "
+             "path cuts through the inside of the sphere, so the body shrinks (q v q* scales by |q|^2).";
+    case MethodKind::Nlerp:
+      return "Lerp followed by normalization: the right path (the great arc) but at an uneven pace, slowest "
+             "at the keys and fastest halfway.";
+    case MethodKind::Slerp:
+      return "Spherical linear interpolation: sin((1-t)w)/sin(w) q1 + sin(tw)/sin(w) q2 along the great arc "
+             "at constant angular speed.";
+    case MethodKind::SlerpPower:
+      return "Slerp in its power form, (q2 q1^-1)^t q1: the same path as the sine form, computed another way.";
+    case MethodKind::AxisAngle:
+      return "The lecture's axis-angle interpolation: the axis swings from A1 to A2 about B = A1 x A2 while the "
+             "angle goes linearly from theta1 to theta2.";
+    case MethodKind::Euler:
+      return "Interpolate the three Euler angles (about the turned, local axes) one by one; near the middle "
+             "angle's gimbal lock the path wanders.";
+    case MethodKind::Fixed:
+      return "Interpolate the three fixed angles (about the global axes) one by one; a fixed triad is the Euler "
+             "triad in the opposite order.";
+    case MethodKind::Matrix:
+      return "Interpolate the rotation matrices element by element: the result is not a rotation in between; "
+             "the body shears and shrinks, and Rz(90) -> Rz(-90) is singular halfway.";
+    case MethodKind::PiecewiseSlerp: return "Slerp between each pair of consecutive keys: the path turns a corner at every key.";
+    case MethodKind::Squad:
+      return "Shoemake's spherical quadrangle interpolation: a smooth curve through every key, built from "
+             "slerps with inner control points.";
+    case MethodKind::Bezier: return "A spherical Bezier curve through the keys (de Casteljau with slerp), smooth at every key.";
+    case MethodKind::BSpline: return "A cumulative B-spline on S3: smoother still, but it only approaches the inner keys.";
+  }
+  return {};
+}
+
+QPixmap swatch(const viz::Rgb& c) {
+  QPixmap p(14, 14);
+  p.fill(QColor::fromRgbF(c.r, c.g, c.b));
+  return p;
+}
+
+}  // namespace
+
+QString lessonDirectory() {
+  for (const QString& dir : {QString(QUATVIZ_SOURCE_SCENES), QString(QUATVIZ_INSTALLED_SCENES)}) {
+    if (QDir(dir).exists()) return dir;
+  }
+  return QUATVIZ_SOURCE_SCENES;
+}
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+  setObjectName("quatviz");
+  setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
+  QSettings settings;
+  theme_ = settings.value("theme").toString() == "dark" ? viz::Theme::dark() : viz::Theme::light();
+  buildViews();
+  buildKeyEditor();
+  buildMethodsPanel();
+  buildTimeline();
+  buildReadouts();
+  buildMenus();
+  connect(&document_, &SceneDocument::changed, this, &MainWindow::refresh);
+  connect(&document_, &SceneDocument::replaced, this, [this] {
+    time_ = sceneTime(document_.scene());
+    for (auto& [kind, view] : views_) view->resetCamera();
+  });
+  connect(document_.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::refreshTitle);
+  connect(&playTimer_, &QTimer::timeout, this, [this] {
+    const auto [t0, t1] = viz::timeRange(document_.scene());
+    const double speed = speed_->currentData().toDouble();
+    double t = time_ + (t1 - t0) * speed * playTimer_.interval() / 4000.0;  // 1x: the whole motion in 4 s
+    if (t > t1) {
+      if (loop_->isChecked()) {
+        t = t0;
+      } else {
+        t = t1;
+        playTimer_.stop();
+        play_->setText("Play");
+      }
+    }
+    setTime(t);
+  });
+  playTimer_.setInterval(33);
+  resize(1500, 950);
+  // A first layout that gives the keys room and the docked views a third of the width.
+  const auto docks = findChildren<QDockWidget*>();
+  auto dock = [&](const char* name) { return findChild<QDockWidget*>(name); };
+  resizeDocks({dock("keys"), dock("methods")}, {380, 300}, Qt::Vertical);
+  resizeDocks({dock("keys"), dock("view-body")}, {430, 520}, Qt::Horizontal);
+  resizeDocks({dock("timeline"), dock("readouts")}, {150, 150}, Qt::Vertical);
+  (void)docks;
+  restoreGeometry(settings.value("geometry").toByteArray());
+  restoreState(settings.value("layout").toByteArray());
+}
+
+void MainWindow::buildViews() {
+  auto* s3 = new ViewWidget(ViewKind::S3, this);
+  views_[ViewKind::S3] = s3;
+  setCentralWidget(s3);
+  QDockWidget* first = nullptr;
+  for (ViewKind kind : {ViewKind::Body, ViewKind::Gimbal, ViewKind::Plots, ViewKind::Curve}) {
+    auto* view = new ViewWidget(kind, this);
+    views_[kind] = view;
+    auto* dock = new QDockWidget(QString::fromStdString(viewName(kind)), this);
+    dock->setObjectName(QString::fromStdString("view-" + viewName(kind)));
+    dock->setWidget(view);
+    addDockWidget(Qt::RightDockWidgetArea, dock);
+    if (first) tabifyDockWidget(first, dock);
+    else first = dock;
+  }
+  if (first) first->raise();
+}
+
+void MainWindow::buildKeyEditor() {
+  auto* panel = new QWidget(this);
+  auto* layout = new QVBoxLayout(panel);
+  auto* orderRow = new QHBoxLayout;
+  orderRow->addWidget(new QLabel("Euler / fixed order:"));
+  eulerOrder_ = new QComboBox(panel);
+  for (const char* o : {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"}) eulerOrder_->addItem(o);
+  orderRow->addWidget(eulerOrder_);
+  orderRow->addStretch();
+  layout->addLayout(orderRow);
+  keyTable_ = new QTableWidget(0, 7, panel);
+  keyTable_->setHorizontalHeaderLabels({"time", "as given", "quaternion", "axis-angle", "Euler", "fixed", "matrix"});
+  keyTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
+  keyTable_->setToolTip("Edit a key in any representation: the others follow. Entries that are not valid are refused "
+                        "with the reason below, and the key keeps its value.");
+  layout->addWidget(keyTable_);
+  keyError_ = new QLabel(panel);
+  keyError_->setStyleSheet("color: #d55e00");
+  keyError_->setWordWrap(true);
+  layout->addWidget(keyError_);
+  auto* buttons = new QHBoxLayout;
+  auto button = [&](const QString& text, const std::function<void()>& action) {
+    auto* b = new QPushButton(text, panel);
+    connect(b, &QPushButton::clicked, this, [this, action] { tryEdit(action); });
+    buttons->addWidget(b);
+  };
+  auto row = [this] { return std::max(0, keyTable_->currentRow()); };
+  button("Add", [this] {
+    const auto& keys = document_.scene().keys;
+    document_.insertKey(static_cast<int>(keys.size()), "quat:1,0,0,0", keys.back().time + 1);
+  });
+  button("Duplicate", [this, row] { document_.duplicateKey(row()); });
+  button("Delete", [this, row] { document_.removeKey(row()); });
+  button("Up", [this, row] { document_.moveKey(row(), -1); });
+  button("Down", [this, row] { document_.moveKey(row(), +1); });
+  layout->addLayout(buttons);
+  connect(keyTable_, &QTableWidget::cellChanged, this, [this](int r, int c) {
+    if (refreshing_) return;
+    editKeyCell(r, c, keyTable_->item(r, c)->text());
+  });
+  connect(eulerOrder_, &QComboBox::currentTextChanged, this, [this] { refreshKeyTable(); });
+  auto* dock = new QDockWidget("Keys", this);
+  dock->setObjectName("keys");
+  dock->setWidget(panel);
+  addDockWidget(Qt::LeftDockWidgetArea, dock);
+}
+
+QString MainWindow::keyColumnFormat(int column) const {
+  const QString order = eulerOrder_->currentText();
+  switch (column) {
+    case 2: return "quat";
+    case 3: return "axis-angle";
+    case 4: return "euler:" + order;
+    case 5: return "fixed:" + order;
+    case 6: return "matrix";
+  }
+  return {};
+}
+
+bool MainWindow::editKeyCell(int row, int column, const QString& typed) {
+  bool ok = true;
+  const QString text = typed.trimmed();
+  try {
+    if (column == 0) {
+      bool number = false;
+      const double t = text.toDouble(&number);
+      if (!number) throw InvalidInput("'" + text.toStdString() + "' is not a time");
+      document_.setKeyTime(row, t);
+    } else {
+      // A bare list of numbers is read in the column's own representation.
+      QString rot = text;
+      const QString format = keyColumnFormat(column);
+      if (column >= 2 && !text.contains(':')) rot = (format.startsWith("euler") || format.startsWith("fixed") ? format + ":" : format + ":") + text;
+      document_.setKeyRotation(row, rot.toStdString());
+    }
+    keyError_->clear();
+  } catch (const InvalidInput& e) {
+    ok = false;
+    keyError_->setText(QString("Key %1: %2").arg(row).arg(e.what()));
+    lastError_ = keyError_->text();
+    refreshKeyTable();  // back to the key's value
+  }
+  return ok;
+}
+
+void MainWindow::buildMethodsPanel() {
+  auto* panel = new QWidget(this);
+  auto* layout = new QVBoxLayout(panel);
+  methodBoxes_ = new QGridLayout;
+  layout->addLayout(methodBoxes_);
+  extraMethod_ = new QLineEdit(panel);
+  extraMethod_->setPlaceholderText("add a method, e.g. euler:ZXZ");
+  connect(extraMethod_, &QLineEdit::returnPressed, this, [this] {
+    tryEdit([this] {
+      const Method m = Method::parse(extraMethod_->text().trimmed().toStdString());
+      document_.setMethodEnabled(m.name(), true);
+      extraMethod_->clear();
+    });
+  });
+  layout->addWidget(extraMethod_);
+  auto* form = new QFormLayout;
+  longWay_ = new QCheckBox("take the long way (-q)", panel);
+  longWay_->setToolTip("q and -q are the same rotation: heading for -q turns the other way round, 360 deg minus the short angle.");
+  connect(longWay_, &QCheckBox::toggled, this, [this](bool on) {
+    if (!refreshing_) tryEdit([this, on] { document_.setArc(on ? Arc::Longest : Arc::Shortest); });
+  });
+  form->addRow(longWay_);
+  steps_ = new QSpinBox(panel);
+  steps_->setRange(1, 4096);
+  connect(steps_, &QSpinBox::editingFinished, this, [this] {
+    if (!refreshing_ && steps_->value() != document_.scene().steps) tryEdit([this] { document_.setSteps(steps_->value()); });
+  });
+  form->addRow("steps", steps_);
+  projection_ = new QComboBox(panel);
+  for (const char* p : {"stereographic", "log-ball", "hemisphere", "hopf"}) projection_->addItem(p);
+  connect(projection_, &QComboBox::currentTextChanged, this, [this](const QString& p) {
+    if (!refreshing_) tryEdit([this, p] { document_.setProjection(p.toStdString()); });
+  });
+  form->addRow("projection", projection_);
+  pole_ = new QLineEdit(panel);
+  pole_->setToolTip("The stereographic pole (a ROT): it goes to infinity, its antipode to the centre.");
+  connect(pole_, &QLineEdit::editingFinished, this, [this] {
+    if (!refreshing_) tryEdit([this] { document_.setPole(pole_->text().trimmed().toStdString()); });
+  });
+  form->addRow("pole", pole_);
+  easing_ = new QComboBox(panel);
+  for (const char* e : {"linear", "smoothstep", "smootherstep", "sine:0.3,0.7", "sine:0.1,0.9", "parabolic:0.25,0.75"}) easing_->addItem(e);
+  easing_->setToolTip("The ease-in/ease-out of the scene's position curve (curve view and plots).");
+  connect(easing_, &QComboBox::currentTextChanged, this, [this](const QString& e) {
+    if (refreshing_ || !document_.scene().curve) return;
+    tryEdit([this, e] {
+      SceneDocument::Json j = document_.json();
+      j["curve"]["easing"] = e.toStdString();
+      document_.edit(j, "Choose the easing");
+    });
+  });
+  form->addRow("easing", easing_);
+  auto* theme = new QComboBox(panel);
+  theme->addItems({"light", "dark"});
+  theme->setCurrentIndex(theme_.kind == ThemeKind::Dark ? 1 : 0);
+  connect(theme, &QComboBox::currentTextChanged, this, [this](const QString& t) {
+    theme_ = t == "dark" ? viz::Theme::dark() : viz::Theme::light();
+    QSettings().setValue("theme", t);
+    refresh();
+  });
+  form->addRow("theme", theme);
+  layout->addLayout(form);
+  layout->addStretch();
+  auto* dock = new QDockWidget("Methods", this);
+  dock->setObjectName("methods");
+  dock->setWidget(panel);
+  addDockWidget(Qt::LeftDockWidgetArea, dock);
+}
+
+void MainWindow::buildTimeline() {
+  auto* panel = new QWidget(this);
+  auto* layout = new QHBoxLayout(panel);
+  play_ = new QToolButton(panel);
+  play_->setText("Play");
+  connect(play_, &QToolButton::clicked, this, [this] {
+    if (playTimer_.isActive()) {
+      playTimer_.stop();
+      play_->setText("Play");
+    } else {
+      const auto [t0, t1] = viz::timeRange(document_.scene());
+      if (time_ >= t1) setTime(t0);
+      playTimer_.start();
+      play_->setText("Pause");
+    }
+  });
+  layout->addWidget(play_);
+  auto step = [this](int direction) {
+    const auto [t0, t1] = viz::timeRange(document_.scene());
+    const double dt = (t1 - t0) / document_.scene().steps;
+    setTime(std::clamp(t0 + dt * (std::round((time_ - t0) / dt) + direction), t0, t1));
+  };
+  for (auto [text, direction] : {std::pair{"<", -1}, {">", 1}}) {
+    auto* b = new QToolButton(panel);
+    b->setText(text);
+    b->setToolTip(direction < 0 ? "one sample back" : "one sample on");
+    connect(b, &QToolButton::clicked, this, [step, d = direction] { step(d); });
+    layout->addWidget(b);
+  }
+  slider_ = new QSlider(Qt::Horizontal, panel);
+  slider_->setRange(0, kSliderSteps);
+  connect(slider_, &QSlider::valueChanged, this, [this](int v) {
+    if (refreshing_) return;
+    const auto [t0, t1] = viz::timeRange(document_.scene());
+    setTime(t0 + (t1 - t0) * v / kSliderSteps);
+  });
+  layout->addWidget(slider_, 1);
+  timeLabel_ = new QLabel(panel);
+  timeLabel_->setMinimumWidth(90);
+  layout->addWidget(timeLabel_);
+  loop_ = new QCheckBox("loop", panel);
+  layout->addWidget(loop_);
+  speed_ = new QComboBox(panel);
+  for (double s : {0.25, 0.5, 1.0, 2.0}) speed_->addItem(QString("%1x").arg(s), s);
+  speed_->setCurrentIndex(2);
+  layout->addWidget(speed_);
+  auto* dock = new QDockWidget("Timeline", this);
+  dock->setObjectName("timeline");
+  dock->setWidget(panel);
+  addDockWidget(Qt::BottomDockWidgetArea, dock);
+  caption_ = new QLabel(this);
+  caption_->setWordWrap(true);
+  statusBar()->addWidget(caption_, 1);
+}
+
+void MainWindow::buildReadouts() {
+  readouts_ = new QTableWidget(0, 5, this);
+  readouts_->setHorizontalHeaderLabels({"method", "quaternion (w, x, y, z)", "angle from key 0", "step angle", "angular speed"});
+  readouts_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  readouts_->horizontalHeader()->setStretchLastSection(true);
+  auto* dock = new QDockWidget("Readouts", this);
+  dock->setObjectName("readouts");
+  dock->setWidget(readouts_);
+  addDockWidget(Qt::BottomDockWidgetArea, dock);
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu("&File");
+  file->addAction("&Open...", this, [this] {
+    if (!confirmDiscard()) return;
+    const QString path = QFileDialog::getOpenFileName(this, "Open scene", QSettings().value("lastDir", lessonDirectory()).toString(),
+                                                      "Scenes (*.json)");
+    if (!path.isEmpty()) openScene(path);
+  }, QKeySequence::Open);
+  QMenu* lessons = file->addMenu("&Lessons");
+  for (const QFileInfo& info : QDir(lessonDirectory()).entryInfoList({"*.json"}, QDir::Files, QDir::Name)) {
+    QString title = info.baseName();
+    try {
+      title = QString::fromStdString(loadScene(info.filePath().toStdString()).name);
+    } catch (const InvalidInput&) {
+    }
+    lessons->addAction(title, this, [this, path = info.filePath()] {
+      if (confirmDiscard()) openScene(path);
+    });
+  }
+  recentMenu_ = file->addMenu("Open &Recent");
+  rebuildRecentMenu();
+  file->addAction("&Save", this, [this] {
+    if (document_.path().isEmpty()) {
+      const QString path = QFileDialog::getSaveFileName(this, "Save scene", QSettings().value("lastDir").toString(), "Scenes (*.json)");
+      if (!path.isEmpty()) saveScene(path);
+    } else {
+      saveScene(document_.path());
+    }
+  }, QKeySequence::Save);
+  file->addAction("Save &As...", this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, "Save scene", QSettings().value("lastDir").toString(), "Scenes (*.json)");
+    if (!path.isEmpty()) saveScene(path);
+  }, QKeySequence::SaveAs);
+  file->addSeparator();
+  QMenu* figure = file->addMenu("Export &Figure");
+  QMenu* animation = file->addMenu("Export &Animation");
+  for (ViewKind kind : allViews()) {
+    const QString name = QString::fromStdString(viewName(kind));
+    figure->addAction(name + "...", this, [this, kind, name] {
+      const QString path = QFileDialog::getSaveFileName(this, "Export the " + name + " view", QSettings().value("lastDir").toString(),
+                                                        "PNG (*.png);;SVG (*.svg);;PDF (*.pdf)");
+      if (!path.isEmpty()) exportFigure(kind, path);
+    });
+    animation->addAction(name + "...", this, [this, kind, name] {
+      const QString path = QFileDialog::getSaveFileName(this, "Export an animation of the " + name + " view (a folder for PNG frames, or .ogv)",
+                                                        QSettings().value("lastDir").toString());
+      if (!path.isEmpty()) exportAnimation(kind, path);
+    });
+  }
+  file->addAction("Export &Samples (CSV)...", this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, "Export samples", QSettings().value("lastDir").toString(), "CSV (*.csv)");
+    if (!path.isEmpty()) exportSamples(path);
+  });
+  file->addSeparator();
+  file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
+
+  QMenu* edit = menuBar()->addMenu("&Edit");
+  QAction* undo = document_.undoStack()->createUndoAction(this, "&Undo");
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = document_.undoStack()->createRedoAction(this, "&Redo");
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+
+  QMenu* viewMenu = menuBar()->addMenu("&View");
+  viewMenu->addAction("&Reset cameras", this, [this] {
+    for (auto& [kind, view] : views_) view->resetCamera();
+  });
+  viewMenu->addSeparator();
+  for (QDockWidget* dock : findChildren<QDockWidget*>()) viewMenu->addAction(dock->toggleViewAction());
+}
+
+bool MainWindow::confirmDiscard() {
+  if (!document_.isModified()) return true;
+  const auto answer = QMessageBox::question(this, "quatviz", "The scene has unsaved changes. Save them first?",
+                                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Save) {
+    if (document_.path().isEmpty()) {
+      const QString path = QFileDialog::getSaveFileName(this, "Save scene", {}, "Scenes (*.json)");
+      return !path.isEmpty() && saveScene(path);
+    }
+    return saveScene(document_.path());
+  }
+  return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!confirmDiscard()) {
+    event->ignore();
+    return;
+  }
+  QSettings settings;
+  settings.setValue("geometry", saveGeometry());
+  settings.setValue("layout", saveState());
+  event->accept();
+}
+
+void MainWindow::reportError(const QString& message) {
+  lastError_ = message;
+  statusBar()->showMessage(message, 10000);
+  // Not modal: the session goes on, and nothing waits on the box.
+  auto* box = new QMessageBox(QMessageBox::Warning, "quatviz", message, QMessageBox::Ok, this);
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->setModal(false);
+  box->show();
+}
+
+void MainWindow::tryEdit(const std::function<void()>& edit) {
+  try {
+    edit();
+    keyError_->clear();
+  } catch (const InvalidInput& e) {
+    keyError_->setText(e.what());
+    reportError(e.what());
+    refresh();
+  }
+}
+
+bool MainWindow::openScene(const QString& path) {
+  try {
+    document_.open(path);
+    QSettings().setValue("lastDir", QFileInfo(path).absolutePath());
+    addRecent(path);
+    return true;
+  } catch (const InvalidInput& e) {
+    reportError(QString("Cannot open %1: %2").arg(path, e.what()));
+    return false;
+  }
+}
+
+void MainWindow::openDefaultScene() { document_.openText(std::string(cli::kDefaultSceneJson), "default scene"); }
+
+bool MainWindow::saveScene(const QString& path) {
+  try {
+    document_.save(path);
+    addRecent(path);
+    refreshTitle();
+    return true;
+  } catch (const InvalidInput& e) {
+    reportError(QString("Cannot save: %1").arg(e.what()));
+    return false;
+  }
+}
+
+void MainWindow::addRecent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value("recent").toStringList();
+  recent.removeAll(QFileInfo(path).absoluteFilePath());
+  recent.prepend(QFileInfo(path).absoluteFilePath());
+  while (recent.size() > 8) recent.removeLast();
+  settings.setValue("recent", recent);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  for (const QString& path : QSettings().value("recent").toStringList()) {
+    recentMenu_->addAction(path, this, [this, path] {
+      if (confirmDiscard()) openScene(path);
+    });
+  }
+}
+
+bool MainWindow::exportFigure(ViewKind view, const QString& path, QSize size) {
+  try {
+    viz::RenderRequest request;
+    request.view = view;
+    request.width = size.width();
+    request.height = size.height();
+    request.time = time_;
+    request.theme = theme_.kind;
+    viz::renderFigure(document_.scene(), request, path.toStdString());
+    statusBar()->showMessage("Wrote " + path, 5000);
+    return true;
+  } catch (const InvalidInput& e) {
+    reportError(QString("Cannot export: %1").arg(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::exportAnimation(ViewKind view, const QString& path, int frames) {
+  try {
+    const auto [t0, t1] = viz::timeRange(document_.scene());
+    QDir dir(path);
+    if (!dir.exists() && !QDir().mkpath(path)) throw InvalidInput(path.toStdString() + ": cannot create the folder");
+    viz::RenderRequest request;
+    request.view = view;
+    request.width = 960;
+    request.height = 720;
+    request.theme = theme_.kind;
+    for (int k = 0; k < frames; ++k) {
+      request.time = t0 + (t1 - t0) * k / std::max(1, frames - 1);
+      viz::renderFigure(document_.scene(), request, dir.filePath(QString("frame-%1.png").arg(k, 4, 10, QChar('0'))).toStdString());
+    }
+    statusBar()->showMessage(QString("Wrote %1 frames to %2").arg(frames).arg(path), 5000);
+    return true;
+  } catch (const InvalidInput& e) {
+    reportError(QString("Cannot export the animation: %1").arg(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::exportSamples(const QString& path) {
+  try {
+    std::ostringstream csv;
+    writeSceneSamplesCsv(document_.scene(), csv);
+    writeFileAtomically(path.toStdString(), csv.str());
+    return true;
+  } catch (const InvalidInput& e) {
+    reportError(QString("Cannot export the samples: %1").arg(e.what()));
+    return false;
+  }
+}
+
+void MainWindow::setTime(double t) {
+  const auto [t0, t1] = viz::timeRange(document_.scene());
+  time_ = std::clamp(t, t0, t1);
+  refreshing_ = true;
+  slider_->setValue(static_cast<int>(std::lround((time_ - t0) / (t1 - t0) * kSliderSteps)));
+  refreshing_ = false;
+  timeLabel_->setText(QString("t = %1").arg(time_, 0, 'f', 3));
+  for (auto& [kind, view] : views_) view->show(document_.scene(), time_, theme_);
+  refreshReadouts();
+}
+
+void MainWindow::refresh() {
+  refreshTitle();
+  refreshKeyTable();
+  refreshMethods();
+  caption_->setText(QString::fromStdString(document_.scene().caption));
+  setTime(time_);
+}
+
+void MainWindow::refreshTitle() {
+  const std::string& name = document_.scene().name;
+  setWindowTitle(QString("quatviz - %1[*]").arg(name.empty() ? QFileInfo(document_.path()).fileName() : QString::fromStdString(name)));
+  setWindowModified(document_.isModified());
+}
+
+void MainWindow::refreshKeyTable() {
+  refreshing_ = true;
+  const auto& keys = document_.scene().keys;
+  keyTable_->setRowCount(static_cast<int>(keys.size()));
+  for (int r = 0; r < static_cast<int>(keys.size()); ++r) {
+    const auto& key = keys[static_cast<std::size_t>(r)];
+    auto set = [&](int c, const std::string& text) {
+      auto* item = keyTable_->item(r, c);
+      if (!item) keyTable_->setItem(r, c, item = new QTableWidgetItem);
+      item->setText(QString::fromStdString(text));
+    };
+    set(0, formatNumber(key.time));
+    set(1, key.text);
+    for (int c = 2; c < 7; ++c) {
+      std::string text = formatRotation(key.rotation, keyColumnFormat(c).toStdString());
+      set(c, text.substr(text.rfind(':') + 1));  // numbers only: the column names the form
+    }
+  }
+  keyTable_->resizeColumnsToContents();
+  refreshing_ = false;
+}
+
+void MainWindow::refreshMethods() {
+  refreshing_ = true;
+  const Scene& scene = document_.scene();
+  std::vector<std::string> names(std::begin(kStandardMethods), std::end(kStandardMethods));
+  for (const auto& m : scene.methods) {
+    if (std::find(names.begin(), names.end(), m.name()) == names.end()) names.push_back(m.name());
+  }
+  for (const auto& name : names) {
+    QCheckBox*& box = methodChecks_[name];
+    const Method m = Method::parse(name);
+    if (!box) {
+      box = new QCheckBox(QString::fromStdString(name), this);
+      box->setToolTip(tooltipFor(m));
+      connect(box, &QCheckBox::toggled, this, [this, name](bool on) {
+        if (!refreshing_) tryEdit([this, name, on] { document_.setMethodEnabled(name, on); });
+      });
+      const int n = methodBoxes_->count();
+      methodBoxes_->addWidget(box, n / 2, n % 2);
+    }
+    box->setIcon(swatch(viz::methodColour(m, theme_)));
+    box->setChecked(std::find(scene.methods.begin(), scene.methods.end(), m) != scene.methods.end());
+  }
+  longWay_->setChecked(scene.arc == Arc::Longest);
+  steps_->setValue(scene.steps);
+  const char* projections[] = {"stereographic", "log-ball", "hemisphere", "hopf"};
+  projection_->setCurrentText(projections[static_cast<int>(scene.projection.kind)]);
+  const auto& p = scene.projection.pole;
+  pole_->setText(QString::fromStdString("quat:" + formatNumber(p.w()) + "," + formatNumber(p.x()) + "," + formatNumber(p.y()) + "," +
+                                        formatNumber(p.z())));
+  easing_->setEnabled(scene.curve.has_value());
+  if (scene.curve) {
+    if (easing_->findText(QString::fromStdString(scene.curve->easingName)) < 0) easing_->addItem(QString::fromStdString(scene.curve->easingName));
+    easing_->setCurrentText(QString::fromStdString(scene.curve->easingName));
+  }
+  refreshing_ = false;
+}
+
+void MainWindow::refreshReadouts() {
+  try {
+    fillReadouts();
+  } catch (const InvalidInput& e) {
+    statusBar()->showMessage(e.what(), 10000);
+  }
+}
+
+void MainWindow::fillReadouts() {
+  const Scene& scene = document_.scene();
+  readouts_->setRowCount(static_cast<int>(scene.methods.size()));
+  const auto [t0, t1] = viz::timeRange(scene);
+  const double dt = (t1 - t0) / scene.steps;
+  const Quaternion<double> first = scene.keys.front().rotation.quaternion();
+  for (int r = 0; r < static_cast<int>(scene.methods.size()); ++r) {
+    const Method& m = scene.methods[static_cast<std::size_t>(r)];
+    const double a = std::max(t0, time_ - dt / 2), b = std::min(t1, time_ + dt / 2);
+    const auto samples = sampleSceneAt(scene, m, {time_, a, b});
+    const Quaternion<double> q = samples[0].q;
+    const double step = rotationDistance(samples[1].q.normalized(), samples[2].q.normalized()).degrees();
+    auto set = [&](int c, const QString& text) {
+      auto* item = readouts_->item(r, c);
+      if (!item) readouts_->setItem(r, c, item = new QTableWidgetItem);
+      item->setText(text);
+    };
+    set(0, QString::fromStdString(m.name()));
+    readouts_->item(r, 0)->setIcon(swatch(viz::methodColour(m, theme_)));
+    set(1, QString("%1, %2, %3, %4").arg(q.w(), 0, 'f', 4).arg(q.x(), 0, 'f', 4).arg(q.y(), 0, 'f', 4).arg(q.z(), 0, 'f', 4));
+    set(2, QString("%1 deg").arg(rotationDistance(first, q.normalized()).degrees(), 0, 'f', 2));
+    set(3, QString("%1 deg").arg(step * (dt / std::max(b - a, 1e-300)), 0, 'f', 3));
+    set(4, QString("%1 deg/unit t").arg(step / std::max(b - a, 1e-300), 0, 'f', 2));
+  }
+  readouts_->resizeColumnsToContents();
+}
+
+QImage MainWindow::capture() {
+  QImage image = grab().toImage();
+  QPainter painter(&image);
+  // The VTK views through VTK itself, painted where they sit in the window.
+  for (auto& [kind, view] : views_) {
+    if (!view->isVisible() || view->visibleRegion().isEmpty()) continue;
+    view->renderWindow()->Render();
+    vtkNew<vtkWindowToImageFilter> filter;
+    filter->SetInput(view->renderWindow());
+    filter->ReadFrontBufferOff();
+    filter->SetInputBufferTypeToRGB();
+    filter->Update();
+    vtkImageData* pixels = filter->GetOutput();
+    int dims[3];
+    pixels->GetDimensions(dims);
+    QImage shot(static_cast<const uchar*>(pixels->GetScalarPointer()), dims[0], dims[1], dims[0] * 3, QImage::Format_RGB888);
+    const QPoint at = view->mapTo(this, QPoint(0, 0));
+    painter.drawImage(QRect(at, view->size()), shot.mirrored());
+  }
+  return image;
+}
+
+}  // namespace quatviz::gui

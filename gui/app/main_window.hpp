@@ -1,0 +1,107 @@
+#pragma once
+// The quatviz window: the views (S3 in the middle, the body, gimbal, plots and curve views in
+// docks), the keyframe editor, the methods panel, the timeline and the readouts.
+#include <QMainWindow>
+#include <QTimer>
+#include <map>
+
+#include "scene_document.hpp"
+#include "quatviz/viz/style.hpp"
+#include "view_widget.hpp"
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QLineEdit;
+class QMenu;
+class QSlider;
+class QSpinBox;
+class QTableWidget;
+class QToolButton;
+class QGridLayout;
+class QVBoxLayout;
+
+namespace quatviz::gui {
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  explicit MainWindow(QWidget* parent = nullptr);
+
+  SceneDocument& document() { return document_; }
+  /// Opens a scene file; a bad file opens nothing, the message is shown and returned as lastError().
+  bool openScene(const QString& path);
+  void openDefaultScene();
+  bool saveScene(const QString& path);
+  /// Writes the figure of `view` (format from the extension), the same code as quatviz render.
+  bool exportFigure(ViewKind view, const QString& path, QSize size = {1200, 900});
+  /// Writes `frames` PNGs DIR/frame-0000.png ... of `view` over the key times, and a video if the
+  /// path ends in .ogv.
+  bool exportAnimation(ViewKind view, const QString& path, int frames = 48);
+  bool exportSamples(const QString& path);
+
+  double time() const { return time_; }
+  void setTime(double t);
+  ViewWidget* view(ViewKind kind) const { return views_.at(kind); }
+  const QString& lastError() const { return lastError_; }
+  /// Applies a key entry typed in the editor (row, column as shown); false with the reason shown.
+  bool editKeyCell(int row, int column, const QString& text);
+  QTableWidget* keyTable() const { return keyTable_; }
+  /// The whole window as an image, the VTK views captured through VTK.
+  QImage capture();
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void buildViews();
+  void buildKeyEditor();
+  void buildMethodsPanel();
+  void buildTimeline();
+  void buildReadouts();
+  void buildMenus();
+  void refresh();
+  void refreshKeyTable();
+  void refreshMethods();
+  void refreshReadouts();
+  void fillReadouts();
+  void refreshTitle();
+  void reportError(const QString& message);
+  void tryEdit(const std::function<void()>& edit);
+  void addRecent(const QString& path);
+  void rebuildRecentMenu();
+  bool confirmDiscard();
+  QString keyColumnFormat(int column) const;
+
+  SceneDocument document_;
+  double time_ = 0;
+  viz::Theme theme_ = viz::Theme::light();
+  std::map<ViewKind, ViewWidget*> views_;
+  QTableWidget* keyTable_ = nullptr;
+  QComboBox* eulerOrder_ = nullptr;
+  QLabel* keyError_ = nullptr;
+  QGridLayout* methodBoxes_ = nullptr;
+  std::map<std::string, QCheckBox*> methodChecks_;
+  QLineEdit* extraMethod_ = nullptr;
+  QCheckBox* longWay_ = nullptr;
+  QSpinBox* steps_ = nullptr;
+  QComboBox* projection_ = nullptr;
+  QLineEdit* pole_ = nullptr;
+  QComboBox* easing_ = nullptr;
+  QSlider* slider_ = nullptr;
+  QToolButton* play_ = nullptr;
+  QCheckBox* loop_ = nullptr;
+  QComboBox* speed_ = nullptr;
+  QLabel* timeLabel_ = nullptr;
+  QLabel* caption_ = nullptr;
+  QTableWidget* readouts_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QTimer playTimer_;
+  QString lastError_;
+  bool refreshing_ = false;
+};
+
+/// The scene directory the Lessons menu lists.
+QString lessonDirectory();
+
+}  // namespace quatviz::gui

@@ -1,0 +1,196 @@
+#include "scene_document.hpp"
+
+#include <QFileInfo>
+#include <QUndoCommand>
+#include <fstream>
+#include <sstream>
+
+#include "quatviz/atomic_file.hpp"
+
+namespace quatviz::gui {
+
+/// One undoable edit: the JSON before and after.
+class JsonEdit : public QUndoCommand {
+ public:
+  JsonEdit(SceneDocument* doc, SceneDocument::Json before, SceneDocument::Json after, const QString& what)
+      : QUndoCommand(what), doc_(doc), before_(std::move(before)), after_(std::move(after)) {}
+  void undo() override { doc_->apply(before_); }
+  void redo() override { doc_->apply(after_); }
+
+ private:
+  SceneDocument* doc_;
+  SceneDocument::Json before_, after_;
+};
+
+namespace {
+/// A scene that parses can still be impossible to sample (nlerp between exact antipodes the long
+/// way): such a scene is refused as a whole, like a parse error.
+Scene drawable(Scene scene) {
+  for (const Method& m : scene.methods) (void)sampleScene(scene, m);
+  return scene;
+}
+}  // namespace
+
+SceneDocument::SceneDocument(QObject* parent) : QObject(parent) {}
+
+void SceneDocument::open(const QString& path) {
+  const Scene checked = loadScene(path.toStdString());  // throws with the file's own message
+  (void)checked;
+  std::ifstream in(path.toStdString(), std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  openText(text.str(), path, path);
+}
+
+void SceneDocument::openText(const std::string& text, const QString& source, const QString& path) {
+  Scene scene = drawable(parseScene(text, source.toStdString()));
+  json_ = Json::parse(text);
+  scene_ = std::move(scene);
+  path_ = path;
+  source_ = source;
+  undo_.clear();
+  emit replaced();
+  emit changed();
+}
+
+std::string SceneDocument::text() const { return json_.dump(2) + "\n"; }
+
+void SceneDocument::save(const QString& path) {
+  writeFileAtomically(path.toStdString(), text());
+  path_ = path;
+  undo_.setClean();
+}
+
+void SceneDocument::apply(const Json& json) {
+  scene_ = parseScene(json.dump(), source_.toStdString());
+  json_ = json;
+  emit changed();
+}
+
+void SceneDocument::edit(const Json& candidate, const QString& what) {
+  (void)drawable(parseScene(candidate.dump(), "the edited scene"));  // throws: the document stays as it was
+  undo_.push(new JsonEdit(this, json_, candidate, what));
+}
+
+SceneDocument::Json SceneDocument::keysWithTimes() const {
+  Json keys = json_["keys"];
+  for (std::size_t i = 0; i < keys.size(); ++i) keys[i]["time"] = scene_.keys[i].time;
+  return keys;
+}
+
+namespace {
+void requireKey(const SceneDocument::Json& keys, int key) {
+  if (key < 0 || key >= static_cast<int>(keys.size())) throw InvalidInput("there is no key " + std::to_string(key));
+}
+}  // namespace
+
+void SceneDocument::setKeyRotation(int key, const std::string& rotation) {
+  Json j = json_;
+  requireKey(j["keys"], key);
+  // Checked here too, so that the message names the entry rather than the JSON path.
+  (void)parseRotation(rotation);
+  j["keys"][static_cast<std::size_t>(key)]["rotation"] = rotation;
+  edit(j, QString("Edit key %1").arg(key));
+}
+
+void SceneDocument::setKeyTime(int key, double time) {
+  Json j = json_;
+  requireKey(j["keys"], key);
+  if (!std::isfinite(time)) throw InvalidInput("a key time must be finite");
+  j["keys"] = keysWithTimes();
+  const auto i = static_cast<std::size_t>(key);
+  if (i > 0 && !(time > scene_.keys[i - 1].time)) {
+    throw InvalidInput("key " + std::to_string(key) + "'s time must be after key " + std::to_string(key - 1) + "'s (" +
+                       formatNumber(scene_.keys[i - 1].time) + ")");
+  }
+  if (i + 1 < scene_.keys.size() && !(time < scene_.keys[i + 1].time)) {
+    throw InvalidInput("key " + std::to_string(key) + "'s time must be before key " + std::to_string(key + 1) + "'s (" +
+                       formatNumber(scene_.keys[i + 1].time) + ")");
+  }
+  j["keys"][i]["time"] = time;
+  edit(j, QString("Set the time of key %1").arg(key));
+}
+
+void SceneDocument::insertKey(int at, const std::string& rotation, double time) {
+  Json j = json_;
+  Json keys = keysWithTimes();
+  if (at < 0 || at > static_cast<int>(keys.size())) throw InvalidInput("cannot insert a key at " + std::to_string(at));
+  (void)parseRotation(rotation);
+  keys.insert(keys.begin() + at, Json{{"rotation", rotation}, {"time", time}});
+  j["keys"] = keys;
+  edit(j, "Add a key");
+}
+
+void SceneDocument::duplicateKey(int key) {
+  requireKey(json_["keys"], key);
+  const auto i = static_cast<std::size_t>(key);
+  // Halfway to the next key, or one key interval past the last.
+  const double time = i + 1 < scene_.keys.size() ? (scene_.keys[i].time + scene_.keys[i + 1].time) / 2
+                                                 : scene_.keys[i].time + (scene_.keys[i].time - scene_.keys[i - 1].time);
+  insertKey(key + 1, scene_.keys[i].text, time);
+}
+
+void SceneDocument::removeKey(int key) {
+  Json j = json_;
+  requireKey(j["keys"], key);
+  if (j["keys"].size() <= 2) throw InvalidInput("a scene needs at least two keys");
+  j["keys"].erase(static_cast<std::size_t>(key));
+  edit(j, QString("Delete key %1").arg(key));
+}
+
+void SceneDocument::moveKey(int key, int offset) {
+  Json j = json_;
+  requireKey(j["keys"], key);
+  const int other = key + offset;
+  requireKey(j["keys"], other);
+  // The rotations change places; the times stay in order.
+  Json keys = keysWithTimes();
+  std::swap(keys[static_cast<std::size_t>(key)]["rotation"], keys[static_cast<std::size_t>(other)]["rotation"]);
+  j["keys"] = keys;
+  edit(j, QString("Move key %1").arg(key));
+}
+
+void SceneDocument::setMethodEnabled(const std::string& method, bool enabled) {
+  Json j = json_;
+  Json methods = j.contains("methods") ? j["methods"] : Json::array({"slerp"});
+  Json updated = Json::array();
+  bool present = false;
+  for (const auto& m : methods) {
+    if (m.get<std::string>() == method) {
+      present = true;
+      if (!enabled) continue;
+    }
+    updated.push_back(m);
+  }
+  if (enabled && !present) updated.push_back(method);
+  if (updated.empty()) throw InvalidInput("keep at least one method");
+  j["methods"] = updated;
+  edit(j, QString::fromStdString((enabled ? "Compare " : "Hide ") + method));
+}
+
+void SceneDocument::setSteps(int steps) {
+  Json j = json_;
+  j["steps"] = steps;
+  edit(j, "Set the sample count");
+}
+
+void SceneDocument::setArc(Arc arc) {
+  Json j = json_;
+  j["arc"] = arc == Arc::Longest ? "longest" : "shortest";
+  edit(j, "Choose the arc");
+}
+
+void SceneDocument::setProjection(const std::string& projection) {
+  Json j = json_;
+  j["projection"] = projection;
+  edit(j, "Choose the projection");
+}
+
+void SceneDocument::setPole(const std::string& rotation) {
+  Json j = json_;
+  (void)parseRotation(rotation);
+  j["pole"] = rotation;
+  edit(j, "Choose the pole");
+}
+
+}  // namespace quatviz::gui

@@ -1,0 +1,74 @@
+#pragma once
+// The open scene: its JSON (the file format, kept as written so that saving and undoing are
+// byte-exact), the Scene parsed from it, the undo stack and the unsaved-changes flag. Every edit
+// builds a candidate JSON, parses it with the same validation as the CLI, and is refused whole
+// (with the parser's message) if it is not valid.
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+#include <nlohmann/json.hpp>
+
+#include "quatviz/scene.hpp"
+
+namespace quatviz::gui {
+
+class SceneDocument : public QObject {
+  Q_OBJECT
+ public:
+  using Json = nlohmann::ordered_json;
+
+  explicit SceneDocument(QObject* parent = nullptr);
+
+  /// Replaces the document with the scene file at `path` (not undoable). Throws InvalidInput
+  /// and keeps the current document when the file is bad.
+  void open(const QString& path);
+  /// Replaces the document with scene JSON text; `source` names it in messages.
+  void openText(const std::string& text, const QString& source, const QString& path = {});
+  /// Writes the JSON to `path` atomically. Throws InvalidInput and keeps the session.
+  void save(const QString& path);
+
+  const Scene& scene() const { return scene_; }
+  const Json& json() const { return json_; }
+  /// The text save() writes.
+  std::string text() const;
+  const QString& path() const { return path_; }
+  bool isModified() const { return !undo_.isClean(); }
+  QUndoStack* undoStack() { return &undo_; }
+
+  /// Applies `candidate` as one undoable edit called `what`. Throws InvalidInput (the document
+  /// unchanged) if the candidate is not a valid scene.
+  void edit(const Json& candidate, const QString& what);
+
+  // Edits of the keyframes and the comparison; each throws InvalidInput like edit().
+  void setKeyRotation(int key, const std::string& rotation);
+  void setKeyTime(int key, double time);
+  void insertKey(int at, const std::string& rotation, double time);
+  void duplicateKey(int key);
+  void removeKey(int key);
+  void moveKey(int key, int offset);
+  void setMethodEnabled(const std::string& method, bool enabled);
+  void setSteps(int steps);
+  void setArc(Arc arc);
+  void setProjection(const std::string& projection);
+  void setPole(const std::string& rotation);
+
+ signals:
+  /// The scene changed (an edit, undo, redo or a new document).
+  void changed();
+  /// A new document replaced the old one (open, lesson).
+  void replaced();
+
+ private:
+  friend class JsonEdit;
+  /// Sets the JSON that is known to parse, and the scene parsed from it.
+  void apply(const Json& json);
+  /// The keys with explicit times (spread evenly if the file has none), for edits of times.
+  Json keysWithTimes() const;
+
+  Json json_;
+  Scene scene_;
+  QString path_, source_;
+  QUndoStack undo_;
+};
+
+}  // namespace quatviz::gui

@@ -1,0 +1,47 @@
+#pragma once
+// One view of the scene in the window: exactly the viz builders' renderers in a
+// QVTKOpenGLNativeWidget. The 3D views can be turned and zoomed with the mouse; the camera the
+// student chose is kept while the scene and the time change, until Reset camera.
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkSmartPointer.h>
+
+#include "quatviz/scene.hpp"
+#include "quatviz/viz/figure.hpp"
+#include "quatviz/viz/vtk_figure.hpp"
+
+class vtkCamera;
+class vtkGenericOpenGLRenderWindow;
+
+namespace quatviz::gui {
+
+class ViewWidget : public QVTKOpenGLNativeWidget {
+  Q_OBJECT
+ public:
+  ViewWidget(ViewKind view, QWidget* parent = nullptr);
+  ViewKind view() const { return view_; }
+
+  /// Rebuilds the view for `scene` at time `t`. A view the scene cannot show (the curve view of a
+  /// scene without a curve) shows why instead.
+  void show(const Scene& scene, double t, const viz::Theme& theme);
+  /// Back to the view's own framing.
+  void resetCamera();
+  /// The figure last shown (empty for the plots view).
+  const viz::Figure& figure() const { return figure_; }
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
+ private:
+  void rebuild();
+
+  ViewKind view_;
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
+  viz::FigureRenderers renderers_;
+  viz::Figure figure_;
+  vtkSmartPointer<vtkCamera> userCamera_;
+  const Scene* scene_ = nullptr;
+  double time_ = 0;
+  viz::Theme theme_ = viz::Theme::light();
+};
+
+}  // namespace quatviz::gui

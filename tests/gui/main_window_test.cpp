@@ -1,0 +1,247 @@
+// The window, driven as a student would drive it, checked against core's numbers. Runs under
+// Xvfb with the xcb platform.
+#include <QApplication>
+#include <QFile>
+#include <QStandardPaths>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <vtkImageData.h>
+#include <vtkImageDifference.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+#include <vtkPNGWriter.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "app/application.hpp"
+#include "app/main_window.hpp"
+#include "quatviz/metrics.hpp"
+#include "quatviz/viz/plots.hpp"
+
+using namespace quatviz;
+
+namespace {
+
+QString lesson(const char* name) { return QString(QUATVIZ_SCENE_DIR) + "/" + name + ".json"; }
+
+/// The points the S3 view drew in a method's colour (its path lines).
+std::vector<viz::Point> drawnPath(const viz::Figure& f, const Method& m) {
+  std::vector<viz::Point> points;
+  for (const auto& line : f.lines) {
+    if (line.width == 3 && line.colour == viz::methodColour(m, f.theme)) points.insert(points.end(), line.points.begin(), line.points.end());
+  }
+  return points;
+}
+
+std::string readFile(const QString& path) {
+  std::ifstream in(path.toStdString(), std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+}  // namespace
+
+class MainWindowTest : public QObject {
+  Q_OBJECT
+ private slots:
+  void init() {
+    window_ = std::make_unique<gui::MainWindow>();
+    window_->resize(1400, 900);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+  }
+  void cleanup() {
+    // Nothing to save in a test: leave without the unsaved-changes prompt.
+    window_->document().undoStack()->setClean();
+    window_.reset();
+  }
+
+  void opensALessonWithItsNameInTheTitle() {
+    QVERIFY(window_->openScene(lesson("gimbal-lock")));
+    QCOMPARE(window_->windowTitle(), QString("quatviz - Fixed angles and gimbal lock[*]"));
+    QVERIFY(!window_->isWindowModified());
+    QCOMPARE(window_->keyTable()->rowCount(), 2);
+  }
+
+  void editingAKeyRedrawsThePathsAndPlotsAsCoreComputesThem() {
+    QVERIFY(window_->openScene(lesson("default")));
+    // Column 3 is axis-angle: a bare list of numbers is read in that column's form.
+    QVERIFY(window_->editKeyCell(1, 3, "0,0,1,90"));
+    QVERIFY(window_->isWindowModified());
+    QCOMPARE(window_->document().scene().keys[1].text, std::string("axis-angle:0,0,1,90"));
+    // Independently: the same scene from its file with the key changed.
+    Scene expected = loadScene(lesson("default").toStdString());
+    expected.keys[1] = window_->document().scene().keys[1];
+    expected.keys[1].rotation = parseRotation("axis-angle:0,0,1,90").key;
+    const Method slerp = Method::parse("slerp");
+    std::vector<Quaternion<double>> q;
+    for (const auto& s : sampleScene(expected, slerp)) q.push_back(s.q);
+    const ProjectedPath<double> projected = project(q, expected.projection);
+    const auto drawn = drawnPath(window_->view(ViewKind::S3)->figure(), slerp);
+    QCOMPARE(drawn.size(), projected.points.size());
+    for (std::size_t i = 0; i < drawn.size(); ++i) QVERIFY((drawn[i] - projected.points[i]).norm() < 1e-15);
+    // The plots: slerp now turns at 90 deg per unit time.
+    viz::ViewOptions options = viz::ViewOptions::of(window_->document().scene(), 1);
+    const auto charts = viz::buildCharts(window_->document().scene(), options);
+    for (double speed : charts[0].series[2].y) QVERIFY(std::abs(speed - 90) < 1e-9);
+  }
+
+  void anInvalidEntryIsRefusedWithItsReasonAndChangesNothing() {
+    QVERIFY(window_->openScene(lesson("default")));
+    const std::string before = window_->document().text();
+    QVERIFY(!window_->editKeyCell(0, 2, "1,2,x,0"));
+    QVERIFY(window_->lastError().contains("'x' is not a number"));
+    QVERIFY(!window_->editKeyCell(1, 0, "-3"));  // before key 0
+    QVERIFY(window_->lastError().contains("must be after"));
+    QVERIFY(!window_->editKeyCell(0, 6, "1,0,0,0,1,0,0,0,2"));  // not a rotation
+    QCOMPARE(window_->document().text(), before);
+    QVERIFY(!window_->isWindowModified());
+  }
+
+  void scrubbingTheTimeTurnsTheBody() {
+    QVERIFY(window_->openScene(lesson("matrix-collapse")));
+    for (double t : {0.0, 0.25, 0.5}) {
+      window_->setTime(t);
+      const viz::Figure& body = window_->view(ViewKind::Body)->figure();
+      // Row 0 is matrix: its current body is the raw matrix M(t) applied to the model.
+      const auto sample = sampleSceneAt(window_->document().scene(), Method::parse("matrix"), {t})[0];
+      const viz::Point corner = *sample.matrix * viz::Point(-0.9, -0.13, -0.13);
+      const viz::Point origin = body.meshes[0].vertices[0] - corner;
+      const viz::Point other = *sample.matrix * viz::Point(0.8, -0.13, -0.13);
+      QVERIFY((body.meshes[0].vertices[1] - origin - other).norm() < 1e-12);
+    }
+  }
+
+  void undoBringsTheSceneBackByteForByte() {
+    QVERIFY(window_->openScene(lesson("keyframes")));
+    const std::string before = window_->document().text();
+    auto& doc = window_->document();
+    doc.setKeyRotation(2, "euler:ZYX:10,20,30");
+    doc.setKeyTime(1, 0.8);
+    doc.duplicateKey(0);
+    doc.removeKey(3);
+    doc.moveKey(0, 1);
+    doc.setMethodEnabled("squad", true);
+    doc.setSteps(17);
+    doc.setArc(Arc::Shortest);
+    // Duplicated keys the long way are exact antipodes: nlerp cannot cross them, so it is refused.
+    doc.duplicateKey(0);
+    QVERIFY_EXCEPTION_THROWN(doc.setArc(Arc::Longest), InvalidInput);
+    QVERIFY(doc.text() != before);
+    while (doc.undoStack()->canUndo()) doc.undoStack()->undo();
+    QCOMPARE(doc.text(), before);
+    QVERIFY(!window_->isWindowModified());
+    doc.undoStack()->redo();
+    QCOMPARE(doc.scene().keys[2].text, std::string("euler:ZYX:10,20,30"));
+  }
+
+  void exportsFiguresAndSamplesAndSurvivesAnUnwritablePath() {
+    QVERIFY(window_->openScene(lesson("default")));
+    QTemporaryDir dir;
+    for (const char* ext : {"png", "svg", "pdf"}) {
+      const QString path = dir.filePath(QString("s3.") + ext);
+      QVERIFY2(window_->exportFigure(ViewKind::S3, path, {640, 480}), qPrintable(window_->lastError()));
+      const std::string content = readFile(path);
+      if (std::string(ext) == "png") QVERIFY(content.compare(1, 3, "PNG") == 0);
+      if (std::string(ext) == "svg") QVERIFY(content.find("<svg") != std::string::npos);
+      if (std::string(ext) == "pdf") QVERIFY(content.compare(0, 5, "%PDF-") == 0);
+    }
+    QVERIFY(window_->exportSamples(dir.filePath("samples.csv")));
+    QVERIFY(readFile(dir.filePath("samples.csv")).rfind("method,t,w,x,y,z\nlerp,0,", 0) == 0);
+    QVERIFY(window_->exportAnimation(ViewKind::Body, dir.filePath("frames"), 3));
+    QVERIFY(QFile::exists(dir.filePath("frames/frame-0002.png")));
+    QVERIFY(!window_->exportFigure(ViewKind::S3, "/nonexistent-dir/figure.png"));
+    QVERIFY(window_->lastError().contains("cannot write"));
+    // The session goes on.
+    QVERIFY(window_->editKeyCell(1, 3, "0,1,0,45"));
+  }
+
+  void savingWritesTheSceneWholeAndClearsTheAsterisk() {
+    QVERIFY(window_->openScene(lesson("default")));
+    QVERIFY(window_->editKeyCell(1, 3, "0,1,0,45"));
+    QVERIFY(window_->windowTitle().endsWith("[*]") && window_->isWindowModified());
+    QTemporaryDir dir;
+    const QString path = dir.filePath("mine.json");
+    QVERIFY(window_->saveScene(path));
+    QVERIFY(!window_->isWindowModified());
+    QCOMPARE(readFile(path), window_->document().text());
+    // What was saved opens again as the same scene.
+    QVERIFY(window_->openScene(path));
+    QCOMPARE(window_->document().scene().keys[1].text, std::string("axis-angle:0,1,0,45"));
+    QVERIFY(!window_->saveScene("/nonexistent-dir/x.json"));
+  }
+
+  void aMalformedSceneOpensNothingAndSaysWhy() {
+    QVERIFY(window_->openScene(lesson("default")));
+    QTemporaryDir dir;
+    const QString bad = dir.filePath("broken.json");
+    std::ofstream(bad.toStdString()) << R"({"keys": [{"rotation": "quat:1,0,0"}, {"rotation": "quat:1,0,0,0"}]})";
+    QVERIFY(!window_->openScene(bad));
+    QVERIFY(window_->lastError().contains("keys[0].rotation"));
+    QCOMPARE(window_->document().scene().name, std::string("Lerp, slerp and friends"));
+    QVERIFY(!window_->openScene(dir.filePath("missing.json")));
+  }
+
+  void theMainWindowLooksAsItDid() {
+    QVERIFY(window_->openScene(lesson("default")));
+    QTest::qWait(200);
+    const QImage shot = window_->capture().convertToFormat(QImage::Format_RGB888);
+    vtkNew<vtkImageData> actual;
+    actual->SetDimensions(shot.width(), shot.height(), 1);
+    actual->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+    for (int y = 0; y < shot.height(); ++y) {
+      memcpy(static_cast<unsigned char*>(actual->GetScalarPointer(0, shot.height() - 1 - y, 0)), shot.constScanLine(y),
+             static_cast<std::size_t>(shot.width()) * 3);
+    }
+    const std::string baseline = std::string(QUATVIZ_BASELINE_DIR) + "/gui-main-window.png";
+    const char* update = std::getenv("QUATVIZ_UPDATE_BASELINES");
+    if ((update && std::string(update) == "1") || !std::filesystem::exists(baseline)) {
+      vtkNew<vtkPNGWriter> writer;
+      writer->SetInputData(actual);
+      writer->SetFileName(baseline.c_str());
+      writer->Write();
+      if (!(update && std::string(update) == "1")) QFAIL("no baseline: wrote one, look at it and commit it");
+      return;
+    }
+    vtkNew<vtkPNGReader> reader;
+    reader->SetFileName(baseline.c_str());
+    reader->Update();
+    int dims[3];
+    reader->GetOutput()->GetDimensions(dims);
+    QCOMPARE(dims[0], shot.width());
+    QCOMPARE(dims[1], shot.height());
+    vtkNew<vtkImageDifference> difference;
+    difference->SetInputData(actual);
+    difference->SetImageData(reader->GetOutput());
+    difference->AllowShiftOff();
+    difference->AveragingOff();
+    difference->SetThreshold(16);
+    difference->Update();
+    if (difference->GetThresholdedError() > 1.0) {
+      const std::string out = std::string(QUATVIZ_RENDER_OUT) + "/gui-main-window.actual.png";
+      std::filesystem::create_directories(QUATVIZ_RENDER_OUT);
+      vtkNew<vtkPNGWriter> writer;
+      writer->SetInputData(actual);
+      writer->SetFileName(out.c_str());
+      writer->Write();
+      QFAIL(qPrintable(QString("the window differs from its baseline by %1; actual image: %2")
+                           .arg(difference->GetThresholdedError())
+                           .arg(QString::fromStdString(out))));
+    }
+  }
+
+ private:
+  std::unique_ptr<gui::MainWindow> window_;
+};
+
+int main(int argc, char** argv) {
+  gui::prepareApplication();
+  QStandardPaths::setTestModeEnabled(true);  // settings of its own, never the user's
+  QCoreApplication::setApplicationName("quatviz-test");
+  QApplication app(argc, argv);
+  MainWindowTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "main_window_test.moc"

@@ -6,6 +6,7 @@
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
+#include <vtkRendererCollection.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
@@ -17,22 +18,27 @@ namespace quatviz::gui {
 ViewWidget::ViewWidget(ViewKind view, QWidget* parent)
     : QVTKOpenGLNativeWidget(parent), view_(view), window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()) {
   setRenderWindow(window_);
-  window_->SetMultiSamples(4);
+  // FXAA rather than multisampling: a fraction of the cost in software rendering.
+  window_->SetMultiSamples(0);
   if (view_ != ViewKind::Plots) {
     vtkNew<vtkInteractorStyleTrackballCamera> style;
     interactor()->SetInteractorStyle(style);
     // Remember the camera once the student has moved it.
     vtkNew<vtkCallbackCommand> moved;
     moved->SetClientData(this);
-    moved->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
-      auto* widget = static_cast<ViewWidget*>(self);
-      if (!widget->renderers_.scene) return;
-      widget->userCamera_ = vtkSmartPointer<vtkCamera>::New();
-      widget->userCamera_->DeepCopy(widget->renderers_.scene->GetActiveCamera());
-    });
+    moved->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<ViewWidget*>(self)->userCamera_ = true; });
     style->AddObserver(vtkCommand::EndInteractionEvent, moved);
   }
   setMinimumSize(240, 180);
+  smooth_.setSingleShot(true);
+  smooth_.setInterval(250);
+  connect(&smooth_, &QTimer::timeout, this, [this] {
+    if (!renderers_.scene) return;
+    renderers_.scene->UseFXAAOff();
+  smooth_.start();
+    renderWindow()->Render();
+    update();
+  });
 }
 
 void ViewWidget::show(const Scene& scene, double t, const viz::Theme& theme) {
@@ -43,8 +49,13 @@ void ViewWidget::show(const Scene& scene, double t, const viz::Theme& theme) {
 }
 
 void ViewWidget::resetCamera() {
-  userCamera_ = nullptr;
+  userCamera_ = false;
   rebuild();
+}
+
+void ViewWidget::showEvent(QShowEvent* event) {
+  QVTKOpenGLNativeWidget::showEvent(event);
+  if (stale_) rebuild();
 }
 
 void ViewWidget::resizeEvent(QResizeEvent* event) {
@@ -54,6 +65,12 @@ void ViewWidget::resizeEvent(QResizeEvent* event) {
 
 void ViewWidget::rebuild() {
   if (!scene_) return;
+  // A view behind another tab is brought up to date when it is shown.
+  if (!isVisible() || visibleRegion().isEmpty()) {
+    stale_ = true;
+    return;
+  }
+  stale_ = false;
   // The renderers are laid out for the widget's size in device pixels.
   const double ratio = devicePixelRatioF();
   const int width = std::max(64, static_cast<int>(this->width() * ratio));
@@ -70,8 +87,8 @@ void ViewWidget::rebuild() {
       figure_ = {};
     } else {
       figure_ = viz::buildFigure(*scene_, view_, options);
-      renderers_ = viz::buildRenderers(figure_, width, height, ratio);
-      if (userCamera_) renderers_.scene->GetActiveCamera()->DeepCopy(userCamera_);
+      figureView_.update(figure_, width, height, ratio, userCamera_);
+      renderers_ = figureView_.renderers();
     }
   } catch (const InvalidInput& e) {
     // Say in the view why it is empty.
@@ -79,9 +96,13 @@ void ViewWidget::rebuild() {
     figure_.theme = theme_;
     figure_.title = viewName(view_) + " view";
     figure_.notes = {e.what()};
-    renderers_ = viz::buildRenderers(figure_, width, height, ratio);
+    figureView_.update(figure_, width, height, ratio);
+    renderers_ = figureView_.renderers();
   }
-  viz::showRenderers(window_, renderers_);
+  renderers_.scene->UseFXAAOff();
+  smooth_.start();
+  // The window's renderers change only when the plots are rebuilt or the view first shows.
+  if (window_->GetRenderers()->GetNumberOfItems() == 0 || view_ == ViewKind::Plots) viz::showRenderers(window_, renderers_);
   if (view_ != ViewKind::Plots) interactor()->SetInteractorStyle(interactor()->GetInteractorStyle());
   renderWindow()->Render();
 }

@@ -2,6 +2,7 @@
 // One view of the scene in the window: exactly the viz builders' renderers in a
 // QVTKOpenGLNativeWidget. The 3D views can be turned and zoomed with the mouse; the camera the
 // student chose is kept while the scene and the time change, until Reset camera.
+#include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkSmartPointer.h>
 
@@ -30,15 +31,23 @@ class ViewWidget : public QVTKOpenGLNativeWidget {
 
  protected:
   void resizeEvent(QResizeEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private:
   void rebuild();
 
   ViewKind view_;
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
+  /// The 3D views' pipeline, updated in place; the plots' renderers are rebuilt.
+  viz::FigureView figureView_;
   viz::FigureRenderers renderers_;
+  /// Set when the scene or time changed while the view was hidden (a tab behind another).
+  bool stale_ = false;
+  /// Anti-aliasing (FXAA) costs as much as the frame in software rendering: frames drawn while
+  /// the scene or the time is changing go without, and the view is redrawn smooth once it rests.
+  QTimer smooth_;
   viz::Figure figure_;
-  vtkSmartPointer<vtkCamera> userCamera_;
+  bool userCamera_ = false;
   const Scene* scene_ = nullptr;
   double time_ = 0;
   viz::Theme theme_ = viz::Theme::light();

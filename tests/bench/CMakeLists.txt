@@ -11,3 +11,10 @@ if(QUATVIZ_BUILD_VIZ)
   target_link_libraries(bare_sphere PRIVATE ${QUATVIZ_VIZ_VTK})
   vtk_module_autoinit(TARGETS bare_sphere MODULES ${QUATVIZ_VIZ_VTK})
 endif()
+
+if(QUATVIZ_BUILD_GUI)
+  # scripts/bench-gui.sh: responsiveness and start-up of the window.
+  add_executable(gui_bench gui_bench.cpp)
+  target_link_libraries(gui_bench PRIVATE quatviz_app Qt5::Test)
+  vtk_module_autoinit(TARGETS gui_bench MODULES ${QUATVIZ_VIZ_VTK} VTK::GUISupportQt)
+endif()

@@ -162,7 +162,7 @@ TEST(BodyFigure, MatrixInterpolationCollapsesTheBodyHalfway) {
     }
   }
   // The slerp row's body keeps its size.
-  const auto& hull = f.meshes[2 + 2 * 7 + 0];  // row 1: after row 0's current body and 7 ghosts
+  const auto& hull = f.meshes[2 + 2 * 5 + 0];  // row 1: after row 0's current body and 5 ghosts
   EXPECT_NEAR((hull.vertices[1] - hull.vertices[0]).norm(), 1.7, 1e-12);
 }
 

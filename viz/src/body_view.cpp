@@ -74,12 +74,12 @@ Figure buildBodyFigure(const Scene& scene, const ViewOptions& options) {
     const Matrix3<double> m = detail::bodyTransform(current);
     detail::addAircraft(f, m, cell(row, 0), hullAt(now), accent, 1, 1);
     detail::addTriad(f, m, cell(row, 0), 1.25, 2, 1);
-    f.labels.push_back({cell(row, 0) - right * 2.5 + up * 0.2, method.name(), colour, 14});
+    f.labels.push_back({cell(row, 0) - right * 3.6 + up * 0.2, method.name(), colour, 14});
     if (current.matrix) {
-      f.labels.push_back({cell(row, 0) - right * 2.5 - up * 0.35, "det M = " + detail::formatFixed(current.matrix->determinant(), 3),
+      f.labels.push_back({cell(row, 0) - right * 3.6 - up * 0.35, "det M = " + detail::formatFixed(current.matrix->determinant(), 3),
                           f.theme.foreground, 11});
     } else if (std::abs(current.q.coeffs().squaredNorm() - 1) > 1e-9) {
-      f.labels.push_back({cell(row, 0) - right * 2.5 - up * 0.35, "|q|^2 = " + detail::formatFixed(current.q.coeffs().squaredNorm(), 3),
+      f.labels.push_back({cell(row, 0) - right * 3.6 - up * 0.35, "|q|^2 = " + detail::formatFixed(current.q.coeffs().squaredNorm(), 3),
                           f.theme.foreground, 11});
     }
     // The strip of ghosts at evenly spaced times.
@@ -88,7 +88,7 @@ Figure buildBodyFigure(const Scene& scene, const ViewOptions& options) {
       const Matrix3<double> g = detail::bodyTransform(strip[static_cast<std::size_t>(k)]);
       const Point at = cell(row, k + 1) + right * 0.4;
       detail::addAircraft(f, g, at, fade(hullAt(ghostTimes[static_cast<std::size_t>(k)]), f.theme, 0.3), fade(accent, f.theme, 0.3), 1, 0.8);
-      if (row == 0) f.labels.push_back({at + up * 1.25, detail::formatTime(ghostTimes[static_cast<std::size_t>(k)]), f.theme.foreground, 11});
+      if (row == 0) f.labels.push_back({at + up * 1.25, "t = " + detail::formatFixed(ghostTimes[static_cast<std::size_t>(k)], 2), f.theme.foreground, 11});
     }
     // The tips of the body axes over the whole motion, on a unit sphere.
     const Point centre = cell(row, ghosts + 1) + right * 0.8;
@@ -105,7 +105,7 @@ Figure buildBodyFigure(const Scene& scene, const ViewOptions& options) {
     for (int a = 0; a < 3; ++a) tipsNow.centres.push_back(centre + m.col(a)), tipsNow.colours.push_back(axisColour(a));
     f.markers.push_back(std::move(tipsNow));
     if (row == 0) {
-      f.labels.push_back({cell(row, 0) + up * 1.25, "now: " + detail::formatTime(now), f.theme.foreground, 11});
+      f.labels.push_back({cell(row, 0) + up * 1.25, "now", f.theme.foreground, 11});
       f.labels.push_back({centre + up * 1.35, "axis tips", f.theme.foreground, 11});
     }
     ++row;
@@ -118,7 +118,7 @@ Figure buildBodyFigure(const Scene& scene, const ViewOptions& options) {
   // Room on the left for the row labels, which are centred on their anchors.
   auto bounds = figureBounds(f);
   for (int r : {0, row - 1}) {
-    const Point edge = cell(r, 0) - right * 3.6;
+    const Point edge = cell(r, 0) - right * 5.2;
     bounds.first = bounds.first.cwiseMin(edge), bounds.second = bounds.second.cwiseMax(edge);
   }
   f.camera = frameBoundsAlong(bounds, direction, up, zoom, options.aspect);

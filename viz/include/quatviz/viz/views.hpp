@@ -15,7 +15,7 @@ struct ViewOptions {
   /// Width / height of the image, for framing.
   double aspect = 4.0 / 3.0;
   /// Ghost copies per method in the body view's strip.
-  int ghosts = 7;
+  int ghosts = 5;
 
   /// The scene's own time and theme.
   static ViewOptions of(const Scene& scene, double aspect);

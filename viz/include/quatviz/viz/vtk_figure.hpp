@@ -5,6 +5,8 @@
 
 #include <vtkSmartPointer.h>
 
+#include <memory>
+
 #include "quatviz/viz/figure.hpp"
 
 class vtkCamera;
@@ -19,6 +21,27 @@ void applyCamera(vtkCamera* camera, const CameraSpec& spec, const Figure& figure
 /// The two renderers of a figure drawn into a window of `width` x `height` pixels.
 struct FigureRenderers {
   vtkSmartPointer<vtkRenderer> scene, overlay;
+};
+
+/// @brief A figure's VTK pipeline that is updated in place: a new Figure of the same view reuses
+/// the actors, mappers and shaders it already has and only replaces their data, which is what
+/// keeps scrubbing and editing interactive.
+class FigureView {
+ public:
+  FigureView();
+  ~FigureView();
+  FigureView(const FigureView&) = delete;
+  FigureView& operator=(const FigureView&) = delete;
+
+  /// Shows `figure` in a window of `width` x `height` pixels; `scale` multiplies line widths
+  /// and font sizes. The camera is set from the figure unless `keepCamera`.
+  void update(const Figure& figure, int width, int height, double scale, bool keepCamera = false);
+  const FigureRenderers& renderers() const { return renderers_; }
+
+ private:
+  struct Pools;
+  FigureRenderers renderers_;
+  std::unique_ptr<Pools> pools_;
 };
 
 /// Builds the figure's renderers (not yet added to a window). `scale` multiplies line widths and

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The README's screenshots of the main window on three lessons, into data/screenshots/.
+#   scripts/screenshots.sh [BUILD_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build/release}
+cmake --build "$build" --target gui_screenshot >/dev/null
+mkdir -p data/screenshots
+for scene in default gimbal-lock curves; do
+  xvfb-run -a -s "-screen 0 1920x1200x24" env QT_QPA_PLATFORM=xcb \
+    "$build/tests/gui/gui_screenshot" "data/scenes/$scene.json" "data/screenshots/$scene.png" 1500x950 2>/dev/null
+done

@@ -34,7 +34,7 @@ if(QUATVIZ_BUILD_VIZ)
   # VTK_LIBRARIES).
   set(quatviz_vtk_components CommonCore CommonDataModel RenderingCore RenderingOpenGL2 InteractionStyle
       RenderingFreeType RenderingAnnotation FiltersSources IOImage ChartsCore RenderingContext2D
-      RenderingContextOpenGL2)
+      RenderingContextOpenGL2 IOMovie IOOggTheora)
   # The VTK modules of the viz layer (no Qt in them); the window adds GUISupportQt.
   list(TRANSFORM quatviz_vtk_components PREPEND VTK:: OUTPUT_VARIABLE QUATVIZ_VIZ_VTK)
   if(QUATVIZ_BUILD_GUI)

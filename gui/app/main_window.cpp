@@ -160,6 +160,14 @@ void MainWindow::buildViews() {
     else first = dock;
   }
   if (first) first->raise();
+  connect(views_[ViewKind::Body], &ViewWidget::arcballDragged, this, [this](const Quaternion<double>& turn) {
+    tryEdit([this, turn] {
+      const int row = std::max(0, keyTable_->currentRow());
+      const Quaternion<double> q = (turn * document_.scene().keys.at(static_cast<std::size_t>(row)).rotation.quaternion()).normalized();
+      document_.setKeyRotation(row, "quat:" + formatNumber(q.w()) + "," + formatNumber(q.x()) + "," + formatNumber(q.y()) + "," +
+                                        formatNumber(q.z()));
+    });
+  });
 }
 
 void MainWindow::buildKeyEditor() {
@@ -565,18 +573,12 @@ bool MainWindow::exportFigure(ViewKind view, const QString& path, QSize size) {
 
 bool MainWindow::exportAnimation(ViewKind view, const QString& path, int frames) {
   try {
-    const auto [t0, t1] = viz::timeRange(document_.scene());
-    QDir dir(path);
-    if (!dir.exists() && !QDir().mkpath(path)) throw InvalidInput(path.toStdString() + ": cannot create the folder");
     viz::RenderRequest request;
     request.view = view;
     request.width = 960;
     request.height = 720;
     request.theme = theme_.kind;
-    for (int k = 0; k < frames; ++k) {
-      request.time = t0 + (t1 - t0) * k / std::max(1, frames - 1);
-      viz::renderFigure(document_.scene(), request, dir.filePath(QString("frame-%1.png").arg(k, 4, 10, QChar('0'))).toStdString());
-    }
+    viz::renderAnimation(document_.scene(), request, frames, path.toStdString());
     statusBar()->showMessage(QString("Wrote %1 frames to %2").arg(frames).arg(path), 5000);
     return true;
   } catch (const InvalidInput& e) {

@@ -10,6 +10,9 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include <QMouseEvent>
+
+#include "quatviz/arcball.hpp"
 #include "quatviz/viz/plots.hpp"
 #include "quatviz/viz/views.hpp"
 
@@ -30,6 +33,7 @@ ViewWidget::ViewWidget(ViewKind view, QWidget* parent)
     style->AddObserver(vtkCommand::EndInteractionEvent, moved);
   }
   setMinimumSize(240, 180);
+  if (view_ == ViewKind::Body) setToolTip("Ctrl+drag turns the key selected in the Keys table (Shoemake's arcball)");
   smooth_.setSingleShot(true);
   smooth_.setInterval(250);
   connect(&smooth_, &QTimer::timeout, this, [this] {
@@ -51,6 +55,52 @@ void ViewWidget::show(const Scene& scene, double t, const viz::Theme& theme) {
 void ViewWidget::resetCamera() {
   userCamera_ = false;
   rebuild();
+}
+
+Vector3<double> ViewWidget::ballPoint(const QPoint& at) const {
+  const double radius = std::min(width(), height()) / 2.0;
+  return arcballPoint((at.x() - width() / 2.0) / radius, (height() / 2.0 - at.y()) / radius);
+}
+
+void ViewWidget::mousePressEvent(QMouseEvent* event) {
+  if (view_ == ViewKind::Body && event->button() == Qt::LeftButton && (event->modifiers() & Qt::ControlModifier)) {
+    dragStart_ = ballPoint(event->pos());
+    event->accept();
+    return;
+  }
+  QVTKOpenGLNativeWidget::mousePressEvent(event);
+}
+
+void ViewWidget::mouseMoveEvent(QMouseEvent* event) {
+  if (dragStart_) {
+    event->accept();
+    return;
+  }
+  QVTKOpenGLNativeWidget::mouseMoveEvent(event);
+}
+
+void ViewWidget::mouseReleaseEvent(QMouseEvent* event) {
+  if (!dragStart_) {
+    QVTKOpenGLNativeWidget::mouseReleaseEvent(event);
+    return;
+  }
+  const Vector3<double> start = *dragStart_, end = ballPoint(event->pos());
+  dragStart_.reset();
+  event->accept();
+  if ((end - start).norm() < 1e-9 || !renderers_.scene) return;
+  // The ball's axes are the camera's: x right, y up, z toward the viewer.
+  vtkCamera* camera = renderers_.scene->GetActiveCamera();
+  double up[3], forward[3];
+  camera->GetViewUp(up);
+  camera->GetDirectionOfProjection(forward);
+  const Vector3<double> toViewer = -Vector3<double>(forward[0], forward[1], forward[2]).normalized();
+  const Vector3<double> upAxis = Vector3<double>(up[0], up[1], up[2]).normalized();
+  Matrix3<double> toWorld;
+  toWorld.col(0) = upAxis.cross(toViewer).normalized();
+  toWorld.col(1) = toViewer.cross(toWorld.col(0));
+  toWorld.col(2) = toViewer;
+  const Quaternion<double> local = arcballRotation(start, end);
+  emit arcballDragged(Quaternion<double>(local.w(), toWorld * local.v()));
 }
 
 void ViewWidget::showEvent(QShowEvent* event) {

@@ -3,6 +3,7 @@
 // QVTKOpenGLNativeWidget. The 3D views can be turned and zoomed with the mouse; the camera the
 // student chose is kept while the scene and the time change, until Reset camera.
 #include <QTimer>
+#include <optional>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkSmartPointer.h>
 
@@ -29,9 +30,16 @@ class ViewWidget : public QVTKOpenGLNativeWidget {
   /// The figure last shown (empty for the plots view).
   const viz::Figure& figure() const { return figure_; }
 
+ signals:
+  /// Ctrl+drag on the body view (Shoemake's arcball): the rotation of the drag, in world axes.
+  void arcballDragged(const quatviz::Quaternion<double>& rotation);
+
  protected:
   void resizeEvent(QResizeEvent* event) override;
   void showEvent(QShowEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
 
  private:
   void rebuild();
@@ -46,6 +54,9 @@ class ViewWidget : public QVTKOpenGLNativeWidget {
   /// Anti-aliasing (FXAA) costs as much as the frame in software rendering: frames drawn while
   /// the scene or the time is changing go without, and the view is redrawn smooth once it rests.
   QTimer smooth_;
+  /// The arcball drag in progress: where it started on the ball.
+  std::optional<Vector3<double>> dragStart_;
+  Vector3<double> ballPoint(const QPoint& at) const;
   viz::Figure figure_;
   bool userCamera_ = false;
   const Scene* scene_ = nullptr;

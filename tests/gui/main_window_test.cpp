@@ -113,6 +113,24 @@ class MainWindowTest : public QObject {
     }
   }
 
+  void ctrlDragOnTheBodyTurnsTheSelectedKeyByTheArcball() {
+    QVERIFY(window_->openScene(lesson("default")));
+    window_->keyTable()->setCurrentCell(1, 0);
+    const Quaternion<double> before = window_->document().scene().keys[1].rotation.quaternion();
+    gui::ViewWidget* body = window_->view(ViewKind::Body);
+    const QPoint centre(body->width() / 2, body->height() / 2);
+    const int half = std::min(body->width(), body->height()) / 4;  // half the ball's radius
+    QTest::mousePress(body, Qt::LeftButton, Qt::ControlModifier, centre);
+    QTest::mouseMove(body, centre + QPoint(half, 0));
+    QTest::mouseRelease(body, Qt::LeftButton, Qt::ControlModifier, centre + QPoint(half, 0));
+    const Quaternion<double> after = window_->document().scene().keys[1].rotation.quaternion();
+    // Half the radius from the centre is a 30 degree arc: the key turns by 60 degrees.
+    QVERIFY2(std::abs(rotationDistance(before, after).degrees() - 60) < 1.0,
+             qPrintable(QString::number(rotationDistance(before, after).degrees())));
+    window_->document().undoStack()->undo();
+    QVERIFY(rotationDistance(before, window_->document().scene().keys[1].rotation.quaternion()).degrees() < 1e-6);
+  }
+
   void undoBringsTheSceneBackByteForByte() {
     QVERIFY(window_->openScene(lesson("keyframes")));
     const std::string before = window_->document().text();
@@ -151,6 +169,9 @@ class MainWindowTest : public QObject {
     QVERIFY(readFile(dir.filePath("samples.csv")).rfind("method,t,w,x,y,z\nlerp,0,", 0) == 0);
     QVERIFY(window_->exportAnimation(ViewKind::Body, dir.filePath("frames"), 3));
     QVERIFY(QFile::exists(dir.filePath("frames/frame-0002.png")));
+    QVERIFY(window_->exportAnimation(ViewKind::S3, dir.filePath("turn.ogv"), 4));
+    QVERIFY(readFile(dir.filePath("turn.ogv")).rfind("OggS", 0) == 0);
+    QVERIFY(!QFile::exists(dir.filePath("turn.ogv.part")));
     QVERIFY(!window_->exportFigure(ViewKind::S3, "/nonexistent-dir/figure.png"));
     QVERIFY(window_->lastError().contains("cannot write"));
     // The session goes on.

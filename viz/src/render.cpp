@@ -3,6 +3,7 @@
 #include <X11/Xlib.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
+#include <vtkOggTheoraWriter.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -125,19 +126,67 @@ Image renderImage(const Scene& scene, const RenderRequest& request) {
   return image;
 }
 
+namespace {
+vtkSmartPointer<vtkImageData> toVtkImage(const Image& image) {
+  auto data = vtkSmartPointer<vtkImageData>::New();
+  data->SetDimensions(image.width, image.height, 1);
+  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* dst = static_cast<unsigned char*>(data->GetScalarPointer());
+  const std::size_t row = static_cast<std::size_t>(image.width) * 3;
+  for (int y = 0; y < image.height; ++y) {
+    std::copy_n(image.rgb.begin() + static_cast<std::ptrdiff_t>(y * row), row, dst + static_cast<std::size_t>(image.height - 1 - y) * row);
+  }
+  return data;
+}
+}  // namespace
+
+void renderAnimation(const Scene& scene, RenderRequest request, int frames, const std::filesystem::path& output) {
+  if (frames < 1 || frames > 100000) throw InvalidInput("an animation needs 1 to 100000 frames");
+  validate(request);
+  const double t0 = scene.keys.front().time, t1 = scene.keys.back().time;
+  auto timeOf = [&](int k) { return frames == 1 ? t0 : t0 + (t1 - t0) * k / (frames - 1); };
+  if (output.extension() == ".ogv") {
+    const std::filesystem::path temporary = output.string() + ".part";
+    std::error_code ec;
+    if (!std::filesystem::is_directory(output.parent_path().empty() ? "." : output.parent_path(), ec)) {
+      throw InvalidInput(output.string() + ": cannot write (no directory " + output.parent_path().string() + ")");
+    }
+    vtkNew<vtkOggTheoraWriter> writer;
+    writer->SetFileName(temporary.c_str());
+    writer->SetRate(24);
+    writer->SetQuality(2);
+    for (int k = 0; k < frames; ++k) {
+      request.time = timeOf(k);
+      auto image = toVtkImage(renderImage(scene, request));
+      writer->SetInputData(image);
+      if (k == 0) writer->Start();
+      writer->Write();
+    }
+    writer->End();
+    if (writer->GetError() || !std::filesystem::exists(temporary)) {
+      std::filesystem::remove(temporary, ec);
+      throw InvalidInput(output.string() + ": the video could not be written");
+    }
+    std::filesystem::rename(temporary, output, ec);
+    if (ec) throw InvalidInput(output.string() + ": cannot write (" + ec.message() + ")");
+    return;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(output, ec);
+  if (!std::filesystem::is_directory(output)) throw InvalidInput(output.string() + ": cannot create the folder");
+  for (int k = 0; k < frames; ++k) {
+    request.time = timeOf(k);
+    char name[32];
+    std::snprintf(name, sizeof name, "frame-%04d.png", k);
+    renderFigure(scene, request, output / name);
+  }
+}
+
 void renderFigure(const Scene& scene, const RenderRequest& request, const std::filesystem::path& output) {
   validate(request);
   const FigureFormat format = formatOf(output);
   if (format == FigureFormat::Png) {
-    const Image image = renderImage(scene, request);
-    vtkNew<vtkImageData> data;
-    data->SetDimensions(image.width, image.height, 1);
-    data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-    auto* dst = static_cast<unsigned char*>(data->GetScalarPointer());
-    const std::size_t row = static_cast<std::size_t>(image.width) * 3;
-    for (int y = 0; y < image.height; ++y) {
-      std::copy_n(image.rgb.begin() + static_cast<std::ptrdiff_t>(y * row), row, dst + static_cast<std::size_t>(image.height - 1 - y) * row);
-    }
+    const auto data = toVtkImage(renderImage(scene, request));
     vtkNew<vtkPNGWriter> writer;
     writer->SetInputData(data);
     writer->WriteToMemoryOn();

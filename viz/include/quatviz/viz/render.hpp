@@ -46,4 +46,9 @@ struct Image {
 };
 Image renderImage(const Scene& scene, const RenderRequest& request);
 
+/// Renders `frames` images of the view at times evenly spread over the keys, and writes them as
+/// PNG files FRAME-0000.png ... into the folder `output` (made if missing), or as an Ogg Theora
+/// video when `output` ends in .ogv (written to a temporary file beside it, then renamed).
+void renderAnimation(const Scene& scene, RenderRequest request, int frames, const std::filesystem::path& output);
+
 }  // namespace quatviz::viz

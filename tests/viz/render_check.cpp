@@ -32,17 +32,7 @@ constexpr double kThreshold = 16;
 /// above the threshold). Identical renders give 0; turning a key by 1 degree gives 30 or more.
 constexpr double kTolerance = 1.0;
 
-vtkSmartPointer<vtkImageData> toVtk(const Image& image) {
-  auto data = vtkSmartPointer<vtkImageData>::New();
-  data->SetDimensions(image.width, image.height, 1);
-  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  auto* dst = static_cast<unsigned char*>(data->GetScalarPointer());
-  const std::size_t row = static_cast<std::size_t>(image.width) * 3;
-  for (int y = 0; y < image.height; ++y) {
-    std::memcpy(dst + static_cast<std::size_t>(image.height - 1 - y) * row, image.rgb.data() + static_cast<std::size_t>(y) * row, row);
-  }
-  return data;
-}
+vtkSmartPointer<vtkImageData> toVtk(const Image& image) { return quatviz::viz::toVtkImage(image); }
 
 void writePng(vtkImageData* data, const std::filesystem::path& path) {
   vtkNew<vtkPNGWriter> writer;

@@ -150,6 +150,26 @@ void styleAxis(vtkAxis* axis, const std::string& title, const Theme& theme, doub
   axis->GetLabelProperties()->SetFontSize(static_cast<int>(11 * scale));
 }
 
+/// A series as a line of the chart.
+vtkPlot* addLine(vtkChartXY* chart, const Series& s, double width) {
+  vtkNew<vtkTable> table;
+  vtkNew<vtkDoubleArray> x, y;
+  x->SetName("x");
+  y->SetName(s.name.c_str());
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    x->InsertNextValue(s.x[i]);
+    y->InsertNextValue(s.y[i]);
+  }
+  table->AddColumn(x);
+  table->AddColumn(y);
+  vtkPlot* plot = chart->AddPlot(vtkChart::LINE);
+  plot->SetInputData(table, 0, 1);
+  plot->SetColor(s.colour.r, s.colour.g, s.colour.b);
+  plot->SetWidth(float(width));
+  if (s.dashed) plot->GetPen()->SetLineType(vtkPen::DASH_LINE);
+  return plot;
+}
+
 }  // namespace
 
 std::vector<Chart> buildCharts(const Scene& scene, const ViewOptions& options) {
@@ -207,41 +227,17 @@ vtkSmartPointer<vtkRenderer> chartRenderer(const std::vector<Chart>& charts, con
     double yMin = 0, yMax = 0;
     bool first = true;
     for (const auto& s : c.series) {
-      vtkNew<vtkTable> table;
-      vtkNew<vtkDoubleArray> x, y;
-      x->SetName("x");
-      y->SetName(s.name.c_str());
-      for (std::size_t i = 0; i < s.x.size(); ++i) {
-        x->InsertNextValue(s.x[i]);
-        y->InsertNextValue(s.y[i]);
-        yMin = first ? s.y[i] : std::min(yMin, s.y[i]);
-        yMax = first ? s.y[i] : std::max(yMax, s.y[i]);
+      for (double v : s.y) {
+        yMin = first ? v : std::min(yMin, v);
+        yMax = first ? v : std::max(yMax, v);
         first = false;
       }
-      table->AddColumn(x);
-      table->AddColumn(y);
-      vtkPlot* plot = chart->AddPlot(vtkChart::LINE);
-      plot->SetInputData(table, 0, 1);
-      plot->SetColor(s.colour.r, s.colour.g, s.colour.b);
-      plot->SetWidth(float(2.5 * scale));
-      if (s.dashed) plot->GetPen()->SetLineType(vtkPen::DASH_LINE);
+      addLine(chart, s, 2.5 * scale);
     }
     if (c.cursor && !first) {
-      vtkNew<vtkTable> table;
-      vtkNew<vtkDoubleArray> x, y;
-      x->SetName("x");
-      y->SetName("now");
       const double lo = c.logY ? std::max(yMin, 1e-18) : std::min(0.0, yMin);
       const double hi = yMax > lo ? yMax : lo + 1;
-      x->InsertNextValue(*c.cursor), y->InsertNextValue(lo);
-      x->InsertNextValue(*c.cursor), y->InsertNextValue(hi);
-      table->AddColumn(x);
-      table->AddColumn(y);
-      vtkPlot* plot = chart->AddPlot(vtkChart::LINE);
-      plot->SetInputData(table, 0, 1);
-      plot->SetColor(theme.foreground.r, theme.foreground.g, theme.foreground.b);
-      plot->SetWidth(float(1.5 * scale));
-      plot->SetLegendVisibility(false);
+      addLine(chart, Series{"now", {*c.cursor, *c.cursor}, {lo, hi}, theme.foreground, false}, 1.5 * scale)->SetLegendVisibility(false);
     }
   }
   vtkNew<vtkContextActor> actor;

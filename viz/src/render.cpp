@@ -126,7 +126,6 @@ Image renderImage(const Scene& scene, const RenderRequest& request) {
   return image;
 }
 
-namespace {
 vtkSmartPointer<vtkImageData> toVtkImage(const Image& image) {
   auto data = vtkSmartPointer<vtkImageData>::New();
   data->SetDimensions(image.width, image.height, 1);
@@ -138,7 +137,6 @@ vtkSmartPointer<vtkImageData> toVtkImage(const Image& image) {
   }
   return data;
 }
-}  // namespace
 
 void renderAnimation(const Scene& scene, RenderRequest request, int frames, const std::filesystem::path& output) {
   if (frames < 1 || frames > 100000) throw InvalidInput("an animation needs 1 to 100000 frames");

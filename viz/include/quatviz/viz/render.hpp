@@ -8,6 +8,9 @@
 
 #include "quatviz/scene.hpp"
 
+#include <vtkSmartPointer.h>
+
+class vtkImageData;
 class vtkRenderWindow;
 
 namespace quatviz::viz {
@@ -45,6 +48,9 @@ struct Image {
   std::vector<unsigned char> rgb;
 };
 Image renderImage(const Scene& scene, const RenderRequest& request);
+
+/// The image as VTK image data (rows from the bottom), for VTK's writers and comparisons.
+vtkSmartPointer<vtkImageData> toVtkImage(const Image& image);
 
 /// Renders `frames` images of the view at times evenly spread over the keys, and writes them as
 /// PNG files FRAME-0000.png ... into the folder `output` (made if missing), or as an Ogg Theora

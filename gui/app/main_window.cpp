@@ -616,6 +616,8 @@ void MainWindow::refresh() {
   refreshMethods();
   caption_->setText(QString::fromStdString(document_.scene().caption));
   setTime(time_);
+  // Sized to the readouts once per edit, not on every tick of the timeline.
+  readouts_->resizeColumnsToContents();
 }
 
 void MainWindow::refreshTitle() {
@@ -715,7 +717,6 @@ void MainWindow::fillReadouts() {
     set(3, QString("%1 deg").arg(step * (dt / std::max(b - a, 1e-300)), 0, 'f', 3));
     set(4, QString("%1 deg/unit t").arg(step / std::max(b - a, 1e-300), 0, 'f', 2));
   }
-  readouts_->resizeColumnsToContents();
 }
 
 QImage MainWindow::capture() {

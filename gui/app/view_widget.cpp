@@ -154,6 +154,7 @@ void ViewWidget::rebuild() {
   // The window's renderers change only when the plots are rebuilt or the view first shows.
   if (window_->GetRenderers()->GetNumberOfItems() == 0 || view_ == ViewKind::Plots) viz::showRenderers(window_, renderers_);
   if (view_ != ViewKind::Plots) interactor()->SetInteractorStyle(interactor()->GetInteractorStyle());
+  // New data needs an explicit render: Qt's paint only re-blits VTK's framebuffer.
   renderWindow()->Render();
 }
 

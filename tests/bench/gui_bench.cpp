@@ -5,6 +5,9 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QTest>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkNew.h>
 #include <vtkRenderWindow.h>
 
 #include <algorithm>
@@ -13,6 +16,7 @@
 
 #include "app/application.hpp"
 #include "app/main_window.hpp"
+#include "quatviz/viz/views.hpp"
 
 namespace {
 constexpr const char* kScene = R"({"name": "eight methods", "keys": [
@@ -44,6 +48,13 @@ int main(int argc, char** argv) {
   }
   window.document().openText(kScene, "bench");
   QTest::qWait(100);
+  // Count the frames VTK draws, to be sure each measured step includes its drawing.
+  int frames = 0;
+  vtkNew<vtkCallbackCommand> counter;
+  counter->SetClientData(&frames);
+  counter->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
+  window.view(quatviz::ViewKind::S3)->renderWindow()->AddObserver(vtkCommand::EndEvent, counter);
+  window.view(quatviz::ViewKind::Body)->renderWindow()->AddObserver(vtkCommand::EndEvent, counter);
   std::vector<double> scrub, edit;
   QElapsedTimer timer;
   for (int i = 0; i < 40; ++i) {
@@ -52,26 +63,28 @@ int main(int argc, char** argv) {
     QApplication::processEvents();
     scrub.push_back(timer.nsecsElapsed() / 1e6);
   }
+  const int scrubFrames = frames;
   for (int i = 0; i < 20; ++i) {
     timer.start();
     window.document().setKeyRotation(1, "axis-angle:1,2,2," + std::to_string(140 + i));
     QApplication::processEvents();
     edit.push_back(timer.nsecsElapsed() / 1e6);
   }
-  // Each visible view alone.
-  std::vector<double> s3, body;
-  const quatviz::Scene& scene = window.document().scene();
-  for (int i = 0; i < 20; ++i) {
+  std::cout << "views drawn: " << scrubFrames << " frames for 40 slider steps, " << frames - scrubFrames
+            << " for 20 edits (S3 " << window.view(quatviz::ViewKind::S3)->width() << "x"
+            << window.view(quatviz::ViewKind::S3)->height() << " and body " << window.view(quatviz::ViewKind::Body)->width() << "x"
+            << window.view(quatviz::ViewKind::Body)->height() << " visible)\n";
+  // The numbers alone: sampling and building the two visible figures, without drawing.
+  std::vector<double> figures;
+  quatviz::viz::ViewOptions options = quatviz::viz::ViewOptions::of(window.document().scene(), 0.75);
+  for (int i = 0; i < 40; ++i) {
+    options.time = 0.025 * i;
     timer.start();
-    window.view(quatviz::ViewKind::S3)->show(scene, 0.02 * i, quatviz::viz::Theme::light());
-    s3.push_back(timer.nsecsElapsed() / 1e6);
-    timer.start();
-    window.view(quatviz::ViewKind::Body)->show(scene, 0.02 * i, quatviz::viz::Theme::light());
-    body.push_back(timer.nsecsElapsed() / 1e6);
+    (void)quatviz::viz::buildS3Figure(window.document().scene(), options);
+    (void)quatviz::viz::buildBodyFigure(window.document().scene(), options);
+    figures.push_back(timer.nsecsElapsed() / 1e6);
   }
-  std::cout << "S3 view " << window.view(quatviz::ViewKind::S3)->width() << "x" << window.view(quatviz::ViewKind::S3)->height()
-            << ": median " << median(s3) << " ms; body view " << window.view(quatviz::ViewKind::Body)->width() << "x"
-            << window.view(quatviz::ViewKind::Body)->height() << ": median " << median(body) << " ms\n";
+  std::cout << "sampling and building the S3 and body figures: median " << median(figures) << " ms\n";
   std::cout << "8 methods x 256 samples, window " << window.width() << "x" << window.height() << "\n"
             << "move the time slider: median " << median(scrub) << " ms\n"
             << "edit a key:           median " << median(edit) << " ms\n";

@@ -12,6 +12,7 @@ struct Spelling {
 constexpr Spelling kSimple[] = {{"lerp", MethodKind::Lerp},        {"nlerp", MethodKind::Nlerp},
                                 {"slerp", MethodKind::Slerp},      {"slerp-power", MethodKind::SlerpPower},
                                 {"axis-angle", MethodKind::AxisAngle}, {"matrix", MethodKind::Matrix},
+                                {"incremental", MethodKind::Incremental},
                                 {"piecewise-slerp", MethodKind::PiecewiseSlerp}, {"squad", MethodKind::Squad},
                                 {"bezier", MethodKind::Bezier}, {"bspline", MethodKind::BSpline}};
 }  // namespace
@@ -49,7 +50,7 @@ std::string Method::name() const {
 
 bool Method::usesQuaternionSign() const {
   return kind == MethodKind::Lerp || kind == MethodKind::Nlerp || kind == MethodKind::Slerp ||
-         kind == MethodKind::SlerpPower;
+         kind == MethodKind::SlerpPower || kind == MethodKind::Incremental;
 }
 
 bool Method::isCurve() const {
@@ -63,8 +64,8 @@ bool Method::operator==(const Method& other) const {
 }
 
 std::string methodSpellings() {
-  return "lerp, nlerp, slerp, slerp-power, axis-angle, euler:ORDER, fixed:ORDER, matrix, piecewise-slerp, squad, "
-         "bezier, bspline";
+  return "lerp, nlerp, slerp, slerp-power, axis-angle, euler:ORDER, fixed:ORDER, matrix, incremental, piecewise-slerp, "
+         "squad, bezier, bspline";
 }
 
 }  // namespace quatviz

@@ -13,6 +13,7 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
@@ -47,7 +48,7 @@ namespace {
 
 constexpr int kSliderSteps = 1000;
 const char* kStandardMethods[] = {"lerp", "nlerp", "slerp", "slerp-power", "axis-angle", "euler:XYZ", "fixed:XYZ",
-                                  "matrix", "piecewise-slerp", "squad", "bezier", "bspline"};
+                                  "matrix", "incremental", "piecewise-slerp", "squad", "bezier", "bspline"};
 
 QString tooltipFor(const Method& m) {
   switch (m.kind) {
@@ -74,6 +75,10 @@ QString tooltipFor(const Method& m) {
     case MethodKind::Matrix:
       return "Interpolate the rotation matrices element by element: the result is not a rotation in between; "
              "the body shears and shrinks, and Rz(90) -> Rz(-90) is singular halfway.";
+    case MethodKind::Incremental:
+      return "Incremental rotation: the turn is cut into 1000 equal small rotations, applied one after the other "
+             "to the previous orientation in single precision, as an animation loop does; rounding piles up, so the "
+             "path ends near the second key but not on it.";
     case MethodKind::PiecewiseSlerp: return "Slerp between each pair of consecutive keys: the path turns a corner at every key.";
     case MethodKind::Squad:
       return "Shoemake's spherical quadrangle interpolation: a smooth curve through every key, built from "
@@ -431,7 +436,20 @@ void MainWindow::buildMenus() {
     figure->addAction(name + "...", this, [this, kind, name] {
       const QString path = QFileDialog::getSaveFileName(this, "Export the " + name + " view", QSettings().value("lastDir").toString(),
                                                         "PNG (*.png);;SVG (*.svg);;PDF (*.pdf)");
-      if (!path.isEmpty()) exportFigure(kind, path);
+      if (path.isEmpty()) return;
+      // PNG at a chosen size in pixels; SVG and PDF pages in points.
+      bool ok = false;
+      const QString size = QInputDialog::getText(this, "Figure size", "Width x height:", QLineEdit::Normal,
+                                                 QSettings().value("figureSize", "1200x900").toString(), &ok);
+      if (!ok) return;
+      const QStringList wh = size.split('x');
+      const int w = wh.size() == 2 ? wh[0].trimmed().toInt() : 0, h = wh.size() == 2 ? wh[1].trimmed().toInt() : 0;
+      if (w < 64 || h < 64 || w > viz::kMaxImageSide || h > viz::kMaxImageSide) {
+        reportError(QString("'%1' is not a figure size: WIDTHxHEIGHT, each from 64 to %2").arg(size).arg(viz::kMaxImageSide));
+        return;
+      }
+      QSettings().setValue("figureSize", size);
+      exportFigure(kind, path, {w, h});
     });
     animation->addAction(name + "...", this, [this, kind, name] {
       const QString path = QFileDialog::getSaveFileName(this, "Export an animation of the " + name + " view (a folder for PNG frames, or .ogv)",

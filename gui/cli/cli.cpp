@@ -644,10 +644,10 @@ usage:
       format: one file SCENE-VIEW.EXT per figure. Needs an X display: under xvfb-run -a
       when there is none.
 
-methods (M): lerp nlerp slerp slerp-power axis-angle euler:ORDER fixed:ORDER matrix
+methods (M): lerp nlerp slerp slerp-power axis-angle euler:ORDER fixed:ORDER matrix incremental
              piecewise-slerp squad bezier bspline (curves through all keys)
   lerp prints the raw, unnormalized 4-vector; matrix prints the quaternion of the
-  re-orthonormalized matrix. Quaternion methods take the shorter arc unless --long-path.
+  re-orthonormalized matrix; incremental applies 1000 equal steps one after another in float. Quaternion methods take the shorter arc unless --long-path.
 
 rotations (ROT):
   quat:w,x,y,z              normalized (warning if the norm is off by more than 1e-9)

@@ -1,6 +1,7 @@
 // The three incremental-rotation strategies: all follow the exact rotation, and their drift after
 // many frames is measurable and ordered as the lecture suggests.
 #include "quatviz/incremental.hpp"
+#include "quatviz/interpolation.hpp"
 
 #include "test_support.hpp"
 
@@ -57,6 +58,36 @@ TEST(IncrementalDrift, BadArgumentsAreRefused) {
   EXPECT_THROW(simulateIncremental<double>(IncrementalStrategy::RebuildMatrix, Vector3<double>::UnitX(),
                                            Angle<double>::radians(std::numeric_limits<double>::infinity()), 10),
                InvalidInput);
+}
+
+}  // namespace
+}  // namespace quatviz
+
+namespace quatviz {
+namespace {
+
+TEST(IncrementalPath, FollowsSlerpFrameByFrameButEndsOffTheKeyByTheRounding) {
+  const Quaternion<double> q1 = quaternionFromAxisAngle<double>(Vector3<double>(1, 0, 0), Angle<double>::degrees(20));
+  const Quaternion<double> q2 = quaternionFromAxisAngle<double>(Vector3<double>(0, 1, 1), Angle<double>::degrees(140));
+  const IncrementalPath<double> path(q1, q2);
+  const SlerpPath<double> slerp(q1, q2);
+  EXPECT_EQ(path.value(0.0).coeffs(), q1.coeffs());
+  // Single-precision frames: within a few float roundings per frame of slerp, never exactly on it.
+  double worst = 0;
+  for (int i = 1; i <= 100; ++i) {
+    const double t = i / 100.0;
+    worst = std::max(worst, rotationDistance(path.value(t).normalized(), slerp.value(t)).radians());
+  }
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_GT(path.endError().radians(), 0.0);
+  EXPECT_LT(path.endError().radians(), 1e-3);
+  // Not renormalized: the norm wanders from 1 by the rounding too.
+  EXPECT_NE(path.value(1.0).norm(), 1.0);
+  EXPECT_NEAR(path.value(1.0).norm(), 1.0, 1e-4);
+  EXPECT_EQ(makePath(Method::parse("incremental"), KeyRotation<double>::fromQuaternion(q1), KeyRotation<double>::fromQuaternion(q2))
+                ->value(0.5)
+                .coeffs(),
+            path.value(0.5).coeffs());
 }
 
 }  // namespace

@@ -27,6 +27,7 @@ Rgb methodColour(const Method& method, const Theme& theme) {
     case MethodKind::Fixed: return theme.ink;
     // Okabe-Ito yellow is too pale on white: darkened in the light theme only.
     case MethodKind::Matrix: return theme.kind == ThemeKind::Light ? Rgb{0.70, 0.62, 0.0} : yellow;
+    case MethodKind::Incremental: return bluishGreen;
     case MethodKind::PiecewiseSlerp: return blue;
     case MethodKind::Squad: return vermillion;
     case MethodKind::Bezier: return bluishGreen;
@@ -36,9 +37,9 @@ Rgb methodColour(const Method& method, const Theme& theme) {
 }
 
 bool methodDashed(const Method& method) {
-  // The curves reuse the two-key methods' colours; dashes keep them apart in a legend.
+  // Colours are shared in pairs (there are eight in the palette); dashes keep the pairs apart.
   return method.kind == MethodKind::SlerpPower || method.kind == MethodKind::Squad ||
-         method.kind == MethodKind::BSpline;
+         method.kind == MethodKind::BSpline || method.kind == MethodKind::Incremental;
 }
 
 Rgb axisColour(int axis) {

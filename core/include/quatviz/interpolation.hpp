@@ -233,6 +233,48 @@ class SlerpPowerPath : public OrientationPath<S> {
   Quaternion<S> q1_, q2_, logStep_;
 };
 
+/// Frames an incremental path turns through between two keys.
+inline constexpr int kIncrementalFrames = 1000;
+
+/// @brief The lecture's incremental rotation as a path: the turn from q1 to q2 is cut into
+/// kIncrementalFrames equal steps D = (q2 q1^-1)^(1/F), and every frame applies D to the previous
+/// orientation, q_(k+1) = D q_k, in single precision and without renormalizing -- as an animation
+/// loop would. Between frames it slerps. Rounding piles up frame after frame, so the path ends
+/// near q2 but not on it (endError()); the drift plots of incremental-drift.json show how fast.
+template <typename S>
+class IncrementalPath : public OrientationPath<S> {
+ public:
+  IncrementalPath(const Quaternion<S>& q1, const Quaternion<S>& q2, Arc arc = Arc::Shortest) {
+    requireUsableKeys(q1, q2);
+    const Quaternion<S> end = chooseEndpoint(q1, q2, arc);
+    const Quaternion<float> step = exp(log(end * q1.inverse()) / S(kIncrementalFrames)).template cast<float>();
+    Quaternion<float> q = q1.template cast<float>();
+    frames_.reserve(kIncrementalFrames + 1);
+    frames_.push_back(q1);
+    for (int k = 1; k <= kIncrementalFrames; ++k) {
+      q = step * q;
+      frames_.push_back(q.template cast<S>());
+    }
+    end_ = end;
+  }
+  Quaternion<S> value(S t) const override {
+    if (!(t > S(0))) return frames_.front();
+    if (!(t < S(1))) return frames_.back();
+    const S x = t * S(kIncrementalFrames);
+    const std::size_t k = std::min(static_cast<std::size_t>(x), frames_.size() - 2);
+    const S u = x - S(k);
+    if (u == S(0)) return frames_[k];
+    const Quaternion<S> a = frames_[k].normalized(), b = frames_[k + 1].normalized();
+    return SlerpPath<S>(a, b, Arc::AsGiven).value(u) * mix(frames_[k].norm(), frames_[k + 1].norm(), u);
+  }
+  /// The rotation angle between where the frames end and the second key.
+  Angle<S> endError() const { return rotationDistance(frames_.back().normalized(), end_); }
+
+ private:
+  std::vector<Quaternion<S>> frames_;
+  Quaternion<S> end_;
+};
+
 namespace detail {
 /// The ends and the degenerate cases of slerp(), kept out of its fast path.
 template <typename S>
@@ -376,6 +418,7 @@ std::unique_ptr<OrientationPath<S>> makePath(const Method& method, const KeyRota
     case MethodKind::Euler: return std::make_unique<EulerAnglePath<S>>(k1, k2, AngleConvention::Euler, method.order);
     case MethodKind::Fixed: return std::make_unique<EulerAnglePath<S>>(k1, k2, AngleConvention::Fixed, method.order);
     case MethodKind::Matrix: return std::make_unique<MatrixPath<S>>(k1, k2);
+    case MethodKind::Incremental: return std::make_unique<IncrementalPath<S>>(q1, q2, arc);
     default: break;
   }
   throw InvalidInput("method '" + method.name() + "' is a curve through all keys, not a two-key path");

@@ -12,7 +12,7 @@ namespace quatviz {
 
 enum class MethodKind {
   // Two-key methods (applied segment by segment to more keys).
-  Lerp, Nlerp, Slerp, SlerpPower, AxisAngle, Euler, Fixed, Matrix,
+  Lerp, Nlerp, Slerp, SlerpPower, AxisAngle, Euler, Fixed, Matrix, Incremental,
   // Curves through all keys at once.
   PiecewiseSlerp, Squad, Bezier, BSpline,
 };
@@ -22,7 +22,7 @@ struct Method {
   MethodKind kind = MethodKind::Slerp;
   AxisOrder order = AxisOrder(Axis::X, Axis::Y, Axis::Z);
 
-  /// Parses `lerp nlerp slerp slerp-power axis-angle euler:ORDER fixed:ORDER matrix` and the
+  /// Parses `lerp nlerp slerp slerp-power axis-angle euler:ORDER fixed:ORDER matrix incremental` and the
   /// curves `piecewise-slerp squad bezier bspline`;
   /// throws InvalidInput naming the bad part.
   static Method parse(std::string_view text);

@@ -450,14 +450,16 @@ Scene parseScene(const std::string& text, const std::string& source) {
   }
 }
 
-Scene loadScene(const std::filesystem::path& path) {
+std::string readSceneFile(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InvalidInput(path.string() + ": cannot open the scene file");
   std::ostringstream content;
   content << in.rdbuf();
   if (in.bad()) throw InvalidInput(path.string() + ": cannot read the scene file");
-  return parseScene(content.str(), path.string());
+  return content.str();
 }
+
+Scene loadScene(const std::filesystem::path& path) { return parseScene(readSceneFile(path), path.string()); }
 
 CurveKind curveKind(const Method& method) {
   switch (method.kind) {

@@ -139,12 +139,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   playTimer_.setInterval(33);
   resize(1500, 950);
   // A first layout that gives the keys room and the docked views a third of the width.
-  const auto docks = findChildren<QDockWidget*>();
   auto dock = [&](const char* name) { return findChild<QDockWidget*>(name); };
   resizeDocks({dock("keys"), dock("methods")}, {380, 300}, Qt::Vertical);
   resizeDocks({dock("keys"), dock("view-body")}, {430, 520}, Qt::Horizontal);
   resizeDocks({dock("timeline"), dock("readouts")}, {150, 150}, Qt::Vertical);
-  (void)docks;
   restoreGeometry(settings.value("geometry").toByteArray());
   restoreState(settings.value("layout").toByteArray());
 }
@@ -247,7 +245,7 @@ bool MainWindow::editKeyCell(int row, int column, const QString& typed) {
       // A bare list of numbers is read in the column's own representation.
       QString rot = text;
       const QString format = keyColumnFormat(column);
-      if (column >= 2 && !text.contains(':')) rot = (format.startsWith("euler") || format.startsWith("fixed") ? format + ":" : format + ":") + text;
+      if (column >= 2 && !text.contains(':')) rot = format + ":" + text;
       document_.setKeyRotation(row, rot.toStdString());
     }
     keyError_->clear();

@@ -2,8 +2,6 @@
 
 #include <QFileInfo>
 #include <QUndoCommand>
-#include <fstream>
-#include <sstream>
 
 #include "quatviz/atomic_file.hpp"
 
@@ -33,14 +31,7 @@ Scene drawable(Scene scene) {
 
 SceneDocument::SceneDocument(QObject* parent) : QObject(parent) {}
 
-void SceneDocument::open(const QString& path) {
-  const Scene checked = loadScene(path.toStdString());  // throws with the file's own message
-  (void)checked;
-  std::ifstream in(path.toStdString(), std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  openText(text.str(), path, path);
-}
+void SceneDocument::open(const QString& path) { openText(readSceneFile(path.toStdString()), path, path); }
 
 void SceneDocument::openText(const std::string& text, const QString& source, const QString& path) {
   Scene scene = drawable(parseScene(text, source.toStdString()));

@@ -7,8 +7,6 @@
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
-#include <vtkTextActor.h>
-#include <vtkTextProperty.h>
 
 #include <QMouseEvent>
 
@@ -153,7 +151,6 @@ void ViewWidget::rebuild() {
   smooth_.start();
   // The window's renderers change only when the plots are rebuilt or the view first shows.
   if (window_->GetRenderers()->GetNumberOfItems() == 0 || view_ == ViewKind::Plots) viz::showRenderers(window_, renderers_);
-  if (view_ != ViewKind::Plots) interactor()->SetInteractorStyle(interactor()->GetInteractorStyle());
   // New data needs an explicit render: Qt's paint only re-blits VTK's framebuffer.
   renderWindow()->Render();
 }

@@ -100,7 +100,7 @@ TEST(Framing, EverythingDrawnIsInsideTheView) {
       if (view == ViewKind::Curve && !scene.curve) continue;
       const Figure f = buildFigure(scene, view, ViewOptions::of(scene, 4.0 / 3.0));
       vtkNew<vtkCamera> camera;
-      applyCamera(camera, f.camera, f, 4.0 / 3.0);
+      applyCamera(camera, f.camera, f);
       vtkMatrix4x4* m = camera->GetCompositeProjectionTransformMatrix(4.0 / 3.0, -1, 1);
       auto inside = [&](const Point& p) {
         double in[4] = {p.x(), p.y(), p.z(), 1}, out[4];

@@ -65,7 +65,7 @@ Chart stepAngleChart(const Scene& scene, const Theme& theme, double now) {
   return c;
 }
 
-std::vector<Chart> curveCharts(const SceneCurve& sceneCurve, const Theme& theme, double fraction) {
+std::vector<Chart> curveCharts(const SceneCurve& sceneCurve, double fraction) {
   const PositionCurve<double> curve = sceneCurve.build();
   const ArcLengthParametrization<double> arc(curve);
   const ArcLengthTable<double> table(curve, sceneCurve.tableIntervals);
@@ -89,7 +89,6 @@ std::vector<Chart> curveCharts(const SceneCurve& sceneCurve, const Theme& theme,
     v.x.push_back(t), v.y.push_back(sceneCurve.easing.velocity(t));
   }
   motion.series = {s, v};
-  (void)theme;
   return {g, motion};
 }
 
@@ -179,7 +178,7 @@ std::vector<Chart> buildCharts(const Scene& scene, const ViewOptions& options) {
   if (scene.incremental) return incrementalCharts(*scene.incremental);
   std::vector<Chart> charts = {angularSpeedChart(scene, options.theme, now), stepAngleChart(scene, options.theme, now)};
   if (scene.curve) {
-    for (auto& c : curveCharts(*scene.curve, options.theme, (now - t0) / (t1 - t0))) charts.push_back(std::move(c));
+    for (auto& c : curveCharts(*scene.curve, (now - t0) / (t1 - t0))) charts.push_back(std::move(c));
   }
   return charts;
 }

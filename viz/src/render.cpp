@@ -12,8 +12,6 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
-#include <sstream>
 
 #include "quatviz/atomic_file.hpp"
 #include "quatviz/viz/plots.hpp"

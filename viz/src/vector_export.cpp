@@ -27,7 +27,7 @@ class Projector {
  public:
   Projector(const Figure& figure, const Rect& plot) : plot_(plot) {
     vtkNew<vtkCamera> camera;
-    applyCamera(camera, figure.camera, figure, plot.width / plot.height);
+    applyCamera(camera, figure.camera, figure);
     vtkMatrix4x4* m = camera->GetCompositeProjectionTransformMatrix(plot.width / plot.height, -1, 1);
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) m_[i][j] = m->GetElement(i, j);
@@ -204,11 +204,6 @@ void drawChart(cairo_t* cr, const Chart& chart, const Theme& theme, const Rect& 
   for (double t : yTicks) showText(cr, tickText(t), box.x - 5, Y(t) + 4, 11, false, OverlayText::Anchor::Right);
   showText(cr, chart.title, box.x + box.width / 2, cell.y + 18, 14, true, OverlayText::Anchor::Centre);
   showText(cr, chart.xLabel, box.x + box.width / 2, box.y + box.height + 32, 13, true, OverlayText::Anchor::Centre);
-  cairo_save(cr);
-  cairo_move_to(cr, cell.x + 14, box.y + box.height / 2);
-  cairo_rotate(cr, -M_PI / 2);
-  cairo_rel_move_to(cr, 0, 0);
-  cairo_restore(cr);
   cairo_save(cr);
   cairo_translate(cr, cell.x + 16, box.y + box.height / 2);
   cairo_rotate(cr, -M_PI / 2);

@@ -244,7 +244,7 @@ void FigureView::update(const Figure& figure, int width, int height, double scal
   Pools::hideFrom(pools.labels, figure.labels.size());
 
   pools.light->SetIntensity(figure.lightIntensity);
-  if (!keepCamera) applyCamera(scene->GetActiveCamera(), figure.camera, figure, p.width / p.height);
+  if (!keepCamera) applyCamera(scene->GetActiveCamera(), figure.camera, figure);
 
   // The overlay layer, in pixels with the origin at the bottom left.
   for (std::size_t i = 0; i < overlay.texts.size(); ++i) {
@@ -314,8 +314,7 @@ void FigureView::update(const Figure& figure, int width, int height, double scal
   }
 }
 
-void applyCamera(vtkCamera* camera, const CameraSpec& spec, const Figure& figure, double aspect) {
-  (void)aspect;
+void applyCamera(vtkCamera* camera, const CameraSpec& spec, const Figure& figure) {
   const auto [lo, hi] = figureBounds(figure);
   const double radius = std::max((hi - lo).norm() / 2, 1e-6);
   const double distance = radius * 4 + spec.halfHeight;

@@ -102,6 +102,9 @@ struct Scene {
 /// "SOURCE: keys[2].rotation: expected ...". Throws InvalidInput.
 Scene parseScene(const std::string& json, const std::string& source);
 
+/// The text of a scene file. Throws InvalidInput for a missing or unreadable file.
+std::string readSceneFile(const std::filesystem::path& path);
+
 /// Reads and parses a scene file. Throws InvalidInput (also for a missing or unreadable file).
 Scene loadScene(const std::filesystem::path& path);
 

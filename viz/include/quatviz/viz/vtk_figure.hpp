@@ -16,7 +16,7 @@ class vtkRenderer;
 namespace quatviz::viz {
 
 /// Points `camera` as `spec` says, with a clipping range that holds everything in `figure`.
-void applyCamera(vtkCamera* camera, const CameraSpec& spec, const Figure& figure, double aspect);
+void applyCamera(vtkCamera* camera, const CameraSpec& spec, const Figure& figure);
 
 /// The two renderers of a figure drawn into a window of `width` x `height` pixels.
 struct FigureRenderers {

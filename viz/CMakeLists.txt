@@ -2,9 +2,12 @@
 # and figure export. No Qt.
 add_library(quatviz_viz
   src/body_view.cpp
+  src/circle_view.cpp
   src/curve_view.cpp
   src/figure.cpp
   src/gimbal_view.cpp
+  src/layout.cpp
+  src/paint.cpp
   src/plots.cpp
   src/render.cpp
   src/s3_view.cpp

@@ -12,7 +12,8 @@ const NameTable<ViewKind>& viewNames() {
                                                   {ViewKind::Body, "body"},
                                                   {ViewKind::Gimbal, "gimbal"},
                                                   {ViewKind::Plots, "plots"},
-                                                  {ViewKind::Curve, "curve"}});
+                                                  {ViewKind::Curve, "curve"},
+                                                  {ViewKind::Circle, "circle"}});
   return table;
 }
 

@@ -11,7 +11,6 @@
 #include <QMouseEvent>
 
 #include "quatviz/arcball.hpp"
-#include "quatviz/viz/plots.hpp"
 #include "quatviz/viz/views.hpp"
 
 namespace quatviz::gui {
@@ -30,6 +29,7 @@ ViewWidget::ViewWidget(ViewKind view, QWidget* parent)
     moved->SetClientData(this);
     moved->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<ViewWidget*>(self)->userCamera_ = true; });
     movedTag_ = style->AddObserver(vtkCommand::EndInteractionEvent, moved);
+
     style_ = style.Get();
   }
   setMinimumSize(240, 180);
@@ -37,6 +37,12 @@ ViewWidget::ViewWidget(ViewKind view, QWidget* parent)
   drawn->SetClientData(this);
   drawn->SetCallback([](vtkObject*, unsigned long, void* self, void*) { emit static_cast<ViewWidget*>(self)->frameDrawn(); });
   drawnTag_ = window_->AddObserver(vtkCommand::EndEvent, drawn);
+  // Labels and glyphs are laid out through the camera: a frame whose camera the student moved
+  // lays them out again before it is drawn.
+  vtkNew<vtkCallbackCommand> turning;
+  turning->SetClientData(this);
+  turning->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<ViewWidget*>(self)->followCamera(); });
+  turningTag_ = window_->AddObserver(vtkCommand::StartEvent, turning);
   if (view_ == ViewKind::Body) setToolTip("Ctrl+drag turns the key selected in the Keys table (Shoemake's arcball)");
   smooth_.setSingleShot(true);
   smooth_.setInterval(250);
@@ -56,6 +62,7 @@ ViewWidget::~ViewWidget() {
   // The render window outlives this widget (its window container goes later): nothing it does
   // from now on may call back here.
   window_->RemoveObserver(drawnTag_);
+  window_->RemoveObserver(turningTag_);
   if (style_) style_->RemoveObserver(movedTag_);
 }
 
@@ -119,6 +126,17 @@ void ViewWidget::resizeEvent(QResizeEvent* event) {
   rebuild(false);
 }
 
+void ViewWidget::followCamera() {
+  if (!renderers_.scene || figure_.charts.size() > 0) return;
+  vtkCamera* camera = renderers_.scene->GetActiveCamera();
+  if (camera->GetMTime() == cameraStamp_) return;
+  const double ratio = devicePixelRatioF();
+  const int width = std::max(64, static_cast<int>(this->width() * ratio));
+  const int height = std::max(64, static_cast<int>(this->height() * ratio));
+  figureView_.update(figure_, width, height, viz::ViewLayoutOptions{true, 11 * ratio});
+  cameraStamp_ = camera->GetMTime();
+}
+
 void ViewWidget::rebuild(bool render) {
   if (!scene_) return;
   // A view behind another tab is brought up to date when it is shown.
@@ -134,47 +152,23 @@ void ViewWidget::rebuild(bool render) {
   viz::ViewOptions options = viz::ViewOptions::of(scene_->scene(), double(width) / height);
   options.time = time_;
   options.theme = theme_;
-  bool chartsReplaced = false, shownError = false;
+  // Text no smaller than 11 points on the screen, however small the view.
+  const viz::ViewLayoutOptions layoutOptions{userCamera_, 11 * ratio};
   try {
-    if (view_ == ViewKind::Plots) {
-      // The title and notes as any figure's overlay; the charts made once per scene, size and
-      // theme, and only their cursors moved when the time changes.
-      const viz::Figure frame = viz::plotsFrame(scene_->scene(), options);
-      figureView_.update(frame, width, height, ratio);
-      const auto charts = viz::buildCharts(*scene_, options);
-      const ChartsKey key{width, height, ratio, theme_.kind};
-      if (!charts_ || !(key == chartsKey_) || chartsScene_.lock() != scene_) {
-        const viz::Overlay overlay = viz::layoutOverlay(frame, width, height, ratio);
-        charts_ = viz::chartRenderer(charts, theme_, overlay.plot, width, height, ratio, &cursors_);
-        chartsKey_ = key;
-        chartsScene_ = scene_;
-        chartsReplaced = true;
-      } else {
-        viz::moveCursors(charts, cursors_);
-      }
-      renderers_ = {charts_, figureView_.renderers().overlay};
-      figure_ = {};
-    } else {
-      figure_ = viz::buildFigure(*scene_, view_, options);
-      figureView_.update(figure_, width, height, ratio, userCamera_);
-      renderers_ = figureView_.renderers();
-    }
+    figure_ = viz::buildFigure(*scene_, view_, options);
   } catch (const InvalidInput& e) {
     // Say in the view why it is empty.
     figure_ = {};
     figure_.theme = theme_;
     figure_.title = viewName(view_) + " view";
     figure_.notes = {e.what()};
-    figureView_.update(figure_, width, height, ratio);
-    renderers_ = figureView_.renderers();
-    // The plots view shows the figure's own scene renderer in place of its charts.
-    shownError = view_ == ViewKind::Plots;
-    charts_ = nullptr;
   }
+  figureView_.update(figure_, width, height, layoutOptions);
+  renderers_ = figureView_.renderers();
+  cameraStamp_ = renderers_.scene->GetActiveCamera()->GetMTime();
   renderers_.scene->UseFXAAOff();
   smooth_.start();
-  // The window's renderers change only when the charts are made again or the view first shows.
-  if (window_->GetRenderers()->GetNumberOfItems() == 0 || chartsReplaced || shownError) viz::showRenderers(window_, renderers_);
+  if (window_->GetRenderers()->GetNumberOfItems() == 0) viz::showRenderers(window_, renderers_);
   // New data needs an explicit render: Qt's paint only re-blits VTK's framebuffer.
   if (render) renderWindow()->Render();
 }

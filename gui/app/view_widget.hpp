@@ -14,7 +14,6 @@
 
 #include "quatviz/sampled_scene.hpp"
 #include "quatviz/viz/figure.hpp"
-#include "quatviz/viz/plots.hpp"
 #include "quatviz/viz/vtk_figure.hpp"
 
 class vtkCamera;
@@ -36,7 +35,7 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   void resetCamera();
   /// Back to the view's own framing the next time the view is drawn.
   void forgetCamera() { userCamera_ = false; }
-  /// The figure last shown (empty for the plots view).
+  /// The figure last shown.
   const viz::Figure& figure() const { return figure_; }
 
  signals:
@@ -54,6 +53,8 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
  private:
   /// Updates the pipeline for the scene, time and size, and draws it unless a paint will.
   void rebuild(bool render = true);
+  /// Lays the labels out again through the camera the student is turning.
+  void followCamera();
 
   ViewKind view_;
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
@@ -70,23 +71,13 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   std::optional<Vector3<double>> dragStart_;
   Vector3<double> ballPoint(const QPointF& at) const;
   viz::Figure figure_;
-  /// The plots view's charts and what they were made for.
-  struct ChartsKey {
-    int width = 0, height = 0;
-    double ratio = 0;
-    ThemeKind theme = ThemeKind::Light;
-    bool operator==(const ChartsKey&) const = default;
-  };
-  vtkSmartPointer<vtkRenderer> charts_;
-  viz::ChartCursors cursors_;
-  ChartsKey chartsKey_;
-  /// The scene the charts were made for (weak: a freed scene never matches a new one).
-  std::weak_ptr<const SampledScene> chartsScene_;
   /// The smoothing frame was due while the view was hidden: drawn when it shows again.
   bool smoothingDue_ = false;
   /// VTK observers that call back into this widget, removed with it.
   vtkSmartPointer<vtkObject> style_;
-  unsigned long movedTag_ = 0, drawnTag_ = 0;
+  unsigned long movedTag_ = 0, drawnTag_ = 0, turningTag_ = 0;
+  /// The camera's modification time when the labels were last laid out.
+  vtkMTimeType cameraStamp_ = 0;
   bool userCamera_ = false;
   std::shared_ptr<const SampledScene> scene_;
   double time_ = 0;

@@ -36,10 +36,12 @@ namespace {
 QString lesson(const char* name) { return QString(QUATVIZ_SCENE_DIR) + "/" + name + ".json"; }
 
 /// The points the S3 view drew in a method's colour (its path lines).
+/// The points of a method's path lines (not its ticks) in an S3 figure.
 std::vector<viz::Point> drawnPath(const viz::Figure& f, const Method& m) {
   std::vector<viz::Point> points;
+  const auto index = std::find(f.methods.begin(), f.methods.end(), m.name()) - f.methods.begin();
   for (const auto& line : f.lines) {
-    if (line.width == 3 && line.colour == viz::methodColour(m, f.theme)) points.insert(points.end(), line.points.begin(), line.points.end());
+    if (line.method == int(index) && line.width >= 3.5) points.insert(points.end(), line.points.begin(), line.points.end());
   }
   return points;
 }
@@ -127,6 +129,8 @@ class MainWindowTest : public QObject {
     window_->keyTable()->setCurrentCell(1, 0);
     const Quaternion<double> before = window_->document().scene().keys[1].rotation.quaternion();
     gui::ViewWidget* body = window_->view(ViewKind::Body);
+    // The view is made on demand: let the docks settle to their size before dragging on it.
+    QTest::qWait(200);
     const QPoint centre(body->width() / 2, body->height() / 2);
     const int half = std::min(body->width(), body->height()) / 4;  // half the ball's radius
     // The view draws into a native window of its own: the mouse events go there.

@@ -12,6 +12,7 @@
 #include <vtkRenderer.h>
 #include <vtkTable.h>
 
+#include "quatviz/viz/layout.hpp"
 #include "quatviz/viz/plots.hpp"
 #include "quatviz/viz/views.hpp"
 #include "quatviz/viz/vtk_figure.hpp"
@@ -38,22 +39,27 @@ std::vector<Point> projectedSamples(const Scene& scene, const Method& method) {
   return points;
 }
 
+/// The points of method m's path lines (not its ticks) in an S3 figure.
+std::vector<Point> drawnPath(const Figure& f, std::size_t m) {
+  std::vector<Point> drawn;
+  for (const auto& line : f.lines) {
+    if (line.method == int(m) && line.width >= 3.5) drawn.insert(drawn.end(), line.points.begin(), line.points.end());
+  }
+  return drawn;
+}
+
 TEST(S3Figure, PathsAreCoresProjectedSamples) {
   for (const char* name : {"default", "curves", "long-way", "keyframes"}) {
     const Scene scene = lesson(name);
     const Figure f = buildS3Figure(SampledScene(scene), ViewOptions::of(scene, 4.0 / 3.0));
-    for (const auto& method : scene.methods) {
-      const Rgb colour = methodColour(method, f.theme);
-      std::vector<Point> drawn;
-      for (const auto& line : f.lines) {
-        if (line.colour == colour && line.width == 3) drawn.insert(drawn.end(), line.points.begin(), line.points.end());
-      }
-      const std::vector<Point> expected = projectedSamples(scene, method);
-      ASSERT_EQ(drawn.size(), expected.size()) << name << " " << method.name();
+    for (std::size_t m = 0; m < scene.methods.size(); ++m) {
+      const std::vector<Point> drawn = drawnPath(f, m);
+      const std::vector<Point> expected = projectedSamples(scene, scene.methods[m]);
+      ASSERT_EQ(drawn.size(), expected.size()) << name << " " << scene.methods[m].name();
       // The figure draws the sampled scene (batch sampling where it applies); the reference is
       // core's point-by-point formula, which it matches to rounding.
       for (std::size_t i = 0; i < drawn.size(); ++i) {
-        EXPECT_LT((drawn[i] - expected[i]).norm(), 1e-14) << name << " " << method.name() << " " << i;
+        EXPECT_LT((drawn[i] - expected[i]).norm(), 1e-14) << name << " " << scene.methods[m].name() << " " << i;
       }
     }
   }
@@ -63,33 +69,46 @@ TEST(S3Figure, KeysAndCurrentMarkersSitWhereCoreProjectsThem) {
   const Scene scene = lesson("default");
   const double t = 0.3;
   const Figure f = buildS3Figure(SampledScene(scene), at(scene, t));
-  // The key markers are the outlined markers with the larger radius, in key order.
-  const Markers* keys = nullptr;
-  const Markers* current = nullptr;
-  for (const auto& m : f.markers) {
-    if (!m.outlined) continue;
-    if (!keys || m.radius > keys->radius) current = keys ? keys : current, keys = &m;
-    else current = &m;
+  std::vector<const Glyph*> keys, current;
+  for (const auto& g : f.glyphs) {
+    if (g.method >= 0) current.push_back(&g);
+    else if (g.size == 17) keys.push_back(&g);
   }
-  ASSERT_TRUE(keys && current);
-  ASSERT_EQ(keys->centres.size(), 2u);
-  EXPECT_NEAR((keys->centres[1] - stereographic(scene.keys[1].rotation.quaternion(), scene.projection.pole)).norm(), 0, 1e-15);
-  ASSERT_EQ(current->centres.size(), scene.methods.size());
+  ASSERT_EQ(keys.size(), 2u);
+  EXPECT_NEAR((keys[1]->position - stereographic(scene.keys[1].rotation.quaternion(), scene.projection.pole)).norm(), 0, 1e-15);
+  ASSERT_EQ(current.size(), scene.methods.size());
   for (std::size_t i = 0; i < scene.methods.size(); ++i) {
     const Quaternion<double> q = sampleSceneAt(scene, scene.methods[i], {t})[0].q.normalized();
-    EXPECT_NEAR((current->centres[i] - stereographic(q, scene.projection.pole)).norm(), 0, 1e-15) << scene.methods[i].name();
+    EXPECT_NEAR((current[i]->position - stereographic(q, scene.projection.pole)).norm(), 0, 1e-15) << scene.methods[i].name();
+    EXPECT_EQ(current[i]->method, int(i));
   }
 }
 
-TEST(S3Figure, StepColoursFollowTheStepAngles) {
+TEST(S3Figure, EverySampleHasATickAcrossItsPath) {
   const Scene scene = lesson("lerp-vs-slerp");
   const Figure f = buildS3Figure(SampledScene(scene), ViewOptions::of(scene, 1));
-  ASSERT_TRUE(f.colourBar);
-  // slerp's steps are all equal: one colour; nlerp's are not.
-  const auto& slerpDots = f.markers[2];
-  for (const auto& c : slerpDots.colours) EXPECT_NEAR(c.r, slerpDots.colours[0].r, 1e-12);
-  const auto& nlerpDots = f.markers[1];
-  EXPECT_GT(std::abs(nlerpDots.colours[0].g - nlerpDots.colours[8].g), 0.05);
+  for (std::size_t m = 0; m < scene.methods.size(); ++m) {
+    const auto ticks = std::count_if(f.lines.begin(), f.lines.end(), [&](const Polyline& l) { return l.method == int(m) && l.width < 3.5; });
+    EXPECT_EQ(ticks, scene.steps + 1) << scene.methods[m].name();
+  }
+}
+
+TEST(S3Figure, LandmarksAreNamedWhereTheProjectionPutsThem) {
+  Scene scene = lesson("default");
+  scene.projection.pole = Quaternion<double>(0, 0, 1, 0);  // j at infinity, -j at the centre
+  const Figure f = buildS3Figure(SampledScene(scene), ViewOptions::of(scene, 1));
+  auto labelAt = [&](const std::string& text) -> std::optional<Point> {
+    for (const auto& l : f.labels) {
+      if (l.text == text) return l.position;
+    }
+    return std::nullopt;
+  };
+  ASSERT_TRUE(labelAt("−j"));
+  EXPECT_NEAR(labelAt("−j")->norm(), 0, 1e-15);
+  EXPECT_FALSE(labelAt("j"));
+  ASSERT_TRUE(labelAt("1"));
+  EXPECT_NEAR((*labelAt("1") - stereographic(Quaternion<double>(1, 0, 0, 0), scene.projection.pole)).norm(), 0, 1e-15);
+  EXPECT_THAT(f.notes, testing::Contains(testing::HasSubstr("j is at infinity")));
 }
 
 TEST(S3Figure, ReferenceSurfaceFollowsTheProjection) {
@@ -102,23 +121,56 @@ TEST(S3Figure, ReferenceSurfaceFollowsTheProjection) {
   }
 }
 
-TEST(Framing, EverythingDrawnIsInsideTheView) {
+TEST(CircleFigure, IsTheExactPlaneOfTheTwoKeys) {
+  const Scene scene = lesson("lerp-vs-slerp");
+  const SampledScene sampled(scene);
+  const Figure f = buildCircleFigure(sampled, at(scene, 0.3));
+  const Quaternion<double> a = sampled.chainedKeys()[0], b = sampled.chainedKeys()[1];
+  const double theta = std::acos(a.dot(b));
+  // Keys at (1, 0) and (cos theta, sin theta); -q1 opposite.
+  std::vector<Point> keys;
+  for (const auto& g : f.glyphs) {
+    if (g.size == 18) keys.push_back(g.position);
+  }
+  ASSERT_EQ(keys.size(), 3u);
+  EXPECT_NEAR((keys[0] - Point(1, 0, 0)).norm(), 0, 1e-15);
+  EXPECT_NEAR((keys[1] - Point(std::cos(theta), std::sin(theta), 0)).norm(), 0, 1e-15);
+  EXPECT_NEAR((keys[2] + keys[1]).norm(), 0, 1e-15);
+  // Slerp's ticks are equal in angle, lerp's on the chord, nlerp's on the circle at lerp's angles.
+  auto ticks = [&](std::size_t m) {
+    std::vector<Point> at;
+    for (const auto& l : f.lines) {
+      if (l.method == int(m) && l.points.size() == 2 && l.width == 3) at.push_back((l.points[0] + l.points[1]) / 2);
+    }
+    return at;
+  };
+  const auto lerp = ticks(0), nlerp = ticks(1), slerp = ticks(2);
+  ASSERT_EQ(slerp.size(), std::size_t(scene.steps + 1));
+  ASSERT_EQ(lerp.size(), slerp.size());
+  for (std::size_t i = 0; i < slerp.size(); ++i) {
+    const double u = double(i) / scene.steps;
+    EXPECT_NEAR(std::atan2(slerp[i].y(), slerp[i].x()), u * theta, 1e-12);
+    EXPECT_NEAR((lerp[i] - (Point(1, 0, 0) * (1 - u) + keys[1] * u)).norm(), 0, 1e-12);
+    EXPECT_NEAR(std::atan2(nlerp[i].y(), nlerp[i].x()), std::atan2(lerp[i].y(), lerp[i].x()), 1e-12);
+  }
+}
+
+TEST(Framing, EveryPathIsInsideThePlotArea) {
   for (const char* name : {"default", "matrix-collapse", "gimbal-lock", "arc-length", "long-way", "curves"}) {
     const Scene scene = lesson(name);
-    for (ViewKind view : {ViewKind::S3, ViewKind::Body, ViewKind::Gimbal, ViewKind::Curve}) {
+    for (ViewKind view : {ViewKind::S3, ViewKind::Body, ViewKind::Gimbal, ViewKind::Curve, ViewKind::Circle}) {
       if (view == ViewKind::Curve && !scene.curve) continue;
       const Figure f = buildFigure(SampledScene(scene), view, ViewOptions::of(scene, 4.0 / 3.0));
-      vtkNew<vtkCamera> camera;
-      applyCamera(camera, f.camera, f);
-      vtkMatrix4x4* m = camera->GetCompositeProjectionTransformMatrix(4.0 / 3.0, -1, 1);
+      const FigureLayout layout = layoutFigure(f, 1200, 900);
+      const ScreenProjection project(layout.camera, layout.plot);
+      const Rect& plot = layout.plot;
       auto inside = [&](const Point& p) {
-        double in[4] = {p.x(), p.y(), p.z(), 1}, out[4];
-        m->MultiplyPoint(in, out);
-        return std::abs(out[0] / out[3]) <= 1 && std::abs(out[1] / out[3]) <= 1 && std::abs(out[2] / out[3]) <= 1;
+        const auto s = project(p);
+        return s.x >= plot.x - 1e-9 && s.x <= plot.right() + 1e-9 && s.y >= plot.y - 1e-9 && s.y <= plot.bottom() + 1e-9;
       };
-      // The S3 view frames the methods' paths (the faint globe and the antipodal copies may leave it).
+      // The methods' paths and the bodies (the faint globe and the antipodal copies may leave it).
       for (std::size_t i = 0; i < f.lines.size(); ++i) {
-        if (view == ViewKind::S3 && f.lines[i].width != 3) continue;
+        if (view == ViewKind::S3 && f.lines[i].method < 0) continue;
         for (const auto& p : f.lines[i].points) EXPECT_TRUE(inside(p)) << name << " " << viewName(view) << " line " << i;
       }
       for (const auto& mesh : f.meshes) {
@@ -171,7 +223,8 @@ TEST(BodyFigure, MatrixInterpolationCollapsesTheBodyHalfway) {
     }
   }
   // The slerp row's body keeps its size.
-  const auto& hull = f.meshes[2 + 2 * 5 + 0];  // row 1: after row 0's current body and 5 ghosts
+  const ViewOptions options = at(scene, 0.5);
+  const auto& hull = f.meshes[static_cast<std::size_t>(2 + 2 * options.ghosts)];  // row 1: after row 0's current body and ghosts
   EXPECT_NEAR((hull.vertices[1] - hull.vertices[0]).norm(), 1.7, 1e-12);
 }
 
@@ -195,7 +248,8 @@ TEST(BodyFigure, TracksSetColourLightAndZoom) {
   Scene unzoomed = scene;
   unzoomed.zoomTrack.reset();
   for (const auto& [t, zoom] : {std::pair{1.0, std::sqrt(2.0)}, {2.0, 2.0}}) {
-    EXPECT_NEAR(buildBodyFigure(SampledScene(unzoomed), at(scene, t)).camera.halfHeight / buildBodyFigure(SampledScene(scene), at(scene, t)).camera.halfHeight, zoom, 1e-12);
+    const auto halfHeight = [](const Figure& f) { return layoutFigure(f, 1200, 900).camera.halfHeight; };
+    EXPECT_NEAR(halfHeight(buildBodyFigure(SampledScene(unzoomed), at(scene, t))) / halfHeight(buildBodyFigure(SampledScene(scene), at(scene, t))), zoom, 1e-12);
   }
 }
 
@@ -213,54 +267,50 @@ TEST(CurveFigure, QuadratureRowIsEvenInArcLength) {
   }
 }
 
-TEST(Plots, ATimeStepMovesTheCursorsWithoutMakingTheChartsAgain) {
+TEST(Plots, ATimeStepMovesOnlyTheCursors) {
   const SampledScene sampled(lesson("arc-length"));
   const auto charts = buildCharts(sampled, at(sampled.scene(), 0.2));
-  ChartCursors cursors;
-  const auto renderer = chartRenderer(charts, Theme::light(), Rect{0, 0, 800, 600}, 800, 600, 1, &cursors);
-  ASSERT_EQ(cursors.lines.size(), charts.size());
   const auto later = buildCharts(sampled, at(sampled.scene(), 0.8));
-  moveCursors(later, cursors);
+  ASSERT_EQ(charts.size(), later.size());
   int moved = 0;
-  for (std::size_t k = 0; k < later.size(); ++k) {
-    if (!later[k].cursor) continue;
-    ASSERT_TRUE(cursors.lines[k]);
-    auto* x = vtkDoubleArray::SafeDownCast(cursors.lines[k]->GetColumn(0));
-    EXPECT_EQ(x->GetValue(0), *later[k].cursor);
-    EXPECT_EQ(x->GetValue(1), *later[k].cursor);
-    EXPECT_NE(*later[k].cursor, *charts[k].cursor);
-    ++moved;
+  for (std::size_t k = 0; k < charts.size(); ++k) {
+    ASSERT_EQ(charts[k].series.size(), later[k].series.size());
+    for (std::size_t s = 0; s < charts[k].series.size(); ++s) EXPECT_EQ(charts[k].series[s].y, later[k].series[s].y);
+    if (charts[k].cursor) {
+      EXPECT_NE(*charts[k].cursor, *later[k].cursor);
+      ++moved;
+    }
   }
-  EXPECT_GE(moved, 2) << "angular speed and the ease charts have a cursor";
+  EXPECT_GE(moved, 1) << "the ease chart has a cursor";
   EXPECT_EQ(sampled.work().curveTables, 1u) << "the curve's tables are made once for both times";
 }
 
-TEST(Overlay, LayoutStaysInsideTheImage) {
-  for (const char* name : {"default", "gimbal-lock", "arc-length"}) {
-    const Scene scene = lesson(name);
-    const Figure f = buildFigure(SampledScene(scene), scene.views.front() == ViewKind::Plots ? ViewKind::S3 : scene.views.front(),
-                                 ViewOptions::of(scene, 4.0 / 3.0));
-    for (double scale : {1.0, 2.0}) {
-      const Overlay o = layoutOverlay(f, int(1200 * scale), int(900 * scale), scale);
-      EXPECT_GT(o.plot.width, 400 * scale);
-      EXPECT_GT(o.plot.height, 300 * scale);
-      for (const auto& t : o.texts) {
-        EXPECT_GE(t.x, 0);
-        EXPECT_LE(t.y, 900 * scale);
-      }
-    }
+TEST(Plots, MatrixInterpolationChartsDeterminantAndOrthogonality) {
+  const SampledScene sampled(lesson("matrix-collapse"));
+  const auto charts = buildCharts(sampled, at(sampled.scene(), 0.5));
+  const auto chart = std::find_if(charts.begin(), charts.end(), [](const Chart& c) { return c.series.size() == 2 && c.series[0].name.starts_with("det M"); });
+  ASSERT_NE(chart, charts.end());
+  std::size_t matrix = 0;
+  while (sampled.paths()[matrix].method.kind != MethodKind::Matrix) ++matrix;
+  const auto& samples = sampled.paths()[matrix].samples;
+  ASSERT_EQ(chart->series[0].y.size(), samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    EXPECT_NEAR(chart->series[0].y[i], samples[i].matrix->determinant(), 1e-12);
+    const Matrix3<double>& m = *samples[i].matrix;
+    EXPECT_NEAR(chart->series[1].y[i], (m.transpose() * m - Matrix3<double>::Identity()).norm(), 1e-12);
   }
 }
 
-TEST(Dashes, CoverHalfTheLineInEqualPieces) {
+TEST(Dashes, FollowThePattern) {
   const std::vector<Point> line = {Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0)};
-  const auto dashes = dashPieces(line, 0.1);
+  // Dashes of 3 units and gaps of 2, 0.1 long a unit: four dashes of 0.3 on a line 2 long.
+  const auto dashes = dashPieces(line, Dash::Dashed, 0.1);
   double covered = 0;
   for (const auto& d : dashes) {
     for (std::size_t i = 1; i < d.size(); ++i) covered += (d[i] - d[i - 1]).norm();
   }
-  EXPECT_NEAR(covered, 1.0, 1e-12);
-  EXPECT_EQ(dashes.size(), 10u);
+  EXPECT_NEAR(covered, 1.2, 1e-12);
+  EXPECT_EQ(dashes.size(), 4u);
 }
 
 }  // namespace

@@ -42,7 +42,7 @@ TEST(VectorFigure, SvgOfEveryLessonHasAPathPerMethodAndNoRaster) {
     const Scene scene = loadScene(file);
     const Figure f = buildS3Figure(SampledScene(scene), ViewOptions::of(scene, 4.0 / 3.0));
     std::ostringstream svg;
-    detail::writeVectorFigure(f, FigureFormat::Svg, 1200, 900, 1, svg);
+    detail::writeVectorFigure(f, FigureFormat::Svg, 1200, 900, svg);
     const std::string text = svg.str();
     EXPECT_THAT(text, ::testing::StartsWith("<?xml"));
     EXPECT_THAT(text, ::testing::HasSubstr("</svg>"));
@@ -60,11 +60,7 @@ TEST(VectorFigure, PdfOfEveryViewHasTextAndNoImages) {
     for (ViewKind view : scene.views) {
       std::ostringstream pdf;
       const ViewOptions options = ViewOptions::of(scene, 4.0 / 3.0);
-      if (view == ViewKind::Plots) {
-        detail::writeVectorCharts(plotsFrame(scene, options), buildCharts(SampledScene(scene), options), FigureFormat::Pdf, 1200, 900, pdf);
-      } else {
-        detail::writeVectorFigure(buildFigure(SampledScene(scene), view, options), FigureFormat::Pdf, 1200, 900, 1, pdf);
-      }
+      detail::writeVectorFigure(buildFigure(SampledScene(scene), view, options), FigureFormat::Pdf, 1200, 900, pdf);
       const std::string text = pdf.str();
       EXPECT_THAT(text, ::testing::StartsWith("%PDF-")) << file.filename() << " " << viewName(view);
       EXPECT_THAT(text, ::testing::HasSubstr("/Font")) << file.filename() << " " << viewName(view);
@@ -73,12 +69,20 @@ TEST(VectorFigure, PdfOfEveryViewHasTextAndNoImages) {
   }
 }
 
+TEST(VectorFigure, SvgTextIsText) {
+  const Scene scene = loadScene(std::filesystem::path(QUATVIZ_SCENE_DIR) / "lerp-vs-slerp.json");
+  std::ostringstream svg;
+  detail::writeVectorFigure(buildFigure(SampledScene(scene), ViewKind::Circle, ViewOptions::of(scene, 4.0 / 3.0)), FigureFormat::Svg, 1200, 900, svg);
+  EXPECT_THAT(svg.str(), ::testing::HasSubstr(">Lerp vs slerp spacing — on the great circle</text>"));
+  EXPECT_THAT(svg.str(), ::testing::HasSubstr(">q₁</text>"));
+}
+
 TEST(VectorFigure, DarkThemeHasADarkBackground) {
   const Scene scene = loadScene(std::filesystem::path(QUATVIZ_SCENE_DIR) / "default.json");
   ViewOptions options = ViewOptions::of(scene, 4.0 / 3.0);
   options.theme = Theme::dark();
   std::ostringstream svg;
-  detail::writeVectorFigure(buildS3Figure(SampledScene(scene), options), FigureFormat::Svg, 800, 600, 1, svg);
+  detail::writeVectorFigure(buildS3Figure(SampledScene(scene), options), FigureFormat::Svg, 800, 600, svg);
   EXPECT_THAT(svg.str(), ::testing::HasSubstr("fill:rgb(10%,11%,13%)"));
 }
 

@@ -64,23 +64,26 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   constexpr int kTraceSteps = 160;
 
   const Rgb accent = f.theme.ink;
+  std::vector<Method> methods;
+  for (const auto& p : sampled.paths()) methods.push_back(p.method);
+  const std::vector<MethodStyle> styles = methodStyles(methods, f.theme);
   int row = 0;
   for (std::size_t index = 0; index < sampled.paths().size(); ++index) {
     const Method& method = sampled.paths()[index].method;
-    const Rgb colour = methodColour(method, f.theme);
+    const Rgb colour = styles[index].colour;
     auto hullAt = [&](double t) { return scene.colourTrack ? [&] { const auto c = scene.colourTrack->value(t); return Rgb{c.x(), c.y(), c.z()}; }() : colour; };
     // Now, in full.
     const SceneSample current = sampled.at(index, now);
     const Matrix3<double> m = detail::bodyTransform(current);
     detail::addAircraft(f, m, cell(row, 0), hullAt(now), accent, 1, 1);
     detail::addTriad(f, m, cell(row, 0), 1.25, 2, 1);
-    f.labels.push_back({cell(row, 0) - right * 3.6 + up * 0.2, method.name(), colour, 14});
+    f.labels.push_back({cell(row, 0) - right * 3.3 + up * 0.25, method.name(), colour, 23, 3, true});
     if (current.matrix) {
-      f.labels.push_back({cell(row, 0) - right * 3.6 - up * 0.35, "det M = " + detail::formatFixed(current.matrix->determinant(), 3),
-                          f.theme.foreground, 11});
+      f.labels.push_back({cell(row, 0) - right * 3.3 - up * 0.45, "det M = " + detail::formatFixed(current.matrix->determinant(), 3),
+                          f.theme.foreground, 19, 2, true});
     } else if (std::abs(current.q.coeffs().squaredNorm() - 1) > 1e-9) {
-      f.labels.push_back({cell(row, 0) - right * 3.6 - up * 0.35, "|q|^2 = " + detail::formatFixed(current.q.coeffs().squaredNorm(), 3),
-                          f.theme.foreground, 11});
+      f.labels.push_back({cell(row, 0) - right * 3.3 - up * 0.45, "‖q‖² = " + detail::formatFixed(current.q.coeffs().squaredNorm(), 3),
+                          f.theme.foreground, 19, 2, true});
     }
     // The strip of ghosts at evenly spaced times.
     const auto& strip = sampled.uniformSamples(index, ghosts - 1);
@@ -88,7 +91,7 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
       const Matrix3<double> g = detail::bodyTransform(strip[static_cast<std::size_t>(k)]);
       const Point at = cell(row, k + 1) + right * 0.4;
       detail::addAircraft(f, g, at, fade(hullAt(ghostTimes[static_cast<std::size_t>(k)]), f.theme, 0.3), fade(accent, f.theme, 0.3), 1, 0.8);
-      if (row == 0) f.labels.push_back({at + up * 1.25, "t = " + detail::formatFixed(ghostTimes[static_cast<std::size_t>(k)], 2), f.theme.foreground, 11});
+      if (row == 0) f.labels.push_back({at + up * 1.3, "t = " + detail::formatFixed(ghostTimes[static_cast<std::size_t>(k)], 2), f.theme.foreground, 19, 1, true});
     }
     // The tips of the body axes over the whole motion, on a unit sphere.
     const Point centre = cell(row, ghosts + 1) + right * 0.8;
@@ -101,16 +104,16 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
       for (const auto& s : trace) tips.points.push_back(centre + detail::bodyTransform(s).col(a));
       f.lines.push_back(std::move(tips));
     }
-    Markers tipsNow{{}, {}, 0.06, 1, true};
+    Markers tipsNow{{}, {}, 11};
     for (int a = 0; a < 3; ++a) tipsNow.centres.push_back(centre + m.col(a)), tipsNow.colours.push_back(axisColour(a));
     f.markers.push_back(std::move(tipsNow));
     if (row == 0) {
-      f.labels.push_back({cell(row, 0) + up * 1.25, "now", f.theme.foreground, 11});
-      f.labels.push_back({centre + up * 1.35, "axis tips", f.theme.foreground, 11});
+      f.labels.push_back({cell(row, 0) + up * 1.3, "now", f.theme.foreground, 19, 1, true});
+      f.labels.push_back({centre + up * 1.3, "axis tips", f.theme.foreground, 19, 1, true});
     }
     ++row;
   }
-  f.notes.push_back("body axes: x to the nose (vermillion), y to the left wing (green), z up the fin (blue)");
+  f.notes.push_back("Body axes: x to the nose (wine), y to the left wing (green), z up the fin (indigo).");
   if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
   f.notes.push_back(detail::formatTime(now) + "; the strip shows " + std::to_string(ghosts) + " evenly spaced times" +
                     (scene.lightTrack ? "; light intensity " + detail::formatFixed(f.lightIntensity, 2) : std::string()));
@@ -118,10 +121,10 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   // Room on the left for the row labels, which are centred on their anchors.
   auto bounds = figureBounds(f);
   for (int r : {0, row - 1}) {
-    const Point edge = cell(r, 0) - right * 5.2;
+    const Point edge = cell(r, 0) - right * 3.9;
     bounds.first = bounds.first.cwiseMin(edge), bounds.second = bounds.second.cwiseMax(edge);
   }
-  f.camera = frameBoundsAlong(bounds, direction, up, zoom, options.aspect);
+  f.framing = {direction, up, bounds, zoom};
   return f;
 }
 

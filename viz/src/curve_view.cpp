@@ -33,35 +33,37 @@ Figure buildCurveFigure(const SampledScene& sampled, const ViewOptions& options)
   }
   const double size = std::max((hi - lo).head<2>().maxCoeff(), 1e-9);
   const double rowHeight = (hi.y() - lo.y()) + 0.35 * size;
-  const double markerRadius = 0.012 * size;
-
-  // Colour by the length of the step to the next sample, relative to the largest step of all rows.
-  const double maxStep = cs.maxStepLength;
+  // Each row its own colour, its samples as ticks across the curve: where they crowd, the
+  // samples are close in arc length.
+  const Rgb rowColours[] = {okabe_ito::vermillion, okabe_ito::orange, okabe_ito::blue, okabe_ito::bluishGreen, okabe_ito::reddishPurple};
+  const double tick = 0.035 * size;
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const Point offset(0, -double(r) * rowHeight, 0);
-    Polyline line{{}, f.theme.faint, 2.5, 1};
+    const Rgb colour = rowColours[r % std::size(rowColours)];
+    Polyline line{{}, fade(f.theme.faint, f.theme, 0.2), 2.5};
     for (int i = 0; i <= 300; ++i) line.points.push_back(offset + curve.position(i / 300.0));
     f.lines.push_back(std::move(line));
-    Markers dots{{}, {}, markerRadius, 1};
+    Markers dots{{}, {}, 9};
     for (int i = 0; i < n; ++i) {
-      dots.centres.push_back(offset + curve.position(rows[r].parameters[static_cast<std::size_t>(i)]));
-      const double step = rows[r].stepLengths[static_cast<std::size_t>(std::min(i, n - 2))];
-      dots.colours.push_back(stepColour(step / maxStep));
+      const double u = rows[r].parameters[static_cast<std::size_t>(i)];
+      const Point p = offset + curve.position(u);
+      const Point tangent = curve.position(std::min(u + 1e-4, 1.0)) - curve.position(std::max(u - 1e-4, 0.0));
+      Point across(-tangent.y(), tangent.x(), 0);
+      if (across.norm() > 0) f.lines.push_back({{p - across.normalized() * tick, p + across.normalized() * tick}, colour, 3});
+      dots.centres.push_back(p);
+      dots.colours.push_back(colour);
     }
     f.markers.push_back(std::move(dots));
-    f.labels.push_back({offset + Point(lo.x(), hi.y() + 0.1 * size, 0) + Point(0.5 * (hi.x() - lo.x()), 0, 0), rows[r].name,
-                        f.theme.foreground, 13});
+    f.labels.push_back({offset + Point(0.5 * (lo.x() + hi.x()), hi.y() + 0.12 * size, 0), rows[r].name, colour, 21, 2, true});
     if (r + 1 == rows.size()) {
-      f.markers.push_back({{offset + curve.position(nowParameter)}, {okabe_ito::vermillion}, markerRadius * 2.2, 1, true});
+      f.glyphs.push_back({offset + curve.position(nowParameter), MarkerShape::Circle, okabe_ito::vermillion, f.theme.foreground, 18});
+      f.legend.push_back({"eased position now", okabe_ito::vermillion, Dash::Solid, MarkerShape::Circle});
     }
   }
-  f.legend.push_back({"the curve", f.theme.faint});
-  f.legend.push_back({"eased position now", okabe_ito::vermillion});
-  f.colourBar = ColourBar{"step length", 0, maxStep};
-  f.notes.push_back(detail::formatTime(now) + "; " + std::to_string(n) + " samples a row; total length " +
+  f.notes.push_back(detail::formatTime(now) + "; " + std::to_string(n) + " samples a row, each a tick across the curve; length " +
                     detail::formatFixed(length, 4) + " (table: " + detail::formatFixed(cs.table->totalLength(), 4) + ")");
   if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
-  f.camera = frameBoundsAlong(figureBounds(f), Point::UnitZ(), Point::UnitY(), detail::zoomAt(scene, now), options.aspect);
+  f.framing = {Point::UnitZ(), Point::UnitY(), std::nullopt, detail::zoomAt(scene, now)};
   return f;
 }
 

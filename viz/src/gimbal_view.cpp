@@ -51,11 +51,10 @@ Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options
     f.meshes.push_back(detail::ring(frames[k], a, b, radii[k], 0.07, colours[k]));
     // The pivot axis (fixed in the parent, so also in this ring).
     const Point pivot = frames[k] * a;
-    f.lines.push_back({{-pivot * (radii[k] + 0.35), pivot * (radii[k] + 0.35)}, colours[k], 2, 1, true});
+    f.lines.push_back({{-pivot * (radii[k] + 0.35), pivot * (radii[k] + 0.35)}, colours[k], 2.5, 1, Dash::Dashed});
     const std::string angle = detail::formatFixed(euler.angles[k].degrees(), 1);
-    f.labels.push_back({pivot * (radii[k] + 0.55), std::string(names[k]) + ": " + kAxisNames[axisIndex[k]] + " " + angle + " deg",
-                        colours[k], 13});
-    f.legend.push_back({std::string(names[k]) + " ring: turns about " + kAxisNames[axisIndex[k]] + " by " + angle + " deg", colours[k]});
+    f.labels.push_back({pivot * (radii[k] + 0.45), std::string(names[k]) + " " + kAxisNames[axisIndex[k]] + " " + angle + "°", colours[k], 21, 2});
+    f.legend.push_back({std::string(names[k]) + " ring: about " + kAxisNames[axisIndex[k]] + " by " + angle + "°", colours[k], k == 0 ? Dash::Solid : k == 1 ? Dash::Dashed : Dash::DashDot});
   }
   detail::addAircraft(f, frames[2], Point::Zero(), okabe_ito::skyBlue, f.theme.ink, 1, 0.75);
   // Lock within half a degree is what a student sees as aligned.
@@ -64,11 +63,11 @@ Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options
   if (locked) {
     f.notes.push_back(std::string("GIMBAL LOCK: the outer and inner axes are aligned, so the outer and middle rings lie in one plane; ") +
                       "turning the outer or the inner ring now turns the body about the same axis - one degree of freedom is lost.");
-    f.labels.push_back({Point(0, 0, -2.9), "one degree of freedom lost", f.theme.foreground, 15});
+    f.labels.push_back({Point(0, 0, -2.6), "one degree of freedom lost", f.theme.foreground, 24, 3, true});
   }
   if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
-  const std::pair<Point, Point> bounds{Point::Constant(-2.8), Point::Constant(2.8)};
-  f.camera = frameBounds(bounds, scene.camera.azimuth + 35, scene.camera.elevation + 20, detail::zoomAt(scene, now), true, options.aspect);
+  f.framing = framingFrom(scene.camera.azimuth + 35, scene.camera.elevation + 20, detail::zoomAt(scene, now));
+
   return f;
 }
 

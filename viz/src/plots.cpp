@@ -1,21 +1,5 @@
 #include "quatviz/viz/plots.hpp"
 
-#include <vtkAxis.h>
-#include <vtkBrush.h>
-#include <vtkChartLegend.h>
-#include <vtkChartMatrix.h>
-#include <vtkChartXY.h>
-#include <vtkContextActor.h>
-#include <vtkContextScene.h>
-#include <vtkDoubleArray.h>
-#include <vtkNew.h>
-#include <vtkPen.h>
-#include <vtkPlot.h>
-#include <vtkRenderer.h>
-#include <vtkTable.h>
-#include <vtkTextProperty.h>
-#include <vtkVector.h>
-
 #include <algorithm>
 #include <cmath>
 
@@ -27,46 +11,120 @@ namespace {
 
 constexpr double kDegrees = 180 / M_PI;
 
-Chart angularSpeedChart(const SampledScene& sampled, const Theme& theme, double now) {
-  Chart c{"Angular speed", "t", "deg per unit t", {}, false, now};
-  for (const MethodPath& p : sampled.paths()) {
-    const PathMetrics<double>& m = p.measured();
-    Series s{p.method.name(), {}, {}, methodColour(p.method, theme), methodDashed(p.method)};
-    for (std::size_t i = 0; i < m.angularSpeed.size(); ++i) {
+/// The key times as marks, named "q0", "q1", ... when there are few enough to read.
+std::vector<ChartMark> keyMarks(const Scene& scene) {
+  std::vector<ChartMark> marks;
+  for (std::size_t i = 0; i < scene.keys.size(); ++i) {
+    marks.push_back({scene.keys[i].time, scene.keys.size() <= 8 ? "q" + detail::subscript(int(i)) : std::string()});
+  }
+  return marks;
+}
+
+/// "lerp and nlerp: the same curve" for every group of series that coincide; the earlier ones of
+/// a group are drawn wider, so each shows beside the one drawn over it.
+std::vector<std::string> coincidences(std::vector<Series>& series, const std::string& what) {
+  std::vector<std::string> notes;
+  std::vector<bool> grouped(series.size(), false);
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    if (grouped[i]) continue;
+    std::vector<std::string> names{series[i].name};
+    for (std::size_t j = i + 1; j < series.size(); ++j) {
+      if (grouped[j] || series[j].y.size() != series[i].y.size()) continue;
+      double scale = 1e-300, gap = 0;
+      for (std::size_t k = 0; k < series[i].y.size(); ++k) {
+        scale = std::max({scale, std::abs(series[i].y[k]), std::abs(series[j].y[k])});
+        gap = std::max(gap, std::abs(series[i].y[k] - series[j].y[k]));
+      }
+      if (gap <= 1e-6 * scale) grouped[j] = true, names.push_back(series[j].name);
+    }
+    if (names.size() < 2) continue;
+    std::size_t later = names.size() - 1;
+    series[i].width = 3 + 3.5 * double(later);
+    for (std::size_t j = i + 1; j < series.size(); ++j) {
+      if (grouped[j] && series[j].width == 3 && later > 0) series[j].width = 3 + 3.5 * double(--later);
+    }
+    std::string list = names[0];
+    for (std::size_t k = 1; k < names.size(); ++k) list += (k + 1 == names.size() ? " and " : ", ") + names[k];
+    notes.push_back(list + ": the same " + what + " (drawn over each other)");
+  }
+  return notes;
+}
+
+Chart angularSpeedChart(const SampledScene& sampled, const std::vector<MethodStyle>& styles, double now) {
+  Chart c{"Angular speed: how fast each method turns", "t", "degrees per unit of t", {}, false, now, keyMarks(sampled.scene()), {}, {}, {}};
+  const auto& paths = sampled.paths();
+  for (std::size_t m = 0; m < paths.size(); ++m) {
+    const MethodPath& p = paths[m];
+    if (!p.metrics) continue;
+    const PathMetrics<double>& metrics = *p.metrics;
+    Series s{p.method.name(), {}, {}, styles[m].colour, styles[m].dash, int(m)};
+    for (std::size_t i = 0; i < metrics.angularSpeed.size(); ++i) {
       // Each step's speed belongs to its interval: drawn as a step function.
-      s.x.push_back(p.times[i]), s.y.push_back(m.angularSpeed[i] * kDegrees);
-      s.x.push_back(p.times[i + 1]), s.y.push_back(m.angularSpeed[i] * kDegrees);
+      s.x.push_back(p.times[i]), s.y.push_back(metrics.angularSpeed[i] * kDegrees);
+      s.x.push_back(p.times[i + 1]), s.y.push_back(metrics.angularSpeed[i] * kDegrees);
     }
     c.series.push_back(std::move(s));
   }
+  c.notes = coincidences(c.series, "speed");
+  c.xRange = timeRange(sampled.scene());
   return c;
 }
 
-Chart stepAngleChart(const SampledScene& sampled, const Theme& theme, double now) {
-  const Scene& scene = sampled.scene();
-  Chart c{"Step angle", "sample", "deg", {}, false, {}};
-  const auto [t0, t1] = timeRange(scene);
-  c.cursor = (now - t0) / (t1 - t0) * scene.steps;
+/// Matrix interpolation leaves SO(3): det M(t) and ||M^T M - I|| of the raw matrix.
+std::optional<Chart> matrixChart(const SampledScene& sampled, double now) {
   for (const MethodPath& p : sampled.paths()) {
-    const PathMetrics<double>& m = p.measured();
-    Series s{p.method.name(), {}, {}, methodColour(p.method, theme), methodDashed(p.method)};
-    for (std::size_t i = 0; i < m.stepAngles.size(); ++i) s.x.push_back(double(i) + 0.5), s.y.push_back(m.stepAngles[i] * kDegrees);
-    c.series.push_back(std::move(s));
+    if (p.method.kind != MethodKind::Matrix) continue;
+    Chart c{"The interpolated matrix leaves the rotations", "t", "det M(t) and ‖MᵀM − I‖", {}, false, now, keyMarks(sampled.scene()), {}, {}, {}};
+    Series det{"det M(t) (1 for a rotation)", {}, {}, okabe_ito::blue, Dash::Solid};
+    Series ortho{"‖M(t)ᵀM(t) − I‖ (0 for a rotation)", {}, {}, okabe_ito::vermillion, Dash::Dashed};
+    for (const SceneSample& s : p.samples) {
+      if (!s.determinant || !s.orthogonalityError) continue;
+      det.x.push_back(s.t), det.y.push_back(*s.determinant);
+      ortho.x.push_back(s.t), ortho.y.push_back(*s.orthogonalityError);
+    }
+    c.series = {det, ortho};
+    c.xRange = timeRange(sampled.scene());
+    return c;
   }
+  return std::nullopt;
+}
+
+/// slerp's sine formula against its power form q1 (q1^-1 q2)^t: the angle between them.
+std::optional<Chart> slerpFormsChart(const SampledScene& sampled) {
+  const MethodPath *sine = nullptr, *power = nullptr;
+  for (const MethodPath& p : sampled.paths()) {
+    if (p.method.kind == MethodKind::Slerp) sine = &p;
+    if (p.method.kind == MethodKind::SlerpPower) power = &p;
+  }
+  if (!sine || !power || sine->quaternions.size() != power->quaternions.size()) return std::nullopt;
+  Chart c{"The two slerp formulas agree to rounding", "t", "angle between them (degrees, log scale)", {}, true, {}, keyMarks(sampled.scene()), {}, {}, {}};
+  Series s{"|sine form − power form|", {}, {}, okabe_ito::blue, Dash::Solid};
+  for (std::size_t i = 0; i < sine->quaternions.size(); ++i) {
+    const double angle = sphereAngle(sine->quaternions[i].normalized(), power->quaternions[i].normalized()).degrees();
+    // A log axis cannot show 0: agreement to the last bit sits at one rounding of a double.
+    s.x.push_back(sine->times[i]), s.y.push_back(std::max(angle, 1e-14));
+  }
+  c.series = {s};
+  c.notes = {"values at 10⁻¹⁴ agree to the last bit"};
+  c.xRange = timeRange(sampled.scene());
   return c;
 }
 
 std::vector<Chart> curveCharts(const SampledScene& sampled, double fraction) {
   const CurveSampling& cs = sampled.curveSampling();
-  const int intervals = sampled.scene().curve->tableIntervals;
-  Chart g{"Arc length G(u)", "u", "length", {}, false, {}};
-  Series gauss{"Gauss quadrature", cs.u, cs.lengthByQuadrature, okabe_ito::blue, false};
-  Series tab{"table, " + std::to_string(intervals) + " chords", cs.u, cs.lengthByTable, okabe_ito::vermillion, true};
-  g.series = {gauss, tab};
+  const SceneCurve& curve = *sampled.scene().curve;
+  Chart g{"Arc length G(u) along the curve", "curve parameter u", "arc length", {}, false, {}, {}, {}, {}, {}};
+  g.series = {Series{"Gauss quadrature", cs.u, cs.lengthByQuadrature, okabe_ito::blue, Dash::Solid},
+              Series{"table of " + std::to_string(curve.tableIntervals) + " chords", cs.u, cs.lengthByTable, okabe_ito::vermillion, Dash::Dashed}};
+  g.xRange = {{0.0, 1.0}};
 
-  Chart motion{"Ease: distance s(t) and speed v(t)", "t (fraction of the motion)", "s, v", {}, false, fraction};
-  Series s{"s(t)", {}, {}, okabe_ito::bluishGreen, false};
-  Series v{"v(t)", {}, {}, okabe_ito::reddishPurple, true};
+  Chart motion{"Ease in, ease out: distance s(t) and speed v(t)", "t (fraction of the motion)", "s(t) and v(t)", {}, false, fraction, {}, {}, {}, {}};
+  const auto [k1, k2] = cs.easing.phases();
+  if (cs.easing.kind() == EaseKind::Sine || cs.easing.kind() == EaseKind::Parabolic) {
+    motion.marks = {{k1, "k₁ = " + detail::formatFixed(k1, 2)}, {k2, "k₂ = " + detail::formatFixed(k2, 2)}};
+  }
+  Series s{"distance s(t)", {}, {}, okabe_ito::bluishGreen, Dash::Solid};
+  Series v{"speed v(t)", {}, {}, okabe_ito::reddishPurple, Dash::Dashed};
   constexpr int n = 200;
   for (int i = 0; i <= n; ++i) {
     const double t = double(i) / n;
@@ -74,38 +132,41 @@ std::vector<Chart> curveCharts(const SampledScene& sampled, double fraction) {
     v.x.push_back(t), v.y.push_back(cs.easing.velocity(t));
   }
   motion.series = {s, v};
+  motion.xRange = {{0.0, 1.0}};
   return {g, motion};
 }
 
-/// The drift of the three incremental strategies: distance to the exact rotation, and how far the
-/// turned body has sheared or changed size.
+/// The drift of the three incremental strategies against frames: distance to the exact rotation,
+/// and how far the turned body has sheared or changed size.
 std::vector<Chart> incrementalCharts(const SampledScene& sampled) {
   const SceneIncremental& inc = *sampled.scene().incremental;
   const std::string precision = inc.singlePrecision ? "float" : "double";
-  Chart error{"Distance to the exact R(k d), " + precision, "frame k", "|E_k - R(k d)|", {}, true, {}};
-  Chart shear{"Loss of orthogonality, " + precision, "frame k", "|E_k^T E_k - I|", {}, true, {}};
+  Chart error{"Drift from the exact rotation (" + precision + ")", "frame k", "‖Eₖ − R(k·d)‖ (log scale)", {}, true, {}, {}, {}, {}, {}};
+  Chart shear{"Loss of orthogonality (" + precision + ")", "frame k", "‖EₖᵀEₖ − I‖ (log scale)", {}, true, {}, {}, {}, {}, {}};
   struct Look {
     const char* name;
     Rgb colour;
-    bool dashed;
+    Dash dash;
   };
   auto look = [](IncrementalStrategy strategy) {
     switch (strategy) {
-      case IncrementalStrategy::RotateObject: return Look{"rotate the object", okabe_ito::vermillion, false};
-      case IncrementalStrategy::AccumulateMatrix: return Look{"accumulate the matrix", okabe_ito::orange, true};
+      case IncrementalStrategy::RotateObject: return Look{"rotate the object", okabe_ito::vermillion, Dash::Solid};
+      case IncrementalStrategy::AccumulateMatrix: return Look{"accumulate the matrix", okabe_ito::orange, Dash::Dashed};
       case IncrementalStrategy::RebuildMatrix: break;
     }
-    return Look{"rebuild from the angle", okabe_ito::blue, false};
+    return Look{"rebuild from the angle", okabe_ito::blue, Dash::DashDot};
   };
-  for (const auto& run : sampled.incrementalDrift().runs) {
-    const Look l = look(run.strategy);
-    for (auto [chart, values] : {std::pair{&error, &run.errorToExact}, {&shear, &run.orthogonalityError}}) {
-      Series series{l.name, {}, {}, l.colour, l.dashed};
+  const auto& runs = sampled.incrementalDrift().runs;
+  for (auto [chart, errorKind] : {std::pair{&error, 0}, {&shear, 1}}) {
+    for (const auto& run : runs) {
+      const Look l = look(run.strategy);
+      const auto& values = errorKind == 0 ? run.errorToExact : run.orthogonalityError;
+      Series series{l.name, {}, {}, l.colour, l.dash};
       // About 400 points a series: the largest value of every stride of frames.
-      const std::size_t stride = std::max<std::size_t>(1, values->size() / 400);
-      for (std::size_t i = 0; i < values->size(); i += stride) {
+      const std::size_t stride = std::max<std::size_t>(1, values.size() / 400);
+      for (std::size_t i = 0; i < values.size(); i += stride) {
         double worst = 0;
-        for (std::size_t j = i; j < std::min(values->size(), i + stride); ++j) worst = std::max(worst, (*values)[j]);
+        for (std::size_t j = i; j < std::min(values.size(), i + stride); ++j) worst = std::max(worst, values[j]);
         // A log axis cannot show 0: exact frames sit at one rounding of the precision.
         const double floor = inc.singlePrecision ? 1e-8 : 1e-17;
         series.x.push_back(double(i + 1));
@@ -113,41 +174,10 @@ std::vector<Chart> incrementalCharts(const SampledScene& sampled) {
       }
       chart->series.push_back(std::move(series));
     }
+    chart->xRange = {{1.0, double(inc.frames)}};
+    chart->notes = coincidences(chart->series, "values");
   }
   return {error, shear};
-}
-
-void styleAxis(vtkAxis* axis, const std::string& title, const Theme& theme, double scale) {
-  const Rgb& fg = theme.foreground;
-  axis->SetTitle(title);
-  axis->GetPen()->SetColorF(fg.r, fg.g, fg.b);
-  axis->GetGridPen()->SetColorF(theme.faint.r, theme.faint.g, theme.faint.b);
-  for (vtkTextProperty* p : {axis->GetTitleProperties(), axis->GetLabelProperties()}) {
-    p->SetColor(fg.r, fg.g, fg.b);
-    p->SetFontFamilyToArial();
-  }
-  axis->GetTitleProperties()->SetFontSize(static_cast<int>(13 * scale));
-  axis->GetLabelProperties()->SetFontSize(static_cast<int>(11 * scale));
-}
-
-/// A series as a line of the chart.
-vtkPlot* addLine(vtkChartXY* chart, const Series& s, double width) {
-  vtkNew<vtkTable> table;
-  vtkNew<vtkDoubleArray> x, y;
-  x->SetName("x");
-  y->SetName(s.name.c_str());
-  for (std::size_t i = 0; i < s.x.size(); ++i) {
-    x->InsertNextValue(s.x[i]);
-    y->InsertNextValue(s.y[i]);
-  }
-  table->AddColumn(x);
-  table->AddColumn(y);
-  vtkPlot* plot = chart->AddPlot(vtkChart::LINE);
-  plot->SetInputData(table, 0, 1);
-  plot->SetColor(s.colour.r, s.colour.g, s.colour.b);
-  plot->SetWidth(float(width));
-  if (s.dashed) plot->GetPen()->SetLineType(vtkPen::DASH_LINE);
-  return plot;
 }
 
 }  // namespace
@@ -156,90 +186,42 @@ std::vector<Chart> buildCharts(const SampledScene& sampled, const ViewOptions& o
   const Scene& scene = sampled.scene();
   const auto [t0, t1] = timeRange(scene);
   const double now = std::clamp(options.time, t0, t1);
-  // An incremental-rotation lesson plots its drift; every other scene its methods' pace.
+  // Each lesson plots what it is about: the drift, the curve, or the methods' pace.
   if (scene.incremental) return incrementalCharts(sampled);
-  std::vector<Chart> charts = {angularSpeedChart(sampled, options.theme, now), stepAngleChart(sampled, options.theme, now)};
-  if (scene.curve) {
-    for (auto& c : curveCharts(sampled, (now - t0) / (t1 - t0))) charts.push_back(std::move(c));
+  if (scene.curve) return curveCharts(sampled, (now - t0) / (t1 - t0));
+  std::vector<MethodStyle> styles;
+  {
+    std::vector<Method> methods;
+    for (const auto& p : sampled.paths()) methods.push_back(p.method);
+    styles = methodStyles(methods, options.theme);
   }
+  std::vector<Chart> charts = {angularSpeedChart(sampled, styles, now)};
+  if (auto c = matrixChart(sampled, now)) charts.push_back(std::move(*c));
+  if (auto c = slerpFormsChart(sampled)) charts.push_back(std::move(*c));
   return charts;
 }
 
-Figure plotsFrame(const Scene& scene, const ViewOptions& options) {
+Figure buildPlotsFigure(const SampledScene& sampled, const ViewOptions& options) {
+  const Scene& scene = sampled.scene();
   Figure f;
   f.theme = options.theme;
   detail::addSceneText(f, scene, "plots");
   const auto [t0, t1] = timeRange(scene);
-  f.notes.push_back(detail::formatTime(std::clamp(options.time, t0, t1)) + " (the vertical line); " +
-                    std::to_string(scene.steps) + " steps per path");
-  return f;
-}
-
-vtkSmartPointer<vtkRenderer> chartRenderer(const std::vector<Chart>& charts, const Theme& theme, const Rect& area,
-                                           int width, int height, double scale, ChartCursors* cursors) {
-  if (cursors) cursors->lines.assign(charts.size(), nullptr);
-  auto renderer = vtkSmartPointer<vtkRenderer>::New();
-  renderer->SetBackground(theme.background.r, theme.background.g, theme.background.b);
-  renderer->SetViewport(area.x / width, 1 - (area.y + area.height) / height, (area.x + area.width) / width, 1 - area.y / height);
-  vtkNew<vtkChartMatrix> matrix;
-  const int columns = charts.size() > 1 ? 2 : 1;
-  const int rows = static_cast<int>((charts.size() + 1) / 2);
-  matrix->SetSize(vtkVector2i(columns, rows));
-  matrix->SetGutter(vtkVector2f(float(70 * scale), float(60 * scale)));
-  matrix->SetBorders(int(60 * scale), int(50 * scale), int(20 * scale), int(30 * scale));
-  for (std::size_t k = 0; k < charts.size(); ++k) {
-    const Chart& c = charts[k];
-    // Row 0 of a chart matrix is at the bottom: fill from the top.
-    const int col = static_cast<int>(k % 2), row = rows - 1 - static_cast<int>(k / 2);
-    vtkChart* base = matrix->GetChart(vtkVector2i(col, row));
-    auto* chart = vtkChartXY::SafeDownCast(base);
-    chart->SetTitle(c.title);
-    chart->GetTitleProperties()->SetColor(theme.foreground.r, theme.foreground.g, theme.foreground.b);
-    chart->GetTitleProperties()->SetFontSize(static_cast<int>(14 * scale));
-    chart->GetTitleProperties()->SetBold(true);
-    chart->GetTitleProperties()->SetFontFamilyToArial();
-    styleAxis(chart->GetAxis(vtkAxis::BOTTOM), c.xLabel, theme, scale);
-    styleAxis(chart->GetAxis(vtkAxis::LEFT), c.yLabel, theme, scale);
-    if (c.logY) chart->GetAxis(vtkAxis::LEFT)->SetLogScale(true);
-    chart->SetShowLegend(true);
-    chart->GetLegend()->GetLabelProperties()->SetColor(theme.foreground.r, theme.foreground.g, theme.foreground.b);
-    chart->GetLegend()->GetLabelProperties()->SetFontSize(static_cast<int>(11 * scale));
-    chart->GetLegend()->GetBrush()->SetColorF(theme.background.r, theme.background.g, theme.background.b, 0.85);
-    chart->GetLegend()->GetPen()->SetColorF(theme.faint.r, theme.faint.g, theme.faint.b);
-    double yMin = 0, yMax = 0;
-    bool first = true;
+  f.charts = buildCharts(sampled, options);
+  // One legend for all charts: each series name once.
+  for (const auto& c : f.charts) {
     for (const auto& s : c.series) {
-      for (double v : s.y) {
-        yMin = first ? v : std::min(yMin, v);
-        yMax = first ? v : std::max(yMax, v);
-        first = false;
+      if (std::none_of(f.legend.begin(), f.legend.end(), [&](const LegendEntry& e) { return e.text == s.name; })) {
+        f.legend.push_back({s.name, s.colour, s.dash});
       }
-      addLine(chart, s, 2.5 * scale);
-    }
-    if (c.cursor && !first) {
-      const double lo = c.logY ? std::max(yMin, 1e-18) : std::min(0.0, yMin);
-      const double hi = yMax > lo ? yMax : lo + 1;
-      vtkPlot* cursor = addLine(chart, Series{"now", {*c.cursor, *c.cursor}, {lo, hi}, theme.foreground, false}, 1.5 * scale);
-      cursor->SetLegendVisibility(false);
-      if (cursors) cursors->lines[k] = cursor->GetInput();
     }
   }
-  vtkNew<vtkContextActor> actor;
-  actor->GetScene()->AddItem(matrix);
-  renderer->AddActor(actor);
-  return renderer;
-}
-
-void moveCursors(const std::vector<Chart>& charts, const ChartCursors& cursors) {
-  for (std::size_t k = 0; k < charts.size() && k < cursors.lines.size(); ++k) {
-    vtkTable* line = cursors.lines[k];
-    if (!line || !charts[k].cursor) continue;
-    auto* x = vtkDoubleArray::SafeDownCast(line->GetColumn(0));
-    x->SetValue(0, *charts[k].cursor);
-    x->SetValue(1, *charts[k].cursor);
-    x->Modified();
-    line->Modified();
+  for (const auto& p : sampled.paths()) f.methods.push_back(p.method.name());
+  if (!scene.incremental) {
+    f.notes.push_back(detail::formatTime(std::clamp(options.time, t0, t1)) + " (the black line)" +
+                      (scene.curve ? std::string() : "; dashed lines at the key times; " + std::to_string(scene.steps) + " steps per path"));
   }
+  return f;
 }
 
 }  // namespace quatviz::viz

@@ -14,7 +14,6 @@
 #include <cstdlib>
 
 #include "quatviz/atomic_file.hpp"
-#include "quatviz/viz/plots.hpp"
 #include "quatviz/viz/views.hpp"
 #include "quatviz/viz/vtk_figure.hpp"
 #include "vector_export.hpp"
@@ -50,15 +49,7 @@ ViewOptions optionsFor(const Scene& scene, const RenderRequest& request) {
 
 /// The renderers of any view, plots included, for an image of width x height pixels.
 FigureRenderers renderersFor(const SampledScene& scene, const RenderRequest& request, int width, int height) {
-  const ViewOptions options = optionsFor(scene.scene(), request);
-  if (request.view == ViewKind::Plots) {
-    const Figure frame = plotsFrame(scene.scene(), options);
-    FigureRenderers r = buildRenderers(frame, width, height, request.scale);
-    const Overlay overlay = layoutOverlay(frame, width, height, request.scale);
-    r.scene = chartRenderer(buildCharts(scene, options), options.theme, overlay.plot, width, height, request.scale);
-    return r;
-  }
-  return buildRenderers(buildFigure(scene, request.view, options), width, height, request.scale);
+  return buildRenderers(buildFigure(scene, request.view, optionsFor(scene.scene(), request)), width, height);
 }
 
 /// One offscreen window for the whole process: every window holds an X connection and a GL
@@ -194,18 +185,9 @@ void renderFigure(const SampledScene& scene, const RenderRequest& request, const
                                             static_cast<std::size_t>(bytes->GetNumberOfValues())));
     return;
   }
-  if (request.view == ViewKind::Plots) {
-    // VTK 9.1's GL2PS export rasterizes the context scene, so the charts are drawn from their data.
-    const ViewOptions options = optionsFor(scene.scene(), request);
-    const auto charts = buildCharts(scene, options);
-    writeFileAtomically(output, [&](std::ostream& out) {
-      detail::writeVectorCharts(plotsFrame(scene.scene(), options), charts, format, request.width, request.height, out);
-    });
-    return;
-  }
   const Figure figure = buildFigure(scene, request.view, optionsFor(scene.scene(), request));
   writeFileAtomically(output, [&](std::ostream& out) {
-    detail::writeVectorFigure(figure, format, request.width, request.height, 1.0, out);
+    detail::writeVectorFigure(figure, format, request.width, request.height, out);
   });
 }
 

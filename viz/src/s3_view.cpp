@@ -1,4 +1,5 @@
-// The S^3 view: every method's path through the keys, projected to 3D.
+// The S^3 view: every method's path through the keys, projected to 3D, with ticks at equal steps
+// of t, the keys, the landmarks 1, +-i, +-j, +-k and the great circle the keys lie on.
 #include <algorithm>
 #include <cmath>
 
@@ -19,10 +20,10 @@ double referenceRadius(const Projection& projection) {
 std::string projectionNote(const Projection& projection) {
   switch (projection.kind) {
     case ProjectionKind::Stereographic:
-      return "stereographic projection: the antipode of the pole at the centre, the w = 0 great sphere drawn as the unit sphere";
-    case ProjectionKind::LogBall: return "log ball: the rotation vector (angle times axis), radius pi; opposite boundary points are one rotation";
-    case ProjectionKind::Hemisphere: return "hemisphere ball: (x, y, z) of the quaternion with w >= 0";
-    case ProjectionKind::Hopf: return "Hopf map: where each rotation takes the reference axis, on the unit sphere";
+      return "Stereographic projection of S³: straight lines and circles are great circles; the grey sphere is w = 0.";
+    case ProjectionKind::LogBall: return "Log ball: each rotation as its rotation vector (angle × axis); the sphere of radius π is the half turns.";
+    case ProjectionKind::Hemisphere: return "Hemisphere ball: the (x, y, z) of q with w ≥ 0; the unit sphere is w = 0.";
+    case ProjectionKind::Hopf: return "Hopf map: where each rotation takes the reference axis, on the unit sphere.";
   }
   return "";
 }
@@ -44,27 +45,71 @@ std::vector<std::vector<Point>> pieces(const ProjectedPath<double>& path) {
 
 void addReferenceSurface(Figure& f, const Projection& projection) {
   const double r = referenceRadius(projection);
-  // The globe's lines at 70 % of the faint colour, as opaque lines (translucent ones would cost a
-  // frame its translucency pass).
-  const Rgb faint = fade(f.theme.faint, f.theme, 0.3);
+  const Rgb faint = fade(f.theme.faint, f.theme, 0.35);
   // Meridians every 30 degrees and parallels at 0, +-30, +-60 degrees: a globe that stays a set of
   // lines in a vector figure.
   for (int k = 0; k < 6; ++k) {
     const double phi = k * M_PI / 6;
-    f.lines.push_back({circle(Point::Zero(), Point(std::cos(phi), std::sin(phi), 0), Point::UnitZ(), r), faint, 1, 1});
+    f.lines.push_back({circle(Point::Zero(), Point(std::cos(phi), std::sin(phi), 0), Point::UnitZ(), r), faint, 1});
   }
   for (int lat : {-60, -30, 0, 30, 60}) {
     const double a = lat * M_PI / 180;
-    f.lines.push_back({circle(Point(0, 0, r * std::sin(a)), Point::UnitX(), Point::UnitY(), r * std::cos(a)), faint,
-                       lat == 0 ? 1.5 : 1, 1});
+    f.lines.push_back({circle(Point(0, 0, r * std::sin(a)), Point::UnitX(), Point::UnitY(), r * std::cos(a)), faint, lat == 0 ? 1.5 : 1});
   }
-  // Axes through the centre: the quaternion's x, y, z (or the rotation vector's).
-  const char* names[3] = {"x", "y", "z"};
-  for (int a = 0; a < 3; ++a) {
-    const Point tip = Point::Unit(a) * r * 1.18;
-    f.lines.push_back({{-tip * 0.2, tip}, fade(axisColour(a), f.theme, 0.25), 1.5, 1});
-    f.labels.push_back({tip * 1.05, names[a], fade(axisColour(a), f.theme, 0.1), 12});
+}
+
+/// The quaternions 1, -1, i, -i, j, -j, k, -k where the projection puts them, named; points that
+/// coincide share a name ("i, -i"), and a point at infinity is named in the notes instead.
+void addLandmarks(Figure& f, const Projection& projection, double reach) {
+  struct Landmark {
+    Quaternion<double> q;
+    const char* name;
+  };
+  const Landmark all[] = {{{1, 0, 0, 0}, "1"}, {{-1, 0, 0, 0}, "−1"}, {{0, 1, 0, 0}, "i"}, {{0, -1, 0, 0}, "−i"},
+                          {{0, 0, 1, 0}, "j"}, {{0, 0, -1, 0}, "−j"}, {{0, 0, 0, 1}, "k"}, {{0, 0, 0, -1}, "−k"}};
+  std::vector<std::pair<Point, std::string>> placed;
+  std::vector<std::string> atInfinity;
+  for (const auto& l : all) {
+    const ProjectedPath<double> p = project(std::vector<Quaternion<double>>{l.q}, projection);
+    if ((p.flags[0] & kClamped) || p.points[0].norm() > reach) {
+      atInfinity.push_back(l.name);
+      continue;
+    }
+    auto same = std::find_if(placed.begin(), placed.end(), [&](const auto& e) { return (e.first - p.points[0]).norm() < 1e-9; });
+    if (same != placed.end()) same->second += std::string(", ") + l.name;
+    else placed.push_back({p.points[0], l.name});
   }
+  const Rgb ink = fade(f.theme.foreground, f.theme, 0.35);
+  // The axes through opposite landmarks (1 to -1 is a line only when neither is at infinity).
+  for (std::size_t a = 0; a < placed.size(); ++a) {
+    for (std::size_t b = a + 1; b < placed.size(); ++b) {
+      const std::string& na = placed[a].second;
+      const std::string& nb = placed[b].second;
+      if (nb == "−" + na && na != "1") f.lines.push_back({{placed[a].first, placed[b].first}, fade(f.theme.faint, f.theme, 0.1), 1.2});
+    }
+  }
+  for (const auto& [point, name] : placed) {
+    f.glyphs.push_back({point, MarkerShape::Circle, f.theme.background, ink, 8});
+    f.labels.push_back({point, name, ink, 19, 1});
+  }
+  if (!atInfinity.empty() && projection.kind == ProjectionKind::Stereographic) {
+    std::string list = atInfinity[0];
+    for (std::size_t i = 1; i < atInfinity.size(); ++i) list += ", " + atInfinity[i];
+    f.notes.push_back(list + (atInfinity.size() == 1 ? " is" : " are") + " at infinity (the pole of the projection).");
+  }
+}
+
+/// The whole great circle through the first two keys, on which two-key paths run.
+std::vector<Quaternion<double>> greatCircle(const Quaternion<double>& a, const Quaternion<double>& b) {
+  Quaternion<double> e = b - a * a.dot(b);
+  std::vector<Quaternion<double>> out;
+  if (!(e.coeffs().norm() > 1e-9)) return out;
+  e = e * (1 / e.coeffs().norm());
+  for (int i = 0; i <= 240; ++i) {
+    const double phi = 2 * M_PI * i / 240;
+    out.push_back(a * std::cos(phi) + e * std::sin(phi));
+  }
+  return out;
 }
 
 }  // namespace
@@ -73,100 +118,139 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   const Scene& scene = sampled.scene();
   Figure f;
   f.theme = options.theme;
-  detail::addSceneText(f, scene, "paths on S3");
+  detail::addSceneText(f, scene, "paths on S³");
   const Projection& projection = scene.projection;
   const auto [t0, t1] = timeRange(scene);
   const double now = std::clamp(options.time, t0, t1);
-
-  addReferenceSurface(f, projection);
   const double r = referenceRadius(projection);
+  f.framing = framingFrom(scene.camera.azimuth + 35, scene.camera.elevation + 22, detail::zoomAt(scene, now));
+  const Point toViewer = f.framing.direction;
 
-  // The step angles (degrees per step) of every method, for the colour map.
+  f.notes.push_back(detail::formatTime(now) + ";  ticks across each path: equal steps in t (" + std::to_string(scene.steps) + " steps)");
+  f.notes.push_back(projectionNote(projection));
+  addReferenceSurface(f, projection);
+
   const auto& paths = sampled.paths();
-  double maxStep = 0;
-  for (const auto& p : paths) maxStep = std::max(maxStep, p.measured().maxStep * 180 / M_PI);
-  if (!(maxStep > 0)) maxStep = 1;
-
-  const double markerRadius = 0.012 * r;
-  for (std::size_t m = 0; m < paths.size(); ++m) {
-    const MethodPath& p = paths[m];
-    const Rgb colour = methodColour(p.method, f.theme);
-    const bool dashed = methodDashed(p.method);
-    const ProjectedPath<double>& projected = sampled.projected(m, projection);
-    for (auto& piece : pieces(projected)) f.lines.push_back({std::move(piece), colour, 3, 1, dashed});
-    Markers dots;
-    dots.radius = markerRadius;
-    const auto& steps = p.measured().stepAngles;
-    for (std::size_t i = 0; i < projected.points.size(); ++i) {
-      if (projected.flags[i] & kClamped) continue;
-      const double step = steps.empty() ? 0 : steps[std::min(i, steps.size() - 1)] * 180 / M_PI;
-      dots.centres.push_back(projected.points[i]);
-      dots.colours.push_back(stepColour(step / maxStep));
-    }
-    f.markers.push_back(std::move(dots));
-    f.legend.push_back({p.method.name(), colour, dashed});
-  }
-
-  // Keys, on the hemispheres the paths use.
-  const ProjectedPath<double>& keys = sampled.projectedKeys(projection);
-  Markers keyMarkers;
-  keyMarkers.radius = markerRadius * 2.2;
-  keyMarkers.outlined = true;
-  for (std::size_t i = 0; i < keys.points.size(); ++i) {
-    if (keys.flags[i] & kClamped) continue;
-    keyMarkers.centres.push_back(keys.points[i]);
-    keyMarkers.colours.push_back(f.theme.background);
-    f.labels.push_back({keys.points[i] + Point(0, 0, markerRadius * 4), "key " + std::to_string(i), f.theme.foreground, 13});
-  }
-  f.markers.push_back(keyMarkers);
-
-  // Where every method is at the current time.
-  Markers current;
-  current.radius = markerRadius * 2;
-  current.outlined = true;
-  for (std::size_t m = 0; m < paths.size(); ++m) {
-    const ProjectedPath<double> x = project(std::vector<Quaternion<double>>{sampled.at(m, now).q}, projection);
-    if (x.flags[0] & kClamped) continue;
-    current.centres.push_back(x.points[0]);
-    current.colours.push_back(methodColour(paths[m].method, f.theme));
-  }
-  f.markers.push_back(current);
+  std::vector<Method> methods;
+  for (const auto& p : paths) methods.push_back(p.method), f.methods.push_back(p.method.name());
+  const std::vector<MethodStyle> styles = methodStyles(methods, f.theme);
+  std::vector<std::vector<std::vector<Point>>> drawn;
+  for (std::size_t m = 0; m < paths.size(); ++m) drawn.push_back(pieces(sampled.projected(m, projection)));
 
   // Framing: the paths and keys, with the whole reference surface when they reach out to it --
   // never the far-flung antipodal copies.
+  const ProjectedPath<double>& keys = sampled.projectedKeys(projection);
   Point lo = Point::Constant(1e300), hi = Point::Constant(-1e300);
   double reach = 0;
-  for (const auto& m : f.markers) {
-    for (const auto& c : m.centres) lo = lo.cwiseMin(c), hi = hi.cwiseMax(c), reach = std::max(reach, c.norm());
+  auto include = [&](const Point& p) { lo = lo.cwiseMin(p), hi = hi.cwiseMax(p), reach = std::max(reach, p.norm()); };
+  for (const auto& path : drawn)
+    for (const auto& piece : path)
+      for (const auto& p : piece) include(p);
+  for (std::size_t i = 0; i < keys.points.size(); ++i) {
+    if (!(keys.flags[i] & kClamped)) include(keys.points[i]);
   }
-  std::pair<Point, Point> frame = figureBounds(f);
-  if (reach < 0.7 * r && lo.x() <= hi.x()) {
-    const double pad = std::max(0.15 * (hi - lo).maxCoeff(), 0.05 * r);
+  std::pair<Point, Point> frame{Point::Constant(-r), Point::Constant(r)};
+  if (lo.x() <= hi.x()) {
+    const double pad = std::max(0.12 * (hi - lo).maxCoeff(), 0.06 * r);
     frame = {lo - Point::Constant(pad), hi + Point::Constant(pad)};
-    // Markers keep their size on the screen, not in the world.
-    const double shrink = std::clamp((frame.second - frame.first).maxCoeff() / (2.4 * r), 0.5, 1.0);
-    for (auto& m : f.markers) m.radius *= shrink;
   }
+  f.framing.bounds = frame;
+  const double extent = (frame.second - frame.first).maxCoeff();
+  addLandmarks(f, projection, std::max(3 * r, 2 * reach));
+
+  // The great circle of the first two keys, faint: the short and the long way are its two arcs.
+  if (scene.keys.size() >= 2 && projection.kind != ProjectionKind::Hopf) {
+    const auto circleQ = greatCircle(sampled.chainedKeys()[0], sampled.chainedKeys()[1]);
+    if (!circleQ.empty()) {
+      ProjectedPath<double> projected = project(circleQ, projection);
+      // Near the pole the circle runs off to infinity: only the part near the paths is drawn.
+      for (std::size_t i = 0; i < projected.points.size(); ++i) {
+        if (projected.points[i].norm() > 2 * std::max(reach, r)) projected.flags[i] |= kClamped;
+      }
+      for (auto& piece : pieces(projected)) f.lines.push_back({std::move(piece), fade(f.theme.foreground, f.theme, 0.6), 1.5, 1, Dash::Dotted});
+    }
+  }
+
+  // Paths that lie on one another are drawn widest first, each later one narrower on top, and
+  // their ticks in lanes on alternate sides: every method stays in sight.
+  const auto groups = detail::coincidentGroups(drawn, extent * 2e-3);
+  std::vector<std::string> coincidenceNotes;
+  for (const auto& group : groups) {
+    if (group.size() < 2) continue;
+    std::string list;
+    for (std::size_t k = 0; k < group.size(); ++k) list += (k == 0 ? "" : k + 1 == group.size() ? " and " : ", ") + methods[group[k]].name();
+    coincidenceNotes.push_back(list + " run along one path, at their own pace (see the ticks)");
+  }
+  const double tickLength = 0.014 * extent;
+  for (const auto& group : groups) {
+    for (std::size_t j = 0; j < group.size(); ++j) {
+      const std::size_t m = group[j];
+      const MethodStyle& style = styles[m];
+      const double width = 3.5 + 2.8 * double(group.size() - 1 - j);
+      for (const auto& piece : drawn[m]) f.lines.push_back({piece, style.colour, width, 1, style.dash, int(m)});
+      // Ticks across the path at every sample (at most about 40 of them).
+      const ProjectedPath<double>& projected = sampled.projected(m, projection);
+      const std::size_t n = projected.points.size();
+      const std::size_t stride = std::max<std::size_t>(1, n / 40);
+      // Lanes outside the widest line of the group, alternately on either side.
+      const double side = group.size() == 1 ? 0 : (j % 2 == 0 ? 1 : -1);
+      const double halfBand = 0.5 * (3.5 + 2.8 * double(group.size() - 1)) * extent / 620;
+      const double start = halfBand + double(j / 2) * tickLength * 1.3;
+      for (std::size_t i = 0; i < n; i += stride) {
+        if (projected.flags[i] & kClamped) continue;
+        const Point& p = projected.points[i];
+        const Point tangent = projected.points[std::min(i + 1, n - 1)] - projected.points[i > 0 ? i - 1 : 0];
+        Point across = tangent.cross(toViewer);
+        if (!(across.norm() > 1e-12)) continue;
+        across.normalize();
+        const Point a = side == 0 ? Point(p - across * tickLength) : Point(p + across * (side * start));
+        const Point b = side == 0 ? Point(p + across * tickLength) : Point(p + across * (side * (start + tickLength)));
+        f.lines.push_back({{a, b}, style.colour, 1.8, 1, Dash::Solid, int(m)});
+      }
+    }
+  }
+  for (std::size_t m = 0; m < paths.size(); ++m) f.legend.push_back({methods[m].name(), styles[m].colour, styles[m].dash, styles[m].shape});
+  for (auto& note : coincidenceNotes) f.notes.push_back(note);
 
   if (scene.showLongWay) {
     const Arc other = scene.arc == Arc::Longest ? Arc::Shortest : Arc::Longest;
-    const Rgb colour = fade(methodColour(Method{MethodKind::Slerp}, f.theme), f.theme, 0.35);
-    for (auto& piece : pieces(sampled.projectedOtherArc(projection))) f.lines.push_back({std::move(piece), colour, 2.5, 1, true});
-    f.legend.push_back({other == Arc::Longest ? "slerp the long way" : "slerp the short way", colour, true});
+    const Rgb colour = fade(methodColour(Method{MethodKind::Slerp}, f.theme), f.theme, 0.4);
+    for (auto& piece : pieces(sampled.projectedOtherArc(projection))) f.lines.push_back({std::move(piece), colour, 3, 1, Dash::Dashed});
+    f.legend.push_back({other == Arc::Longest ? "slerp the long way" : "slerp the short way", colour, Dash::Dashed});
   }
   if (scene.showAntipodes) {
     for (std::size_t m = 0; m < paths.size(); ++m) {
-      const Rgb colour = fade(methodColour(paths[m].method, f.theme), f.theme, 0.5);
-      for (auto& piece : pieces(sampled.projected(m, projection, true))) f.lines.push_back({std::move(piece), colour, 2, 1, true});
+      const Rgb colour = fade(styles[m].colour, f.theme, 0.5);
+      for (auto& piece : pieces(sampled.projected(m, projection, true))) f.lines.push_back({std::move(piece), colour, 2, 1, Dash::Dashed});
     }
-    f.legend.push_back({"-q: the same rotations (antipodal copy)", fade(f.theme.foreground, f.theme, 0.5), true});
+    f.legend.push_back({"−q: the same rotations (antipodal copy)", fade(f.theme.foreground, f.theme, 0.5), Dash::Dashed});
   }
 
-  f.colourBar = ColourBar{"step angle (deg per step)", 0, maxStep};
-  f.notes.push_back(detail::formatTime(now) + ", " + std::to_string(scene.steps) + " steps per path");
-  f.notes.push_back(projectionNote(projection));
+  // Keys: q_i where the paths use them, named -q_i where that is the antipode of the key given,
+  // with the key as given marked too.
+  for (std::size_t i = 0; i < keys.points.size(); ++i) {
+    const Quaternion<double> given = scene.keys[i].rotation.quaternion();
+    const bool flipped = sampled.chainedKeys()[i].dot(given) < 0;
+    if (!(keys.flags[i] & kClamped)) {
+      f.glyphs.push_back({keys.points[i], MarkerShape::Circle, f.theme.background, f.theme.foreground, 17});
+      f.labels.push_back({keys.points[i], (flipped ? "−q" : "q") + detail::subscript(int(i)), f.theme.foreground, 23, 3});
+    }
+    if (flipped) {
+      const ProjectedPath<double> p = project(std::vector<Quaternion<double>>{given}, projection);
+      if (!(p.flags[0] & kClamped) && p.points[0].norm() < 3 * r) {
+        f.glyphs.push_back({p.points[0], MarkerShape::Circle, f.theme.background, f.theme.foreground, 17});
+        f.labels.push_back({p.points[0], "q" + detail::subscript(int(i)), f.theme.foreground, 23, 3});
+      }
+    }
+  }
+
+  // Where every method is now, in its own shape.
+  for (std::size_t m = 0; m < paths.size(); ++m) {
+    const ProjectedPath<double> x = project(std::vector<Quaternion<double>>{sampled.at(m, now).q}, projection);
+    if (x.flags[0] & kClamped) continue;
+    f.glyphs.push_back({x.points[0], styles[m].shape, styles[m].colour, f.theme.foreground, 15, int(m)});
+  }
   if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
-  f.camera = frameBounds(frame, scene.camera.azimuth + 35, scene.camera.elevation + 22, detail::zoomAt(scene, now), true, options.aspect);
   return f;
 }
 

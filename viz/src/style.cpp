@@ -15,36 +15,112 @@ Theme Theme::dark() {
   return {ThemeKind::Dark, {0.1, 0.11, 0.13}, {0.92, 0.92, 0.92}, {0.35, 0.36, 0.4}, {0.95, 0.95, 0.95}};
 }
 
-Rgb methodColour(const Method& method, const Theme& theme) {
+namespace {
+
+/// Each kind's own look: colour, pattern and shape together, so a method is told apart by any one.
+MethodStyle ownStyle(const Method& method, const Theme& theme) {
   using namespace okabe_ito;
   switch (method.kind) {
-    case MethodKind::Slerp: return blue;
-    case MethodKind::SlerpPower: return skyBlue;
-    case MethodKind::Lerp: return vermillion;
-    case MethodKind::Nlerp: return orange;
-    case MethodKind::AxisAngle: return bluishGreen;
-    case MethodKind::Euler: return reddishPurple;
-    case MethodKind::Fixed: return theme.ink;
-    // Okabe-Ito yellow is too pale on white: darkened in the light theme only.
-    case MethodKind::Matrix: return theme.kind == ThemeKind::Light ? Rgb{0.70, 0.62, 0.0} : yellow;
-    case MethodKind::Incremental: return bluishGreen;
-    case MethodKind::PiecewiseSlerp: return blue;
-    case MethodKind::Squad: return vermillion;
-    case MethodKind::Bezier: return bluishGreen;
-    case MethodKind::BSpline: return reddishPurple;
+    case MethodKind::Slerp: return {blue, Dash::Solid, MarkerShape::Circle};
+    case MethodKind::SlerpPower: return {skyBlue, Dash::Dashed, MarkerShape::Diamond};
+    case MethodKind::Lerp: return {vermillion, Dash::Solid, MarkerShape::Square};
+    case MethodKind::Nlerp: return {orange, Dash::Dashed, MarkerShape::TriangleUp};
+    case MethodKind::AxisAngle: return {bluishGreen, Dash::DashDot, MarkerShape::Diamond};
+    case MethodKind::Euler: return {reddishPurple, Dash::Solid, MarkerShape::TriangleDown};
+    case MethodKind::Fixed: return {theme.ink, Dash::Dashed, MarkerShape::Square};
+    // Okabe-Ito yellow is too pale on white, and darkened it is taken for orange by protanopes:
+    // a mid grey in the light theme.
+    case MethodKind::Matrix:
+      return {theme.kind == ThemeKind::Light ? Rgb{0.45, 0.45, 0.45} : yellow, Dash::Dotted, MarkerShape::Circle};
+    case MethodKind::Incremental: return {bluishGreen, Dash::Dashed, MarkerShape::Square};
+    case MethodKind::PiecewiseSlerp: return {blue, Dash::Solid, MarkerShape::Circle};
+    case MethodKind::Squad: return {vermillion, Dash::Dashed, MarkerShape::Square};
+    case MethodKind::Bezier: return {bluishGreen, Dash::DashDot, MarkerShape::Diamond};
+    case MethodKind::BSpline: return {reddishPurple, Dash::Dotted, MarkerShape::TriangleDown};
   }
-  return theme.ink;
+  return {theme.ink};
 }
 
-bool methodDashed(const Method& method) {
-  // Colours are shared in pairs (there are eight in the palette); dashes keep the pairs apart.
-  return method.kind == MethodKind::SlerpPower || method.kind == MethodKind::Squad ||
-         method.kind == MethodKind::BSpline || method.kind == MethodKind::Incremental;
+}  // namespace
+
+Rgb methodColour(const Method& method, const Theme& theme) { return ownStyle(method, theme).colour; }
+
+std::vector<MethodStyle> methodStyles(const std::vector<Method>& methods, const Theme& theme) {
+  using namespace okabe_ito;
+  const std::vector<Rgb> colours = {blue, vermillion, bluishGreen, reddishPurple, orange, skyBlue, theme.ink,
+                                    theme.kind == ThemeKind::Light ? Rgb{0.45, 0.45, 0.45} : yellow};
+  constexpr Dash dashes[] = {Dash::Solid, Dash::Dashed, Dash::Dotted, Dash::DashDot};
+  constexpr MarkerShape shapes[] = {MarkerShape::Circle, MarkerShape::Square, MarkerShape::Diamond, MarkerShape::TriangleUp,
+                                    MarkerShape::TriangleDown};
+  std::vector<MethodStyle> styles;
+  auto looksTaken = [&](const Rgb& c, Dash d) {
+    return std::any_of(styles.begin(), styles.end(), [&](const MethodStyle& s) { return s.colour == c && s.dash == d; });
+  };
+  auto colourTaken = [&](const Rgb& c) {
+    return std::any_of(styles.begin(), styles.end(), [&](const MethodStyle& s) { return s.colour == c; });
+  };
+  for (std::size_t i = 0; i < methods.size(); ++i) {
+    MethodStyle style = ownStyle(methods[i], theme);
+    if (looksTaken(style.colour, style.dash)) {
+      // A colour no other method of the figure has, with the method's own pattern; else any
+      // colour and pattern pair that is free.
+      auto free = std::find_if(colours.begin(), colours.end(), [&](const Rgb& c) { return !colourTaken(c); });
+      if (free != colours.end()) {
+        style.colour = *free;
+      } else {
+        bool found = false;
+        for (Dash d : dashes) {
+          for (const Rgb& c : colours) {
+            if (!found && !looksTaken(c, d)) style.colour = c, style.dash = d, found = true;
+          }
+        }
+      }
+      style.shape = shapes[(static_cast<std::size_t>(style.shape) + i) % std::size(shapes)];
+    }
+    styles.push_back(style);
+  }
+  return styles;
 }
 
 Rgb axisColour(int axis) {
-  static constexpr std::array<Rgb, 3> colours = {okabe_ito::vermillion, okabe_ito::bluishGreen, okabe_ito::blue};
+  // Paul Tol's wine, green and indigo: darker than every method colour.
+  static constexpr std::array<Rgb, 3> colours = {{{0x88 / 255.0, 0x22 / 255.0, 0x55 / 255.0},
+                                                  {0x11 / 255.0, 0x77 / 255.0, 0x33 / 255.0},
+                                                  {0x33 / 255.0, 0x22 / 255.0, 0x88 / 255.0}}};
   return colours.at(static_cast<std::size_t>(axis));
+}
+
+namespace {
+
+double toLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+double toGamma(double c) {
+  c = std::clamp(c, 0.0, 1.0);
+  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
+}
+
+}  // namespace
+
+Rgb simulateDeficiency(const Rgb& c, int deficiency) {
+  static constexpr double m[3][3][3] = {
+      {{0.152286, 1.052583, -0.204868}, {0.114503, 0.786281, 0.099216}, {-0.003882, -0.048116, 1.051998}},
+      {{0.367322, 0.860646, -0.227968}, {0.280085, 0.672501, 0.047413}, {-0.011820, 0.042940, 0.968881}},
+      {{1.255528, -0.076749, -0.178779}, {-0.078411, 0.930809, 0.147602}, {0.004733, 0.691367, 0.303900}}};
+  const auto& k = m[std::clamp(deficiency, 0, 2)];
+  const double r = toLinear(c.r), g = toLinear(c.g), b = toLinear(c.b);
+  return {toGamma(k[0][0] * r + k[0][1] * g + k[0][2] * b), toGamma(k[1][0] * r + k[1][1] * g + k[1][2] * b),
+          toGamma(k[2][0] * r + k[2][1] * g + k[2][2] * b)};
+}
+
+double deltaE(const Rgb& a, const Rgb& b) {
+  auto lab = [](const Rgb& c) {
+    const double r = toLinear(c.r), g = toLinear(c.g), bl = toLinear(c.b);
+    const double x = (0.4124 * r + 0.3576 * g + 0.1805 * bl) / 0.95047, y = 0.2126 * r + 0.7152 * g + 0.0722 * bl,
+                 z = (0.0193 * r + 0.1192 * g + 0.9505 * bl) / 1.08883;
+    auto f = [](double t) { return t > 0.008856 ? std::cbrt(t) : 7.787 * t + 16.0 / 116; };
+    return std::array<double, 3>{116 * f(y) - 16, 500 * (f(x) - f(y)), 200 * (f(y) - f(z))};
+  };
+  const auto p = lab(a), q = lab(b);
+  return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
 }
 
 Rgb stepColour(double fraction) {

@@ -1,5 +1,6 @@
 #include "view_support.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -27,10 +28,54 @@ std::string formatFixed(double value, int decimals) {
   return s;
 }
 
+std::string subscript(int n) {
+  static const char* digits[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
+  std::string s;
+  for (char c : std::to_string(n)) s += c == '-' ? "₋" : digits[c - '0'];
+  return s;
+}
+
+namespace {
+
+/// Whether every point of `a` lies within `tolerance` of a piece of `b`.
+bool liesOn(const std::vector<std::vector<Point>>& a, const std::vector<std::vector<Point>>& b, double tolerance) {
+  for (const auto& piece : a) {
+    for (const Point& p : piece) {
+      bool near = false;
+      for (const auto& other : b) {
+        for (std::size_t i = 0; i + 1 < other.size() && !near; ++i) {
+          const Point d = other[i + 1] - other[i];
+          const double len2 = d.squaredNorm();
+          const double s = len2 > 0 ? std::clamp((p - other[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
+          near = (other[i] + d * s - p).norm() <= tolerance;
+        }
+        if (near) break;
+      }
+      if (!near) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::vector<std::size_t>> coincidentGroups(const std::vector<std::vector<std::vector<Point>>>& paths, double tolerance) {
+  std::vector<std::vector<std::size_t>> groups;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    auto group = std::find_if(groups.begin(), groups.end(), [&](const auto& g) {
+      const auto& first = paths[g.front()];
+      return !first.empty() && !paths[i].empty() && liesOn(paths[i], first, tolerance) && liesOn(first, paths[i], tolerance);
+    });
+    if (group != groups.end()) group->push_back(i);
+    else groups.push_back({i});
+  }
+  return groups;
+}
+
 std::string formatTime(double t) { return "t = " + formatFixed(t, 3); }
 
 void addSceneText(Figure& figure, const Scene& scene, const std::string& viewTitle) {
-  figure.title = scene.name.empty() ? viewTitle : scene.name + " - " + viewTitle;
+  figure.title = scene.name.empty() ? viewTitle : scene.name + " — " + viewTitle;
   figure.caption = scene.caption;
 }
 

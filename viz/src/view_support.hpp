@@ -10,6 +10,14 @@ namespace quatviz::viz::detail {
 /// A circle of `radius` about `centre` in the plane spanned by unit vectors a and b.
 std::vector<Point> circle(const Point& centre, const Point& a, const Point& b, double radius, int segments = 96);
 
+/// Subscript digits: 12 -> "₁₂".
+std::string subscript(int n);
+
+/// Groups of paths (each a list of pieces) that lie on one another as sets of points, within
+/// `tolerance`: each group lists path indices in order; a path apart from all others is a group
+/// of its own.
+std::vector<std::vector<std::size_t>> coincidentGroups(const std::vector<std::vector<std::vector<Point>>>& paths, double tolerance);
+
 /// "t = 0.5" with up to 3 decimals.
 std::string formatTime(double t);
 /// A number with `decimals` decimals, trailing zeros trimmed.

@@ -1,5 +1,7 @@
 #include "quatviz/viz/views.hpp"
 
+#include "quatviz/viz/plots.hpp"
+
 namespace quatviz::viz {
 
 ViewOptions ViewOptions::of(const Scene& scene, double aspect) {
@@ -29,9 +31,10 @@ Figure buildFigure(const SampledScene& scene, ViewKind view, const ViewOptions& 
     case ViewKind::Body: return buildBodyFigure(scene, options);
     case ViewKind::Gimbal: return buildGimbalFigure(scene, options);
     case ViewKind::Curve: return buildCurveFigure(scene, options);
-    case ViewKind::Plots: break;
+    case ViewKind::Circle: return buildCircleFigure(scene, options);
+    case ViewKind::Plots: return buildPlotsFigure(scene, options);
   }
-  throw InvalidInput("the plots view is a chart, not a 3D figure");
+  throw InvalidInput("unknown view");
 }
 
 }  // namespace quatviz::viz

@@ -18,11 +18,14 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
-#include <vtkTextActor.h>
-#include <vtkTextProperty.h>
+#include <vtkImageData.h>
+#include <vtkImageMapper.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <cmath>
+#include <cstdint>
+
+#include "paint.hpp"
 
 namespace quatviz::viz {
 
@@ -43,14 +46,6 @@ vtkSmartPointer<vtkUnsignedCharArray> colourArray(const std::vector<Rgb>& colour
   return array;
 }
 
-void styleText(vtkTextProperty* p, const Rgb& colour, double size, bool bold) {
-  p->SetColor(colour.r, colour.g, colour.b);
-  p->SetFontSize(static_cast<int>(std::lround(size)));
-  p->SetFontFamilyToArial();
-  p->SetBold(bold);
-  p->SetShadow(false);
-}
-
 /// Polylines (and polygons) into a polydata, replacing what it held.
 void fillLines(vtkPolyData* data, const std::vector<std::vector<Point>>& pieces, double flipY = 0) {
   vtkNew<vtkPoints> points;
@@ -61,6 +56,44 @@ void fillLines(vtkPolyData* data, const std::vector<std::vector<Point>>& pieces,
   }
   data->SetPoints(points);
   data->SetLines(cells);
+}
+
+/// Paints the page's 2D layer into `image` (RGBA, straight alpha, rows from the bottom).
+void paintLayer(vtkImageData* image, const FigureLayout& layout, const Theme& theme) {
+  const int w = layout.width, h = layout.height;
+  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h),
+                                                                            cairo_surface_destroy);
+  {
+    std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()), cairo_destroy);
+    detail::paintPage(cr.get(), layout, theme);
+  }
+  cairo_surface_flush(surface.get());
+  int* dims = image->GetDimensions();
+  if (dims[0] != w || dims[1] != h || image->GetNumberOfScalarComponents() != 4) {
+    image->SetDimensions(w, h, 1);
+    image->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
+  }
+  const unsigned char* src = cairo_image_surface_get_data(surface.get());
+  const int stride = cairo_image_surface_get_stride(surface.get());
+  auto* dst = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (int y = 0; y < h; ++y) {
+    const auto* row = reinterpret_cast<const std::uint32_t*>(src + static_cast<std::ptrdiff_t>(y) * stride);
+    unsigned char* out = dst + static_cast<std::ptrdiff_t>(h - 1 - y) * w * 4;
+    for (int x = 0; x < w; ++x, out += 4) {
+      const std::uint32_t argb = row[x];
+      const unsigned a = argb >> 24;
+      if (a == 0) {
+        out[0] = out[1] = out[2] = out[3] = 0;
+        continue;
+      }
+      // cairo keeps colours premultiplied by alpha.
+      out[0] = static_cast<unsigned char>((((argb >> 16) & 0xff) * 255 + a / 2) / a);
+      out[1] = static_cast<unsigned char>((((argb >> 8) & 0xff) * 255 + a / 2) / a);
+      out[2] = static_cast<unsigned char>(((argb & 0xff) * 255 + a / 2) / a);
+      out[3] = static_cast<unsigned char>(a);
+    }
+  }
+  image->Modified();
 }
 
 template <typename T>
@@ -85,18 +118,11 @@ struct FigureView::Pools {
       return true;
     }
   };
-  struct Slot2D {
-    vtkSmartPointer<vtkActor2D> actor;
-    vtkSmartPointer<vtkPolyData> data;
-  };
   std::vector<Slot3D> lines, markers, meshes;
-  /// Labels anchored at 3D points: 2D text actors placed through the scene's camera, drawn over
-  /// the geometry. Text is translucent (anti-aliased glyphs); as 2D actors the labels keep the 3D
-  /// scene free of translucent geometry, whose extra pass doubles a frame's cost in software.
-  std::vector<vtkSmartPointer<vtkTextActor>> labels;
-  std::vector<vtkSmartPointer<vtkTextActor>> texts;
-  std::vector<Slot2D> overlayLines;
-  Slot2D gradient;
+  /// The page's 2D layer (title, legend, labels, glyphs, charts) as one image drawn by cairo, the
+  /// same painter as the SVG and PDF figures'.
+  vtkSmartPointer<vtkActor2D> page;
+  vtkSmartPointer<vtkImageData> pageImage;
   vtkSmartPointer<vtkLight> light;
 
   Slot3D& slot3D(std::vector<Slot3D>& pool, std::size_t i, vtkRenderer* renderer) {
@@ -108,19 +134,6 @@ struct FigureView::Pools {
       mapper->SetColorModeToDirectScalars();
       s.actor->SetMapper(mapper);
       renderer->AddActor(s.actor);
-      pool.push_back(s);
-    }
-    pool[i].actor->VisibilityOn();
-    return pool[i];
-  }
-  Slot2D& slot2D(std::vector<Slot2D>& pool, std::size_t i, vtkRenderer* renderer) {
-    while (pool.size() <= i) {
-      Slot2D s{make<vtkActor2D>(), make<vtkPolyData>()};
-      auto mapper = make<vtkPolyDataMapper2D>();
-      mapper->SetInputData(s.data);
-      mapper->ScalarVisibilityOff();
-      s.actor->SetMapper(mapper);
-      renderer->AddActor2D(s.actor);
       pool.push_back(s);
     }
     pool[i].actor->VisibilityOn();
@@ -147,18 +160,23 @@ FigureView::FigureView()
 
 FigureView::~FigureView() = default;
 
-void FigureView::update(const Figure& figure, int width, int height, double scale, bool keepCamera) {
+void FigureView::update(const Figure& figure, int width, int height, const ViewLayoutOptions& options) {
   Pools& pools = *pools_;
   vtkRenderer* scene = renderers_.scene;
   vtkRenderer* overlayRenderer = renderers_.overlay;
-  const Overlay overlay = layoutOverlay(figure, width, height, scale);
+  LayoutOptions layoutOptions;
+  layoutOptions.minTextPixels = options.minTextPixels;
+  if (options.keepCamera) layoutOptions.camera = cameraSpecOf(scene->GetActiveCamera());
+  layout_ = layoutFigure(figure, width, height, layoutOptions);
+  const FigureLayout& layout = layout_;
   const Rgb& bg = figure.theme.background;
   scene->SetBackground(bg.r, bg.g, bg.b);
-  const Rect& p = overlay.plot;
+  const Rect& p = layout.plot;
   scene->SetViewport(p.x / width, 1 - (p.y + p.height) / height, (p.x + p.width) / width, 1 - p.y / height);
 
-  const auto [lo, hi] = figureBounds(figure);
-  const double dash = (hi - lo).norm() * 0.012;
+  // Sizes are in pixels of the reference canvas; lengths along lines (dashes) in world units.
+  const double unit = layout.unit;
+  const double pixelsPerUnit = p.height / (2 * layout.camera.halfHeight);
   // Everything of one width (lines), size (markers) or opacity (meshes) is drawn by one actor with
   // a colour per cell or point: a draw call costs more than its pixels in software rendering.
   // Within an actor the cells keep the figure's order.
@@ -172,8 +190,9 @@ void FigureView::update(const Figure& figure, int width, int height, double scal
     auto batch = std::find_if(lineBatches.begin(), lineBatches.end(),
                               [&](const LineBatch& b) { return b.width == line.width && b.opacity == line.opacity; });
     if (batch == lineBatches.end()) batch = lineBatches.insert(lineBatches.end(), LineBatch{line.width, line.opacity, {}, {}});
-    if (line.dashed) {
-      for (auto& d : dashPieces(line.points, dash)) batch->pieces.push_back(std::move(d)), batch->colours.push_back(line.colour);
+    if (line.dash != Dash::Solid) {
+      const double dashUnit = 4 * unit * std::max(line.width / 2.5, 0.6) / pixelsPerUnit;
+      for (auto& d : dashPieces(line.points, line.dash, dashUnit)) batch->pieces.push_back(std::move(d)), batch->colours.push_back(line.colour);
     } else {
       batch->pieces.push_back(line.points);
       batch->colours.push_back(line.colour);
@@ -192,7 +211,7 @@ void FigureView::update(const Figure& figure, int width, int height, double scal
       slot.data->GetCellData()->SetScalars(colourArray(batch.colours));
     }
     vtkProperty* property = slot.actor->GetProperty();
-    property->SetLineWidth(static_cast<float>(batch.width * scale));
+    property->SetLineWidth(static_cast<float>(batch.width * unit));
     property->SetOpacity(batch.opacity);
     property->SetLighting(false);
   }
@@ -201,17 +220,16 @@ void FigureView::update(const Figure& figure, int width, int height, double scal
   // Markers are points drawn as shaded spheres by the GPU (one vertex each, not a sphere mesh),
   // so thousands of samples stay cheap, also in software; the world radius becomes a point size
   // at the figure's framing.
-  const double pixelsPerUnit = p.height / (2 * figure.camera.halfHeight);
   struct MarkerBatch {
-    double radius, opacity;
+    double size, opacity;
     std::vector<const Markers*> sets;
   };
   std::vector<MarkerBatch> markerBatches;
   for (const Markers& m : figure.markers) {
     if (m.centres.empty()) continue;
     auto batch = std::find_if(markerBatches.begin(), markerBatches.end(),
-                              [&](const MarkerBatch& b) { return b.radius == m.radius && b.opacity == m.opacity; });
-    if (batch == markerBatches.end()) batch = markerBatches.insert(markerBatches.end(), MarkerBatch{m.radius, m.opacity, {}});
+                              [&](const MarkerBatch& b) { return b.size == m.size && b.opacity == m.opacity; });
+    if (batch == markerBatches.end()) batch = markerBatches.insert(markerBatches.end(), MarkerBatch{m.size, m.opacity, {}});
     batch->sets.push_back(&m);
   }
   for (std::size_t i = 0; i < markerBatches.size(); ++i) {
@@ -240,7 +258,7 @@ void FigureView::update(const Figure& figure, int width, int height, double scal
     }
     vtkProperty* property = slot.actor->GetProperty();
     property->SetRenderPointsAsSpheres(true);
-    property->SetPointSize(static_cast<float>(std::max(2.0, 2 * batch.radius * pixelsPerUnit)));
+    property->SetPointSize(static_cast<float>(std::max(2.0, batch.size * unit)));
     property->SetOpacity(batch.opacity);
     property->SetSpecular(0.25);
     property->SetSpecularPower(30);
@@ -287,92 +305,21 @@ void FigureView::update(const Figure& figure, int width, int height, double scal
   }
   Pools::hideFrom(pools.meshes, meshBatches.size());
 
-  for (std::size_t i = 0; i < figure.labels.size(); ++i) {
-    const Label& label = figure.labels[i];
-    if (pools.labels.size() <= i) {
-      pools.labels.push_back(make<vtkTextActor>());
-      pools.labels.back()->GetPositionCoordinate()->SetCoordinateSystemToWorld();
-      scene->AddActor2D(pools.labels.back());
-    }
-    vtkTextActor* text = pools.labels[i];
-    text->VisibilityOn();
-    if (label.text != (text->GetInput() ? text->GetInput() : "")) text->SetInput(label.text.c_str());
-    text->GetPositionCoordinate()->SetValue(label.position.x(), label.position.y(), label.position.z());
-    styleText(text->GetTextProperty(), label.colour, label.size * scale, false);
-    text->GetTextProperty()->SetJustificationToCentered();
-    text->GetTextProperty()->SetVerticalJustificationToBottom();
-  }
-  Pools::hideFrom(pools.labels, figure.labels.size());
-
   pools.light->SetIntensity(figure.lightIntensity);
-  if (!keepCamera) applyCamera(scene->GetActiveCamera(), figure.camera, figure);
+  if (!options.keepCamera) applyCamera(scene->GetActiveCamera(), layout.camera, figure);
 
-  // The overlay layer, in pixels with the origin at the bottom left.
-  for (std::size_t i = 0; i < overlay.texts.size(); ++i) {
-    const OverlayText& t = overlay.texts[i];
-    if (pools.texts.size() <= i) {
-      pools.texts.push_back(make<vtkTextActor>());
-      overlayRenderer->AddActor2D(pools.texts.back());
-    }
-    vtkTextActor* text = pools.texts[i];
-    text->VisibilityOn();
-    if (t.text != (text->GetInput() ? text->GetInput() : "")) text->SetInput(t.text.c_str());
-    styleText(text->GetTextProperty(), t.colour, t.size, t.bold);
-    vtkTextProperty* tp = text->GetTextProperty();
-    if (t.anchor == OverlayText::Anchor::Right) tp->SetJustificationToRight();
-    else if (t.anchor == OverlayText::Anchor::Centre) tp->SetJustificationToCentered();
-    else tp->SetJustificationToLeft();
-    // VTK places the bottom of the text box; the baseline sits about a fifth of the size above it.
-    text->SetDisplayPosition(static_cast<int>(std::lround(t.x)), static_cast<int>(std::lround(height - t.y - 0.22 * t.size)));
+  // The 2D layer: the page painted by cairo, straight alpha for VTK, rows from the bottom.
+  if (!pools.page) {
+    pools.page = make<vtkActor2D>();
+    pools.pageImage = make<vtkImageData>();
+    auto mapper = make<vtkImageMapper>();
+    mapper->SetInputData(pools.pageImage);
+    mapper->SetColorWindow(255);
+    mapper->SetColorLevel(127.5);
+    pools.page->SetMapper(mapper);
+    overlayRenderer->AddActor2D(pools.page);
   }
-  Pools::hideFrom(pools.texts, overlay.texts.size());
-  for (std::size_t i = 0; i < overlay.lines.size(); ++i) {
-    const OverlayLine& line = overlay.lines[i];
-    auto& slot = pools.slot2D(pools.overlayLines, i, overlayRenderer);
-    std::vector<Point> pts;
-    for (const auto& q : line.points) pts.push_back(Point(q[0], q[1], 0));
-    fillLines(slot.data, line.dashed ? dashPieces(pts, 5 * scale) : std::vector<std::vector<Point>>{pts}, height);
-    slot.actor->GetProperty()->SetColor(line.colour.r, line.colour.g, line.colour.b);
-    slot.actor->GetProperty()->SetLineWidth(static_cast<float>(line.width));
-    slot.actor->GetProperty()->SetOpacity(line.opacity);
-  }
-  Pools::hideFrom(pools.overlayLines, overlay.lines.size());
-
-  if (!pools.gradient.actor) {
-    pools.gradient = {make<vtkActor2D>(), make<vtkPolyData>()};
-    auto mapper = make<vtkPolyDataMapper2D>();
-    mapper->SetInputData(pools.gradient.data);
-    mapper->SetColorModeToDirectScalars();
-    pools.gradient.actor->SetMapper(mapper);
-    overlayRenderer->AddActor2D(pools.gradient.actor);
-  }
-  pools.gradient.actor->SetVisibility(overlay.gradient.has_value());
-  if (overlay.gradient) {
-    // The colour bar as a stack of quads with the map's colours at their corners.
-    const Rect& g = *overlay.gradient;
-    constexpr int bands = 32;
-    vtkNew<vtkPoints> points;
-    vtkNew<vtkCellArray> cells;
-    vtkNew<vtkUnsignedCharArray> colours;
-    colours->SetNumberOfComponents(3);
-    for (int k = 0; k <= bands; ++k) {
-      const double f = double(k) / bands;
-      const double y = height - (g.y + g.height * (1 - f));
-      points->InsertNextPoint(g.x, y, 0);
-      points->InsertNextPoint(g.x + g.width, y, 0);
-      const Rgb c = stepColour(f);
-      const unsigned char rgb[3] = {byte(c.r), byte(c.g), byte(c.b)};
-      colours->InsertNextTypedTuple(rgb);
-      colours->InsertNextTypedTuple(rgb);
-      if (k > 0) {
-        const vtkIdType ids[4] = {2 * k - 2, 2 * k - 1, 2 * k + 1, 2 * k};
-        cells->InsertNextCell(4, ids);
-      }
-    }
-    pools.gradient.data->SetPoints(points);
-    pools.gradient.data->SetPolys(cells);
-    pools.gradient.data->GetPointData()->SetScalars(colours);
-  }
+  paintLayer(pools.pageImage, layout, figure.theme);
 }
 
 void applyCamera(vtkCamera* camera, const CameraSpec& spec, const Figure& figure) {
@@ -383,19 +330,31 @@ void applyCamera(vtkCamera* camera, const CameraSpec& spec, const Figure& figure
   camera->SetFocalPoint(spec.focalPoint.x(), spec.focalPoint.y(), spec.focalPoint.z());
   camera->SetPosition(eye.x(), eye.y(), eye.z());
   camera->SetViewUp(spec.viewUp.x(), spec.viewUp.y(), spec.viewUp.z());
-  camera->SetParallelProjection(spec.parallel);
+  camera->SetParallelProjection(true);
   camera->SetParallelScale(spec.halfHeight);
-  camera->SetViewAngle(spec.viewAngle);
   // Everything lies within the bounding sphere, so this range never clips.
   const Point centre = (lo + hi) / 2;
   const double depth = (eye - centre).dot(spec.direction);
   camera->SetClippingRange(std::max(depth - radius * 1.1, distance * 1e-3), depth + radius * 1.1);
 }
 
-FigureRenderers buildRenderers(const Figure& figure, int width, int height, double scale) {
+CameraSpec cameraSpecOf(vtkCamera* camera) {
+  CameraSpec spec;
+  double focal[3], position[3], up[3];
+  camera->GetFocalPoint(focal);
+  camera->GetPosition(position);
+  camera->GetViewUp(up);
+  spec.focalPoint = Point(focal[0], focal[1], focal[2]);
+  spec.direction = (Point(position[0], position[1], position[2]) - spec.focalPoint).normalized();
+  spec.viewUp = Point(up[0], up[1], up[2]).normalized();
+  spec.halfHeight = camera->GetParallelScale();
+  return spec;
+}
+
+FigureRenderers buildRenderers(const Figure& figure, int width, int height) {
   // The renderers keep the view's actors alive after the view itself is gone.
   FigureView view;
-  view.update(figure, width, height, scale);
+  view.update(figure, width, height);
   return view.renderers();
 }
 

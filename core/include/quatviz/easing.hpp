@@ -58,6 +58,8 @@ class Easing {
   }
 
   EaseKind kind() const { return kind_; }
+  /// Where the ease-in ends and the ease-out begins (k1, k2); {0, 1} for the kinds without phases.
+  std::pair<S, S> phases() const { return {k1_, k2_}; }
 
   /// s(t), t clamped to [0, 1].
   S position(S t) const {

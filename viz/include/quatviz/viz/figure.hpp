@@ -1,7 +1,11 @@
 #pragma once
 /// @file figure.hpp
-/// @brief What a view shows, as plain geometry in world coordinates plus overlays: the one model
-/// from which the VTK pipeline (screen, PNG, GUI) and the vector figure (SVG, PDF) are both made.
+/// @brief What a view shows, as plain data: 3D geometry in world coordinates, text and glyphs
+/// anchored at 3D points, and charts. layoutFigure (layout.hpp) turns it into one page of pixels
+/// for any canvas; every backend (VTK on screen and in PNGs, cairo in SVG and PDF) draws that page.
+///
+/// Sizes (line widths, text, glyphs) are given in pixels of a 1200 x 900 canvas; the layout scales
+/// them with the canvas, so a figure at 640 x 480 or 3840 x 2160 looks like the same slide.
 
 #include <array>
 #include <optional>
@@ -18,19 +22,19 @@ using Point = Vector3<double>;
 struct Polyline {
   std::vector<Point> points;
   Rgb colour;
-  double width = 2;  ///< pixels at scale 1
+  double width = 2;
   double opacity = 1;
-  bool dashed = false;
+  Dash dash = Dash::Solid;
+  /// The method path this line draws (an index into the figure's methods), or -1.
+  int method = -1;
 };
 
-/// Small spheres (circles in a vector figure), one colour each.
+/// Small shaded spheres in 3D, one colour each.
 struct Markers {
   std::vector<Point> centres;
   std::vector<Rgb> colours;
-  double radius = 0.02;  ///< world units
+  double size = 8;  ///< diameter
   double opacity = 1;
-  /// Drawn with an outline in the theme's foreground (keys, current-time markers).
-  bool outlined = false;
 };
 
 /// A flat-shaded triangle mesh.
@@ -41,25 +45,70 @@ struct Mesh {
   double opacity = 1;
 };
 
-/// Text anchored at a 3D point, facing the viewer.
+/// A marker drawn flat on the page over the 3D content at a 3D point: keys, where each method
+/// is now, landmarks. Never hidden behind geometry.
+struct Glyph {
+  Point position;
+  MarkerShape shape = MarkerShape::Circle;
+  Rgb fill, outline;
+  double size = 14;  ///< diameter
+  int method = -1;
+};
+
+/// Text anchored at a 3D point. The layout places it beside its anchor where it overlaps no other
+/// text and covers as little of the drawing as it can, or leaves it out when nothing is free.
 struct Label {
   Point position;
   std::string text;
   Rgb colour;
-  double size = 13;  ///< points at scale 1
+  double size = 21;
+  /// Labels are placed in order of priority (highest first); ties keep the figure's order.
+  int priority = 0;
+  /// Centred on the anchor when true (a caption for the thing under it), else beside it.
+  bool centred = false;
 };
 
 struct LegendEntry {
   std::string text;
   Rgb colour;
-  bool dashed = false;
+  Dash dash = Dash::Solid;
+  std::optional<MarkerShape> shape;
   double opacity = 1;
 };
 
-/// A colour bar for the step-angle map.
+/// A colour bar (the optional step-angle map).
 struct ColourBar {
   std::string title;
   double minimum = 0, maximum = 1;
+};
+
+/// One series of a chart.
+struct Series {
+  std::string name;
+  std::vector<double> x, y;
+  Rgb colour;
+  Dash dash = Dash::Solid;
+  int method = -1;
+  double width = 3;
+};
+
+/// A vertical reference line in a chart (a key time, an ease phase), with a short name.
+struct ChartMark {
+  double x = 0;
+  std::string text;
+};
+
+struct Chart {
+  std::string title, xLabel, yLabel;
+  std::vector<Series> series;
+  bool logY = false;
+  /// Where the cursor (the current time) is on the x axis, if the chart has one.
+  std::optional<double> cursor;
+  std::vector<ChartMark> marks;
+  /// Ranges the axes must show (else fitted to the data).
+  std::optional<std::pair<double, double>> xRange, yRange;
+  /// Notes drawn in the chart's corner: which series coincide.
+  std::vector<std::string> notes;
 };
 
 struct CameraSpec {
@@ -67,77 +116,57 @@ struct CameraSpec {
   /// Unit vector from the focal point toward the camera.
   Point direction = Point::UnitZ();
   Point viewUp = Point::UnitY();
-  /// Half the height of the view in world units (parallel) or the distance giving it (perspective).
+  /// Half the height of the view in world units (parallel projection).
   double halfHeight = 1;
-  bool parallel = false;
-  double viewAngle = 30;  ///< degrees, perspective only
+};
+
+/// How a figure's 3D content is framed: seen along `direction` with `viewUp` up, the box
+/// `bounds` fitted to the plot area at zoom 1. The layout makes the camera for the plot area's
+/// own shape.
+struct Framing {
+  Point direction = Point::UnitZ();
+  Point viewUp = Point::UnitY();
+  std::optional<std::pair<Point, Point>> bounds;  ///< default: everything drawn
+  double zoom = 1;
 };
 
 struct Figure {
   std::string title, caption;
-  /// Lines of text under the title (state readouts, warnings such as gimbal lock).
+  /// Lines of text under the title (the state, warnings such as gimbal lock).
   std::vector<std::string> notes;
   std::vector<Polyline> lines;
   std::vector<Markers> markers;
   std::vector<Mesh> meshes;
+  std::vector<Glyph> glyphs;
   std::vector<Label> labels;
   std::vector<LegendEntry> legend;
   std::optional<ColourBar> colourBar;
-  CameraSpec camera;
+  /// A figure of charts (the plots view) has no 3D content.
+  std::vector<Chart> charts;
+  /// The names of the methods the lines' and glyphs' `method` refer to.
+  std::vector<std::string> methods;
+  Framing framing;
   Theme theme = Theme::light();
   double lightIntensity = 1;
 };
 
-/// A rectangle in image pixels, origin at the top left.
-struct Rect {
-  double x = 0, y = 0, width = 0, height = 0;
-};
+/// On and off lengths of a pattern, in pattern units (empty for solid).
+const std::vector<double>& dashPattern(Dash dash);
 
-/// 2D text in image pixels: `y` is the baseline.
-struct OverlayText {
-  enum class Anchor { Left, Right, Centre };
-  double x = 0, y = 0;
-  std::string text;
-  double size = 12;  ///< pixels
-  Rgb colour;
-  bool bold = false;
-  Anchor anchor = Anchor::Left;
-};
-
-struct OverlayLine {
-  std::vector<std::array<double, 2>> points;
-  Rgb colour;
-  double width = 2;
-  bool dashed = false;
-  double opacity = 1;
-};
-
-/// Where everything that is not 3D goes on an image of a given size: the rectangle the 3D
-/// content is drawn in, the title, notes, caption, legend and colour bar. Both the VTK scene and
-/// the vector figure draw exactly this.
-struct Overlay {
-  Rect plot;
-  std::vector<OverlayText> texts;
-  std::vector<OverlayLine> lines;
-  /// The colour bar's gradient (step angle map, bottom = minimum), if any.
-  std::optional<Rect> gradient;
-};
-
-Overlay layoutOverlay(const Figure& figure, int width, int height, double scale);
-
-/// Splits a polyline into dashes of `dash` length with equal gaps (in the points' units).
-std::vector<std::vector<Point>> dashPieces(const std::vector<Point>& points, double dash);
+/// Splits a polyline into the pieces of `dash`, `unit` long per pattern step (in the points' units).
+std::vector<std::vector<Point>> dashPieces(const std::vector<Point>& points, Dash dash, double unit);
 
 /// Bounds of everything drawn in 3D: {min, max}.
 std::pair<Point, Point> figureBounds(const Figure& figure);
 
-/// A camera looking at the centre of `bounds` from `azimuth` and `elevation` (degrees, about the
-/// world z axis and up from the x-y plane), framing the bounds at `zoom` 1 with a margin.
-CameraSpec frameBounds(const std::pair<Point, Point>& bounds, double azimuth, double elevation, double zoom,
-                       bool parallel, double aspect);
+/// Looking from `azimuth` and `elevation` (degrees, about the world z axis and up from the x-y
+/// plane) with z up.
+Framing framingFrom(double azimuth, double elevation, double zoom = 1);
 
-/// The same framing looking along -`direction` with `viewUp` up on the screen.
-CameraSpec frameBoundsAlong(const std::pair<Point, Point>& bounds, const Point& direction, const Point& viewUp, double zoom,
-                            double aspect);
+/// The camera that fits `bounds` seen as `framing` says into a plot area of `aspect` (width /
+/// height), with a small margin.
+CameraSpec frameCamera(const std::pair<Point, Point>& bounds, const Framing& framing, double aspect);
+/// The camera that fits `points` as they are seen.
+CameraSpec frameCamera(const std::vector<Point>& points, const Framing& framing, double aspect);
 
 }  // namespace quatviz::viz

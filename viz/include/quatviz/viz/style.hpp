@@ -4,6 +4,7 @@
 /// per method, light and dark themes, and the sequential colour map for step angles.
 
 #include <string>
+#include <vector>
 
 #include "quatviz/method.hpp"
 #include "quatviz/presentation.hpp"
@@ -38,13 +39,36 @@ struct Theme {
   static Theme of(ThemeKind kind) { return kind == ThemeKind::Dark ? dark() : light(); }
 };
 
-/// The colour of a method in every view and legend (euler:XYZ and euler:ZYX share "euler"'s).
-Rgb methodColour(const Method& method, const Theme& theme);
-/// Dash pattern: methods that share a colour family are told apart by dashes too.
-bool methodDashed(const Method& method);
+/// Line patterns: methods that share a colour are told apart by their pattern too.
+enum class Dash { Solid, Dashed, Dotted, DashDot };
+/// Marker shapes, a third cue beside colour and pattern.
+enum class MarkerShape { Circle, Square, Diamond, TriangleUp, TriangleDown };
 
-/// Colours of the body axes x, y, z.
+/// How one method is drawn in every view and legend of a figure.
+struct MethodStyle {
+  Rgb colour;
+  Dash dash = Dash::Solid;
+  MarkerShape shape = MarkerShape::Circle;
+  bool operator==(const MethodStyle&) const = default;
+};
+
+/// The method's own colour (slerp blue, lerp vermillion, ...), the same in every lesson.
+Rgb methodColour(const Method& method, const Theme& theme);
+
+/// The styles of the methods of one figure, in order: each method's own colour, pattern and
+/// shape, and where two methods would look alike (two Euler orders, two fixed orders) the later
+/// one gets the next free colour and pattern, so no two methods of a figure share a style.
+std::vector<MethodStyle> methodStyles(const std::vector<Method>& methods, const Theme& theme);
+
+/// Colours of the body axes x, y, z: apart from every method colour (darker, and named on the
+/// figure as well).
 Rgb axisColour(int axis);
+
+/// A colour as seen with a colour-vision deficiency (Machado, Oliveira & Fernandes 2009, severity
+/// 1): 0 protanopia, 1 deuteranopia, 2 tritanopia.
+Rgb simulateDeficiency(const Rgb& colour, int deficiency);
+/// CIE76 colour difference in CIELAB.
+double deltaE(const Rgb& a, const Rgb& b);
 
 /// Sequential colour map (viridis) for step angles: fraction in [0, 1] -> colour.
 Rgb stepColour(double fraction);

@@ -15,7 +15,7 @@ struct ViewOptions {
   /// Width / height of the image, for framing.
   double aspect = 4.0 / 3.0;
   /// Ghost copies per method in the body view's strip.
-  int ghosts = 5;
+  int ghosts = 6;
 
   /// The scene's own time and theme.
   static ViewOptions of(const Scene& scene, double aspect);
@@ -37,7 +37,11 @@ Figure buildGimbalFigure(const SampledScene& scene, const ViewOptions& options);
 /// quadrature) and with the scene's easing, one row each.
 Figure buildCurveFigure(const SampledScene& scene, const ViewOptions& options);
 
-/// The builder for `view` (not Plots). Throws InvalidInput when the scene lacks what the view needs.
+/// The great circle through the keys of the current segment, drawn exactly in the plane they
+/// span in R^4: lerp's chord, nlerp and slerp on the arc, q2 and -q2, the short and long arc.
+Figure buildCircleFigure(const SampledScene& scene, const ViewOptions& options);
+
+/// The builder for `view`. Throws InvalidInput when the scene lacks what the view needs.
 Figure buildFigure(const SampledScene& scene, ViewKind view, const ViewOptions& options);
 
 /// The Euler or fixed order the gimbal view uses: the scene's "gimbal", else its first euler: or

@@ -7,7 +7,7 @@
 
 #include <memory>
 
-#include "quatviz/viz/figure.hpp"
+#include "quatviz/viz/layout.hpp"
 
 class vtkCamera;
 class vtkRenderWindow;
@@ -17,6 +17,15 @@ namespace quatviz::viz {
 
 /// Points `camera` as `spec` says, with a clipping range that holds everything in `figure`.
 void applyCamera(vtkCamera* camera, const CameraSpec& spec, const Figure& figure);
+/// The camera's pose and parallel scale.
+CameraSpec cameraSpecOf(vtkCamera* camera);
+
+struct ViewLayoutOptions {
+  /// Keep the renderer's camera (the one the student moved) and lay the labels out through it.
+  bool keepCamera = false;
+  /// Smallest text in pixels.
+  double minTextPixels = 0;
+};
 
 /// The two renderers of a figure drawn into a window of `width` x `height` pixels.
 struct FigureRenderers {
@@ -33,20 +42,21 @@ class FigureView {
   FigureView(const FigureView&) = delete;
   FigureView& operator=(const FigureView&) = delete;
 
-  /// Shows `figure` in a window of `width` x `height` pixels; `scale` multiplies line widths
-  /// and font sizes. The camera is set from the figure unless `keepCamera`.
-  void update(const Figure& figure, int width, int height, double scale, bool keepCamera = false);
+  /// Shows `figure` laid out for a window of `width` x `height` pixels.
+  void update(const Figure& figure, int width, int height, const ViewLayoutOptions& options = {});
   const FigureRenderers& renderers() const { return renderers_; }
+  /// The layout last shown.
+  const FigureLayout& layout() const { return layout_; }
 
  private:
   struct Pools;
   FigureRenderers renderers_;
+  FigureLayout layout_;
   std::unique_ptr<Pools> pools_;
 };
 
-/// Builds the figure's renderers (not yet added to a window). `scale` multiplies line widths and
-/// font sizes, for images with more pixels per point.
-FigureRenderers buildRenderers(const Figure& figure, int width, int height, double scale);
+/// Builds the figure's renderers (not yet added to a window) for an image of width x height pixels.
+FigureRenderers buildRenderers(const Figure& figure, int width, int height);
 
 /// Adds the renderers to `window` (layer 0 and 1), replacing what it showed.
 void showRenderers(vtkRenderWindow* window, const FigureRenderers& renderers);

@@ -1,0 +1,608 @@
+#include "quatviz/viz/layout.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+
+namespace quatviz::viz {
+
+namespace {
+
+/// Text sizes in pixels of the 1200 x 900 reference canvas. The smallest is 1.94 % of the page
+/// height: readable from the back of a lecture hall at any canvas size.
+constexpr double kTitleSize = 36, kBodySize = 22, kLegendSize = 21, kTickSize = 17.5;
+constexpr double kMinTextShare = 0.018;
+
+/// The layout's running state: the page, its unit and the text placed so far.
+struct Page {
+  FigureLayout out;
+  double u = 1, minText = 0, margin = 0;
+  const Theme* theme = nullptr;
+
+  double size(double reference) const { return std::max(reference * u, minText); }
+
+  PageText text(double x, double y, const std::string& s, double size, const Rgb& colour, bool bold = false,
+                Anchor anchor = Anchor::Left, bool backed = false) const {
+    PageText t{x, y, s, size, colour, bold, anchor, {}, backed};
+    const double w = textWidth(s, size, bold);
+    const double left = anchor == Anchor::Left ? x : anchor == Anchor::Centre ? x - w / 2 : x - w;
+    // DejaVu Sans: ascenders reach 0.76 of the size above the baseline, descenders 0.24 below.
+    t.box = {left, y - 0.76 * size, w, size};
+    return t;
+  }
+  void add(PageText t) { out.texts.push_back(std::move(t)); }
+  void line(std::vector<std::array<double, 2>> points, const Rgb& colour, double width, Dash dash = Dash::Solid,
+            std::optional<Rect> clip = std::nullopt, int method = -1, double opacity = 1) {
+    out.lines.push_back({std::move(points), colour, width, dash, 4 * u * std::max(width / (2.5 * u), 0.6), opacity, clip, method});
+  }
+};
+
+std::vector<std::string> wrap(const std::string& text, double size, double width, bool bold = false) {
+  std::vector<std::string> lines;
+  std::string line, word;
+  auto flushWord = [&] {
+    if (word.empty()) return;
+    const std::string candidate = line.empty() ? word : line + " " + word;
+    if (!line.empty() && textWidth(candidate, size, bold) > width) {
+      lines.push_back(line);
+      line = word;
+    } else {
+      line = candidate;
+    }
+    word.clear();
+  };
+  for (char c : text) {
+    if (c == '\n') {
+      flushWord();
+      if (!line.empty()) lines.push_back(line);
+      line.clear();
+    } else if (c == ' ') {
+      flushWord();
+    } else {
+      word += c;
+    }
+  }
+  flushWord();
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+/// Tick values covering [lo, hi]: 1, 2 or 5 times a power of ten apart, about `count` of them.
+double niceStep(double lo, double hi, int count) {
+  const double raw = std::max((hi - lo) / count, 1e-300);
+  const double power = std::pow(10, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+    if (m * power >= raw * 0.999) return m * power;
+  }
+  return 10 * power;
+}
+
+std::string superscript(int n) {
+  static const char* digits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+  std::string s = n < 0 ? "⁻" : "";
+  const std::string d = std::to_string(std::abs(n));
+  for (char c : d) s += digits[c - '0'];
+  return s;
+}
+
+std::string tickText(double v, double step) {
+  if (std::abs(v) < step * 1e-6) v = 0;
+  const int decimals = std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 8);
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*f", decimals, v);
+  std::string s = text;
+  if (s[0] == '-') s = "−" + s.substr(1);  // a true minus sign
+  return s;
+}
+
+/// The swatch of a legend entry: a short line in the entry's pattern and its glyph in the middle.
+void addSwatch(Page& page, double x, double y, double length, const LegendEntry& e) {
+  const double u = page.u;
+  page.line({{{x, y}}, {{x + length, y}}}, e.colour, 3 * u, e.dash, std::nullopt, -1, e.opacity);
+  if (e.shape) page.out.glyphs.push_back({x + length / 2, y, *e.shape, e.colour, page.theme->foreground, 12 * u, 1.2 * u});
+}
+
+struct LegendBlock {
+  double width = 0, height = 0;
+};
+
+/// The legend as one column at (x, top); returns its size. With `draw` false it only measures.
+LegendBlock legendColumn(Page& page, const Figure& f, double x, double top, bool draw) {
+  const double size = page.size(kLegendSize), swatch = 42 * page.u, gap = 10 * page.u;
+  LegendBlock block;
+  double y = top + 0.76 * size;
+  for (const auto& e : f.legend) {
+    if (draw) {
+      addSwatch(page, x, y - 0.3 * size, swatch, e);
+      page.add(page.text(x + swatch + gap, y, e.text, size, f.theme.foreground));
+    }
+    block.width = std::max(block.width, swatch + gap + textWidth(e.text, size));
+    y += size * 1.45;
+  }
+  block.height = y - top - 0.76 * size;
+  return block;
+}
+
+/// The legend as rows at the bottom, entries side by side; returns its height.
+double legendRows(Page& page, const Figure& f, double left, double right, double bottom, bool draw) {
+  const double size = page.size(kLegendSize), swatch = 42 * page.u, gap = 10 * page.u, spacing = 28 * page.u;
+  std::vector<std::vector<std::size_t>> rows(1);
+  double x = left;
+  for (std::size_t i = 0; i < f.legend.size(); ++i) {
+    const double w = swatch + gap + textWidth(f.legend[i].text, size);
+    if (x > left && x + w > right) rows.emplace_back(), x = left;
+    rows.back().push_back(i);
+    x += w + spacing;
+  }
+  const double rowHeight = size * 1.45, height = rowHeight * double(rows.size());
+  if (draw) {
+    double y = bottom - height + 0.76 * size + 0.2 * size;
+    for (const auto& row : rows) {
+      x = left;
+      for (std::size_t i : row) {
+        addSwatch(page, x, y - 0.3 * size, swatch, f.legend[i]);
+        page.add(page.text(x + swatch + gap, y, f.legend[i].text, size, f.theme.foreground));
+        x += swatch + gap + textWidth(f.legend[i].text, size) + spacing;
+      }
+      y += rowHeight;
+    }
+  }
+  return height;
+}
+
+/// The colour bar in a column at (x, top) no taller than `maxHeight`; returns its width.
+double colourBar(Page& page, const Figure& f, double x, double top, double maxHeight) {
+  const ColourBar& bar = *f.colourBar;
+  const double size = page.size(kTickSize), u = page.u;
+  double y = top;
+  for (const auto& line : wrap(bar.title, size, 200 * u)) {
+    y += size * 1.2;
+    page.add(page.text(x, y, line, size, f.theme.foreground));
+  }
+  const double barTop = y + 1.0 * size, barW = 18 * u;
+  const double barH = std::clamp(maxHeight - (barTop - top) - size, 40 * u, 260 * u);
+  page.out.rects.push_back({{x, barTop, barW, barH}, f.theme.foreground, 1, true});
+  const double step = niceStep(bar.minimum, bar.maximum, 4);
+  double width = barW;
+  for (double v = std::ceil(bar.minimum / step - 1e-9) * step; v <= bar.maximum + step * 1e-9; v += step) {
+    const double ty = barTop + barH * (1 - (v - bar.minimum) / std::max(bar.maximum - bar.minimum, 1e-300));
+    page.line({{{x + barW, ty}}, {{x + barW + 6 * u, ty}}}, f.theme.foreground, 1.5 * u);
+    const PageText t = page.text(x + barW + 10 * u, ty + 0.3 * size, tickText(v, step), size, f.theme.foreground);
+    width = std::max(width, t.box.right() - x);
+    page.add(t);
+  }
+  return width;
+}
+
+/// The charts in a grid over the plot area.
+void layoutCharts(Page& page, const Figure& f) {
+  const Rect& area = page.out.plot;
+  const std::size_t n = f.charts.size();
+  const int columns = n == 1 ? 1 : n == 2 ? (area.width > 1.1 * area.height ? 2 : 1) : 2;
+  const int rows = static_cast<int>((n + static_cast<std::size_t>(columns) - 1) / static_cast<std::size_t>(columns));
+  const double u = page.u, tick = page.size(kTickSize), titleSize = page.size(kBodySize);
+  const Rgb& fg = f.theme.foreground;
+  const Rgb muted = fade(fg, f.theme, 0.3);
+  bool firstBox = true;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Chart& c = f.charts[k];
+    const double cw = area.width / columns, ch = area.height / rows;
+    const Rect cell{area.x + cw * double(k % static_cast<std::size_t>(columns)), area.y + ch * double(k / static_cast<std::size_t>(columns)), cw, ch};
+    const double pad = 14 * u;
+    double top = cell.y;
+    for (const auto& line : wrap(c.title, titleSize, cell.width - 2 * pad, true)) {
+      top += titleSize * 1.2;
+      page.add(page.text(cell.x + pad, top, line, titleSize, fg, true));
+    }
+    for (const auto& note : c.notes) {
+      for (const auto& line : wrap(note, tick, cell.width - 2 * pad)) {
+        top += tick * 1.3;
+        page.add(page.text(cell.x + pad, top, line, tick, muted));
+      }
+    }
+
+    // Ranges: fitted to the data, then widened to whole ticks.
+    double xLo = 1e300, xHi = -1e300, yLo = 1e300, yHi = -1e300;
+    for (const auto& s : c.series) {
+      for (std::size_t i = 0; i < s.x.size(); ++i) {
+        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+        if (c.logY && !(s.y[i] > 0)) continue;
+        xLo = std::min(xLo, s.x[i]), xHi = std::max(xHi, s.x[i]);
+        yLo = std::min(yLo, s.y[i]), yHi = std::max(yHi, s.y[i]);
+      }
+    }
+    if (c.xRange) xLo = c.xRange->first, xHi = c.xRange->second;
+    if (c.yRange) yLo = std::min(yLo, c.yRange->first), yHi = std::max(yHi, c.yRange->second);
+    if (!(xLo < xHi)) xLo = (xLo < 1e299 ? xLo : 0) - 0.5, xHi = xLo + 1;
+    std::vector<std::pair<double, std::string>> yTicks, xTicks;
+    if (c.logY) {
+      if (!(yLo <= yHi)) yLo = 1e-3, yHi = 1;
+      int first = static_cast<int>(std::floor(std::log10(yLo) + 1e-9)), last = static_cast<int>(std::ceil(std::log10(yHi) - 1e-9));
+      if (last <= first) last = first + 1;
+      const int stride = std::max(1, (last - first + 4) / 5);
+      first = (first / stride) * stride - (first % stride < 0 ? stride : 0) * (first % stride != 0);
+      yLo = std::pow(10, first), yHi = std::pow(10, last);
+      for (int e = first; e <= last; e += stride) yTicks.push_back({std::pow(10, e), e == 0 ? "1" : "10" + superscript(e)});
+    } else {
+      if (!(yLo <= yHi)) yLo = 0, yHi = 1;
+      if (yHi - yLo < 1e-9 * std::max(std::abs(yHi), 1e-12)) {
+        const double half = std::max(std::abs(yHi) * 0.1, 1e-6);
+        yLo -= half, yHi += half;
+      }
+      const double pad = 0.05 * (yHi - yLo);
+      yLo -= yLo >= 0 && yLo - pad < 0 ? yLo : pad;  // a range of positive values stops at 0
+      yHi += pad;
+      const double step = niceStep(yLo, yHi, 5);
+      yLo = std::floor(yLo / step + 1e-9) * step, yHi = std::ceil(yHi / step - 1e-9) * step;
+      for (double v = yLo; v <= yHi + step * 1e-6; v += step) yTicks.push_back({v, tickText(v, step)});
+    }
+    const double xStep = niceStep(xLo, xHi, columns == 1 ? 8 : 5);
+    for (double v = std::ceil(xLo / xStep - 1e-9) * xStep; v <= xHi + xStep * 1e-6; v += xStep) xTicks.push_back({v, tickText(v, xStep)});
+
+    double yTickWidth = 0;
+    for (const auto& [v, s] : yTicks) yTickWidth = std::max(yTickWidth, textWidth(s, tick));
+    top += tick * 1.5;
+    const double yLabelBaseline = top;
+    const Rect box{cell.x + pad + yTickWidth + 10 * u, top + 0.6 * tick,
+                   std::max(cell.right() - pad - (cell.x + pad + yTickWidth + 10 * u) - 0.5 * textWidth(xTicks.empty() ? "" : xTicks.back().second, tick), 10.0),
+                   0};
+    Rect data = box;
+    data.height = std::max(cell.bottom() - pad - tick * 3.1 - data.y, 10.0);
+    page.add(page.text(data.x, yLabelBaseline, c.yLabel, tick, fg));
+    if (firstBox) page.out.dataBox = data, firstBox = false;
+    else {
+      Rect& d = page.out.dataBox;
+      const double r = std::max(d.right(), data.right()), b = std::max(d.bottom(), data.bottom());
+      d.x = std::min(d.x, data.x), d.y = std::min(d.y, data.y), d.width = r - d.x, d.height = b - d.y;
+    }
+
+    auto X = [&](double x) { return data.x + (x - xLo) / (xHi - xLo) * data.width; };
+    auto Y = [&](double y) {
+      const double fr = c.logY ? (std::log10(std::max(y, yLo * 1e-3)) - std::log10(yLo)) / (std::log10(yHi) - std::log10(yLo))
+                               : (y - yLo) / (yHi - yLo);
+      return data.y + (1 - fr) * data.height;
+    };
+    for (const auto& [v, s] : yTicks) {
+      page.line({{{data.x, Y(v)}}, {{data.right(), Y(v)}}}, f.theme.faint, 1 * u);
+      page.add(page.text(data.x - 8 * u, Y(v) + 0.3 * tick, s, tick, fg, false, Anchor::Right));
+    }
+    for (const auto& [v, s] : xTicks) {
+      page.line({{{X(v), data.y}}, {{X(v), data.bottom()}}}, f.theme.faint, 1 * u);
+      page.add(page.text(X(v), data.bottom() + 1.45 * tick, s, tick, fg, false, Anchor::Centre));
+    }
+    page.add(page.text(data.x + data.width / 2, data.bottom() + 2.8 * tick, c.xLabel, tick, fg, false, Anchor::Centre));
+    page.line({{{data.x, data.y}}, {{data.x, data.bottom()}}, {{data.right(), data.bottom()}}}, fg, 1.5 * u);
+
+    // Key times and phases: faint lines, their names along the top where they do not collide.
+    std::vector<Rect> markBoxes;
+    for (const auto& m : c.marks) {
+      if (m.x < xLo || m.x > xHi) continue;
+      page.line({{{X(m.x), data.y}}, {{X(m.x), data.bottom()}}}, fade(fg, f.theme, 0.45), 1.5 * u, Dash::Dashed);
+      if (m.text.empty()) continue;
+      PageText t = page.text(X(m.x), data.y + 1.0 * tick, m.text, tick, muted, false, Anchor::Centre, true);
+      if (t.box.x < data.x) t = page.text(data.x + 2 * u, t.y, m.text, tick, muted, false, Anchor::Left, true);
+      if (t.box.right() > data.right()) t = page.text(data.right() - 2 * u, t.y, m.text, tick, muted, false, Anchor::Right, true);
+      if (std::any_of(markBoxes.begin(), markBoxes.end(), [&](const Rect& r) { return r.overlaps(t.box, 4 * u); })) continue;
+      markBoxes.push_back(t.box);
+      page.add(t);
+    }
+    for (const auto& s : c.series) {
+      std::vector<std::array<double, 2>> points;
+      for (std::size_t i = 0; i < s.x.size(); ++i) {
+        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) points.push_back({X(s.x[i]), Y(s.y[i])});
+      }
+      if (points.size() >= 2) page.line(std::move(points), s.colour, s.width * u, s.dash, data, s.method);
+    }
+    if (c.cursor && *c.cursor >= xLo && *c.cursor <= xHi) {
+      page.line({{{X(*c.cursor), data.y}}, {{X(*c.cursor), data.bottom()}}}, fg, 2 * u, Dash::Solid, data);
+    }
+  }
+}
+
+/// Cells of the page covered by drawing, for placing labels where they hide the least.
+class Occupancy {
+ public:
+  Occupancy(const Rect& area, double cell) : area_(area), cell_(cell) {
+    columns_ = std::max(1, static_cast<int>(std::ceil(area.width / cell)));
+    rows_ = std::max(1, static_cast<int>(std::ceil(area.height / cell)));
+    cells_.assign(static_cast<std::size_t>(columns_ * rows_), 0);
+  }
+  void mark(double x, double y, double radius = 0) {
+    const int c0 = col(x - radius), c1 = col(x + radius), r0 = row(y - radius), r1 = row(y + radius);
+    for (int r = std::max(r0, 0); r <= std::min(r1, rows_ - 1); ++r)
+      for (int c = std::max(c0, 0); c <= std::min(c1, columns_ - 1); ++c) cells_[static_cast<std::size_t>(r * columns_ + c)] = 1;
+  }
+  void segment(double x0, double y0, double x1, double y1) {
+    const int steps = std::max(1, static_cast<int>(std::hypot(x1 - x0, y1 - y0) / (cell_ * 0.5)));
+    for (int i = 0; i <= steps; ++i) mark(x0 + (x1 - x0) * i / steps, y0 + (y1 - y0) * i / steps);
+  }
+  int covered(const Rect& r) const {
+    int n = 0;
+    for (int row = std::max(this->row(r.y), 0); row <= std::min(this->row(r.bottom()), rows_ - 1); ++row)
+      for (int c = std::max(col(r.x), 0); c <= std::min(col(r.right()), columns_ - 1); ++c) n += cells_[static_cast<std::size_t>(row * columns_ + c)];
+    return n;
+  }
+
+ private:
+  int col(double x) const { return static_cast<int>(std::floor((x - area_.x) / cell_)); }
+  int row(double y) const { return static_cast<int>(std::floor((y - area_.y) / cell_)); }
+  Rect area_;
+  double cell_;
+  int columns_ = 1, rows_ = 1;
+  std::vector<unsigned char> cells_;
+};
+
+void layout3D(Page& page, const Figure& f, const LayoutOptions& options) {
+  FigureLayout& out = page.out;
+  const Rect& plot = out.plot;
+  const double u = page.u;
+  if (options.camera) {
+    out.camera = *options.camera;
+  } else if (f.framing.bounds) {
+    out.camera = frameCamera(*f.framing.bounds, f.framing, plot.width / plot.height);
+  } else {
+    // Everything drawn, as it is seen: a box around it would leave an oblique view's corners empty.
+    std::vector<Point> points;
+    for (const auto& l : f.lines) points.insert(points.end(), l.points.begin(), l.points.end());
+    for (const auto& m : f.markers) points.insert(points.end(), m.centres.begin(), m.centres.end());
+    for (const auto& m : f.meshes) points.insert(points.end(), m.vertices.begin(), m.vertices.end());
+    for (const auto& g : f.glyphs) points.push_back(g.position);
+    if (points.empty()) points = {Point::Constant(-1), Point::Constant(1)};
+    out.camera = frameCamera(points, f.framing, plot.width / plot.height);
+  }
+  const ScreenProjection project(out.camera, plot);
+
+  Occupancy occupied(plot, 6 * u);
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  auto extend = [&](double x, double y) {
+    lo[0] = std::min(lo[0], x), lo[1] = std::min(lo[1], y), hi[0] = std::max(hi[0], x), hi[1] = std::max(hi[1], y);
+  };
+  for (const auto& line : f.lines) {
+    for (std::size_t i = 0; i < line.points.size(); ++i) {
+      const auto p = project(line.points[i]);
+      extend(p.x, p.y);
+      if (i > 0) {
+        const auto q = project(line.points[i - 1]);
+        occupied.segment(q.x, q.y, p.x, p.y);
+      }
+    }
+  }
+  for (const auto& m : f.markers) {
+    for (const auto& c : m.centres) {
+      const auto p = project(c);
+      extend(p.x, p.y);
+      occupied.mark(p.x, p.y, m.size * u / 2);
+    }
+  }
+  for (const auto& mesh : f.meshes) {
+    for (const auto& t : mesh.triangles) {
+      double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+      for (int k : t) {
+        const auto p = project(mesh.vertices[static_cast<std::size_t>(k)]);
+        extend(p.x, p.y);
+        x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+      }
+      for (double y = y0; y <= y1; y += 3 * u)
+        for (double x = x0; x <= x1; x += 3 * u) occupied.mark(x, y);
+    }
+  }
+  // Glyphs: drawn over everything, and kept clear of labels.
+  std::vector<Rect> taken;
+  for (const auto& g : f.glyphs) {
+    const auto p = project(g.position);
+    extend(p.x, p.y);
+    const double size = g.size * u;
+    out.glyphs.push_back({p.x, p.y, g.shape, g.fill, g.outline, size, 1.6 * u, g.method});
+    taken.push_back({p.x - size / 2, p.y - size / 2, size, size});
+  }
+  if (lo[0] <= hi[0]) {
+    const double x0 = std::max(lo[0], plot.x), y0 = std::max(lo[1], plot.y);
+    out.dataBox = {x0, y0, std::max(std::min(hi[0], plot.right()) - x0, 0.0), std::max(std::min(hi[1], plot.bottom()) - y0, 0.0)};
+  }
+
+  // Labels, most important first, each at the first free place around its anchor that covers
+  // the least of the drawing.
+  std::vector<std::size_t> order(f.labels.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return f.labels[a].priority > f.labels[b].priority; });
+  for (const auto& t : out.texts) taken.push_back(t.box);
+  const Rect inner{plot.x + 2 * u, plot.y + 2 * u, plot.width - 4 * u, plot.height - 4 * u};
+  for (std::size_t index : order) {
+    const Label& label = f.labels[index];
+    const auto anchor = project(label.position);
+    const double size = page.size(label.size), w = textWidth(label.text, size);
+    std::vector<std::pair<double, double>> centres;  // candidate centres of the text box
+    const double dx = w / 2 + 9 * u, dy = 0.5 * size + 9 * u;
+    if (label.centred) centres.push_back({anchor.x, anchor.y});
+    for (double reach : {1.0, 1.8, 2.8}) {
+      for (auto [sx, sy] : {std::pair{1.0, -1.0}, {1.0, 1.0}, {-1.0, -1.0}, {-1.0, 1.0}, {0.0, -1.0}, {0.0, 1.0}, {1.0, 0.0}, {-1.0, 0.0}}) {
+        centres.push_back({anchor.x + sx * (dx + (reach - 1) * 14 * u), anchor.y + sy * dy * reach});
+      }
+    }
+    double bestCost = 1e300;
+    std::optional<PageText> best;
+    for (std::size_t k = 0; k < centres.size(); ++k) {
+      const auto [cx, cy] = centres[k];
+      const PageText t = page.text(cx, cy + 0.26 * size, label.text, size, label.colour, false, Anchor::Centre, true);
+      if (!t.box.inside(inner)) continue;
+      if (std::any_of(taken.begin(), taken.end(), [&](const Rect& r) { return r.overlaps(t.box, 2 * u); })) continue;
+      // Nearer places first; a place over the drawing only when the nearer ones are taken.
+      const double ring = label.centred ? double(k + 7) / 8 : double(k / 8);
+      const double cost = occupied.covered(t.box) * 1.0 + 12 * ring + 0.5 * double(k % 8);
+      if (cost < bestCost) bestCost = cost, best = t;
+    }
+    if (!best) {
+      // Only labels of things in sight count as lost.
+      if (anchor.x >= plot.x && anchor.x <= plot.right() && anchor.y >= plot.y && anchor.y <= plot.bottom()) out.dropped.push_back(label.text);
+      continue;
+    }
+    taken.push_back(best->box);
+    out.texts.push_back(*best);
+    // Labels belong to the drawing they name.
+    Rect& d = out.dataBox;
+    const double r = std::max(d.right(), best->box.right()), b = std::max(d.bottom(), best->box.bottom());
+    d.x = std::min(d.x, best->box.x), d.y = std::min(d.y, best->box.y), d.width = r - d.x, d.height = b - d.y;
+  }
+}
+
+}  // namespace
+
+ScreenProjection::ScreenProjection(const CameraSpec& camera, const Rect& plot)
+    : focal_(camera.focalPoint), plot_(plot), pixelsPerUnit_(plot.height / (2 * camera.halfHeight)) {
+  toViewer_ = camera.direction.normalized();
+  right_ = camera.viewUp.cross(toViewer_).normalized();
+  up_ = toViewer_.cross(right_);
+}
+
+ScreenProjection::Projected ScreenProjection::operator()(const Point& p) const {
+  const Point d = p - focal_;
+  return {plot_.x + plot_.width / 2 + d.dot(right_) * pixelsPerUnit_, plot_.y + plot_.height / 2 - d.dot(up_) * pixelsPerUnit_,
+          -d.dot(toViewer_)};
+}
+
+FigureLayout layoutFigure(const Figure& f, int width, int height, const LayoutOptions& options) {
+  Page page;
+  page.out.width = width, page.out.height = height;
+  const double W = width, H = height;
+  page.u = std::min(H, 0.75 * W) / 900;
+  page.minText = std::max(options.minTextPixels, kMinTextShare * H * 1.001);
+  page.out.unit = page.u;
+  page.theme = &f.theme;
+  const double u = page.u, margin = 18 * u;
+  page.margin = margin;
+  const Rgb& fg = f.theme.foreground;
+  const Rgb muted = fade(fg, f.theme, 0.3);
+
+  double top = margin;
+  if (!f.title.empty()) {
+    const double size = page.size(kTitleSize);
+    for (const auto& line : wrap(f.title, size, W - 2 * margin, true)) {
+      top += size * (top == margin ? 0.8 : 1.15);
+      page.add(page.text(margin, top, line, size, fg, true));
+    }
+    top += 0.35 * size;
+  }
+  for (const auto& note : f.notes) {
+    const double size = page.size(kBodySize);
+    for (const auto& line : wrap(note, size, W - 2 * margin)) {
+      top += size * 1.3;
+      page.add(page.text(margin, top, line, size, muted));
+    }
+  }
+  top += 0.6 * margin;
+
+  double bottom = H - margin;
+  if (!f.caption.empty()) {
+    const double size = page.size(kBodySize);
+    const auto lines = wrap(f.caption, size, W - 2 * margin);
+    double y = bottom - 0.24 * size - size * 1.3 * double(lines.size() - 1);
+    for (const auto& line : lines) {
+      page.add(page.text(margin, y, line, size, fg));
+      y += size * 1.3;
+    }
+    bottom -= size * 1.3 * double(lines.size()) + 0.4 * margin;
+  }
+
+  // The legend beside the plot when that leaves the plot most of the page, else below it.
+  double right = W - margin;
+  if (!f.legend.empty() || f.colourBar) {
+    const LegendBlock column = legendColumn(page, f, 0, 0, false);
+    const bool besides = f.charts.empty() && column.width <= 0.3 * W;
+    if (besides || f.colourBar) {
+      double columnWidth = besides ? column.width : 0;
+      const double x0 = W - margin - std::max(columnWidth, f.colourBar ? 150 * u : 0.0);
+      double y = top;
+      if (besides) {
+        legendColumn(page, f, x0, top, true);
+        y += column.height + 24 * u;
+      }
+      if (f.colourBar) columnWidth = std::max(columnWidth, colourBar(page, f, x0, y, bottom - y));
+      right = x0 - margin;
+    }
+    if (!besides && !f.legend.empty()) {
+      const double h = legendRows(page, f, margin, W - margin, bottom, true);
+      bottom -= h + 0.5 * margin;
+    }
+  }
+  page.out.plot = Rect{margin, top, std::max(right - margin, 10.0), std::max(bottom - top, 10.0)};
+  if (!f.charts.empty()) layoutCharts(page, f);
+  else layout3D(page, f, options);
+  return page.out;
+}
+
+std::vector<std::string> layoutProblems(const Figure& figure, const FigureLayout& layout) {
+  std::vector<std::string> problems;
+  const Rect page{0, 0, double(layout.width), double(layout.height)};
+  const auto& texts = layout.texts;
+  for (std::size_t i = 0; i < texts.size(); ++i) {
+    if (!texts[i].box.inside(page)) problems.push_back("'" + texts[i].text + "' crosses the edge of the page");
+    if (texts[i].size < kMinTextShare * layout.height) {
+      problems.push_back("'" + texts[i].text + "' is " + std::to_string(texts[i].size) + " px, under 1.8 % of the page height");
+    }
+    for (std::size_t j = i + 1; j < texts.size(); ++j) {
+      // Boxes touching by under a pixel are neighbours, not overlaps.
+      Rect a = texts[i].box, b = texts[j].box;
+      a.x += 0.5, a.y += 0.5, a.width -= 1, a.height -= 1;
+      if (a.overlaps(b)) problems.push_back("'" + texts[i].text + "' overlaps '" + texts[j].text + "'");
+    }
+  }
+  const Rect& plot = layout.plot;
+  const Rect& data = layout.dataBox;
+  const double fill = std::max(data.width / plot.width, data.height / plot.height);
+  if (fill < 0.6) problems.push_back("the data fill " + std::to_string(int(fill * 100)) + " % of the plot area (under 60 %)");
+
+  // Which method is seen where, drawing in the backends' order (later over earlier), on a grid
+  // of half the page's resolution.
+  if (!figure.methods.empty()) {
+    const double cell = 2;
+    const int columns = std::max(1, int(layout.width / cell)), rows = std::max(1, int(layout.height / cell));
+    std::vector<int> owner(static_cast<std::size_t>(columns * rows), -1);
+    std::vector<long> drawn(figure.methods.size(), 0);
+    auto stamp = [&](double x, double y, double radius, int method) {
+      const int c0 = int((x - radius) / cell), c1 = int((x + radius) / cell), r0 = int((y - radius) / cell), r1 = int((y + radius) / cell);
+      for (int r = std::max(r0, 0); r <= std::min(r1, rows - 1); ++r)
+        for (int c = std::max(c0, 0); c <= std::min(c1, columns - 1); ++c) {
+          int& o = owner[static_cast<std::size_t>(r * columns + c)];
+          if (method >= 0 && o != method) ++drawn[static_cast<std::size_t>(method)];
+          o = method;
+        }
+    };
+    const ScreenProjection project(layout.camera, layout.plot);
+    auto strokes = [&](const std::vector<std::array<double, 2>>& pts, double width, int method) {
+      for (std::size_t i = 1; i < pts.size(); ++i) {
+        const double len = std::hypot(pts[i][0] - pts[i - 1][0], pts[i][1] - pts[i - 1][1]);
+        const int steps = std::max(1, int(len / cell));
+        for (int s = 0; s <= steps; ++s) {
+          const double f = double(s) / steps;
+          stamp(pts[i - 1][0] + (pts[i][0] - pts[i - 1][0]) * f, pts[i - 1][1] + (pts[i][1] - pts[i - 1][1]) * f, width / 2, method);
+        }
+      }
+    };
+    for (const auto& line : figure.lines) {
+      std::vector<std::array<double, 2>> pts;
+      for (const auto& p : line.points) {
+        const auto q = project(p);
+        pts.push_back({q.x, q.y});
+      }
+      strokes(pts, line.width * layout.unit, line.method);
+    }
+    for (const auto& line : layout.lines) {
+      if (line.method >= 0) strokes(line.points, line.width, line.method);
+    }
+    for (const auto& g : layout.glyphs) stamp(g.x, g.y, g.size / 2, g.method);
+    std::vector<long> seen(figure.methods.size(), 0);
+    for (int o : owner) {
+      if (o >= 0) ++seen[static_cast<std::size_t>(o)];
+    }
+    for (std::size_t m = 0; m < figure.methods.size(); ++m) {
+      if (drawn[m] > 0 && seen[m] * 50 < drawn[m]) {
+        problems.push_back(figure.methods[m] + " is hidden: " + std::to_string(seen[m]) + " of its " + std::to_string(drawn[m]) +
+                           " cells are visible");
+      }
+    }
+  }
+  return problems;
+}
+
+}  // namespace quatviz::viz

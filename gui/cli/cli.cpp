@@ -552,7 +552,11 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
   const std::filesystem::path output = o.require("output");
   std::size_t figures = 0;
   for (const auto& j : jobs) figures += j.views.size();
-  const bool toDirectory = figures > 1 || output.string().ends_with('/') || std::filesystem::is_directory(output);
+  // Several figures go into a directory, or beside a file name as NAME-VIEW.EXT (NAME-SCENE-VIEW.EXT
+  // for several scenes).
+  const bool namedFile = figures > 1 && !output.string().ends_with('/') && !std::filesystem::is_directory(output) &&
+                         !output.extension().empty();
+  const bool toDirectory = !namedFile && (figures > 1 || output.string().ends_with('/') || std::filesystem::is_directory(output));
   std::string extension;
   if (toDirectory) {
     const std::string format = o.get("format").value_or("png");
@@ -561,19 +565,33 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
   } else {
     if (o.has("format")) throw InvalidInput("--format goes with an output directory; a file's extension names its format");
     (void)viz::formatOf(output);
+    extension = output.extension().string();
   }
   // Only PNG needs X: SVG and PDF are drawn from the geometry with cairo.
-  const bool png = toDirectory ? extension == ".png" : viz::formatOf(output) == viz::FigureFormat::Png;
+  const bool png = viz::formatOf("x" + extension) == viz::FigureFormat::Png;
   if (png) viz::requireDisplay();
   if (toDirectory) {
     std::error_code ec;
     std::filesystem::create_directories(output, ec);
     if (ec || !std::filesystem::is_directory(output)) throw InvalidInput(output.string() + ": cannot create the output directory");
   }
+  auto fileFor = [&](const std::string& stem, ViewKind view) -> std::filesystem::path {
+    if (toDirectory) return output / (stem + "-" + viewName(view) + extension);
+    if (!namedFile) return output;
+    const std::string name = output.stem().string() + (jobs.size() > 1 ? "-" + stem : "") + "-" + viewName(view) + extension;
+    return output.parent_path() / name;
+  };
+  // Every figure is built before the first file is written: a view that fails leaves nothing half done.
   for (const auto& j : jobs) {
     for (ViewKind view : j.views) {
       request.view = view;
-      const std::filesystem::path file = toDirectory ? output / (j.stem + "-" + viewName(view) + extension) : output;
+      viz::checkFigure(*j.scene, request);
+    }
+  }
+  for (const auto& j : jobs) {
+    for (ViewKind view : j.views) {
+      request.view = view;
+      const std::filesystem::path file = fileFor(j.stem, view);
       viz::renderFigure(*j.scene, request, file);
       out << file.string() << '\n';
     }

@@ -91,6 +91,11 @@ add_test(NAME render.vector_without_display COMMAND ${CMAKE_COMMAND} -E env --un
          -P ${PROJECT_SOURCE_DIR}/tests/gui/expect_exit.cmake)
 set_tests_properties(render.vector_without_display PROPERTIES LABELS render)
 
+# --view all with a file name: NAME-VIEW.EXT beside it.
+add_test(NAME render.view_all_beside_a_file_name COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:quatviz> -DOUT=${QUATVIZ_RENDER_OUT}/view-all
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_view_all.cmake)
+set_tests_properties(render.view_all_beside_a_file_name PROPERTIES LABELS render)
+
 # Bad render requests: exit 2 with a one-line reason, nothing written.
 function(quatviz_render_refuses name expect)
   add_test(NAME render.refuses.${name} COMMAND ${CMAKE_COMMAND} -DEXPECTED=2 -DPROGRAM=$<TARGET_FILE:quatviz>

@@ -478,7 +478,7 @@ FigureLayout layoutFigure(const Figure& f, int width, int height, const LayoutOp
   if (!f.title.empty()) {
     const double size = page.size(kTitleSize);
     for (const auto& line : wrap(f.title, size, W - 2 * margin, true)) {
-      top += size * (top == margin ? 0.8 : 1.15);
+      top += size * (top == margin ? 0.8 : 1.25);
       page.add(page.text(margin, top, line, size, fg, true));
     }
     top += 0.35 * size;

@@ -171,6 +171,11 @@ void renderAnimation(const SampledScene& scene, RenderRequest request, int frame
   }
 }
 
+void checkFigure(const SampledScene& scene, const RenderRequest& request) {
+  validate(request);
+  (void)buildFigure(scene, request.view, optionsFor(scene.scene(), request));
+}
+
 void renderFigure(const SampledScene& scene, const RenderRequest& request, const std::filesystem::path& output) {
   validate(request);
   const FigureFormat format = formatOf(output);

@@ -38,6 +38,10 @@ void validate(const RenderRequest& request);
 /// Throws InvalidInput with what to do when there is no X display to render with.
 void requireDisplay();
 
+/// Builds the figure `request` asks for without drawing it: throws InvalidInput when the scene
+/// cannot be shown so (checked before any file of a batch is written).
+void checkFigure(const SampledScene& scene, const RenderRequest& request);
+
 /// Renders `scene` as `request` says and writes `output` (format from its extension).
 void renderFigure(const SampledScene& scene, const RenderRequest& request, const std::filesystem::path& output);
 

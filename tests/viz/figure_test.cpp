@@ -193,12 +193,24 @@ Point ringNormal(const Mesh& ring) {
 
 TEST(GimbalFigure, AtGimbalLockTheOuterAndMiddleRingsLieInOnePlane) {
   const Scene scene = lesson("gimbal-lock");  // fixed:XYZ, middle angle 60 -> 120, 90 at t = 0.5
-  const Figure locked = buildGimbalFigure(SampledScene(scene), at(scene, 0.5));
-  EXPECT_NEAR(std::abs(ringNormal(locked.meshes[0]).dot(ringNormal(locked.meshes[1]))), 1, 1e-9);
-  EXPECT_THAT(locked.notes, ::testing::Contains(::testing::HasSubstr("GIMBAL LOCK")));
-  const Figure free = buildGimbalFigure(SampledScene(scene), at(scene, 0));
-  EXPECT_LT(std::abs(ringNormal(free.meshes[0]).dot(ringNormal(free.meshes[1]))), 0.9);
-  EXPECT_THAT(free.notes, ::testing::Not(::testing::Contains(::testing::HasSubstr("GIMBAL LOCK"))));
+  // Three gimbals, before (t = 0.25), at (0.5) and after (0.75) the lock: 3 rings and 2 body
+  // meshes each.
+  const Figure f = buildGimbalFigure(SampledScene(scene), at(scene, 0.2));
+  ASSERT_EQ(f.meshes.size(), 15u);
+  EXPECT_NEAR(std::abs(ringNormal(f.meshes[5]).dot(ringNormal(f.meshes[6]))), 1, 1e-9);
+  EXPECT_LT(std::abs(ringNormal(f.meshes[0]).dot(ringNormal(f.meshes[1]))), 0.99);  // 15 degrees apart
+  EXPECT_THAT(f.notes, ::testing::Contains(::testing::HasSubstr("Gimbal lock")));
+  EXPECT_THAT(f.notes, ::testing::Contains(::testing::HasSubstr("lock at t = 0.5")));
+}
+
+TEST(GimbalFigure, OneGimbalPerTriadOfTheScene) {
+  const Scene scene = lesson("euler-vs-fixed");  // euler:XYZ, fixed:ZYX, fixed:XYZ
+  const Figure f = buildGimbalFigure(SampledScene(scene), at(scene, 0.3));
+  ASSERT_EQ(f.meshes.size(), 15u);
+  // euler:XYZ (a, b, c) and fixed:ZYX (c, b, a) are the same gimbal: the same rings.
+  for (int ring = 0; ring < 3; ++ring) {
+    EXPECT_NEAR(std::abs(ringNormal(f.meshes[static_cast<std::size_t>(ring)]).dot(ringNormal(f.meshes[static_cast<std::size_t>(5 + ring)]))), 1, 1e-9);
+  }
 }
 
 TEST(GimbalFigure, TheBodyInsideHasTheInterpolatedOrientation) {

@@ -1,5 +1,6 @@
 // The gimbal view: three nested rings, outer to inner turning by the first, second and third
 // angle of an Euler triad, with the body inside. At gimbal lock two rings lie in one plane.
+// Side by side: one gimbal per Euler/fixed method of the scene, or before / at / after the lock.
 #include <algorithm>
 #include <cmath>
 
@@ -8,29 +9,33 @@
 
 namespace quatviz::viz {
 
-Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options) {
-  const Scene& scene = sampled.scene();
-  Figure f;
-  f.theme = options.theme;
-  const Method method = gimbalMethod(scene);
-  detail::addSceneText(f, scene, "gimbal, " + method.name());
-  const auto [t0, t1] = timeRange(scene);
-  const double now = std::clamp(options.time, t0, t1);
-  const AngleConvention convention = method.kind == MethodKind::Fixed ? AngleConvention::Fixed : AngleConvention::Euler;
+namespace {
 
-  // The triad at the current time: interpolated by the scene's own Euler/fixed method when it has
-  // this one, otherwise read off the slerp orientation.
-  EulerAngles<double> triad;
-  const bool interpolated = std::find(scene.methods.begin(), scene.methods.end(), method) != scene.methods.end();
-  if (interpolated) {
-    triad = *sampled.track(method).sample(now).euler;
-  } else {
-    triad = eulerFromQuaternion(sampled.track(Method{MethodKind::Slerp}).value(now), convention, method.order);
-  }
+/// The triad a gimbal turns by at time t: interpolated by the scene's own Euler/fixed method when
+/// it has this one, otherwise read off the slerp orientation.
+EulerAngles<double> triadAt(const SampledScene& sampled, const Method& method, double t, bool* interpolated) {
+  const Scene& scene = sampled.scene();
+  const AngleConvention convention = method.kind == MethodKind::Fixed ? AngleConvention::Fixed : AngleConvention::Euler;
+  *interpolated = std::find(scene.methods.begin(), scene.methods.end(), method) != scene.methods.end();
+  if (*interpolated) return *sampled.track(method).sample(t).euler;
+  return eulerFromQuaternion(sampled.track(Method{MethodKind::Slerp}).value(t), convention, method.order);
+}
+
+/// Lock within half a degree is what a student sees as aligned.
+bool locked(const EulerAngles<double>& triad) {
+  const EulerAngles<double> euler = asEulerConvention(triad);
+  return isGimbalLock(euler.order, euler.angles[1], std::sin(0.5 * M_PI / 180));
+}
+
+constexpr const char* kAxisNames[3] = {"X", "Y", "Z"};
+const Rgb kRingColours[3] = {okabe_ito::vermillion, okabe_ito::bluishGreen, okabe_ito::blue};
+constexpr Dash kRingDashes[3] = {Dash::Solid, Dash::Dashed, Dash::DashDot};
+
+/// One gimbal at `centre`, its rings named with their angles when `named`.
+void addGimbal(Figure& f, const EulerAngles<double>& triad, const Point& centre, const std::string& caption, bool named) {
   // A fixed triad ABC (a, b, c) is the Euler triad CBA (c, b, a): the outer ring turns last-named.
   const EulerAngles<double> euler = asEulerConvention(triad);
   const AxisOrder& order = euler.order;
-
   Matrix3<double> frames[3];
   Matrix3<double> g = Matrix3<double>::Identity();
   for (int k = 0; k < 3; ++k) {
@@ -38,36 +43,111 @@ Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options
     frames[k] = g;
   }
   const double radii[3] = {2.2, 1.8, 1.4};
-  const Rgb colours[3] = {okabe_ito::vermillion, okabe_ito::bluishGreen, okabe_ito::blue};
   const char* names[3] = {"outer", "middle", "inner"};
-  static constexpr const char* kAxisNames[3] = {"X", "Y", "Z"};
   const int axisIndex[3] = {static_cast<int>(order[0]), static_cast<int>(order[1]), static_cast<int>(order[2])};
+  const bool isLocked = locked(triad);
   for (int k = 0; k < 3; ++k) {
     // Ring k turns about axis k and carries the pivots of ring k+1: its plane holds both axes.
     // The inner ring holds the body; its plane takes the axis that is neither its own nor the middle one.
     const int own = axisIndex[k];
     const int other = k < 2 ? axisIndex[k + 1] : 3 - own - axisIndex[1];
     const Point a = Point::Unit(own), b = Point::Unit(other);
-    f.meshes.push_back(detail::ring(frames[k], a, b, radii[k], 0.07, colours[k]));
-    // The pivot axis (fixed in the parent, so also in this ring).
+    Mesh ring = detail::ring(frames[k], a, b, radii[k], 0.07, kRingColours[k]);
+    for (auto& v : ring.vertices) v += centre;
+    f.meshes.push_back(std::move(ring));
+    // The pivot axis (fixed in the parent, so also in this ring); at the lock the outer and the
+    // inner one are drawn heavy: they lie on one line.
     const Point pivot = frames[k] * a;
-    f.lines.push_back({{-pivot * (radii[k] + 0.35), pivot * (radii[k] + 0.35)}, colours[k], 2.5, 1, Dash::Dashed});
-    const std::string angle = detail::formatFixed(euler.angles[k].degrees(), 1);
-    f.labels.push_back({pivot * (radii[k] + 0.45), std::string(names[k]) + " " + kAxisNames[axisIndex[k]] + " " + angle + "°", colours[k], 21, 2});
-    f.legend.push_back({std::string(names[k]) + " ring: about " + kAxisNames[axisIndex[k]] + " by " + angle + "°", colours[k], k == 0 ? Dash::Solid : k == 1 ? Dash::Dashed : Dash::DashDot});
+    const bool aligned = isLocked && k != 1;
+    f.lines.push_back({{centre - pivot * (radii[k] + 0.35), centre + pivot * (radii[k] + 0.35)}, kRingColours[k], aligned ? 4.5 : 2.5, 1,
+                       kRingDashes[k]});
+    if (named) {
+      const std::string angle = detail::formatSigned(euler.angles[k].degrees(), 1);
+      f.labels.push_back({centre + pivot * (radii[k] + 0.45), std::string(names[k]) + " " + kAxisNames[axisIndex[k]] + " " + angle + "°",
+                          kRingColours[k], 20, 2});
+    }
   }
-  detail::addAircraft(f, frames[2], Point::Zero(), okabe_ito::skyBlue, f.theme.ink, 1, 0.75);
-  // Lock within half a degree is what a student sees as aligned.
-  const bool locked = isGimbalLock(order, euler.angles[1], std::sin(0.5 * M_PI / 180));
-  f.notes.push_back(detail::formatTime(now) + "; " + method.name() + " " + (interpolated ? "angles interpolated" : "angles of the slerp orientation"));
-  if (locked) {
-    f.notes.push_back(std::string("GIMBAL LOCK: the outer and inner axes are aligned, so the outer and middle rings lie in one plane; ") +
-                      "turning the outer or the inner ring now turns the body about the same axis - one degree of freedom is lost.");
-    f.labels.push_back({Point(0, 0, -2.6), "one degree of freedom lost", f.theme.foreground, 24, 3, true});
+  detail::addAircraft(f, frames[2], centre, okabe_ito::skyBlue, f.theme.ink, 1, 0.75);
+  f.labels.push_back({centre + Point(0, 0, -2.75), caption + (isLocked ? ": locked" : ""), f.theme.foreground, 22, 3, true});
+}
+
+}  // namespace
+
+Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options) {
+  const Scene& scene = sampled.scene();
+  Figure f;
+  f.theme = options.theme;
+  const auto [t0, t1] = timeRange(scene);
+  const double now = std::clamp(options.time, t0, t1);
+
+  std::vector<Method> triads;
+  for (const auto& m : scene.methods) {
+    if ((m.kind == MethodKind::Euler || m.kind == MethodKind::Fixed) && triads.size() < 3) triads.push_back(m);
+  }
+  const Method main = gimbalMethod(scene);
+  if (triads.empty() || std::find(triads.begin(), triads.end(), main) == triads.end()) triads.insert(triads.begin(), main);
+  if (triads.size() > 3) triads.resize(3);
+
+  // The gimbals' places: side by side, seen by the one camera. The column runs along the screen's
+  // right.
+  f.framing = framingFrom(scene.camera.azimuth + 35, scene.camera.elevation + 20, detail::zoomAt(scene, now));
+  const Point right = Point::UnitZ().cross(f.framing.direction).normalized();
+  auto place = [&](std::size_t i) { return right * (7.2 * double(i)); };
+
+  bool interpolated = false;
+  bool anyLocked = false;
+  // The time of the main triad's lock, if it passes through one.
+  std::optional<double> lockTime;
+  {
+    constexpr int probes = 400;
+    double best = 1e300;
+    for (int i = 0; i <= probes; ++i) {
+      const double t = t0 + (t1 - t0) * i / probes;
+      const EulerAngles<double> e = asEulerConvention(triadAt(sampled, main, t, &interpolated));
+      const bool proper = e.order[0] == e.order[2];
+      const double distance = proper ? std::abs(std::sin(e.angles[1].radians())) : std::abs(std::cos(e.angles[1].radians()));
+      if (distance < best) best = distance, lockTime = t;
+    }
+    if (best > std::sin(0.5 * M_PI / 180)) lockTime.reset();
+  }
+  if (lockTime) {
+    // Before, at and after the lock.
+    detail::addSceneText(f, scene, "gimbal lock, " + main.name());
+    const double step = 0.25 * (t1 - t0);
+    const double times[3] = {std::max(t0, *lockTime - step), *lockTime, std::min(t1, *lockTime + step)};
+    const char* names[3] = {"before", "at the lock", "after"};
+    for (std::size_t i = 0; i < 3; ++i) {
+      const EulerAngles<double> triad = triadAt(sampled, main, times[i], &interpolated);
+      addGimbal(f, triad, place(i), std::string(names[i]) + ", " + detail::formatTime(times[i]), true);
+    }
+    anyLocked = true;
+    f.notes.push_back("Before, at and after the lock at " + detail::formatTime(*lockTime) + "; " + main.name() +
+                      (interpolated ? " angles interpolated" : " angles of the slerp orientation"));
+  } else if (triads.size() >= 2) {
+    // One gimbal per triad of the scene, at the same time: the same orientation, other rings.
+    detail::addSceneText(f, scene, "gimbals");
+    for (std::size_t i = 0; i < triads.size(); ++i) {
+      const EulerAngles<double> triad = triadAt(sampled, triads[i], now, &interpolated);
+      anyLocked = anyLocked || locked(triad);
+      addGimbal(f, triad, place(i), triads[i].name(), true);
+    }
+    f.notes.push_back(detail::formatTime(now) + ";  each gimbal turned by its own interpolated angles");
+  } else {
+    detail::addSceneText(f, scene, "gimbal, " + main.name());
+    const EulerAngles<double> triad = triadAt(sampled, main, now, &interpolated);
+    anyLocked = locked(triad);
+    addGimbal(f, triad, place(0), detail::formatTime(now), true);
+    f.notes.push_back(detail::formatTime(now) + "; " + main.name() + (interpolated ? " angles interpolated" : " angles of the slerp orientation"));
+  }
+  f.legendBelow = f.meshes.size() > 5;
+  for (int k = 0; k < 3; ++k) {
+    f.legend.push_back({std::string(k == 0 ? "outer" : k == 1 ? "middle" : "inner") + " ring and its pivot", kRingColours[k], kRingDashes[k]});
+  }
+  if (anyLocked) {
+    f.notes.push_back("Gimbal lock: the outer and inner pivots line up (drawn heavy), so turning either ring turns the body about "
+                      "the same axis — one degree of freedom is lost.");
   }
   if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
-  f.framing = framingFrom(scene.camera.azimuth + 35, scene.camera.elevation + 20, detail::zoomAt(scene, now));
-
   return f;
 }
 

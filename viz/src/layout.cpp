@@ -27,8 +27,9 @@ struct Page {
     PageText t{x, y, s, size, colour, bold, anchor, {}, backed};
     const double w = textWidth(s, size, bold);
     const double left = anchor == Anchor::Left ? x : anchor == Anchor::Centre ? x - w / 2 : x - w;
-    // DejaVu Sans: ascenders reach 0.76 of the size above the baseline, descenders 0.24 below.
-    t.box = {left, y - 0.76 * size, w, size};
+    // DejaVu Sans: the font's box reaches 0.93 of the size above the baseline and 0.24 below
+    // (the extent PDF readers give its words).
+    t.box = {left, y - 0.93 * size, w, 1.17 * size};
     return t;
   }
   void add(PageText t) { out.texts.push_back(std::move(t)); }
@@ -111,7 +112,7 @@ struct LegendBlock {
 LegendBlock legendColumn(Page& page, const Figure& f, double x, double top, bool draw) {
   const double size = page.size(kLegendSize), swatch = 42 * page.u, gap = 10 * page.u;
   LegendBlock block;
-  double y = top + 0.76 * size;
+  double y = top + 0.93 * size;
   for (const auto& e : f.legend) {
     if (draw) {
       addSwatch(page, x, y - 0.3 * size, swatch, e);
@@ -120,7 +121,7 @@ LegendBlock legendColumn(Page& page, const Figure& f, double x, double top, bool
     block.width = std::max(block.width, swatch + gap + textWidth(e.text, size));
     y += size * 1.45;
   }
-  block.height = y - top - 0.76 * size;
+  block.height = y - top - 0.93 * size;
   return block;
 }
 
@@ -137,7 +138,7 @@ double legendRows(Page& page, const Figure& f, double left, double right, double
   }
   const double rowHeight = size * 1.45, height = rowHeight * double(rows.size());
   if (draw) {
-    double y = bottom - height + 0.76 * size + 0.2 * size;
+    double y = bottom - height + 0.93 * size + 0.05 * size;
     for (const auto& row : rows) {
       x = left;
       for (std::size_t i : row) {
@@ -248,7 +249,7 @@ void layoutCharts(Page& page, const Figure& f) {
                    std::max(cell.right() - pad - (cell.x + pad + yTickWidth + 10 * u) - 0.5 * textWidth(xTicks.empty() ? "" : xTicks.back().second, tick), 10.0),
                    0};
     Rect data = box;
-    data.height = std::max(cell.bottom() - pad - tick * 3.1 - data.y, 10.0);
+    data.height = std::max(cell.bottom() - pad - tick * 3.4 - data.y, 10.0);
     page.add(page.text(data.x, yLabelBaseline, c.yLabel, tick, fg));
     if (firstBox) page.out.dataBox = data, firstBox = false;
     else {
@@ -269,9 +270,9 @@ void layoutCharts(Page& page, const Figure& f) {
     }
     for (const auto& [v, s] : xTicks) {
       page.line({{{X(v), data.y}}, {{X(v), data.bottom()}}}, f.theme.faint, 1 * u);
-      page.add(page.text(X(v), data.bottom() + 1.45 * tick, s, tick, fg, false, Anchor::Centre));
+      page.add(page.text(X(v), data.bottom() + 1.65 * tick, s, tick, fg, false, Anchor::Centre));
     }
-    page.add(page.text(data.x + data.width / 2, data.bottom() + 2.8 * tick, c.xLabel, tick, fg, false, Anchor::Centre));
+    page.add(page.text(data.x + data.width / 2, data.bottom() + 3.05 * tick, c.xLabel, tick, fg, false, Anchor::Centre));
     page.line({{{data.x, data.y}}, {{data.x, data.bottom()}}, {{data.right(), data.bottom()}}}, fg, 1.5 * u);
 
     // Key times and phases: faint lines, their names along the top where they do not collide.
@@ -413,7 +414,7 @@ void layout3D(Page& page, const Figure& f, const LayoutOptions& options) {
     const auto anchor = project(label.position);
     const double size = page.size(label.size), w = textWidth(label.text, size);
     std::vector<std::pair<double, double>> centres;  // candidate centres of the text box
-    const double dx = w / 2 + 9 * u, dy = 0.5 * size + 9 * u;
+    const double dx = w / 2 + 9 * u, dy = 0.6 * size + 9 * u;
     if (label.centred) centres.push_back({anchor.x, anchor.y});
     for (double reach : {1.0, 1.8, 2.8}) {
       for (auto [sx, sy] : {std::pair{1.0, -1.0}, {1.0, 1.0}, {-1.0, -1.0}, {-1.0, 1.0}, {0.0, -1.0}, {0.0, 1.0}, {1.0, 0.0}, {-1.0, 0.0}}) {
@@ -424,7 +425,7 @@ void layout3D(Page& page, const Figure& f, const LayoutOptions& options) {
     std::optional<PageText> best;
     for (std::size_t k = 0; k < centres.size(); ++k) {
       const auto [cx, cy] = centres[k];
-      const PageText t = page.text(cx, cy + 0.26 * size, label.text, size, label.colour, false, Anchor::Centre, true);
+      const PageText t = page.text(cx, cy + 0.345 * size, label.text, size, label.colour, false, Anchor::Centre, true);
       if (!t.box.inside(inner)) continue;
       if (std::any_of(taken.begin(), taken.end(), [&](const Rect& r) { return r.overlaps(t.box, 2 * u); })) continue;
       // Nearer places first; a place over the drawing only when the nearer ones are taken.
@@ -508,7 +509,7 @@ FigureLayout layoutFigure(const Figure& f, int width, int height, const LayoutOp
   double right = W - margin;
   if (!f.legend.empty() || f.colourBar) {
     const LegendBlock column = legendColumn(page, f, 0, 0, false);
-    const bool besides = f.charts.empty() && column.width <= 0.3 * W;
+    const bool besides = f.charts.empty() && !f.legendBelow && column.width <= 0.3 * W;
     if (besides || f.colourBar) {
       double columnWidth = besides ? column.width : 0;
       const double x0 = W - margin - std::max(columnWidth, f.colourBar ? 150 * u : 0.0);

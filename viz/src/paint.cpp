@@ -76,8 +76,8 @@ void roundedRect(cairo_t* cr, const Rect& r, double radius) {
 
 /// The patch a label sits on: a little larger than its glyphs.
 Rect backing(const PageText& t) {
-  const double pad = 0.18 * t.size;
-  return {t.box.x - pad, t.box.y - 0.5 * pad, t.box.width + 2 * pad, t.box.height + pad};
+  const double pad = 0.15 * t.size;
+  return {t.box.x - pad, t.box.y, t.box.width + 2 * pad, t.box.height};
 }
 
 std::string escape(const std::string& s) {

@@ -72,6 +72,11 @@ std::vector<std::vector<std::size_t>> coincidentGroups(const std::vector<std::ve
   return groups;
 }
 
+std::string formatSigned(double value, int decimals) {
+  const std::string s = formatFixed(value, decimals);
+  return s[0] == '-' ? "−" + s.substr(1) : s;
+}
+
 std::string formatTime(double t) { return "t = " + formatFixed(t, 3); }
 
 void addSceneText(Figure& figure, const Scene& scene, const std::string& viewTitle) {

@@ -18,6 +18,9 @@ std::string subscript(int n);
 /// of its own.
 std::vector<std::vector<std::size_t>> coincidentGroups(const std::vector<std::vector<std::vector<Point>>>& paths, double tolerance);
 
+/// formatFixed with a true minus sign (−), for text on figures.
+std::string formatSigned(double value, int decimals);
+
 /// "t = 0.5" with up to 3 decimals.
 std::string formatTime(double t);
 /// A number with `decimals` decimals, trailing zeros trimmed.

@@ -140,6 +140,8 @@ struct Figure {
   std::vector<Glyph> glyphs;
   std::vector<Label> labels;
   std::vector<LegendEntry> legend;
+  /// The legend in rows under the drawing rather than in a column beside it (a wide drawing).
+  bool legendBelow = false;
   std::optional<ColourBar> colourBar;
   /// A figure of charts (the plots view) has no 3D content.
   std::vector<Chart> charts;

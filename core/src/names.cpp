@@ -13,7 +13,8 @@ const NameTable<ViewKind>& viewNames() {
                                                   {ViewKind::Gimbal, "gimbal"},
                                                   {ViewKind::Plots, "plots"},
                                                   {ViewKind::Curve, "curve"},
-                                                  {ViewKind::Circle, "circle"}});
+                                                  {ViewKind::Circle, "circle"},
+                                                  {ViewKind::Projections, "projections"}});
   return table;
 }
 

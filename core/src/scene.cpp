@@ -48,7 +48,7 @@ class SceneReader {
   Scene read(const json& root) const {
     if (!root.is_object()) fail("", "expected a JSON object at the top level, got " + typeName(root));
     onlyKeys(root, "", {"name", "caption", "keys", "methods", "steps", "arc", "views", "projection", "pole", "hopf_axis",
-                        "theme", "camera", "time", "antipodes", "long_way", "gimbal", "curve", "incremental",
+                        "theme", "camera", "time", "antipodes", "long_way", "step_colours", "gimbal", "curve", "incremental",
                         "tracks"});
     Scene scene;
     if (root.contains("name")) scene.name = string(root["name"], "name");
@@ -346,6 +346,7 @@ class SceneReader {
     if (root.contains("time")) scene.time = finite(root["time"], "time");
     if (root.contains("antipodes")) scene.showAntipodes = boolean(root["antipodes"], "antipodes");
     if (root.contains("long_way")) scene.showLongWay = boolean(root["long_way"], "long_way");
+    if (root.contains("step_colours")) scene.showStepColours = boolean(root["step_colours"], "step_colours");
     if (root.contains("gimbal")) {
       Method m;
       try {

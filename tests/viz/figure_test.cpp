@@ -155,6 +155,27 @@ TEST(CircleFigure, IsTheExactPlaneOfTheTwoKeys) {
   }
 }
 
+TEST(ProjectionsFigure, EachPanelIsCoresProjectionScaledToTheUnitBall) {
+  Scene scene = lesson("projections");
+  const SampledScene sampled(scene);
+  const Figure f = buildProjectionsFigure(sampled, at(scene, 0.35));
+  const Point right = Point::UnitZ().cross(f.framing.direction).normalized();
+  // The log ball is the second panel: rotation vectors divided by pi, beside the first.
+  Projection logBall = scene.projection;
+  logBall.kind = ProjectionKind::LogBall;
+  const ProjectedPath<double> expected = project(sampled.paths()[0].quaternions, logBall);
+  std::vector<Point> drawn;
+  for (const auto& line : f.lines) {
+    if (line.method == 0) drawn.insert(drawn.end(), line.points.begin(), line.points.end());
+  }
+  for (const auto& p : expected.points) {
+    const Point at = right * 2.9 + p / M_PI;
+    const bool found = std::any_of(drawn.begin(), drawn.end(), [&](const Point& d) { return (d - at).norm() < 1e-14; });
+    EXPECT_TRUE(found) << p.transpose();
+  }
+  EXPECT_EQ(std::count_if(f.labels.begin(), f.labels.end(), [](const Label& l) { return l.centred; }), 4);
+}
+
 TEST(Framing, EveryPathIsInsideThePlotArea) {
   for (const char* name : {"default", "matrix-collapse", "gimbal-lock", "arc-length", "long-way", "curves"}) {
     const Scene scene = lesson(name);

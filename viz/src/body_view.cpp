@@ -124,7 +124,7 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     const Point edge = cell(r, 0) - right * 3.9;
     bounds.first = bounds.first.cwiseMin(edge), bounds.second = bounds.second.cwiseMax(edge);
   }
-  f.framing = {direction, up, bounds, zoom};
+  f.framing.direction = direction, f.framing.viewUp = up, f.framing.fit = corners(bounds), f.framing.zoom = zoom;
   return f;
 }
 

@@ -49,7 +49,12 @@ Figure buildCircleFigure(const SampledScene& sampled, const ViewOptions& options
   if (!(e2.coeffs().norm() > 1e-12)) throw InvalidInput("the circle view needs two keys that are not the same rotation");
   const Plane plane{a, e2 * (1 / e2.coeffs().norm())};
   const double theta = std::acos(cosine);  // the angle from q_a to q_b on S^3
-  const std::string qa = "q" + detail::subscript(int(segment)), qb = "q" + detail::subscript(int(segment + 1));
+  // The keys as the paths use them: −q_i where that is the antipode of the key given.
+  auto keyName = [&](std::size_t i, bool negated) {
+    const bool flipped = sampled.chainedKeys()[i].dot(scene.keys[i].rotation.quaternion()) < 0;
+    return std::string(flipped != negated ? "−" : "") + "q" + detail::subscript(int(i));
+  };
+  const std::string qa = keyName(segment, false), qb = keyName(segment + 1, false), minusQb = keyName(segment + 1, true);
   const Rgb& fg = f.theme.foreground;
   const Rgb faint = fade(f.theme.faint, f.theme, 0.2);
 
@@ -64,7 +69,7 @@ Figure buildCircleFigure(const SampledScene& sampled, const ViewOptions& options
   f.labels.push_back({Point(std::cos(theta / 2), std::sin(theta / 2), 0) * 1.0, "θ = " + detail::formatFixed(theta * 180 / M_PI, 1) + "°",
                       fg, 21, 2});
   f.labels.push_back({Point(std::cos((theta - M_PI) / 2), std::sin((theta - M_PI) / 2), 0) * 1.0,
-                      "the long way: " + detail::formatFixed((M_PI - theta) * 180 / M_PI, 1) + "° to −" + qb, arcInk, 21, 2});
+                      "the other way round: " + detail::formatFixed((M_PI - theta) * 180 / M_PI, 1) + "° to " + minusQb, arcInk, 21, 2});
 
   // Every method whose samples over this segment lie in the plane, drawn exactly; the others
   // are named in a note.
@@ -131,7 +136,7 @@ Figure buildCircleFigure(const SampledScene& sampled, const ViewOptions& options
   f.glyphs.push_back({plane.at(b), MarkerShape::Circle, f.theme.background, fg, 18});
   f.labels.push_back({plane.at(b), qb, fg, 24, 3});
   f.glyphs.push_back({-plane.at(b), MarkerShape::Circle, f.theme.background, arcInk, 18});
-  f.labels.push_back({-plane.at(b), "−" + qb + " (the same rotation)", arcInk, 21, 3});
+  f.labels.push_back({-plane.at(b), minusQb + " (the same rotation)", arcInk, 21, 3});
 
   f.notes.push_back(detail::formatTime(now) + ";  the plane of " + qa + " and " + qb + " in R⁴, drawn exactly: ticks at equal steps in t");
   if (!offPlane.empty()) {
@@ -139,7 +144,8 @@ Figure buildCircleFigure(const SampledScene& sampled, const ViewOptions& options
     for (std::size_t i = 1; i < offPlane.size(); ++i) list += ", " + offPlane[i];
     f.notes.push_back("Not in this plane, so not drawn: " + list + ".");
   }
-  f.framing = {Point::UnitZ(), Point::UnitY(), std::pair<Point, Point>{Point(-1.12, -1.12, 0), Point(1.12, 1.12, 0)}, detail::zoomAt(scene, now)};
+  f.framing.direction = Point::UnitZ(), f.framing.viewUp = Point::UnitY(), f.framing.zoom = detail::zoomAt(scene, now);
+  f.framing.fit = corners({Point(-1.12, -1.12, 0), Point(1.12, 1.12, 0)});
   return f;
 }
 

@@ -63,7 +63,7 @@ Figure buildCurveFigure(const SampledScene& sampled, const ViewOptions& options)
   f.notes.push_back(detail::formatTime(now) + "; " + std::to_string(n) + " samples a row, each a tick across the curve; length " +
                     detail::formatFixed(length, 4) + " (table: " + detail::formatFixed(cs.table->totalLength(), 4) + ")");
   if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
-  f.framing = {Point::UnitZ(), Point::UnitY(), std::nullopt, detail::zoomAt(scene, now)};
+  f.framing.direction = Point::UnitZ(), f.framing.viewUp = Point::UnitY(), f.framing.zoom = detail::zoomAt(scene, now);
   return f;
 }
 

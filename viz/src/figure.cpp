@@ -72,23 +72,27 @@ std::vector<std::vector<Point>> dashPieces(const std::vector<Point>& points, Das
 Framing framingFrom(double azimuth, double elevation, double zoom) {
   const double az = azimuth * M_PI / 180, el = elevation * M_PI / 180;
   // z is up; azimuth turns about it from the +x side, elevation lifts the eye.
-  return {Point(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)), Point::UnitZ(), std::nullopt, zoom};
+  Framing f;
+  f.direction = Point(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+  f.viewUp = Point::UnitZ();
+  f.zoom = zoom;
+  return f;
 }
 
-CameraSpec frameCamera(const std::pair<Point, Point>& bounds, const Framing& framing, double aspect) {
-  std::vector<Point> corners;
+std::vector<Point> corners(const std::pair<Point, Point>& box) {
+  std::vector<Point> out;
   for (int corner = 0; corner < 8; ++corner) {
-    corners.push_back(Point((corner & 1) ? bounds.second.x() : bounds.first.x(), (corner & 2) ? bounds.second.y() : bounds.first.y(),
-                            (corner & 4) ? bounds.second.z() : bounds.first.z()));
+    out.push_back(Point((corner & 1) ? box.second.x() : box.first.x(), (corner & 2) ? box.second.y() : box.first.y(),
+                        (corner & 4) ? box.second.z() : box.first.z()));
   }
-  return frameCamera(corners, framing, aspect);
+  return out;
 }
 
 CameraSpec frameCamera(const std::vector<Point>& points, const Framing& framing, double aspect) {
   CameraSpec camera;
   camera.direction = framing.direction.normalized();
   camera.viewUp = framing.viewUp.normalized();
-  // Tight fit: the points seen along the view direction, centred, with a 4 % margin.
+  // Tight fit: the points seen along the view direction, centred, with the margin around them.
   const Point right = camera.viewUp.cross(camera.direction).normalized();
   const Point up = camera.direction.cross(right).normalized();
   camera.viewUp = up;
@@ -102,7 +106,7 @@ CameraSpec frameCamera(const std::vector<Point>& points, const Framing& framing,
   for (const Point& p : points) centre += p / double(points.size());
   camera.focalPoint = centre + right * ((loR + hiR) / 2 - centre.dot(right)) + up * ((loU + hiU) / 2 - centre.dot(up));
   const double halfWidth = std::max((hiR - loR) / 2, 1e-6), halfHeight = std::max((hiU - loU) / 2, 1e-6);
-  camera.halfHeight = std::max(halfHeight, halfWidth / aspect) * 1.04 / std::max(framing.zoom, 1e-6);
+  camera.halfHeight = std::max(halfHeight, halfWidth / aspect) * (1 + framing.margin) / std::max(framing.zoom, 1e-6);
   return camera;
 }
 

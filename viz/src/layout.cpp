@@ -153,11 +153,11 @@ double legendRows(Page& page, const Figure& f, double left, double right, double
 }
 
 /// The colour bar in a column at (x, top) no taller than `maxHeight`; returns its width.
-double colourBar(Page& page, const Figure& f, double x, double top, double maxHeight) {
+double colourBar(Page& page, const Figure& f, double x, double top, double maxHeight, double maxWidth) {
   const ColourBar& bar = *f.colourBar;
   const double size = page.size(kTickSize), u = page.u;
   double y = top;
-  for (const auto& line : wrap(bar.title, size, 200 * u)) {
+  for (const auto& line : wrap(bar.title, size, maxWidth)) {
     y += size * 1.2;
     page.add(page.text(x, y, line, size, f.theme.foreground));
   }
@@ -340,8 +340,8 @@ void layout3D(Page& page, const Figure& f, const LayoutOptions& options) {
   const double u = page.u;
   if (options.camera) {
     out.camera = *options.camera;
-  } else if (f.framing.bounds) {
-    out.camera = frameCamera(*f.framing.bounds, f.framing, plot.width / plot.height);
+  } else if (!f.framing.fit.empty()) {
+    out.camera = frameCamera(f.framing.fit, f.framing, plot.width / plot.height);
   } else {
     // Everything drawn, as it is seen: a box around it would leave an oblique view's corners empty.
     std::vector<Point> points;
@@ -392,8 +392,10 @@ void layout3D(Page& page, const Figure& f, const LayoutOptions& options) {
   std::vector<Rect> taken;
   for (const auto& g : f.glyphs) {
     const auto p = project(g.position);
-    extend(p.x, p.y);
     const double size = g.size * u;
+    // Drawn on the page over everything: only the glyphs inside the plot area.
+    if (p.x - size / 2 < plot.x || p.x + size / 2 > plot.right() || p.y - size / 2 < plot.y || p.y + size / 2 > plot.bottom()) continue;
+    extend(p.x, p.y);
     out.glyphs.push_back({p.x, p.y, g.shape, g.fill, g.outline, size, 1.6 * u, g.method});
     taken.push_back({p.x - size / 2, p.y - size / 2, size, size});
   }
@@ -512,13 +514,13 @@ FigureLayout layoutFigure(const Figure& f, int width, int height, const LayoutOp
     const bool besides = f.charts.empty() && !f.legendBelow && column.width <= 0.3 * W;
     if (besides || f.colourBar) {
       double columnWidth = besides ? column.width : 0;
-      const double x0 = W - margin - std::max(columnWidth, f.colourBar ? 150 * u : 0.0);
+      const double x0 = W - margin - std::max(columnWidth, f.colourBar ? 190 * u : 0.0);
       double y = top;
       if (besides) {
         legendColumn(page, f, x0, top, true);
         y += column.height + 24 * u;
       }
-      if (f.colourBar) columnWidth = std::max(columnWidth, colourBar(page, f, x0, y, bottom - y));
+      if (f.colourBar) columnWidth = std::max(columnWidth, colourBar(page, f, x0, y, bottom - y, W - margin - x0));
       right = x0 - margin;
     }
     if (!besides && !f.legend.empty()) {

@@ -70,13 +70,25 @@ Chart angularSpeedChart(const SampledScene& sampled, const std::vector<MethodSty
   return c;
 }
 
+/// Palette colours no method of the figure is drawn in, for the series that are not methods.
+std::vector<Rgb> freeColours(const std::vector<MethodStyle>& styles, const Theme& theme) {
+  using namespace okabe_ito;
+  std::vector<Rgb> free;
+  for (const Rgb& c : {bluishGreen, reddishPurple, vermillion, blue, orange, skyBlue, theme.ink}) {
+    if (std::none_of(styles.begin(), styles.end(), [&](const MethodStyle& s) { return s.colour == c; })) free.push_back(c);
+  }
+  while (free.size() < 2) free.push_back(theme.ink);
+  return free;
+}
+
 /// Matrix interpolation leaves SO(3): det M(t) and ||M^T M - I|| of the raw matrix.
-std::optional<Chart> matrixChart(const SampledScene& sampled, double now) {
+std::optional<Chart> matrixChart(const SampledScene& sampled, const std::vector<MethodStyle>& styles, const Theme& theme, double now) {
   for (const MethodPath& p : sampled.paths()) {
     if (p.method.kind != MethodKind::Matrix) continue;
     Chart c{"The interpolated matrix leaves the rotations", "t", "det M(t) and ‖MᵀM − I‖", {}, false, now, keyMarks(sampled.scene()), {}, {}, {}};
-    Series det{"det M(t) (1 for a rotation)", {}, {}, okabe_ito::blue, Dash::Solid};
-    Series ortho{"‖M(t)ᵀM(t) − I‖ (0 for a rotation)", {}, {}, okabe_ito::vermillion, Dash::Dashed};
+    const auto colours = freeColours(styles, theme);
+    Series det{"det M(t) (1 for a rotation)", {}, {}, colours[0], Dash::Solid};
+    Series ortho{"‖M(t)ᵀM(t) − I‖ (0 for a rotation)", {}, {}, colours[1], Dash::Dashed};
     for (const SceneSample& s : p.samples) {
       if (!s.determinant || !s.orthogonalityError) continue;
       det.x.push_back(s.t), det.y.push_back(*s.determinant);
@@ -90,7 +102,7 @@ std::optional<Chart> matrixChart(const SampledScene& sampled, double now) {
 }
 
 /// slerp's sine formula against its power form q1 (q1^-1 q2)^t: the angle between them.
-std::optional<Chart> slerpFormsChart(const SampledScene& sampled) {
+std::optional<Chart> slerpFormsChart(const SampledScene& sampled, const std::vector<MethodStyle>& styles, const Theme& theme) {
   const MethodPath *sine = nullptr, *power = nullptr;
   for (const MethodPath& p : sampled.paths()) {
     if (p.method.kind == MethodKind::Slerp) sine = &p;
@@ -98,7 +110,7 @@ std::optional<Chart> slerpFormsChart(const SampledScene& sampled) {
   }
   if (!sine || !power || sine->quaternions.size() != power->quaternions.size()) return std::nullopt;
   Chart c{"The two slerp formulas agree to rounding", "t", "angle between them (degrees, log scale)", {}, true, {}, keyMarks(sampled.scene()), {}, {}, {}};
-  Series s{"|sine form − power form|", {}, {}, okabe_ito::blue, Dash::Solid};
+  Series s{"angle between the sine and the power form", {}, {}, freeColours(styles, theme)[0], Dash::Solid};
   for (std::size_t i = 0; i < sine->quaternions.size(); ++i) {
     const double angle = sphereAngle(sine->quaternions[i].normalized(), power->quaternions[i].normalized()).degrees();
     // A log axis cannot show 0: agreement to the last bit sits at one rounding of a double.
@@ -162,6 +174,8 @@ std::vector<Chart> incrementalCharts(const SampledScene& sampled) {
       const Look l = look(run.strategy);
       const auto& values = errorKind == 0 ? run.errorToExact : run.orthogonalityError;
       Series series{l.name, {}, {}, l.colour, l.dash};
+      // The object and the matrix drift almost alike: the first drawn wide beneath the second.
+      if (run.strategy == IncrementalStrategy::RotateObject) series.width = 7;
       // About 400 points a series: the largest value of every stride of frames.
       const std::size_t stride = std::max<std::size_t>(1, values.size() / 400);
       for (std::size_t i = 0; i < values.size(); i += stride) {
@@ -196,8 +210,8 @@ std::vector<Chart> buildCharts(const SampledScene& sampled, const ViewOptions& o
     styles = methodStyles(methods, options.theme);
   }
   std::vector<Chart> charts = {angularSpeedChart(sampled, styles, now)};
-  if (auto c = matrixChart(sampled, now)) charts.push_back(std::move(*c));
-  if (auto c = slerpFormsChart(sampled)) charts.push_back(std::move(*c));
+  if (auto c = matrixChart(sampled, styles, options.theme, now)) charts.push_back(std::move(*c));
+  if (auto c = slerpFormsChart(sampled, styles, options.theme)) charts.push_back(std::move(*c));
   return charts;
 }
 

@@ -43,18 +43,19 @@ std::vector<std::vector<Point>> pieces(const ProjectedPath<double>& path) {
   return out;
 }
 
-void addReferenceSurface(Figure& f, const Projection& projection) {
-  const double r = referenceRadius(projection);
+/// The globe of the reference surface, `scale` times its size, about `centre`.
+void addReferenceSurface(Figure& f, const Projection& projection, const Point& centre = Point::Zero(), double scale = 1) {
+  const double r = referenceRadius(projection) * scale;
   const Rgb faint = fade(f.theme.faint, f.theme, 0.35);
   // Meridians every 30 degrees and parallels at 0, +-30, +-60 degrees: a globe that stays a set of
   // lines in a vector figure.
   for (int k = 0; k < 6; ++k) {
     const double phi = k * M_PI / 6;
-    f.lines.push_back({circle(Point::Zero(), Point(std::cos(phi), std::sin(phi), 0), Point::UnitZ(), r), faint, 1});
+    f.lines.push_back({circle(centre, Point(std::cos(phi), std::sin(phi), 0), Point::UnitZ(), r), faint, 1});
   }
   for (int lat : {-60, -30, 0, 30, 60}) {
     const double a = lat * M_PI / 180;
-    f.lines.push_back({circle(Point(0, 0, r * std::sin(a)), Point::UnitX(), Point::UnitY(), r * std::cos(a)), faint, lat == 0 ? 1.5 : 1});
+    f.lines.push_back({circle(centre + Point(0, 0, r * std::sin(a)), Point::UnitX(), Point::UnitY(), r * std::cos(a)), faint, lat == 0 ? 1.5 : 1});
   }
 }
 
@@ -137,25 +138,25 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   std::vector<std::vector<std::vector<Point>>> drawn;
   for (std::size_t m = 0; m < paths.size(); ++m) drawn.push_back(pieces(sampled.projected(m, projection)));
 
-  // Framing: the paths and keys, with the whole reference surface when they reach out to it --
-  // never the far-flung antipodal copies.
+  // Framing: the paths and the keys as they are seen -- never the far-flung antipodal copies --
+  // with room around them for labels.
   const ProjectedPath<double>& keys = sampled.projectedKeys(projection);
   Point lo = Point::Constant(1e300), hi = Point::Constant(-1e300);
   double reach = 0;
-  auto include = [&](const Point& p) { lo = lo.cwiseMin(p), hi = hi.cwiseMax(p), reach = std::max(reach, p.norm()); };
+  auto include = [&](const Point& p) {
+    lo = lo.cwiseMin(p), hi = hi.cwiseMax(p), reach = std::max(reach, p.norm());
+    f.framing.fit.push_back(p);
+  };
   for (const auto& path : drawn)
     for (const auto& piece : path)
       for (const auto& p : piece) include(p);
   for (std::size_t i = 0; i < keys.points.size(); ++i) {
     if (!(keys.flags[i] & kClamped)) include(keys.points[i]);
   }
-  std::pair<Point, Point> frame{Point::Constant(-r), Point::Constant(r)};
-  if (lo.x() <= hi.x()) {
-    const double pad = std::max(0.12 * (hi - lo).maxCoeff(), 0.06 * r);
-    frame = {lo - Point::Constant(pad), hi + Point::Constant(pad)};
-  }
-  f.framing.bounds = frame;
-  const double extent = (frame.second - frame.first).maxCoeff();
+  if (f.framing.fit.empty()) f.framing.fit = corners({Point::Constant(-r), Point::Constant(r)}), lo = -Point::Constant(r), hi = Point::Constant(r);
+  f.framing.margin = 0.25;
+  const std::pair<Point, Point> frame{lo, hi};
+  const double extent = std::max((frame.second - frame.first).maxCoeff(), 0.05 * r);
   addLandmarks(f, projection, std::max(3 * r, 2 * reach));
 
   // The great circle of the first two keys, faint: the short and the long way are its two arcs.
@@ -177,9 +178,26 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   std::vector<std::string> coincidenceNotes;
   for (const auto& group : groups) {
     if (group.size() < 2) continue;
+    // Within a group, methods whose samples project to the same points (lerp and nlerp: the same
+    // directions) are named as such.
+    auto samePoints = [&](std::size_t a, std::size_t b) {
+      const auto& pa = sampled.projected(a, projection).points;
+      const auto& pb = sampled.projected(b, projection).points;
+      if (pa.size() != pb.size()) return false;
+      for (std::size_t i = 0; i < pa.size(); ++i) {
+        if ((pa[i] - pb[i]).norm() > extent * 1e-9) return false;
+      }
+      return true;
+    };
     std::string list;
     for (std::size_t k = 0; k < group.size(); ++k) list += (k == 0 ? "" : k + 1 == group.size() ? " and " : ", ") + methods[group[k]].name();
-    coincidenceNotes.push_back(list + " run along one path, at their own pace (see the ticks)");
+    std::string same;
+    for (std::size_t a = 0; a < group.size(); ++a) {
+      for (std::size_t b = a + 1; b < group.size(); ++b) {
+        if (samePoints(group[a], group[b])) same += "; " + methods[group[a]].name() + " and " + methods[group[b]].name() + " at the same points";
+      }
+    }
+    coincidenceNotes.push_back(list + " run along one path, each at its own pace (the ticks)" + same + ".");
   }
   const double tickLength = 0.014 * extent;
   for (const auto& group : groups) {
@@ -210,6 +228,27 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     }
   }
   for (std::size_t m = 0; m < paths.size(); ++m) f.legend.push_back({methods[m].name(), styles[m].colour, styles[m].dash, styles[m].shape});
+  if (scene.showStepColours) {
+    // Optional: every sample as a dot coloured by the step angle that follows it.
+    double maxStep = 0;
+    for (const auto& p : paths) {
+      if (p.metrics) maxStep = std::max(maxStep, p.metrics->maxStep * 180 / M_PI);
+    }
+    if (!(maxStep > 0)) maxStep = 1;
+    for (std::size_t m = 0; m < paths.size(); ++m) {
+      if (!paths[m].metrics) continue;
+      const auto& steps = paths[m].metrics->stepAngles;
+      const ProjectedPath<double>& projected = sampled.projected(m, projection);
+      Markers dots{{}, {}, 7};
+      for (std::size_t i = 0; i < projected.points.size(); ++i) {
+        if (projected.flags[i] & kClamped || steps.empty()) continue;
+        dots.centres.push_back(projected.points[i]);
+        dots.colours.push_back(stepColour(steps[std::min(i, steps.size() - 1)] * 180 / M_PI / maxStep));
+      }
+      f.markers.push_back(std::move(dots));
+    }
+    f.colourBar = ColourBar{"step angle (° per step)", 0, maxStep};
+  }
   for (auto& note : coincidenceNotes) f.notes.push_back(note);
 
   if (scene.showLongWay) {
@@ -251,6 +290,72 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     f.glyphs.push_back({x.points[0], styles[m].shape, styles[m].colour, f.theme.foreground, 15, int(m)});
   }
   if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
+  return f;
+}
+
+Figure buildProjectionsFigure(const SampledScene& sampled, const ViewOptions& options) {
+  const Scene& scene = sampled.scene();
+  Figure f;
+  f.theme = options.theme;
+  detail::addSceneText(f, scene, "one motion, four projections");
+  const auto [t0, t1] = timeRange(scene);
+  const double now = std::clamp(options.time, t0, t1);
+  f.framing = framingFrom(scene.camera.azimuth + 35, scene.camera.elevation + 22, detail::zoomAt(scene, now));
+  const Point right = Point::UnitZ().cross(f.framing.direction).normalized();
+  const Point up = f.framing.direction.cross(right).normalized();
+
+  const auto& paths = sampled.paths();
+  std::vector<Method> methods;
+  for (const auto& p : paths) methods.push_back(p.method), f.methods.push_back(p.method.name());
+  const std::vector<MethodStyle> styles = methodStyles(methods, f.theme);
+  struct Panel {
+    ProjectionKind kind;
+    const char* name;
+  };
+  const Panel panels[] = {{ProjectionKind::Stereographic, "stereographic"}, {ProjectionKind::LogBall, "log ball (rotation vector)"},
+                          {ProjectionKind::Hemisphere, "hemisphere (w ≥ 0)"}, {ProjectionKind::Hopf, "Hopf map (where z goes)"}};
+  // Each panel at its own place, scaled to the unit ball; two panels a row.
+  for (std::size_t k = 0; k < 4; ++k) {
+    Projection projection = scene.projection;
+    projection.kind = panels[k].kind;
+    const double scale = 1 / referenceRadius(projection);
+    const Point centre = right * (2.9 * double(k % 2)) - up * (3.0 * double(k / 2));
+    addReferenceSurface(f, projection, centre, scale);
+    auto place = [&](const Point& p) { return Point(centre + p * scale); };
+    for (std::size_t m = 0; m < paths.size(); ++m) {
+      for (auto& piece : pieces(sampled.projected(m, projection))) {
+        std::vector<Point> points;
+        // The stereographic image runs off to infinity near the pole: the part near the ball only.
+        for (const auto& p : piece) {
+          if (p.norm() * scale > 1.35) {
+            if (points.size() >= 2) f.lines.push_back({points, styles[m].colour, 3, 1, styles[m].dash, int(m)});
+            points.clear();
+          } else {
+            points.push_back(place(p));
+          }
+        }
+        if (points.size() >= 2) f.lines.push_back({points, styles[m].colour, 3, 1, styles[m].dash, int(m)});
+      }
+      const ProjectedPath<double> x = project(std::vector<Quaternion<double>>{sampled.at(m, now).q}, projection);
+      if (!(x.flags[0] & kClamped) && x.points[0].norm() * scale <= 1.35) {
+        f.glyphs.push_back({place(x.points[0]), styles[m].shape, styles[m].colour, f.theme.foreground, 14, int(m)});
+      }
+    }
+    const ProjectedPath<double>& keys = sampled.projectedKeys(projection);
+    for (std::size_t i = 0; i < keys.points.size(); ++i) {
+      if (keys.flags[i] & kClamped || keys.points[i].norm() * scale > 1.35) continue;
+      f.glyphs.push_back({place(keys.points[i]), MarkerShape::Circle, f.theme.background, f.theme.foreground, 13});
+    }
+    f.labels.push_back({centre - up * 1.3, panels[k].name, f.theme.foreground, 22, 3, true});
+    f.framing.fit.push_back(centre + (right + up) * 1.25);
+    f.framing.fit.push_back(centre - (right + up) * 1.25);
+    f.framing.fit.push_back(centre - up * 1.45);
+  }
+  for (std::size_t m = 0; m < paths.size(); ++m) f.legend.push_back({methods[m].name(), styles[m].colour, styles[m].dash, styles[m].shape});
+  f.notes.push_back(detail::formatTime(now) + ";  the same samples in each picture; open circles are the keys");
+  f.notes.push_back("Stereographic keeps great circles as circles; in the log ball slerp from 1 runs straight; the hemisphere "
+                    "folds −q onto q; the Hopf map shows only where z goes.");
+  f.legendBelow = true;
   return f;
 }
 

@@ -32,6 +32,7 @@ Figure buildFigure(const SampledScene& scene, ViewKind view, const ViewOptions& 
     case ViewKind::Gimbal: return buildGimbalFigure(scene, options);
     case ViewKind::Curve: return buildCurveFigure(scene, options);
     case ViewKind::Circle: return buildCircleFigure(scene, options);
+    case ViewKind::Projections: return buildProjectionsFigure(scene, options);
     case ViewKind::Plots: return buildPlotsFigure(scene, options);
   }
   throw InvalidInput("unknown view");

@@ -78,6 +78,8 @@ struct Scene {
   std::optional<double> time;
   /// S^3 view extras: the antipodal copy -q of every path, and slerp the long way round.
   bool showAntipodes = false, showLongWay = false;
+  /// The S^3 view also colours each sample by its step angle, with a colour bar.
+  bool showStepColours = false;
   /// The order the gimbal view turns its rings in (an euler: or fixed: method).
   std::optional<Method> gimbal;
   std::optional<SceneCurve> curve;

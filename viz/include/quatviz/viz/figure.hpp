@@ -120,14 +120,15 @@ struct CameraSpec {
   double halfHeight = 1;
 };
 
-/// How a figure's 3D content is framed: seen along `direction` with `viewUp` up, the box
-/// `bounds` fitted to the plot area at zoom 1. The layout makes the camera for the plot area's
-/// own shape.
+/// How a figure's 3D content is framed: seen along `direction` with `viewUp` up, the points `fit`
+/// (as they are seen) fitted to the plot area at zoom 1 with a `margin` (a fraction) around them.
+/// The layout makes the camera for the plot area's own shape.
 struct Framing {
   Point direction = Point::UnitZ();
   Point viewUp = Point::UnitY();
-  std::optional<std::pair<Point, Point>> bounds;  ///< default: everything drawn
+  std::vector<Point> fit;  ///< default: everything drawn
   double zoom = 1;
+  double margin = 0.04;
 };
 
 struct Figure {
@@ -165,10 +166,11 @@ std::pair<Point, Point> figureBounds(const Figure& figure);
 /// plane) with z up.
 Framing framingFrom(double azimuth, double elevation, double zoom = 1);
 
-/// The camera that fits `bounds` seen as `framing` says into a plot area of `aspect` (width /
-/// height), with a small margin.
-CameraSpec frameCamera(const std::pair<Point, Point>& bounds, const Framing& framing, double aspect);
-/// The camera that fits `points` as they are seen.
+/// The eight corners of a box.
+std::vector<Point> corners(const std::pair<Point, Point>& box);
+
+/// The camera that fits `points`, seen as `framing` says, into a plot area of `aspect` (width /
+/// height).
 CameraSpec frameCamera(const std::vector<Point>& points, const Framing& framing, double aspect);
 
 }  // namespace quatviz::viz

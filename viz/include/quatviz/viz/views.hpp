@@ -41,6 +41,9 @@ Figure buildCurveFigure(const SampledScene& scene, const ViewOptions& options);
 /// span in R^4: lerp's chord, nlerp and slerp on the arc, q2 and -q2, the short and long arc.
 Figure buildCircleFigure(const SampledScene& scene, const ViewOptions& options);
 
+/// The same paths in all four projections side by side (stereographic, log ball, hemisphere, Hopf).
+Figure buildProjectionsFigure(const SampledScene& scene, const ViewOptions& options);
+
 /// The builder for `view`. Throws InvalidInput when the scene lacks what the view needs.
 Figure buildFigure(const SampledScene& scene, ViewKind view, const ViewOptions& options);
 

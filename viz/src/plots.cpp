@@ -232,7 +232,7 @@ Figure buildPlotsFigure(const SampledScene& sampled, const ViewOptions& options)
   }
   for (const auto& p : sampled.paths()) f.methods.push_back(p.method.name());
   if (!scene.incremental) {
-    f.notes.push_back(detail::formatTime(std::clamp(options.time, t0, t1)) + " (the black line)" +
+    f.notes.push_back(detail::formatTime(std::clamp(options.time, t0, t1)) + " (the solid vertical line)" +
                       (scene.curve ? std::string() : "; dashed lines at the key times; " + std::to_string(scene.steps) + " steps per path"));
   }
   return f;

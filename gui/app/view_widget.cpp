@@ -79,8 +79,7 @@ void ViewWidget::resetCamera() {
 }
 
 Vector3<double> ViewWidget::ballPoint(const QPointF& at) const {
-  const double radius = std::min(width(), height()) / 2.0;
-  return arcballPoint((at.x() - width() / 2.0) / radius, (height() / 2.0 - at.y()) / radius);
+  return arcballPoint((at.x() - ball_.centre.x()) / ball_.radius, (ball_.centre.y() - at.y()) / ball_.radius);
 }
 
 bool ViewWidget::eventFilter(QObject* watched, QEvent* event) {
@@ -90,6 +89,8 @@ bool ViewWidget::eventFilter(QObject* watched, QEvent* event) {
   auto* mouse = static_cast<QMouseEvent*>(event);
   if (type == QEvent::MouseButtonPress) {
     if (mouse->button() != Qt::LeftButton || !(mouse->modifiers() & Qt::ControlModifier)) return false;
+    // The ball is fixed for the whole drag, even if the view is resized meanwhile.
+    ball_ = {QPointF(width() / 2.0, height() / 2.0), std::min(width(), height()) / 2.0};
     dragStart_ = ballPoint(mouse->localPos());
     return true;
   }

@@ -5,6 +5,7 @@
 // window, which costs more than the frame itself in software rendering. The 3D views can be
 // turned and zoomed with the mouse; the camera the student chose is kept while the scene and the
 // time change, until Reset camera.
+#include <QPointF>
 #include <QTimer>
 #include <optional>
 #include <QVTKOpenGLStereoWidget.h>
@@ -69,6 +70,11 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   QTimer smooth_;
   /// The arcball drag in progress: where it started on the ball.
   std::optional<Vector3<double>> dragStart_;
+  /// The arcball's centre and radius in the view, set when a drag starts.
+  struct Ball {
+    QPointF centre;
+    double radius = 1;
+  } ball_;
   Vector3<double> ballPoint(const QPointF& at) const;
   viz::Figure figure_;
   /// The smoothing frame was due while the view was hidden: drawn when it shows again.

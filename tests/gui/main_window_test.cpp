@@ -318,7 +318,19 @@ class MainWindowTest : public QObject {
 
   void theMainWindowLooksAsItDid() {
     QVERIFY(window_->openScene(lesson("default")));
-    QTest::qWait(200);
+    // Until the views rest (their last, anti-aliased frame is drawn 250 ms after the last change):
+    // no frame for 600 ms, or 6 s at most on a busy machine.
+    int frames = 0;
+    vtkNew<vtkCallbackCommand> counter;
+    counter->SetClientData(&frames);
+    counter->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
+    const ViewKind kinds[2] = {ViewKind::S3, ViewKind::Body};
+    for (ViewKind k : kinds) window_->view(k)->renderWindow()->AddObserver(vtkCommand::EndEvent, counter);
+    for (int waited = 0, seen = -1; waited < 6000 && seen != frames; waited += 600) {
+      seen = frames;
+      QTest::qWait(600);
+    }
+    for (ViewKind k : kinds) window_->view(k)->renderWindow()->RemoveObserver(counter);
     const QImage shot = window_->capture().convertToFormat(QImage::Format_RGB888);
     vtkNew<vtkImageData> actual;
     actual->SetDimensions(shot.width(), shot.height(), 1);

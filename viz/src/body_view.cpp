@@ -115,9 +115,9 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   }
   f.notes.push_back("Body axes: x to the nose (wine), y to the left wing (green), z up the fin (indigo).");
   if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
-  f.notes.push_back(detail::formatTime(now) + "; the strip shows " + std::to_string(ghosts) + " evenly spaced times" +
+  f.notes.push_back(detail::formatNow(scene, now) + "; the strip shows " + std::to_string(ghosts) + " evenly spaced times" +
                     (scene.lightTrack ? "; light intensity " + detail::formatFixed(f.lightIntensity, 2) : std::string()));
-  const double zoom = scene.camera.zoom * (scene.zoomTrack ? scene.zoomTrack->value(now) : 1.0);
+  const double zoom = detail::zoomAt(scene, now);
   // Room on the left for the row labels, which are centred on their anchors.
   auto bounds = figureBounds(f);
   for (int r : {0, row - 1}) {

@@ -66,7 +66,7 @@ Figure buildCircleFigure(const SampledScene& sampled, const ViewOptions& options
   f.lines.push_back({{Point(0, 0, 0), plane.at(b)}, faint, 1.2});
   f.glyphs.push_back({Point::Zero(), MarkerShape::Circle, fg, fg, 6});
   f.labels.push_back({Point::Zero(), "0", arcInk, 20, 1});
-  f.labels.push_back({Point(std::cos(theta / 2), std::sin(theta / 2), 0) * 1.0, "θ = " + detail::formatFixed(theta * 180 / M_PI, 1) + "°",
+  f.labels.push_back({Point(std::cos(theta / 2), std::sin(theta / 2), 0) * 1.0, "θ = " + detail::formatFixed(theta * 180 / M_PI, 1) + "° on S³: a " + detail::formatFixed(2 * theta * 180 / M_PI, 1) + "° turn",
                       fg, 21, 2});
   f.labels.push_back({Point(std::cos((theta - M_PI) / 2), std::sin((theta - M_PI) / 2), 0) * 1.0,
                       "the other way round: " + detail::formatFixed((M_PI - theta) * 180 / M_PI, 1) + "° to " + minusQb, arcInk, 21, 2});
@@ -138,13 +138,13 @@ Figure buildCircleFigure(const SampledScene& sampled, const ViewOptions& options
   f.glyphs.push_back({-plane.at(b), MarkerShape::Circle, f.theme.background, arcInk, 18});
   f.labels.push_back({-plane.at(b), minusQb + " (the same rotation)", arcInk, 21, 3});
 
-  f.notes.push_back(detail::formatTime(now) + ";  the plane of " + qa + " and " + qb + " in R⁴, drawn exactly: ticks at equal steps in t");
+  f.notes.push_back(detail::formatNow(scene, now) + ";  the plane of " + qa + " and " + qb + " in R⁴, drawn exactly: ticks at equal steps in t");
   if (!offPlane.empty()) {
     std::string list = offPlane[0];
     for (std::size_t i = 1; i < offPlane.size(); ++i) list += ", " + offPlane[i];
     f.notes.push_back("Not in this plane, so not drawn: " + list + ".");
   }
-  f.framing.direction = Point::UnitZ(), f.framing.viewUp = Point::UnitY(), f.framing.zoom = detail::zoomAt(scene, now);
+  f.framing.direction = Point::UnitZ(), f.framing.viewUp = Point::UnitY(), f.framing.zoom = scene.camera.zoom;
   f.framing.fit = corners({Point(-1.12, -1.12, 0), Point(1.12, 1.12, 0)});
   return f;
 }

@@ -60,10 +60,10 @@ Figure buildCurveFigure(const SampledScene& sampled, const ViewOptions& options)
       f.legend.push_back({"eased position now", okabe_ito::vermillion, Dash::Solid, MarkerShape::Circle});
     }
   }
-  f.notes.push_back(detail::formatTime(now) + "; " + std::to_string(n) + " samples a row, each a tick across the curve; length " +
+  f.notes.push_back(detail::formatNow(scene, now) + "; " + std::to_string(n) + " samples a row, each a tick across the curve; length " +
                     detail::formatFixed(length, 4) + " (table: " + detail::formatFixed(cs.table->totalLength(), 4) + ")");
   if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
-  f.framing.direction = Point::UnitZ(), f.framing.viewUp = Point::UnitY(), f.framing.zoom = detail::zoomAt(scene, now);
+  f.framing.direction = Point::UnitZ(), f.framing.viewUp = Point::UnitY(), f.framing.zoom = scene.camera.zoom;
   return f;
 }
 

@@ -90,7 +90,7 @@ Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options
 
   // The gimbals' places: side by side, seen by the one camera. The column runs along the screen's
   // right.
-  f.framing = framingFrom(scene.camera.azimuth + 35, scene.camera.elevation + 20, detail::zoomAt(scene, now));
+  f.framing = framingFrom(scene.camera.azimuth + 35, scene.camera.elevation + 20, scene.camera.zoom);
   const Point right = Point::UnitZ().cross(f.framing.direction).normalized();
   auto place = [&](std::size_t i) { return right * (7.2 * double(i)); };
 
@@ -131,13 +131,13 @@ Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options
       anyLocked = anyLocked || locked(triad);
       addGimbal(f, triad, place(i), triads[i].name(), true);
     }
-    f.notes.push_back(detail::formatTime(now) + ";  each gimbal turned by its own interpolated angles");
+    f.notes.push_back(detail::formatNow(scene, now) + ";  each gimbal turned by its own interpolated angles");
   } else {
     detail::addSceneText(f, scene, "gimbal, " + main.name());
     const EulerAngles<double> triad = triadAt(sampled, main, now, &interpolated);
     anyLocked = locked(triad);
     addGimbal(f, triad, place(0), detail::formatTime(now), true);
-    f.notes.push_back(detail::formatTime(now) + "; " + main.name() + (interpolated ? " angles interpolated" : " angles of the slerp orientation"));
+    f.notes.push_back(detail::formatNow(scene, now) + "; " + main.name() + (interpolated ? " angles interpolated" : " angles of the slerp orientation"));
   }
   f.legendBelow = f.meshes.size() > 5;
   for (int k = 0; k < 3; ++k) {

@@ -89,7 +89,9 @@ std::string superscript(int n) {
 
 std::string tickText(double v, double step) {
   if (std::abs(v) < step * 1e-6) v = 0;
-  const int decimals = std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 8);
+  // As many decimals as the step needs (0.25 needs two).
+  int decimals = 0;
+  while (decimals < 8 && std::abs(step * std::pow(10, decimals) - std::round(step * std::pow(10, decimals))) > 1e-6 * step * std::pow(10, decimals)) ++decimals;
   char text[48];
   std::snprintf(text, sizeof text, "%.*f", decimals, v);
   std::string s = text;

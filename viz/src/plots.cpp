@@ -59,14 +59,18 @@ Chart angularSpeedChart(const SampledScene& sampled, const std::vector<MethodSty
     const PathMetrics<double>& metrics = *p.metrics;
     Series s{p.method.name(), {}, {}, styles[m].colour, styles[m].dash, int(m)};
     for (std::size_t i = 0; i < metrics.angularSpeed.size(); ++i) {
-      // Each step's speed belongs to its interval: drawn as a step function.
-      s.x.push_back(p.times[i]), s.y.push_back(metrics.angularSpeed[i] * kDegrees);
-      s.x.push_back(p.times[i + 1]), s.y.push_back(metrics.angularSpeed[i] * kDegrees);
+      // Each step's mean speed, at the middle of its step.
+      s.x.push_back((p.times[i] + p.times[i + 1]) / 2), s.y.push_back(metrics.angularSpeed[i] * kDegrees);
     }
     c.series.push_back(std::move(s));
   }
   c.notes = coincidences(c.series, "speed");
   c.xRange = timeRange(sampled.scene());
+  // Speeds that differ by a few per cent are shown from 0, so that they look it.
+  double lo = 1e300, hi = 0;
+  for (const auto& s : c.series)
+    for (double v : s.y) lo = std::min(lo, v), hi = std::max(hi, v);
+  if (hi > 0 && hi - lo < 0.25 * hi) c.yRange = {{0.0, hi}};
   return c;
 }
 
@@ -77,7 +81,10 @@ std::vector<Rgb> freeColours(const std::vector<MethodStyle>& styles, const Theme
   for (const Rgb& c : {bluishGreen, reddishPurple, vermillion, blue, orange, skyBlue, theme.ink}) {
     if (std::none_of(styles.begin(), styles.end(), [&](const MethodStyle& s) { return s.colour == c; })) free.push_back(c);
   }
-  while (free.size() < 2) free.push_back(theme.ink);
+  // Every palette colour taken: greys no method uses.
+  for (const Rgb& grey : {Rgb{0.62, 0.62, 0.62}, Rgb{0.3, 0.3, 0.3}}) {
+    if (free.size() < 2) free.push_back(grey);
+  }
   return free;
 }
 
@@ -114,10 +121,10 @@ std::optional<Chart> slerpFormsChart(const SampledScene& sampled, const std::vec
   for (std::size_t i = 0; i < sine->quaternions.size(); ++i) {
     const double angle = sphereAngle(sine->quaternions[i].normalized(), power->quaternions[i].normalized()).degrees();
     // A log axis cannot show 0: agreement to the last bit sits at one rounding of a double.
-    s.x.push_back(sine->times[i]), s.y.push_back(std::max(angle, 1e-14));
+    s.x.push_back(sine->times[i]), s.y.push_back(std::max(angle, 1e-17));
   }
   c.series = {s};
-  c.notes = {"values at 10⁻¹⁴ agree to the last bit"};
+  c.notes = {"Where the two agree to the last bit the angle is 0, drawn at 10⁻¹⁷."};
   c.xRange = timeRange(sampled.scene());
   return c;
 }
@@ -130,7 +137,8 @@ std::vector<Chart> curveCharts(const SampledScene& sampled, double fraction) {
               Series{"table of " + std::to_string(curve.tableIntervals) + " chords", cs.u, cs.lengthByTable, okabe_ito::vermillion, Dash::Dashed}};
   g.xRange = {{0.0, 1.0}};
 
-  Chart motion{"Ease in, ease out: distance s(t) and speed v(t)", "t (fraction of the motion)", "s(t) and v(t)", {}, false, fraction, {}, {}, {}, {}};
+  const bool eased = cs.easing.kind() != EaseKind::Linear;
+  Chart motion{eased ? "Ease in, ease out: distance s(t) and speed v(t)" : "No easing: distance s(t) and speed v(t)", "t (fraction of the motion)", "s(t) and v(t)", {}, false, fraction, {}, {}, {}, {}};
   const auto [k1, k2] = cs.easing.phases();
   if (cs.easing.kind() == EaseKind::Sine || cs.easing.kind() == EaseKind::Parabolic) {
     motion.marks = {{k1, "k₁ = " + detail::formatFixed(k1, 2)}, {k2, "k₂ = " + detail::formatFixed(k2, 2)}};
@@ -232,7 +240,7 @@ Figure buildPlotsFigure(const SampledScene& sampled, const ViewOptions& options)
   }
   for (const auto& p : sampled.paths()) f.methods.push_back(p.method.name());
   if (!scene.incremental) {
-    f.notes.push_back(detail::formatTime(std::clamp(options.time, t0, t1)) + " (the solid vertical line)" +
+    f.notes.push_back(detail::formatNow(scene, std::clamp(options.time, t0, t1)) + " (the solid vertical line)" +
                       (scene.curve ? std::string() : "; dashed lines at the key times; " + std::to_string(scene.steps) + " steps per path"));
   }
   return f;

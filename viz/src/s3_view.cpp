@@ -2,6 +2,7 @@
 // of t, the keys, the landmarks 1, +-i, +-j, +-k and the great circle the keys lie on.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "view_support.hpp"
 
@@ -28,12 +29,15 @@ std::string projectionNote(const Projection& projection) {
   return "";
 }
 
-/// Pieces of a projected path: split where the projection jumps, clamped points dropped.
-std::vector<std::vector<Point>> pieces(const ProjectedPath<double>& path) {
+/// Pieces of a projected path: split where the projection jumps, and where the motion itself
+/// jumps (a step of more than 30 degrees: matrix interpolation through its collapse), clamped
+/// points dropped.
+std::vector<std::vector<Point>> pieces(const ProjectedPath<double>& path, const std::vector<double>& stepAngles = {}) {
   std::vector<std::vector<Point>> out(1);
   for (std::size_t i = 0; i < path.points.size(); ++i) {
     const bool clamped = path.flags[i] & kClamped;
-    if ((path.flags[i] & kBreakBefore) || clamped) {
+    const bool jump = i > 0 && i - 1 < stepAngles.size() && stepAngles[i - 1] > M_PI / 6;
+    if ((path.flags[i] & kBreakBefore) || clamped || jump) {
       if (!out.back().empty()) out.emplace_back();
       if (clamped) continue;
     }
@@ -44,6 +48,30 @@ std::vector<std::vector<Point>> pieces(const ProjectedPath<double>& path) {
 }
 
 /// The globe of the reference surface, `scale` times its size, about `centre`.
+/// A path's step angles (none when it has no metrics).
+std::vector<double> stepsOf(const MethodPath& path) { return path.metrics ? path.metrics->stepAngles : std::vector<double>{}; }
+
+/// Where a method reaches the antipode of a key as it is used (Euler angles, axis-angle and the
+/// matrix give a quaternion of either sign): "−qᵢ" marked there.
+void addAntipodalKeys(Figure& f, const SampledScene& sampled, const Projection& projection, const std::function<Point(const Point&)>& place,
+                      double reach) {
+  const Scene& scene = sampled.scene();
+  std::vector<Point> marked;
+  for (std::size_t i = 0; i < scene.keys.size(); ++i) {
+    for (std::size_t m = 0; m < sampled.paths().size(); ++m) {
+      const Quaternion<double> q = sampled.at(m, scene.keys[i].time).q.normalized();
+      if (q.dot(sampled.chainedKeys()[i]) > -0.5) continue;
+      const ProjectedPath<double> p = project(std::vector<Quaternion<double>>{q}, projection);
+      if ((p.flags[0] & kClamped) || p.points[0].norm() > reach) continue;
+      const Point at = place(p.points[0]);
+      if (std::any_of(marked.begin(), marked.end(), [&](const Point& x) { return (x - at).norm() < 1e-9; })) continue;
+      marked.push_back(at);
+      f.glyphs.push_back({at, MarkerShape::Circle, f.theme.background, f.theme.foreground, 15});
+      f.labels.push_back({at, "−q" + detail::subscript(int(i)), f.theme.foreground, 22, 3});
+    }
+  }
+}
+
 void addReferenceSurface(Figure& f, const Projection& projection, const Point& centre = Point::Zero(), double scale = 1) {
   const double r = referenceRadius(projection) * scale;
   const Rgb faint = fade(f.theme.faint, f.theme, 0.35);
@@ -124,10 +152,10 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   const auto [t0, t1] = timeRange(scene);
   const double now = std::clamp(options.time, t0, t1);
   const double r = referenceRadius(projection);
-  f.framing = framingFrom(scene.camera.azimuth + 35, scene.camera.elevation + 22, detail::zoomAt(scene, now));
+  f.framing = framingFrom(scene.camera.azimuth + 35, scene.camera.elevation + 22, scene.camera.zoom);
   const Point toViewer = f.framing.direction;
 
-  f.notes.push_back(detail::formatTime(now) + ";  ticks across each path: equal steps in t (" + std::to_string(scene.steps) + " steps)");
+  f.notes.push_back(detail::formatNow(scene, now) + ";  ticks across each path: equal steps in t (" + std::to_string(scene.steps) + " steps)");
   f.notes.push_back(projectionNote(projection));
   addReferenceSurface(f, projection);
 
@@ -136,7 +164,7 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   for (const auto& p : paths) methods.push_back(p.method), f.methods.push_back(p.method.name());
   const std::vector<MethodStyle> styles = methodStyles(methods, f.theme);
   std::vector<std::vector<std::vector<Point>>> drawn;
-  for (std::size_t m = 0; m < paths.size(); ++m) drawn.push_back(pieces(sampled.projected(m, projection)));
+  for (std::size_t m = 0; m < paths.size(); ++m) drawn.push_back(pieces(sampled.projected(m, projection), stepsOf(paths[m])));
 
   // Framing: the paths and the keys as they are seen -- never the far-flung antipodal copies --
   // with room around them for labels.
@@ -194,10 +222,10 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     std::string same;
     for (std::size_t a = 0; a < group.size(); ++a) {
       for (std::size_t b = a + 1; b < group.size(); ++b) {
-        if (samePoints(group[a], group[b])) same += "; " + methods[group[a]].name() + " and " + methods[group[b]].name() + " at the same points";
+        if (samePoints(group[a], group[b])) same += "; " + methods[group[a]].name() + " and " + methods[group[b]].name() + " fall on the same points";
       }
     }
-    coincidenceNotes.push_back(list + " run along one path, each at its own pace (the ticks)" + same + ".");
+    coincidenceNotes.push_back(list + " share one path; the ticks show each one's pace" + same + ".");
   }
   const double tickLength = 0.014 * extent;
   for (const auto& group : groups) {
@@ -250,6 +278,23 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     f.colourBar = ColourBar{"step angle (° per step)", 0, maxStep};
   }
   for (auto& note : coincidenceNotes) f.notes.push_back(note);
+  // Jumps (a step of more than 30 degrees) are no motion: a faint dotted line across, named.
+  for (std::size_t m = 0; m < paths.size(); ++m) {
+    const auto steps = stepsOf(paths[m]);
+    const ProjectedPath<double>& projected = sampled.projected(m, projection);
+    std::vector<double> at;
+    for (std::size_t i = 0; i < steps.size() && i + 1 < projected.points.size(); ++i) {
+      if (steps[i] <= M_PI / 6 || (projected.flags[i] & kClamped) || (projected.flags[i + 1] & kClamped)) continue;
+      f.lines.push_back({{projected.points[i], projected.points[i + 1]}, fade(styles[m].colour, f.theme, 0.3), 2, 1, Dash::Dotted, int(m)});
+      at.push_back((paths[m].times[i] + paths[m].times[i + 1]) / 2);
+    }
+    if (!at.empty()) {
+      std::string times;
+      for (std::size_t k = 0; k < std::min<std::size_t>(at.size(), 3); ++k) times += (k == 0 ? "" : ", ") + detail::formatFixed(at[k], 3);
+      f.notes.push_back(methods[m].name() + " jumps (dotted) at t ≈ " + times + (at.size() > 3 ? ", …" : "") +
+                        ": its samples pile up on either side.");
+    }
+  }
 
   if (scene.showLongWay) {
     const Arc other = scene.arc == Arc::Longest ? Arc::Shortest : Arc::Longest;
@@ -283,6 +328,8 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     }
   }
 
+  addAntipodalKeys(f, sampled, projection, [](const Point& p) { return p; }, 3 * std::max(r, reach));
+
   // Where every method is now, in its own shape.
   for (std::size_t m = 0; m < paths.size(); ++m) {
     const ProjectedPath<double> x = project(std::vector<Quaternion<double>>{sampled.at(m, now).q}, projection);
@@ -300,7 +347,7 @@ Figure buildProjectionsFigure(const SampledScene& sampled, const ViewOptions& op
   detail::addSceneText(f, scene, "one motion, four projections");
   const auto [t0, t1] = timeRange(scene);
   const double now = std::clamp(options.time, t0, t1);
-  f.framing = framingFrom(scene.camera.azimuth + 35, scene.camera.elevation + 22, detail::zoomAt(scene, now));
+  f.framing = framingFrom(scene.camera.azimuth + 35, scene.camera.elevation + 22, scene.camera.zoom);
   const Point right = Point::UnitZ().cross(f.framing.direction).normalized();
   const Point up = f.framing.direction.cross(right).normalized();
 
@@ -323,7 +370,7 @@ Figure buildProjectionsFigure(const SampledScene& sampled, const ViewOptions& op
     addReferenceSurface(f, projection, centre, scale);
     auto place = [&](const Point& p) { return Point(centre + p * scale); };
     for (std::size_t m = 0; m < paths.size(); ++m) {
-      for (auto& piece : pieces(sampled.projected(m, projection))) {
+      for (auto& piece : pieces(sampled.projected(m, projection), stepsOf(paths[m]))) {
         std::vector<Point> points;
         // The stereographic image runs off to infinity near the pole: the part near the ball only.
         for (const auto& p : piece) {
@@ -346,13 +393,14 @@ Figure buildProjectionsFigure(const SampledScene& sampled, const ViewOptions& op
       if (keys.flags[i] & kClamped || keys.points[i].norm() * scale > 1.35) continue;
       f.glyphs.push_back({place(keys.points[i]), MarkerShape::Circle, f.theme.background, f.theme.foreground, 13});
     }
+    addAntipodalKeys(f, sampled, projection, place, 1.35 / scale);
     f.labels.push_back({centre - up * 1.3, panels[k].name, f.theme.foreground, 22, 3, true});
     f.framing.fit.push_back(centre + (right + up) * 1.25);
     f.framing.fit.push_back(centre - (right + up) * 1.25);
     f.framing.fit.push_back(centre - up * 1.45);
   }
   for (std::size_t m = 0; m < paths.size(); ++m) f.legend.push_back({methods[m].name(), styles[m].colour, styles[m].dash, styles[m].shape});
-  f.notes.push_back(detail::formatTime(now) + ";  the same samples in each picture; open circles are the keys");
+  f.notes.push_back(detail::formatNow(scene, now) + ";  the same samples in each picture; open circles are the keys");
   f.notes.push_back("Stereographic keeps great circles as circles; in the log ball slerp from 1 runs straight; the hemisphere "
                     "folds −q onto q; the Hopf map shows only where z goes.");
   f.legendBelow = true;

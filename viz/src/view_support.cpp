@@ -79,6 +79,12 @@ std::string formatSigned(double value, int decimals) {
 
 std::string formatTime(double t) { return "t = " + formatFixed(t, 3); }
 
+std::string formatNow(const Scene& scene, double t) {
+  const double t0 = scene.keys.front().time, t1 = scene.keys.back().time;
+  if (t0 == 0 && t1 == 1) return formatTime(t);
+  return formatTime(t) + " (of " + formatSigned(t0, 3) + " to " + formatSigned(t1, 3) + ")";
+}
+
 void addSceneText(Figure& figure, const Scene& scene, const std::string& viewTitle) {
   figure.title = scene.name.empty() ? viewTitle : scene.name + " — " + viewTitle;
   figure.caption = scene.caption;

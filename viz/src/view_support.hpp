@@ -21,6 +21,9 @@ std::vector<std::vector<std::size_t>> coincidentGroups(const std::vector<std::ve
 /// formatFixed with a true minus sign (−), for text on figures.
 std::string formatSigned(double value, int decimals);
 
+/// "t = 0.5", and where the keys do not span [0, 1] the span too: "t = 0.5 (of 0 to 2)".
+std::string formatNow(const Scene& scene, double t);
+
 /// "t = 0.5" with up to 3 decimals.
 std::string formatTime(double t);
 /// A number with `decimals` decimals, trailing zeros trimmed.
@@ -44,6 +47,7 @@ void addTriad(Figure& f, const Matrix3<double>& m, const Point& at, double lengt
 Matrix3<double> bodyTransform(const SceneSample& sample);
 /// A torus around the circle of `radius` about the origin in the plane of unit vectors a and b.
 Mesh ring(const Matrix3<double>& frame, const Point& a, const Point& b, double radius, double tube, const Rgb& colour);
-/// The zoom at time t: the scene camera's times its zoom track.
+/// The body view's zoom at time t: the scene camera's times its zoom track (the other views keep
+/// the scene camera's, framed on their data).
 double zoomAt(const Scene& scene, double t);
 }  // namespace quatviz::viz::detail

@@ -9,6 +9,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -26,6 +27,7 @@
 #include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QToolButton>
@@ -106,6 +108,28 @@ QString lessonDirectory() {
   return QUATVIZ_SOURCE_SCENES;
 }
 
+QStringList lessonFiles() {
+  const QDir dir(lessonDirectory());
+  QStringList files;
+  // The lecture's order (lessons.txt), then any other scene of the folder by name.
+  QFile order(dir.filePath("lessons.txt"));
+  if (order.open(QIODevice::ReadOnly | QIODevice::Text)) {
+    for (const QString& line : QString::fromUtf8(order.readAll()).split('\n')) {
+      const QString stem = line.trimmed();
+      if (stem.isEmpty() || stem.startsWith('#')) continue;
+      if (QFileInfo::exists(dir.filePath(stem + ".json"))) files << dir.filePath(stem + ".json");
+    }
+  }
+  for (const QFileInfo& info : dir.entryInfoList({"*.json"}, QDir::Files, QDir::Name)) {
+    if (!files.contains(info.filePath())) files << info.filePath();
+  }
+  return files;
+}
+
+bool isLesson(const QString& path) {
+  return QFileInfo(path).absoluteDir().canonicalPath() == QDir(lessonDirectory()).canonicalPath();
+}
+
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setObjectName("quatviz");
   if (auto* app = dynamic_cast<Application*>(QCoreApplication::instance())) {
@@ -125,7 +149,23 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     sizeKeyColumns_ = true;
     time_ = sceneTime(document_.scene());
     // The new scene is framed afresh when it is drawn, just after.
-    for (auto& [kind, view] : views_) view->forgetCamera();
+    for (ViewWidget* view : allViews()) view->forgetCamera();
+    // The methods panel starts from the new scene: orders another scene added are gone.
+    for (auto it = methodChecks_.begin(); it != methodChecks_.end();) {
+      const Method m = Method::parse(it->first);
+      const auto& all = Method::all();
+      const auto& mine = document_.scene().methods;
+      if (std::find(all.begin(), all.end(), m) == all.end() && std::find(mine.begin(), mine.end(), m) == mine.end()) {
+        delete it->second;
+        it = methodChecks_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    // Each lesson opens on the view that teaches it, its second view in front of the tabs.
+    const auto& views = document_.scene().views;
+    setMainView(views.front());
+    if (views.size() > 1 && views[1] != centralKind_) dockOf(views[1])->raise();
   });
   connect(document_.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::refreshTitle);
   connect(&playTimer_, &QTimer::timeout, this, [this] { guarded([this] { advancePlayback(); }); });
@@ -143,6 +183,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resizeDocks({dock("timeline"), dock("readouts")}, {150, 150}, Qt::Vertical);
   restoreGeometry(settings.value("geometry").toByteArray());
   restoreState(settings.value("layout").toByteArray());
+  dockOf(centralKind_)->hide();
 }
 
 MainWindow::~MainWindow() {
@@ -150,10 +191,12 @@ MainWindow::~MainWindow() {
 }
 
 void MainWindow::buildViews() {
-  auto* s3 = new ViewWidget(ViewKind::S3, this);
-  views_[ViewKind::S3] = s3;
-  setCentralWidget(s3);
-  connect(s3, &ViewWidget::frameDrawn, this, [this] {
+  auto* main = new ViewWidget(ViewKind::S3, this);
+  central_ = main;
+  centralKind_ = ViewKind::S3;
+  connectView(main);
+  setCentralWidget(main);
+  connect(main, &ViewWidget::frameDrawn, this, [this] {
     if (mainViewDrawn_) return;
     mainViewDrawn_ = true;
     QTimer::singleShot(0, this, [this] {
@@ -162,7 +205,6 @@ void MainWindow::buildViews() {
   });
   QDockWidget* first = nullptr;
   for (ViewKind kind : viewNames().values()) {
-    if (kind == ViewKind::S3) continue;
     auto* dock = new QDockWidget(QString::fromStdString(viewName(kind)), this);
     dock->setObjectName(QString::fromStdString("view-" + viewName(kind)));
     // The view itself (a native window with a GL context of its own, some 40 ms to make) is made
@@ -172,7 +214,7 @@ void MainWindow::buildViews() {
     layout->setContentsMargins(0, 0, 0, 0);
     dock->setWidget(holder);
     connect(dock, &QDockWidget::visibilityChanged, this, [this, kind](bool visible) {
-      if (!visible) return;
+      if (!visible || kind == centralKind_) return;
       // At start-up the main view is drawn first; the docks follow right after its first frame.
       if (mainViewDrawn_) guarded([this, kind] { (void)view(kind); });
       else pendingViews_.push_back(kind);
@@ -181,29 +223,74 @@ void MainWindow::buildViews() {
     if (first) tabifyDockWidget(first, dock);
     else first = dock;
   }
-  if (first) first->raise();
+  dockOf(ViewKind::S3)->hide();  // shown in the centre
+  dockOf(ViewKind::Body)->raise();
+}
+
+QDockWidget* MainWindow::dockOf(ViewKind kind) const {
+  return findChild<QDockWidget*>(QString::fromStdString("view-" + viewName(kind)));
+}
+
+std::vector<ViewWidget*> MainWindow::allViews() const {
+  std::vector<ViewWidget*> all{central_};
+  for (const auto& [kind, view] : views_) {
+    if (kind != centralKind_) all.push_back(view);
+  }
+  return all;
+}
+
+void MainWindow::setMainView(ViewKind kind) {
+  if (kind != centralKind_) {
+    const ViewKind old = centralKind_;
+    centralKind_ = kind;
+    central_->setView(kind);
+    // The view now in the centre leaves its tab; the one it replaces takes a tab.
+    dockOf(kind)->hide();
+    QDockWidget* back = dockOf(old);
+    back->show();
+    if (QDockWidget* neighbour = dockOf(kind == ViewKind::Body ? ViewKind::Gimbal : ViewKind::Body); neighbour && neighbour != back) {
+      tabifyDockWidget(neighbour, back);
+    }
+  }
+}
+
+void MainWindow::connectView(ViewWidget* view) {
+  connect(view, &ViewWidget::arcballDragged, this, [this](const Quaternion<double>& turn, bool finished) {
+    const int row = std::max(0, keyTable_->currentRow());
+    if (!gestureKey_) gestureKey_ = document_.scene().keys.at(static_cast<std::size_t>(row)).rotation.quaternion();
+    const Quaternion<double> q = (turn * *gestureKey_).normalized();
+    dragKey(row, q, finished, "Turn key " + QString::number(row + 1));
+  });
+  connect(view, &ViewWidget::keyDragRefused, this, [this](const QString& reason) { statusBar()->showMessage(reason, 4000); });
+  connect(view, &ViewWidget::keyDragged, this, [this](int key, const Quaternion<double>& q, bool finished) {
+    if (keyTable_->currentRow() != key) keyTable_->setCurrentCell(key, keyTable_->currentColumn() < 0 ? 0 : keyTable_->currentColumn());
+    dragKey(key, q, finished, "Move key " + QString::number(key + 1));
+  });
+}
+
+void MainWindow::dragKey(int key, const Quaternion<double>& q, bool finished, const QString& what) {
+  // Every step of a drag shows at once; the whole drag is one step of undo.
+  tryEdit([&] {
+    document_.previewKeyRotation(key, "quat:" + formatNumber(q.w()) + "," + formatNumber(q.x()) + "," + formatNumber(q.y()) + "," +
+                                          formatNumber(q.z()));
+  });
+  if (finished) {
+    document_.commitPreview(what);
+    gestureKey_.reset();
+  }
 }
 
 ViewWidget* MainWindow::view(ViewKind kind) {
+  if (kind == centralKind_) return central_;
   if (auto it = views_.find(kind); it != views_.end()) return it->second;
-  auto* dock = findChild<QDockWidget*>(QString::fromStdString("view-" + viewName(kind)));
+  auto* dock = dockOf(kind);
   auto* view = new ViewWidget(kind, dock->widget());
   dock->widget()->layout()->addWidget(view);
   // A child added to a shown widget is shown only later by the layout: show it now, so that it
   // draws as it is made.
   if (dock->widget()->isVisible()) view->setVisible(true);
   views_[kind] = view;
-  if (kind == ViewKind::Body) {
-    connect(view, &ViewWidget::arcballDragged, this, [this](const Quaternion<double>& turn) {
-      tryEdit([this, turn] {
-        const int row = std::max(0, keyTable_->currentRow());
-        const Quaternion<double> q =
-            (turn * document_.scene().keys.at(static_cast<std::size_t>(row)).rotation.quaternion()).normalized();
-        document_.setKeyRotation(row, "quat:" + formatNumber(q.w()) + "," + formatNumber(q.x()) + "," + formatNumber(q.y()) +
-                                          "," + formatNumber(q.z()));
-      });
-    });
-  }
+  connectView(view);
   view->show(document_.sampled(), time_, theme_);
   return view;
 }
@@ -440,13 +527,13 @@ void MainWindow::buildMenus() {
   // Listed when the File menu is first opened: reading every lesson is no part of starting up.
   connect(file, &QMenu::aboutToShow, this, [this, lessons] {
     if (!lessons->isEmpty()) return;
-    for (const QFileInfo& info : QDir(lessonDirectory()).entryInfoList({"*.json"}, QDir::Files, QDir::Name)) {
-      QString title = info.baseName();
+    for (const QString& path : lessonFiles()) {
+      QString title = QFileInfo(path).baseName();
       try {
-        title = QString::fromStdString(loadScene(info.filePath().toStdString()).name);
+        title = QString::fromStdString(loadScene(path.toStdString()).name);
       } catch (const std::exception&) {
       }
-      lessons->addAction(title, this, [this, path = info.filePath()] {
+      lessons->addAction(title, this, [this, path] {
         if (confirmDiscard()) openScene(path);
       });
     }
@@ -455,14 +542,14 @@ void MainWindow::buildMenus() {
   rebuildRecentMenu();
   file->addAction("&Save", this, [this] {
     if (document_.path().isEmpty()) {
-      const QString path = QFileDialog::getSaveFileName(this, "Save scene", QSettings().value("lastDir").toString(), "Scenes (*.json)");
+      const QString path = askSavePath();
       if (!path.isEmpty()) saveScene(path);
     } else {
       saveScene(document_.path());
     }
   }, QKeySequence::Save);
   file->addAction("Save &As...", this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, "Save scene", QSettings().value("lastDir").toString(), "Scenes (*.json)");
+    const QString path = askSavePath();
     if (!path.isEmpty()) saveScene(path);
   }, QKeySequence::SaveAs);
   file->addSeparator();
@@ -511,7 +598,7 @@ void MainWindow::buildMenus() {
 
   QMenu* viewMenu = menuBar()->addMenu("&View");
   viewMenu->addAction("&Reset cameras", this, [this] {
-    for (auto& [kind, view] : views_) view->resetCamera();
+    for (ViewWidget* view : allViews()) view->resetCamera();
   });
   viewMenu->addSeparator();
   for (QDockWidget* dock : findChildren<QDockWidget*>()) viewMenu->addAction(dock->toggleViewAction());
@@ -524,7 +611,7 @@ bool MainWindow::confirmDiscard() {
   if (answer == QMessageBox::Cancel) return false;
   if (answer == QMessageBox::Save) {
     if (document_.path().isEmpty()) {
-      const QString path = QFileDialog::getSaveFileName(this, "Save scene", {}, "Scenes (*.json)");
+      const QString path = askSavePath();
       return !path.isEmpty() && saveScene(path);
     }
     return saveScene(document_.path());
@@ -611,10 +698,29 @@ void MainWindow::tryEdit(const std::function<void()>& edit) {
   }
 }
 
+QString MainWindow::saveFolder() const {
+  // Never the shipped lessons' folder: a lesson is a template, saved as the user's own scene.
+  const QString last = QSettings().value("lastDir").toString();
+  if (!last.isEmpty() && QDir(last).exists() && QDir(last).canonicalPath() != QDir(lessonDirectory()).canonicalPath()) return last;
+  const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+  return documents.isEmpty() ? QDir::homePath() : documents;
+}
+
+QString MainWindow::askSavePath() {
+  const QString stem = document_.path().isEmpty() ? QFileInfo(document_.source()).completeBaseName() : QFileInfo(document_.path()).completeBaseName();
+  return QFileDialog::getSaveFileName(this, "Save scene", QDir(saveFolder()).filePath((stem.isEmpty() ? QString("scene") : stem) + ".json"),
+                                      "Scenes (*.json)");
+}
+
 bool MainWindow::openScene(const QString& path) {
   try {
-    document_.open(path);
-    QSettings().setValue("lastDir", QFileInfo(path).absolutePath());
+    // A lesson opens as a template: its file is never written; Save asks where to save.
+    if (isLesson(path)) {
+      document_.openText(readSceneFile(path.toStdString()), path);
+    } else {
+      document_.open(path);
+      QSettings().setValue("lastDir", QFileInfo(path).absolutePath());
+    }
     addRecent(path);
     return true;
   } catch (const std::exception& e) {
@@ -713,7 +819,7 @@ void MainWindow::setTime(double t) {
   slider_->setValue(static_cast<int>(std::lround((time_ - t0) / (t1 - t0) * kSliderSteps)));
   refreshing_ = false;
   timeLabel_->setText(QString("t = %1").arg(time_, 0, 'f', 3));
-  for (auto& [kind, view] : views_) view->show(document_.sampled(), time_, theme_);
+  for (ViewWidget* view : allViews()) view->show(document_.sampled(), time_, theme_);
   // The readouts are text to read, not to watch: while the time moves they follow at most ten
   // times a second (repainting the table costs as much as a frame), and show the exact time when
   // it stops.
@@ -739,7 +845,10 @@ void MainWindow::refresh() {
 
 void MainWindow::refreshTitle() {
   const std::string& name = document_.scene().name;
-  setWindowTitle(QString("quatviz - %1[*]").arg(name.empty() ? QFileInfo(document_.path()).fileName() : QString::fromStdString(name)));
+  const QString shown = name.empty() ? QFileInfo(document_.path().isEmpty() ? document_.source() : document_.path()).fileName()
+                                     : QString::fromStdString(name);
+  const bool lesson = document_.path().isEmpty() && isLesson(document_.source());
+  setWindowTitle(QString("quatviz - %1%2[*]").arg(shown, lesson ? " (lesson)" : ""));
   setWindowModified(document_.isModified());
 }
 
@@ -785,7 +894,9 @@ void MainWindow::refreshMethods() {
       connect(box, &QCheckBox::toggled, this, [this, name](bool on) {
         if (!refreshing_) tryEdit([this, name, on] { document_.setMethodEnabled(name, on); });
       });
-      const int n = methodBoxes_->count();
+      // The next free cell, two a row.
+      int n = 0;
+      while (methodBoxes_->itemAtPosition(n / 2, n % 2)) ++n;
       methodBoxes_->addWidget(box, n / 2, n % 2);
     }
     // The swatch follows the theme; an icon set again would repaint the box on every edit.
@@ -853,7 +964,7 @@ QImage MainWindow::capture() {
   QImage image = grab().toImage();
   QPainter painter(&image);
   // The VTK views through VTK itself, painted where they sit in the window.
-  for (auto& [kind, view] : views_) {
+  for (ViewWidget* view : allViews()) {
     if (!view->isVisible() || view->visibleRegion().isEmpty()) continue;
     view->renderWindow()->Render();
     vtkNew<vtkWindowToImageFilter> filter;

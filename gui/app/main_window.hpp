@@ -6,6 +6,7 @@
 #include <QTimer>
 #include <functional>
 #include <map>
+#include <optional>
 
 #include "scene_document.hpp"
 #include "quatviz/viz/style.hpp"
@@ -13,6 +14,7 @@
 
 class QCheckBox;
 class QComboBox;
+class QDockWidget;
 class QLabel;
 class QLineEdit;
 class QMenu;
@@ -64,6 +66,10 @@ class MainWindow : public QMainWindow {
   QTableWidget* keyTable() const { return keyTable_; }
   /// The whole window as an image, the VTK views captured through VTK.
   QImage capture();
+  /// Where Save first looks: the last folder used unless it is the lessons', else Documents.
+  QString saveFolder() const;
+  /// The view shown in the centre (the scene's first view).
+  ViewKind mainView() const { return centralKind_; }
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -87,8 +93,23 @@ class MainWindow : public QMainWindow {
   void rebuildRecentMenu();
   bool confirmDiscard();
   QString keyColumnFormat(int column) const;
+  /// Asks where to save the scene (a file name in saveFolder()); empty when cancelled.
+  QString askSavePath();
+
+  QDockWidget* dockOf(ViewKind kind) const;
+  /// The main view and every docked view made so far.
+  std::vector<ViewWidget*> allViews() const;
+  /// Shows `kind` in the centre, and the view it replaces in a tab.
+  void setMainView(ViewKind kind);
+  void connectView(ViewWidget* view);
+  /// One step of a drag of a key (a move on S^3 or an arcball turn), live; `finished` ends it.
+  void dragKey(int key, const Quaternion<double>& q, bool finished, const QString& what);
 
   SceneDocument document_;
+  ViewWidget* central_ = nullptr;
+  ViewKind centralKind_ = ViewKind::S3;
+  /// The key as it was when the arcball drag began.
+  std::optional<Quaternion<double>> gestureKey_;
   double time_ = 0;
   viz::Theme theme_ = viz::Theme::light();
   std::map<ViewKind, ViewWidget*> views_;
@@ -129,5 +150,9 @@ class MainWindow : public QMainWindow {
 
 /// The scene directory the Lessons menu lists.
 QString lessonDirectory();
+/// The lessons in the lecture's order (data/scenes/lessons.txt), then any other scene there.
+QStringList lessonFiles();
+/// Whether `path` is one of the shipped lessons (opened as a template, never written).
+bool isLesson(const QString& path);
 
 }  // namespace quatviz::gui

@@ -39,6 +39,7 @@ void SceneDocument::open(const QString& path) { openText(readSceneFile(path.toSt
 
 void SceneDocument::openText(const std::string& text, const QString& source, const QString& path) {
   std::shared_ptr<const SampledScene> sampled = sample(text, source.toStdString());
+  previewBase_.reset();
   json_ = Json::parse(text);
   sampled_ = std::move(sampled);
   path_ = path;
@@ -86,6 +87,24 @@ void SceneDocument::setKeyRotation(int key, const std::string& rotation) {
   (void)parseRotation(rotation);
   j["keys"][static_cast<std::size_t>(key)]["rotation"] = rotation;
   edit(j, QString("Edit key %1").arg(key));
+}
+
+void SceneDocument::previewKeyRotation(int key, const std::string& rotation) {
+  Json j = json_;
+  requireKey(j["keys"], key);
+  (void)parseRotation(rotation);
+  j["keys"][static_cast<std::size_t>(key)]["rotation"] = rotation;
+  auto sampled = sample(j.dump(), "the edited scene");  // throws: the document stays as it was
+  if (!previewBase_) previewBase_ = json_;
+  apply(j, std::move(sampled));
+}
+
+void SceneDocument::commitPreview(const QString& what) {
+  if (!previewBase_) return;
+  Json before = std::move(*previewBase_);
+  previewBase_.reset();
+  if (before == json_) return;
+  undo_.push(new JsonEdit(this, std::move(before), json_, what, sampled_));
 }
 
 void SceneDocument::setKeyTime(int key, double time) {

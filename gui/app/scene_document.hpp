@@ -4,6 +4,7 @@
 // unsaved-changes flag. Every edit builds a candidate JSON, parses and samples it with the same
 // validation as the CLI, and is refused whole (with the parser's message) if it is not valid.
 #include <memory>
+#include <optional>
 
 #include <QObject>
 #include <QString>
@@ -36,7 +37,10 @@ class SceneDocument : public QObject {
   const Json& json() const { return json_; }
   /// The text save() writes.
   std::string text() const;
+  /// Where the document is saved (empty until it is: the default scene, a lesson).
   const QString& path() const { return path_; }
+  /// Where it was read from (the lesson's file, "default scene").
+  const QString& source() const { return source_; }
   bool isModified() const { return !undo_.isClean(); }
   QUndoStack* undoStack() { return &undo_; }
 
@@ -46,6 +50,10 @@ class SceneDocument : public QObject {
 
   // Edits of the keyframes and the comparison; each throws InvalidInput like edit().
   void setKeyRotation(int key, const std::string& rotation);
+  /// A key moved by a drag: shown at once, not yet a step of undo. Throws InvalidInput like edit().
+  void previewKeyRotation(int key, const std::string& rotation);
+  /// The previews since the last commit become one undoable edit called `what`.
+  void commitPreview(const QString& what);
   void setKeyTime(int key, double time);
   void insertKey(int at, const std::string& rotation, double time);
   void duplicateKey(int key);
@@ -74,6 +82,8 @@ class SceneDocument : public QObject {
   std::shared_ptr<const SampledScene> sampled_;
   QString path_, source_;
   QUndoStack undo_;
+  /// The JSON before the drag in progress, if one is.
+  std::optional<Json> previewBase_;
 };
 
 }  // namespace quatviz::gui

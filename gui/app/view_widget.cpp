@@ -11,6 +11,7 @@
 #include <QMouseEvent>
 
 #include "quatviz/arcball.hpp"
+#include "quatviz/projection.hpp"
 #include "quatviz/viz/views.hpp"
 
 namespace quatviz::gui {
@@ -21,16 +22,17 @@ ViewWidget::ViewWidget(ViewKind view, QWidget* parent)
   embeddedOpenGLWindow()->installEventFilter(this);
   // FXAA rather than multisampling: a fraction of the cost in software rendering.
   window_->SetMultiSamples(0);
-  if (view_ != ViewKind::Plots) {
+  {
     vtkNew<vtkInteractorStyleTrackballCamera> style;
-    interactor()->SetInteractorStyle(style);
     // Remember the camera once the student has moved it.
     vtkNew<vtkCallbackCommand> moved;
     moved->SetClientData(this);
     moved->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<ViewWidget*>(self)->userCamera_ = true; });
     movedTag_ = style->AddObserver(vtkCommand::EndInteractionEvent, moved);
-
     style_ = style.Get();
+    // The charts are not turned.
+    if (view_ != ViewKind::Plots) interactor()->SetInteractorStyle(style);
+    else interactor()->SetInteractorStyle(nullptr);
   }
   setMinimumSize(240, 180);
   vtkNew<vtkCallbackCommand> drawn;
@@ -44,6 +46,7 @@ ViewWidget::ViewWidget(ViewKind view, QWidget* parent)
   turning->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<ViewWidget*>(self)->followCamera(); });
   turningTag_ = window_->AddObserver(vtkCommand::StartEvent, turning);
   if (view_ == ViewKind::Body) setToolTip("Ctrl+drag turns the key selected in the Keys table (Shoemake's arcball)");
+  else if (view_ == ViewKind::S3) setToolTip("Drag a key's circle to move the key; drag elsewhere to turn the view");
   smooth_.setSingleShot(true);
   smooth_.setInterval(250);
   connect(&smooth_, &QTimer::timeout, this, [this] {
@@ -73,6 +76,19 @@ void ViewWidget::show(std::shared_ptr<const SampledScene> scene, double t, const
   rebuild();
 }
 
+void ViewWidget::setView(ViewKind view) {
+  if (view == view_) return;
+  view_ = view;
+  interactor()->SetInteractorStyle(view_ == ViewKind::Plots ? nullptr : vtkInteractorObserver::SafeDownCast(style_));
+  setToolTip(view_ == ViewKind::Body ? "Ctrl+drag turns the key selected in the Keys table (Shoemake's arcball)" : "");
+  userCamera_ = false;
+  rebuild();
+}
+
+viz::CameraSpec ViewWidget::camera() const {
+  return renderers_.scene ? viz::cameraSpecOf(renderers_.scene->GetActiveCamera()) : viz::CameraSpec{};
+}
+
 void ViewWidget::resetCamera() {
   userCamera_ = false;
   rebuild();
@@ -83,22 +99,53 @@ Vector3<double> ViewWidget::ballPoint(const QPointF& at) const {
 }
 
 bool ViewWidget::eventFilter(QObject* watched, QEvent* event) {
-  if (watched != embeddedOpenGLWindow() || view_ != ViewKind::Body) return QVTKOpenGLStereoWidget::eventFilter(watched, event);
+  if (watched != embeddedOpenGLWindow()) return QVTKOpenGLStereoWidget::eventFilter(watched, event);
   const auto type = event->type();
   if (type != QEvent::MouseButtonPress && type != QEvent::MouseMove && type != QEvent::MouseButtonRelease) return false;
   auto* mouse = static_cast<QMouseEvent*>(event);
   if (type == QEvent::MouseButtonPress) {
-    if (mouse->button() != Qt::LeftButton || !(mouse->modifiers() & Qt::ControlModifier)) return false;
-    // The ball is fixed for the whole drag, even if the view is resized meanwhile.
-    ball_ = {QPointF(width() / 2.0, height() / 2.0), std::min(width(), height()) / 2.0};
-    dragStart_ = ballPoint(mouse->localPos());
+    if (mouse->button() != Qt::LeftButton || !renderers_.scene) return false;
+    if (view_ == ViewKind::Body && (mouse->modifiers() & Qt::ControlModifier)) {
+      // The ball is fixed for the whole drag, even if the view is resized meanwhile.
+      ball_ = {QPointF(width() / 2.0, height() / 2.0), std::min(width(), height()) / 2.0};
+      dragStart_ = ballPoint(mouse->localPos());
+      return true;
+    }
+    if (view_ == ViewKind::S3 && mouse->modifiers() == Qt::NoModifier) {
+      // A key's circle under the pointer: the drag moves the key, and the camera stays.
+      const double ratio = devicePixelRatioF();
+      const QPointF at = mouse->localPos() * ratio;
+      for (const auto& g : figureView_.layout().glyphs) {
+        if (g.key < 0 || std::hypot(g.x - at.x(), g.y - at.y()) > g.size / 2 + 4 * ratio) continue;
+        keyDrag_ = KeyDrag{g.key, g.anchor, mouse->localPos(), viz::cameraSpecOf(renderers_.scene->GetActiveCamera())};
+        userCamera_ = true;
+        return true;
+      }
+    }
+    return false;
+  }
+  const bool finished = type == QEvent::MouseButtonRelease;
+  if (keyDrag_) {
+    const KeyDrag drag = *keyDrag_;
+    if (finished) keyDrag_.reset();
+    // In the screen plane through the key, back to S^3 through the projection.
+    const double ratio = devicePixelRatioF();
+    const QPointF moved = (mouse->localPos() - drag.start) * ratio;
+    const viz::Rect& plot = figureView_.layout().plot;
+    const double pixelsPerUnit = plot.height / (2 * drag.camera.halfHeight);
+    const Vector3<double> right = drag.camera.viewUp.cross(drag.camera.direction).normalized();
+    const Vector3<double> up = drag.camera.direction.cross(right).normalized();
+    const Vector3<double> point = drag.anchor + right * (moved.x() / pixelsPerUnit) - up * (moved.y() / pixelsPerUnit);
+    try {
+      emit keyDragged(drag.key, inverseProject(point, scene_->scene().projection), finished);
+    } catch (const InvalidInput& e) {
+      emit keyDragRefused(QString::fromStdString(e.what()));
+    }
     return true;
   }
   if (!dragStart_) return false;
-  if (type == QEvent::MouseMove) return true;
   const Vector3<double> start = *dragStart_, end = ballPoint(mouse->localPos());
-  dragStart_.reset();
-  if ((end - start).norm() < 1e-9 || !renderers_.scene) return true;
+  if (finished) dragStart_.reset();
   // The ball's axes are the camera's: x right, y up, z toward the viewer.
   vtkCamera* camera = renderers_.scene->GetActiveCamera();
   double up[3], forward[3];
@@ -110,8 +157,9 @@ bool ViewWidget::eventFilter(QObject* watched, QEvent* event) {
   toWorld.col(0) = upAxis.cross(toViewer).normalized();
   toWorld.col(1) = toViewer.cross(toWorld.col(0));
   toWorld.col(2) = toViewer;
-  const Quaternion<double> local = arcballRotation(start, end);
-  emit arcballDragged(Quaternion<double>(local.w(), toWorld * local.v()));
+  // The turn from where the drag started, so every step of it shows at once.
+  const Quaternion<double> local = (end - start).norm() < 1e-12 ? Quaternion<double>() : arcballRotation(start, end);
+  emit arcballDragged(Quaternion<double>(local.w(), toWorld * local.v()), finished);
   return true;
 }
 

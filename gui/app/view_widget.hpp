@@ -28,6 +28,8 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   ViewWidget(ViewKind view, QWidget* parent = nullptr);
   ~ViewWidget() override;
   ViewKind view() const { return view_; }
+  /// Shows another view of the scene in this widget (the main view follows the lesson).
+  void setView(ViewKind view);
 
   /// Shows `scene` at time `t`. A view the scene cannot show (the curve view of a scene without a
   /// curve) shows why instead. A hidden view waits until it is shown.
@@ -36,14 +38,23 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   void resetCamera();
   /// Back to the view's own framing the next time the view is drawn.
   void forgetCamera() { userCamera_ = false; }
+  /// The page last laid out (where its glyphs and texts are, in device pixels).
+  const viz::FigureLayout& layout() const { return figureView_.layout(); }
+  /// The camera the 3D content is seen through.
+  viz::CameraSpec camera() const;
   /// The figure last shown.
   const viz::Figure& figure() const { return figure_; }
 
  signals:
   /// VTK has drawn a frame of the view.
   void frameDrawn();
-  /// Ctrl+drag on the body view (Shoemake's arcball): the rotation of the drag, in world axes.
-  void arcballDragged(const quatviz::Quaternion<double>& rotation);
+  /// Ctrl+drag on the body view (Shoemake's arcball): the rotation from where the drag started, in
+  /// world axes, at every step of the drag; `finished` on the last.
+  void arcballDragged(const quatviz::Quaternion<double>& rotation, bool finished);
+  /// A key's circle dragged on the S^3 view: where the key is now, at every step of the drag.
+  void keyDragged(int key, const quatviz::Quaternion<double>& rotation, bool finished);
+  /// The point dragged to cannot be mapped back (the Hopf view).
+  void keyDragRefused(const QString& reason);
 
  protected:
   void resizeEvent(QResizeEvent* event) override;
@@ -70,6 +81,15 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   QTimer smooth_;
   /// The arcball drag in progress: where it started on the ball.
   std::optional<Vector3<double>> dragStart_;
+  /// The key drag in progress on the S^3 view: which key, its point, where the pointer started
+  /// and the camera it is seen through.
+  struct KeyDrag {
+    int key;
+    Vector3<double> anchor;
+    QPointF start;
+    viz::CameraSpec camera;
+  };
+  std::optional<KeyDrag> keyDrag_;
   /// The arcball's centre and radius in the view, set when a drag starts.
   struct Ball {
     QPointF centre;

@@ -8,6 +8,7 @@
 #include "quatviz/sample_csv.hpp"
 #include "test_support.hpp"
 
+#include <random>
 #include <sstream>
 
 namespace quatviz {
@@ -152,6 +153,36 @@ TEST(SampleCsv, ReadsWhatSamplePrintsAndNamesBadLines) {
   EXPECT_NE(error("a,b\n").find("header"), std::string::npos);
   EXPECT_NE(error("t,w,x,y,z\n0,1,0,0\n").find("line 2: expected 5 columns"), std::string::npos);
   EXPECT_NE(error("t,w,x,y,z\n0,1,0,0,0\n1,1,0,nan,0\n").find("line 3: column y"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace quatviz
+
+namespace quatviz {
+namespace {
+
+TEST(Projection, InverseProjectUndoesEveryInvertibleProjection) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal;
+  for (ProjectionKind kind : {ProjectionKind::Stereographic, ProjectionKind::LogBall, ProjectionKind::Hemisphere}) {
+    Projection projection;
+    projection.kind = kind;
+    projection.pole = Quaternion<double>(0.5, 0.5, -0.5, 0.5);
+    for (int i = 0; i < 200; ++i) {
+      Quaternion<double> q(normal(rng), normal(rng), normal(rng), normal(rng));
+      q = q.normalized();
+      const ProjectedPath<double> p = project(std::vector<Quaternion<double>>{q}, projection);
+      const Quaternion<double> back = inverseProject(p.points[0], projection);
+      EXPECT_NEAR(back.norm(), 1, 1e-12);
+      // The balls keep one of q and -q (the same rotation); the stereographic map keeps q itself.
+      const double gap = kind == ProjectionKind::Stereographic ? (back - q).norm() : std::min((back - q).norm(), (back + q).norm());
+      EXPECT_LT(gap, 1e-9) << int(kind) << " " << i;
+    }
+  }
+  Projection hopf;
+  hopf.kind = ProjectionKind::Hopf;
+  EXPECT_THROW(inverseProject(Vector3<double>(0, 0, 1), hopf), InvalidInput);
+  EXPECT_THROW(inverseProject(Vector3<double>(NAN, 0, 1), Projection{}), InvalidInput);
 }
 
 }  // namespace

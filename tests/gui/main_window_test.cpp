@@ -4,6 +4,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QMenu>
+#include <QDockWidget>
 #include <QMenuBar>
 #include <QElapsedTimer>
 #include <QFile>
@@ -70,7 +71,9 @@ class MainWindowTest : public QObject {
 
   void opensALessonWithItsNameInTheTitle() {
     QVERIFY(window_->openScene(lesson("gimbal-lock")));
-    QCOMPARE(window_->windowTitle(), QString("quatviz - Fixed angles and gimbal lock[*]"));
+    // A lesson is a template: named as one, and never written by Save.
+    QCOMPARE(window_->windowTitle(), QString("quatviz - Fixed angles and gimbal lock (lesson)[*]"));
+    QVERIFY(window_->document().path().isEmpty());
     QVERIFY(!window_->isWindowModified());
     QCOMPARE(window_->keyTable()->rowCount(), 2);
   }
@@ -128,6 +131,7 @@ class MainWindowTest : public QObject {
     QVERIFY(window_->openScene(lesson("default")));
     window_->keyTable()->setCurrentCell(1, 0);
     const Quaternion<double> before = window_->document().scene().keys[1].rotation.quaternion();
+    window_->findChild<QDockWidget*>("view-body")->raise();
     gui::ViewWidget* body = window_->view(ViewKind::Body);
     // The view is made on demand: let the docks settle to their size before dragging on it.
     QTest::qWait(200);
@@ -144,6 +148,61 @@ class MainWindowTest : public QObject {
              qPrintable(QString::number(rotationDistance(before, after).degrees())));
     window_->document().undoStack()->undo();
     QVERIFY(rotationDistance(before, window_->document().scene().keys[1].rotation.quaternion()).degrees() < 1e-6);
+  }
+
+  void draggingAKeyOnS3MovesItThroughTheInverseProjectionLive() {
+    QVERIFY(window_->openScene(lesson("lerp-vs-slerp")));
+    window_->findChild<QDockWidget*>("view-s3")->raise();
+    (void)window_->view(ViewKind::S3);
+    QTest::qWait(300);
+    gui::ViewWidget* s3 = window_->view(ViewKind::S3);
+    QCOMPARE(s3->view(), ViewKind::S3);
+    const viz::PageGlyph* key = nullptr;
+    for (const auto& g : s3->layout().glyphs) {
+      if (g.key == 1) key = &g;
+    }
+    QVERIFY(key);
+    const double ratio = s3->devicePixelRatioF();
+    const QPoint start(int(std::lround(key->x / ratio)), int(std::lround(key->y / ratio)));
+    const viz::PageGlyph grabbed = *key;
+    const viz::CameraSpec camera = s3->camera();
+    const viz::Rect plot = s3->layout().plot;
+    const int undoBefore = window_->document().undoStack()->count();
+    QWindow* surface = s3->embeddedOpenGLWindow();
+    QTest::mousePress(surface, Qt::LeftButton, Qt::NoModifier, start);
+    QTest::mouseMove(surface, start + QPoint(20, -10));
+    // Live: the key has moved before the button is released.
+    const std::string during = window_->document().scene().keys[1].text;
+    QTest::mouseMove(surface, start + QPoint(40, -25));
+    QTest::mouseRelease(surface, Qt::LeftButton, Qt::NoModifier, start + QPoint(40, -25));
+    QVERIFY(during != "axis-angle:0,1,0,170");
+    // Where the key must be: the grabbed point moved in the screen plane, mapped back to S^3.
+    const double pixelsPerUnit = plot.height / (2 * camera.halfHeight);
+    const Vector3<double> right = camera.viewUp.cross(camera.direction).normalized();
+    const Vector3<double> up = camera.direction.cross(right).normalized();
+    const Vector3<double> point = grabbed.anchor + right * (40 * ratio / pixelsPerUnit) + up * (25 * ratio / pixelsPerUnit);
+    const Quaternion<double> expected = inverseProject(point, window_->document().scene().projection);
+    const Quaternion<double> moved = window_->document().scene().keys[1].rotation.quaternion();
+    QVERIFY2(std::min((moved - expected).norm(), (moved + expected).norm()) < 1e-9, qPrintable(QString::fromStdString(window_->document().scene().keys[1].text)));
+    // The camera did not move, and the whole drag is one step of undo.
+    const viz::CameraSpec after = s3->camera();
+    QVERIFY((after.direction - camera.direction).norm() < 1e-12 && std::abs(after.halfHeight - camera.halfHeight) < 1e-12);
+    QCOMPARE(window_->document().undoStack()->count(), undoBefore + 1);
+    window_->document().undoStack()->undo();
+    QCOMPARE(window_->document().scene().keys[1].text, std::string("axis-angle:0,1,0,170"));
+  }
+
+  void eachLessonOpensOnTheViewThatTeachesIt() {
+    for (const auto& [name, kind] : {std::pair{"matrix-collapse", ViewKind::Body}, {"gimbal-lock", ViewKind::Gimbal},
+                                     {"lerp-vs-slerp", ViewKind::Circle}, {"arc-length", ViewKind::Curve}, {"default", ViewKind::S3}}) {
+      QVERIFY(window_->openScene(lesson(name)));
+      QCOMPARE(window_->mainView(), kind);
+      QCOMPARE(window_->view(kind)->view(), kind);
+      // Its dock is not shown as well.
+      QVERIFY(!window_->findChild<QDockWidget*>(QString::fromStdString("view-" + viewName(kind)))->isVisible());
+    }
+    // A lesson is never saved over: Save starts in the user's folder.
+    QVERIFY(QDir(window_->saveFolder()).canonicalPath() != QDir(QUATVIZ_SCENE_DIR).canonicalPath());
   }
 
   void undoBringsTheSceneBackByteForByte() {
@@ -312,6 +371,10 @@ class MainWindowTest : public QObject {
     QStringList titles;
     for (QAction* a : lessons->actions()) titles << a->text();
     QVERIFY(titles.contains("Fixed angles and gimbal lock"));
+    // In the lecture's order: the overview, then keyframing, then the representations.
+    QCOMPARE(titles.value(0), QString("Lerp, slerp and friends"));
+    QCOMPARE(titles.value(1), QString("Keyframing colour, light and camera zoom"));
+    QVERIFY(titles.indexOf("Interpolating rotation matrices") < titles.indexOf("Fixed angles and gimbal lock"));
     emit file->aboutToShow();  // listed once
     QCOMPARE(lessons->actions().size(), scenes.size());
   }

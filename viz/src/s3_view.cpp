@@ -316,13 +316,13 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     const Quaternion<double> given = scene.keys[i].rotation.quaternion();
     const bool flipped = sampled.chainedKeys()[i].dot(given) < 0;
     if (!(keys.flags[i] & kClamped)) {
-      f.glyphs.push_back({keys.points[i], MarkerShape::Circle, f.theme.background, f.theme.foreground, 17});
+      f.glyphs.push_back({keys.points[i], MarkerShape::Circle, f.theme.background, f.theme.foreground, 17, -1, int(i)});
       f.labels.push_back({keys.points[i], (flipped ? "−q" : "q") + detail::subscript(int(i)), f.theme.foreground, 23, 3});
     }
     if (flipped) {
       const ProjectedPath<double> p = project(std::vector<Quaternion<double>>{given}, projection);
       if (!(p.flags[0] & kClamped) && p.points[0].norm() < 3 * r) {
-        f.glyphs.push_back({p.points[0], MarkerShape::Circle, f.theme.background, f.theme.foreground, 17});
+        f.glyphs.push_back({p.points[0], MarkerShape::Circle, f.theme.background, f.theme.foreground, 17, -1, int(i)});
         f.labels.push_back({p.points[0], "q" + detail::subscript(int(i)), f.theme.foreground, 23, 3});
       }
     }

@@ -126,4 +126,27 @@ ProjectedPath<S> project(const std::vector<Quaternion<S>>& samples, const Projec
   return out;
 }
 
+/// The unit quaternion a point of the projected picture stands for: the inverse of the
+/// stereographic map, the rotation whose rotation vector is x (log ball; |x| beyond pi is pulled
+/// back to pi), the w >= 0 point over x (hemisphere; |x| beyond 1 is pulled back to the unit
+/// sphere). The Hopf map has no inverse (a point of S^2 is a whole circle of rotations): InvalidInput.
+template <typename S>
+Quaternion<S> inverseProject(const Vector3<S>& x, const Projection& projection) {
+  if (!x.allFinite()) throw InvalidInput("the point to map back to S3 is not finite");
+  switch (projection.kind) {
+    case ProjectionKind::Stereographic: return inverseStereographic(x, projection.pole.cast<S>());
+    case ProjectionKind::LogBall: {
+      const S angle = std::min(x.norm(), Constants<S>::pi);
+      if (!(angle > S(0))) return Quaternion<S>(S(1), S(0), S(0), S(0));
+      return Quaternion<S>(std::cos(angle / S(2)), x.normalized() * std::sin(angle / S(2)));
+    }
+    case ProjectionKind::Hemisphere: {
+      const Vector3<S> v = x.norm() > S(1) ? Vector3<S>(x.normalized()) : x;
+      return Quaternion<S>(std::sqrt(std::max(S(0), S(1) - v.squaredNorm())), v);
+    }
+    case ProjectionKind::Hopf: break;
+  }
+  throw InvalidInput("the Hopf map cannot be undone: a point of its sphere is a whole circle of rotations");
+}
+
 }  // namespace quatviz

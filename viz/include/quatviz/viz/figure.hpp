@@ -53,6 +53,8 @@ struct Glyph {
   Rgb fill, outline;
   double size = 14;  ///< diameter
   int method = -1;
+  /// The key this glyph marks (a handle the window lets the student drag), or -1.
+  int key = -1;
 };
 
 /// Text anchored at a 3D point. The layout places it beside its anchor where it overlaps no other

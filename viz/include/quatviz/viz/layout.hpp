@@ -58,6 +58,9 @@ struct PageGlyph {
   Rgb fill, outline;
   double size = 10, outlineWidth = 1;
   int method = -1;
+  int key = -1;
+  /// The 3D point it marks.
+  Point anchor = Point::Zero();
 };
 
 /// A filled rectangle (the colour bar's gradient when `gradient`).

@@ -28,6 +28,8 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QStyledItemDelegate>
+#include <QRegularExpression>
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QToolButton>
@@ -100,6 +102,28 @@ QPixmap swatch(const viz::Rgb& c) {
 }
 
 }  // namespace
+
+/// Shows the numbers of the key table to 6 significant digits; editing a cell starts from the
+/// full value it holds.
+class RoundedNumbers : public QStyledItemDelegate {
+ public:
+  using QStyledItemDelegate::QStyledItemDelegate;
+  QString displayText(const QVariant& value, const QLocale& locale) const override {
+    const QString text = value.toString();
+    static const QRegularExpression number(R"([-+]?(\d+\.\d*|\.\d+|\d+)([eE][-+]?\d+)?)");
+    QString out;
+    int last = 0;
+    for (auto it = number.globalMatch(text); it.hasNext();) {
+      const auto m = it.next();
+      out += text.mid(last, m.capturedStart() - last);
+      const double v = m.captured().toDouble();
+      out += std::abs(v) < 1e-12 ? QString("0") : QString::number(v, 'g', 6);
+      last = m.capturedEnd();
+    }
+    out += text.mid(last);
+    return QStyledItemDelegate::displayText(out, locale);
+  }
+};
 
 QString lessonDirectory() {
   for (const QString& dir : {QString(QUATVIZ_SOURCE_SCENES), QString(QUATVIZ_INSTALLED_SCENES)}) {
@@ -308,6 +332,8 @@ void MainWindow::buildKeyEditor() {
   keyTable_ = new QTableWidget(0, 7, panel);
   keyTable_->setHorizontalHeaderLabels({"time", "as given", "quaternion", "axis-angle", "Euler", "fixed", "matrix"});
   keyTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
+  // The computed forms rounded for reading; the key as given is shown as typed.
+  for (int c = 2; c < 7; ++c) keyTable_->setItemDelegateForColumn(c, new RoundedNumbers(keyTable_));
   keyTable_->setToolTip("Edit a key in any representation: the others follow. Entries that are not valid are refused "
                         "with the reason below, and the key keeps its value.");
   layout->addWidget(keyTable_);

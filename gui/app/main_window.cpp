@@ -125,6 +125,14 @@ class RoundedNumbers : public QStyledItemDelegate {
   }
 };
 
+/// A key's name as the figures write it: q₀, q₁, …
+QString keyName(int index) {
+  static const char* digits[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
+  QString name = "q";
+  for (QChar c : QString::number(index)) name += QString::fromUtf8(digits[c.digitValue()]);
+  return name;
+}
+
 QString lessonDirectory() {
   for (const QString& dir : {QString(QUATVIZ_SOURCE_SCENES), QString(QUATVIZ_INSTALLED_SCENES)}) {
     if (QDir(dir).exists()) return dir;
@@ -192,6 +200,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     if (views.size() > 1 && views[1] != centralKind_) dockOf(views[1])->raise();
   });
   connect(document_.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::refreshTitle);
+  // After an undo or redo the message about a refused entry no longer applies.
+  connect(document_.undoStack(), &QUndoStack::indexChanged, this, [this] { keyError_->clear(); });
   connect(&playTimer_, &QTimer::timeout, this, [this] { guarded([this] { advancePlayback(); }); });
   // Playback follows the wall clock: a slow frame is caught up, never stretched.
   playTimer_.setTimerType(Qt::PreciseTimer);
@@ -283,12 +293,19 @@ void MainWindow::connectView(ViewWidget* view) {
     const int row = std::max(0, keyTable_->currentRow());
     if (!gestureKey_) gestureKey_ = document_.scene().keys.at(static_cast<std::size_t>(row)).rotation.quaternion();
     const Quaternion<double> q = (turn * *gestureKey_).normalized();
-    dragKey(row, q, finished, "Turn key " + QString::number(row + 1));
+    dragKey(row, q, finished, "Turn key " + keyName(row));
+  });
+  connect(view, &ViewWidget::poleDragged, this, [this](const Quaternion<double>& pole, bool finished) {
+    tryEdit([&] {
+      document_.previewPole("quat:" + formatNumber(pole.w()) + "," + formatNumber(pole.x()) + "," + formatNumber(pole.y()) + "," +
+                            formatNumber(pole.z()));
+    });
+    if (finished) document_.commitPreview("Turn S³ in 4D");
   });
   connect(view, &ViewWidget::keyDragRefused, this, [this](const QString& reason) { statusBar()->showMessage(reason, 4000); });
   connect(view, &ViewWidget::keyDragged, this, [this](int key, const Quaternion<double>& q, bool finished) {
     if (keyTable_->currentRow() != key) keyTable_->setCurrentCell(key, keyTable_->currentColumn() < 0 ? 0 : keyTable_->currentColumn());
-    dragKey(key, q, finished, "Move key " + QString::number(key + 1));
+    dragKey(key, q, finished, "Move key " + keyName(key));
   });
 }
 
@@ -399,7 +416,7 @@ bool MainWindow::editKeyCell(int row, int column, const QString& typed) {
     keyError_->clear();
   } catch (const std::exception& e) {
     ok = false;
-    keyError_->setText(QString("Key %1: %2").arg(row).arg(e.what()));
+    keyError_->setText(QString("Key %1: %2").arg(keyName(row)).arg(e.what()));
     lastError_ = keyError_->text();
     refreshKeyTable();  // back to the key's value
   }
@@ -718,8 +735,9 @@ void MainWindow::tryEdit(const std::function<void()>& edit) {
     edit();
     keyError_->clear();
   } catch (const std::exception& e) {
-    keyError_->setText(e.what());
-    reportError(e.what());
+    // A refused edit is said once, in the status bar; the scene stays as it was.
+    lastError_ = QString::fromUtf8(e.what());
+    statusBar()->showMessage("Refused: " + lastError_, 10000);
     refresh();
   }
 }
@@ -882,6 +900,9 @@ void MainWindow::refreshKeyTable() {
   refreshing_ = true;
   const auto& keys = document_.scene().keys;
   keyTable_->setRowCount(static_cast<int>(keys.size()));
+  QStringList names;
+  for (int r = 0; r < static_cast<int>(keys.size()); ++r) names << keyName(r);
+  keyTable_->setVerticalHeaderLabels(names);
   for (int r = 0; r < static_cast<int>(keys.size()); ++r) {
     const auto& key = keys[static_cast<std::size_t>(r)];
     auto set = [&](int c, const std::string& text) {

@@ -148,6 +148,8 @@ class MainWindow : public QMainWindow {
   bool sizeKeyColumns_ = true;
 };
 
+/// A key's name as the figures write it: q₀, q₁, …
+QString keyName(int index);
 /// The scene directory the Lessons menu lists.
 QString lessonDirectory();
 /// The lessons in the lecture's order (data/scenes/lessons.txt), then any other scene there.

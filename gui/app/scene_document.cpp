@@ -86,7 +86,7 @@ void SceneDocument::setKeyRotation(int key, const std::string& rotation) {
   // Checked here too, so that the message names the entry rather than the JSON path.
   (void)parseRotation(rotation);
   j["keys"][static_cast<std::size_t>(key)]["rotation"] = rotation;
-  edit(j, QString("Edit key %1").arg(key));
+  edit(j, QString("Edit key %1").arg("q" + QString::number(key)));
 }
 
 void SceneDocument::previewKeyRotation(int key, const std::string& rotation) {
@@ -94,9 +94,20 @@ void SceneDocument::previewKeyRotation(int key, const std::string& rotation) {
   requireKey(j["keys"], key);
   (void)parseRotation(rotation);
   j["keys"][static_cast<std::size_t>(key)]["rotation"] = rotation;
-  auto sampled = sample(j.dump(), "the edited scene");  // throws: the document stays as it was
+  preview(j);
+}
+
+void SceneDocument::previewPole(const std::string& rotation) {
+  Json j = json_;
+  (void)parseRotation(rotation);
+  j["pole"] = rotation;
+  preview(j);
+}
+
+void SceneDocument::preview(const Json& candidate) {
+  auto sampled = sample(candidate.dump(), "the edited scene");  // throws: the document stays as it was
   if (!previewBase_) previewBase_ = json_;
-  apply(j, std::move(sampled));
+  apply(candidate, std::move(sampled));
 }
 
 void SceneDocument::commitPreview(const QString& what) {
@@ -122,7 +133,7 @@ void SceneDocument::setKeyTime(int key, double time) {
                        formatNumber(scene().keys[i + 1].time) + ")");
   }
   j["keys"][i]["time"] = time;
-  edit(j, QString("Set the time of key %1").arg(key));
+  edit(j, QString("Set the time of key %1").arg("q" + QString::number(key)));
 }
 
 void SceneDocument::insertKey(int at, const std::string& rotation, double time) {
@@ -149,7 +160,7 @@ void SceneDocument::removeKey(int key) {
   requireKey(j["keys"], key);
   if (j["keys"].size() <= 2) throw InvalidInput("a scene needs at least two keys");
   j["keys"].erase(static_cast<std::size_t>(key));
-  edit(j, QString("Delete key %1").arg(key));
+  edit(j, QString("Delete key %1").arg("q" + QString::number(key)));
 }
 
 void SceneDocument::moveKey(int key, int offset) {
@@ -161,7 +172,7 @@ void SceneDocument::moveKey(int key, int offset) {
   Json keys = keysWithTimes();
   std::swap(keys[static_cast<std::size_t>(key)]["rotation"], keys[static_cast<std::size_t>(other)]["rotation"]);
   j["keys"] = keys;
-  edit(j, QString("Move key %1").arg(key));
+  edit(j, QString("Move key %1").arg("q" + QString::number(key)));
 }
 
 void SceneDocument::setMethodEnabled(const std::string& method, bool enabled) {

@@ -52,6 +52,8 @@ class SceneDocument : public QObject {
   void setKeyRotation(int key, const std::string& rotation);
   /// A key moved by a drag: shown at once, not yet a step of undo. Throws InvalidInput like edit().
   void previewKeyRotation(int key, const std::string& rotation);
+  /// The stereographic pole moved by a drag (S^3 turned in 4D), shown at once like a key drag.
+  void previewPole(const std::string& rotation);
   /// The previews since the last commit become one undoable edit called `what`.
   void commitPreview(const QString& what);
   void setKeyTime(int key, double time);
@@ -73,6 +75,8 @@ class SceneDocument : public QObject {
 
  private:
   friend class JsonEdit;
+  /// Shows `candidate` (validated) without a step of undo, until commitPreview.
+  void preview(const Json& candidate);
   /// Sets the JSON and the scene sampled from it (sampled here when not given).
   void apply(const Json& json, std::shared_ptr<const SampledScene> sampled = nullptr);
   /// The keys with explicit times (spread evenly if the file has none), for edits of times.

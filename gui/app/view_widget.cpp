@@ -46,7 +46,7 @@ ViewWidget::ViewWidget(ViewKind view, QWidget* parent)
   turning->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<ViewWidget*>(self)->followCamera(); });
   turningTag_ = window_->AddObserver(vtkCommand::StartEvent, turning);
   if (view_ == ViewKind::Body) setToolTip("Ctrl+drag turns the key selected in the Keys table (Shoemake's arcball)");
-  else if (view_ == ViewKind::S3) setToolTip("Drag a key's circle to move the key; drag elsewhere to turn the view");
+  else if (view_ == ViewKind::S3) setToolTip("Drag a key's circle to move the key; Shift+drag to turn S³ in 4D (the pole moves); drag elsewhere to turn the view");
   smooth_.setSingleShot(true);
   smooth_.setInterval(250);
   connect(&smooth_, &QTimer::timeout, this, [this] {
@@ -80,9 +80,25 @@ void ViewWidget::setView(ViewKind view) {
   if (view == view_) return;
   view_ = view;
   interactor()->SetInteractorStyle(view_ == ViewKind::Plots ? nullptr : vtkInteractorObserver::SafeDownCast(style_));
-  setToolTip(view_ == ViewKind::Body ? "Ctrl+drag turns the key selected in the Keys table (Shoemake's arcball)" : "");
+  setToolTip(view_ == ViewKind::Body ? "Ctrl+drag turns the key selected in the Keys table (Shoemake's arcball)"
+             : view_ == ViewKind::S3 ? "Drag a key's circle to move the key; Shift+drag to turn S³ in 4D (the pole moves); drag elsewhere to turn the view"
+                                     : "");
   userCamera_ = false;
   rebuild();
+}
+
+Quaternion<double> ViewWidget::turnedPole(const PoleDrag& drag, const QPointF& moved) const {
+  // Like a trackball: a drag across half the view turns S^3 by 90 degrees about the axis that is
+  // square to the drag and to the line of sight, by left multiplication (a rotation of R^4).
+  const double reach = std::max(1.0, std::min(width(), height()) / 2.0);
+  const double angle = std::hypot(moved.x(), moved.y()) / reach * (M_PI / 2);
+  const Vector3<double> right = drag.camera.viewUp.cross(drag.camera.direction).normalized();
+  const Vector3<double> up = drag.camera.direction.cross(right).normalized();
+  const Vector3<double> across = right * moved.x() - up * moved.y();
+  if (!(angle > 0) || !(across.norm() > 0)) return drag.pole;
+  const Vector3<double> axis = drag.camera.direction.cross(across).normalized();
+  const Quaternion<double> turn(std::cos(angle / 2), axis * std::sin(angle / 2));
+  return (turn * drag.pole).normalized();
 }
 
 viz::CameraSpec ViewWidget::camera() const {
@@ -111,13 +127,25 @@ bool ViewWidget::eventFilter(QObject* watched, QEvent* event) {
       dragStart_ = ballPoint(mouse->localPos());
       return true;
     }
+    if (view_ == ViewKind::S3 && mouse->modifiers() == Qt::ShiftModifier) {
+      // Shift+drag turns S^3 itself in 4D: the pole moves, and with it the whole picture.
+      if (scene_->scene().projection.kind != ProjectionKind::Stereographic) {
+        emit keyDragRefused("Shift+drag turns S³ in 4D by moving the pole of the stereographic projection; this view uses another");
+        return true;
+      }
+      poleDrag_ = PoleDrag{mouse->localPos(), scene_->scene().projection.pole, viz::cameraSpecOf(renderers_.scene->GetActiveCamera())};
+      userCamera_ = true;
+      return true;
+    }
     if (view_ == ViewKind::S3 && mouse->modifiers() == Qt::NoModifier) {
       // A key's circle under the pointer: the drag moves the key, and the camera stays.
       const double ratio = devicePixelRatioF();
       const QPointF at = mouse->localPos() * ratio;
       for (const auto& g : figureView_.layout().glyphs) {
         if (g.key < 0 || std::hypot(g.x - at.x(), g.y - at.y()) > g.size / 2 + 4 * ratio) continue;
-        keyDrag_ = KeyDrag{g.key, g.anchor, mouse->localPos(), viz::cameraSpecOf(renderers_.scene->GetActiveCamera())};
+        const viz::CameraSpec camera = viz::cameraSpecOf(renderers_.scene->GetActiveCamera());
+        // The scale of the drag is the one the key was grabbed at, whatever the view does meanwhile.
+        keyDrag_ = KeyDrag{g.key, g.anchor, mouse->localPos(), camera, figureView_.layout().plot.height / (2 * camera.halfHeight)};
         userCamera_ = true;
         return true;
       }
@@ -125,14 +153,19 @@ bool ViewWidget::eventFilter(QObject* watched, QEvent* event) {
     return false;
   }
   const bool finished = type == QEvent::MouseButtonRelease;
+  if (poleDrag_) {
+    const PoleDrag drag = *poleDrag_;
+    if (finished) poleDrag_.reset();
+    emit poleDragged(turnedPole(drag, mouse->localPos() - drag.start), finished);
+    return true;
+  }
   if (keyDrag_) {
     const KeyDrag drag = *keyDrag_;
     if (finished) keyDrag_.reset();
     // In the screen plane through the key, back to S^3 through the projection.
     const double ratio = devicePixelRatioF();
     const QPointF moved = (mouse->localPos() - drag.start) * ratio;
-    const viz::Rect& plot = figureView_.layout().plot;
-    const double pixelsPerUnit = plot.height / (2 * drag.camera.halfHeight);
+    const double pixelsPerUnit = drag.pixelsPerUnit;
     const Vector3<double> right = drag.camera.viewUp.cross(drag.camera.direction).normalized();
     const Vector3<double> up = drag.camera.direction.cross(right).normalized();
     const Vector3<double> point = drag.anchor + right * (moved.x() / pixelsPerUnit) - up * (moved.y() / pixelsPerUnit);

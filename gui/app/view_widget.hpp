@@ -53,6 +53,8 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   void arcballDragged(const quatviz::Quaternion<double>& rotation, bool finished);
   /// A key's circle dragged on the S^3 view: where the key is now, at every step of the drag.
   void keyDragged(int key, const quatviz::Quaternion<double>& rotation, bool finished);
+  /// Shift+drag on the S^3 view: the pole (and so the whole picture) turned in 4D.
+  void poleDragged(const quatviz::Quaternion<double>& pole, bool finished);
   /// The point dragged to cannot be mapped back (the Hopf view).
   void keyDragRefused(const QString& reason);
 
@@ -88,8 +90,18 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
     Vector3<double> anchor;
     QPointF start;
     viz::CameraSpec camera;
+    double pixelsPerUnit;
   };
   std::optional<KeyDrag> keyDrag_;
+  /// The Shift+drag in progress on the S^3 view: where it started and the pole then.
+  struct PoleDrag {
+    QPointF start;
+    Quaternion<double> pole;
+    viz::CameraSpec camera;
+  };
+  std::optional<PoleDrag> poleDrag_;
+  /// The pole after a Shift+drag by `moved` (pixels) from where `drag` started.
+  Quaternion<double> turnedPole(const PoleDrag& drag, const QPointF& moved) const;
   /// The arcball's centre and radius in the view, set when a drag starts.
   struct Ball {
     QPointF centre;

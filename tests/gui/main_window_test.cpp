@@ -192,6 +192,44 @@ class MainWindowTest : public QObject {
     QCOMPARE(window_->document().scene().keys[1].text, std::string("axis-angle:0,1,0,170"));
   }
 
+  void shiftDragOnS3TurnsTheWholePictureIn4D() {
+    QVERIFY(window_->openScene(lesson("default")));
+    QTest::qWait(300);
+    gui::ViewWidget* s3 = window_->view(ViewKind::S3);
+    const Quaternion<double> pole = window_->document().scene().projection.pole;
+    const QPoint centre(s3->width() / 2, s3->height() / 2 + 40);
+    QWindow* surface = s3->embeddedOpenGLWindow();
+    QTest::mousePress(surface, Qt::LeftButton, Qt::ShiftModifier, centre);
+    QTest::mouseMove(surface, centre + QPoint(60, 0));
+    QTest::mouseRelease(surface, Qt::LeftButton, Qt::ShiftModifier, centre + QPoint(60, 0));
+    const Quaternion<double> moved = window_->document().scene().projection.pole;
+    QVERIFY(std::abs(moved.norm() - 1) < 1e-12);
+    // A drag of 60 px turns S^3 by 90 degrees per half view: the pole moved by that angle on S^3.
+    const double expected = 60.0 / (std::min(s3->width(), s3->height()) / 2.0) * (M_PI / 2) / 2;
+    QVERIFY2(std::abs(sphereAngle(pole, moved).radians() - expected) < 1e-9, qPrintable(QString::number(sphereAngle(pole, moved).radians())));
+    // The landmark 1 went where the new pole's projection puts it.
+    bool found = false;
+    for (const auto& label : s3->figure().labels) {
+      if (label.text == "1") found = (label.position - stereographic(Quaternion<double>(1, 0, 0, 0), moved)).norm() < 1e-12;
+    }
+    QVERIFY(found);
+    window_->document().undoStack()->undo();
+    QVERIFY((window_->document().scene().projection.pole - pole).norm() < 1e-15);
+  }
+
+  void aViewBehindATabShowsTheTimelinesTimeWhenShown() {
+    QVERIFY(window_->openScene(lesson("default")));
+    window_->findChild<QDockWidget*>("view-body")->raise();
+    (void)window_->view(ViewKind::Body);
+    window_->findChild<QDockWidget*>("view-plots")->raise();
+    QTest::qWait(100);
+    window_->setTime(0.542);
+    window_->findChild<QDockWidget*>("view-body")->raise();
+    QTest::qWait(200);
+    const auto& notes = window_->view(ViewKind::Body)->figure().notes;
+    QVERIFY(std::any_of(notes.begin(), notes.end(), [](const std::string& n) { return n.find("t = 0.542") != std::string::npos; }));
+  }
+
   void eachLessonOpensOnTheViewThatTeachesIt() {
     for (const auto& [name, kind] : {std::pair{"matrix-collapse", ViewKind::Body}, {"gimbal-lock", ViewKind::Gimbal},
                                      {"lerp-vs-slerp", ViewKind::Circle}, {"arc-length", ViewKind::Curve}, {"default", ViewKind::S3}}) {

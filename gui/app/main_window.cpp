@@ -24,6 +24,7 @@
 #include <QPainter>
 #include <QScopedValueRollback>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
@@ -125,6 +126,48 @@ class RoundedNumbers : public QStyledItemDelegate {
   }
 };
 
+/// The window's own colours follow the figures' theme: the dark theme is dark end to end.
+void applyWindowTheme(const viz::Theme& theme) {
+  static const QPalette standard = QApplication::palette();
+  if (theme.kind != ThemeKind::Dark) {
+    QApplication::setPalette(standard);
+    return;
+  }
+  auto colour = [](const viz::Rgb& c) { return QColor::fromRgbF(c.r, c.g, c.b); };
+  const QColor window = colour(theme.background), text = colour(theme.foreground);
+  const QColor base = window.lighter(125), button = window.lighter(150), muted = colour(theme.faint).lighter(130);
+  QPalette p;
+  p.setColor(QPalette::Window, window);
+  p.setColor(QPalette::WindowText, text);
+  p.setColor(QPalette::Base, base);
+  p.setColor(QPalette::AlternateBase, window.lighter(140));
+  p.setColor(QPalette::Text, text);
+  p.setColor(QPalette::Button, button);
+  p.setColor(QPalette::ButtonText, text);
+  p.setColor(QPalette::ToolTipBase, base);
+  p.setColor(QPalette::ToolTipText, text);
+  p.setColor(QPalette::PlaceholderText, muted);
+  p.setColor(QPalette::Highlight, colour(viz::okabe_ito::blue));
+  p.setColor(QPalette::HighlightedText, Qt::white);
+  p.setColor(QPalette::Light, button.lighter(130));
+  p.setColor(QPalette::Midlight, button.lighter(115));
+  p.setColor(QPalette::Mid, button.darker(120));
+  p.setColor(QPalette::Dark, window.darker(130));
+  p.setColor(QPalette::Shadow, Qt::black);
+  for (QPalette::ColorRole role : {QPalette::WindowText, QPalette::Text, QPalette::ButtonText}) p.setColor(QPalette::Disabled, role, muted);
+  QApplication::setPalette(p);
+}
+
+/// A panel that scrolls when its dock is smaller than it: the window fits a small screen.
+QScrollArea* scrolling(QWidget* panel) {
+  auto* area = new QScrollArea;
+  area->setWidget(panel);
+  area->setWidgetResizable(true);
+  area->setFrameShape(QFrame::NoFrame);
+  area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  return area;
+}
+
 /// A key's name as the figures write it: q₀, q₁, …
 QString keyName(int index) {
   static const char* digits[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
@@ -170,6 +213,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
   QSettings settings;
   theme_ = settings.value("theme").toString() == "dark" ? viz::Theme::dark() : viz::Theme::light();
+  applyWindowTheme(theme_);
   buildViews();
   buildKeyEditor();
   buildMethodsPanel();
@@ -212,9 +256,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resize(1500, 950);
   // A first layout that gives the keys room and the docked views a third of the width.
   auto dock = [&](const char* name) { return findChild<QDockWidget*>(name); };
-  resizeDocks({dock("keys"), dock("methods")}, {380, 300}, Qt::Vertical);
+  resizeDocks({dock("keys"), dock("methods")}, {250, 440}, Qt::Vertical);
   resizeDocks({dock("keys"), dock("view-body")}, {430, 520}, Qt::Horizontal);
   resizeDocks({dock("timeline"), dock("readouts")}, {150, 150}, Qt::Vertical);
+  initialLayout_ = saveState();
   restoreGeometry(settings.value("geometry").toByteArray());
   restoreState(settings.value("layout").toByteArray());
   dockOf(centralKind_)->hide();
@@ -381,7 +426,7 @@ void MainWindow::buildKeyEditor() {
   connect(eulerOrder_, &QComboBox::currentTextChanged, this, [this] { refreshKeyTable(); });
   auto* dock = new QDockWidget("Keys", this);
   dock->setObjectName("keys");
-  dock->setWidget(panel);
+  dock->setWidget(scrolling(panel));
   addDockWidget(Qt::LeftDockWidgetArea, dock);
 }
 
@@ -482,6 +527,7 @@ void MainWindow::buildMethodsPanel() {
     guarded([this, t] {
       theme_ = viz::Theme::of(themeNames().parse(t.toStdString()));
       QSettings().setValue("theme", t);
+      applyWindowTheme(theme_);
       refresh();
     });
   });
@@ -490,7 +536,7 @@ void MainWindow::buildMethodsPanel() {
   layout->addStretch();
   auto* dock = new QDockWidget("Methods", this);
   dock->setObjectName("methods");
-  dock->setWidget(panel);
+  dock->setWidget(scrolling(panel));
   addDockWidget(Qt::LeftDockWidgetArea, dock);
 }
 
@@ -499,6 +545,8 @@ void MainWindow::buildTimeline() {
   auto* layout = new QHBoxLayout(panel);
   play_ = new QToolButton(panel);
   play_->setText("Play");
+  // As wide as its longer label, so that Play/Pause never moves the slider.
+  play_->setMinimumWidth(play_->fontMetrics().horizontalAdvance("Pause") + 24);
   play_->setToolTip(QString("Play the motion: at 1x, first key to last in %1 s").arg(kPlaySeconds));
   connect(play_, &QToolButton::clicked, this, [this] { guarded([this] { isPlaying() ? pause() : play(); }); });
   layout->addWidget(play_);
@@ -642,6 +690,10 @@ void MainWindow::buildMenus() {
   QMenu* viewMenu = menuBar()->addMenu("&View");
   viewMenu->addAction("&Reset cameras", this, [this] {
     for (ViewWidget* view : allViews()) view->resetCamera();
+  });
+  viewMenu->addAction("Reset &layout", this, [this] {
+    restoreState(initialLayout_);
+    dockOf(centralKind_)->hide();
   });
   viewMenu->addSeparator();
   for (QDockWidget* dock : findChildren<QDockWidget*>()) viewMenu->addAction(dock->toggleViewAction());

@@ -107,6 +107,8 @@ class MainWindow : public QMainWindow {
 
   SceneDocument document_;
   ViewWidget* central_ = nullptr;
+  /// The docks as first laid out, for View > Reset layout.
+  QByteArray initialLayout_;
   ViewKind centralKind_ = ViewKind::S3;
   /// The key as it was when the arcball drag began.
   std::optional<Quaternion<double>> gestureKey_;

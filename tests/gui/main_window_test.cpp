@@ -230,6 +230,18 @@ class MainWindowTest : public QObject {
     QVERIFY(std::any_of(notes.begin(), notes.end(), [](const std::string& n) { return n.find("t = 0.542") != std::string::npos; }));
   }
 
+  void theWindowFitsA1024x640Screen() {
+    QVERIFY(window_->openScene(lesson("default")));
+    const QSize before = window_->size();
+    window_->resize(1024, 640);
+    QTest::qWait(200);
+    QVERIFY(window_->width() <= 1024 && window_->height() <= 640);
+    // The main view keeps a usable size.
+    QVERIFY(window_->view(window_->mainView())->width() >= 240 && window_->view(window_->mainView())->height() >= 180);
+    window_->resize(before);
+    QTest::qWait(100);
+  }
+
   void eachLessonOpensOnTheViewThatTeachesIt() {
     for (const auto& [name, kind] : {std::pair{"matrix-collapse", ViewKind::Body}, {"gimbal-lock", ViewKind::Gimbal},
                                      {"lerp-vs-slerp", ViewKind::Circle}, {"arc-length", ViewKind::Curve}, {"default", ViewKind::S3}}) {

@@ -347,6 +347,20 @@ void MainWindow::connectView(ViewWidget* view) {
     });
     if (finished) document_.commitPreview("Turn S³ in 4D");
   });
+  connect(view, &ViewWidget::samplePicked, this, [this](int method, double t) {
+    // The timeline goes there, and the status bar says what the sample is.
+    setTime(t);
+    const MethodPath& path = document_.sampled()->paths().at(static_cast<std::size_t>(method));
+    const SceneSample s = document_.sampled()->at(static_cast<std::size_t>(method), t);
+    const Quaternion<double> q = s.q.normalized();
+    const double fromFirst = rotationDistance(document_.scene().keys.front().rotation.quaternion(), q).degrees();
+    statusBar()->showMessage(QString("%1 at t = %2: q = (%3, %4, %5, %6), %7° from q₀")
+                                 .arg(QString::fromStdString(path.method.name()))
+                                 .arg(t, 0, 'g', 4)
+                                 .arg(q.w(), 0, 'f', 4).arg(q.x(), 0, 'f', 4).arg(q.y(), 0, 'f', 4).arg(q.z(), 0, 'f', 4)
+                                 .arg(fromFirst, 0, 'f', 2),
+                             10000);
+  });
   connect(view, &ViewWidget::keyDragRefused, this, [this](const QString& reason) { statusBar()->showMessage(reason, 4000); });
   connect(view, &ViewWidget::keyDragged, this, [this](int key, const Quaternion<double>& q, bool finished) {
     if (keyTable_->currentRow() != key) keyTable_->setCurrentCell(key, keyTable_->currentColumn() < 0 ? 0 : keyTable_->currentColumn());

@@ -8,6 +8,7 @@
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
 
+#include <QKeyEvent>
 #include <QMouseEvent>
 
 #include "quatviz/arcball.hpp"
@@ -101,6 +102,27 @@ Quaternion<double> ViewWidget::turnedPole(const PoleDrag& drag, const QPointF& m
   return (turn * drag.pole).normalized();
 }
 
+void ViewWidget::pick(const QPointF& at) {
+  if (!scene_ || !renderers_.scene || (view_ != ViewKind::S3)) return;
+  // The sample nearest the pointer on the screen, within 8 points, of any method's path.
+  const double ratio = devicePixelRatioF();
+  const viz::FigureLayout& layout = figureView_.layout();
+  const viz::ScreenProjection project(viz::cameraSpecOf(renderers_.scene->GetActiveCamera()), layout.plot);
+  const Projection& projection = scene_->scene().projection;
+  double best = 8 * ratio;
+  std::optional<std::pair<std::size_t, std::size_t>> found;
+  for (std::size_t m = 0; m < scene_->paths().size(); ++m) {
+    const ProjectedPath<double>& path = scene_->projected(m, projection);
+    for (std::size_t i = 0; i < path.points.size(); ++i) {
+      if (path.flags[i] & kClamped) continue;
+      const auto p = project(path.points[i]);
+      const double d = std::hypot(p.x - at.x() * ratio, p.y - at.y() * ratio);
+      if (d < best) best = d, found = std::pair{m, i};
+    }
+  }
+  if (found) emit samplePicked(int(found->first), scene_->paths()[found->first].times[found->second]);
+}
+
 viz::CameraSpec ViewWidget::camera() const {
   return renderers_.scene ? viz::cameraSpecOf(renderers_.scene->GetActiveCamera()) : viz::CameraSpec{};
 }
@@ -117,8 +139,32 @@ Vector3<double> ViewWidget::ballPoint(const QPointF& at) const {
 bool ViewWidget::eventFilter(QObject* watched, QEvent* event) {
   if (watched != embeddedOpenGLWindow()) return QVTKOpenGLStereoWidget::eventFilter(watched, event);
   const auto type = event->type();
+  if (type == QEvent::KeyPress && (view_ == ViewKind::S3 || view_ == ViewKind::Body) && renderers_.scene) {
+    // Arrow keys nudge the selected key by 1 degree (Shift: 5) about the camera's axes.
+    auto* key = static_cast<QKeyEvent*>(event);
+    const double step = (key->modifiers() & Qt::ShiftModifier ? 5.0 : 1.0) * M_PI / 180;
+    const viz::CameraSpec camera = viz::cameraSpecOf(renderers_.scene->GetActiveCamera());
+    const Vector3<double> right = camera.viewUp.cross(camera.direction).normalized();
+    const Vector3<double> up = camera.direction.cross(right).normalized();
+    Vector3<double> axis = Vector3<double>::Zero();
+    if (key->key() == Qt::Key_Left) axis = -up;
+    else if (key->key() == Qt::Key_Right) axis = up;
+    else if (key->key() == Qt::Key_Up) axis = -right;
+    else if (key->key() == Qt::Key_Down) axis = right;
+    else return false;
+    emit arcballDragged(Quaternion<double>(std::cos(step / 2), axis * std::sin(step / 2)), true);
+    return true;
+  }
   if (type != QEvent::MouseButtonPress && type != QEvent::MouseMove && type != QEvent::MouseButtonRelease) return false;
   auto* mouse = static_cast<QMouseEvent*>(event);
+  // A click (press and release in one place) on a sample picks it; a drag turns the view.
+  if (type == QEvent::MouseButtonPress) clickAt_ = mouse->localPos();
+  if (type == QEvent::MouseButtonRelease && clickAt_ && !keyDrag_ && !poleDrag_ && !dragStart_ &&
+      (mouse->localPos() - *clickAt_).manhattanLength() < 4) {
+    clickAt_.reset();
+    pick(mouse->localPos());
+    return false;
+  }
   if (type == QEvent::MouseButtonPress) {
     if (mouse->button() != Qt::LeftButton || !renderers_.scene) return false;
     if (view_ == ViewKind::Body && (mouse->modifiers() & Qt::ControlModifier)) {

@@ -55,6 +55,9 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   void keyDragged(int key, const quatviz::Quaternion<double>& rotation, bool finished);
   /// Shift+drag on the S^3 view: the pole (and so the whole picture) turned in 4D.
   void poleDragged(const quatviz::Quaternion<double>& pole, bool finished);
+  /// A click on a sample of a method's path on the S^3 view: the method (an index into the
+  /// scene's paths) and the sample's time.
+  void samplePicked(int method, double t);
   /// The point dragged to cannot be mapped back (the Hopf view).
   void keyDragRefused(const QString& reason);
 
@@ -100,6 +103,10 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
     viz::CameraSpec camera;
   };
   std::optional<PoleDrag> poleDrag_;
+  /// Where the button went down, to tell a click from a drag.
+  std::optional<QPointF> clickAt_;
+  /// Emits samplePicked for the sample under `at`, if any.
+  void pick(const QPointF& at);
   /// The pole after a Shift+drag by `moved` (pixels) from where `drag` started.
   Quaternion<double> turnedPole(const PoleDrag& drag, const QPointF& moved) const;
   /// The arcball's centre and radius in the view, set when a drag starts.

@@ -9,6 +9,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -228,6 +229,38 @@ class MainWindowTest : public QObject {
     QTest::qWait(200);
     const auto& notes = window_->view(ViewKind::Body)->figure().notes;
     QVERIFY(std::any_of(notes.begin(), notes.end(), [](const std::string& n) { return n.find("t = 0.542") != std::string::npos; }));
+  }
+
+  void clickingASampleMovesTheTimelineThereAndArrowsNudgeTheKey() {
+    QVERIFY(window_->openScene(lesson("default")));
+    QTest::qWait(300);
+    gui::ViewWidget* s3 = window_->view(ViewKind::S3);
+    const SampledScene& sampled = *window_->document().sampled();
+    // slerp's 10th sample, where the view shows it.
+    const std::size_t slerp = 2, sample = 10;
+    const viz::ScreenProjection project(s3->camera(), s3->layout().plot);
+    const auto at = project(sampled.projected(slerp, sampled.scene().projection).points[sample]);
+    const double ratio = s3->devicePixelRatioF();
+    QWindow* surface = s3->embeddedOpenGLWindow();
+    QTest::mouseClick(surface, Qt::LeftButton, Qt::NoModifier, QPoint(int(std::lround(at.x / ratio)), int(std::lround(at.y / ratio))));
+    // The nearest sample of any method: on the shared path lerp, nlerp and matrix lie close by,
+    // so the time is one of theirs near slerp's.
+    QVERIFY2(std::abs(window_->time() - sampled.paths()[slerp].times[sample]) < 0.1, qPrintable(QString::number(window_->time())));
+    QVERIFY(window_->statusBar()->currentMessage().contains("at t ="));
+
+    // Right arrow: the selected key turns by 1 degree about the camera's up axis, one undo step.
+    window_->keyTable()->setCurrentCell(1, 0);
+    const Quaternion<double> before = window_->document().scene().keys[1].rotation.quaternion();
+    const int undo = window_->document().undoStack()->count();
+    QTest::keyClick(surface, Qt::Key_Right);
+    const Quaternion<double> after = window_->document().scene().keys[1].rotation.quaternion();
+    QVERIFY2(std::abs(rotationDistance(before, after).degrees() - 1) < 1e-9, qPrintable(QString::number(rotationDistance(before, after).degrees())));
+    QTest::keyClick(surface, Qt::Key_Right, Qt::ShiftModifier);
+    QVERIFY(std::abs(rotationDistance(after, window_->document().scene().keys[1].rotation.quaternion()).degrees() - 5) < 1e-9);
+    QCOMPARE(window_->document().undoStack()->count(), undo + 2);
+    window_->document().undoStack()->undo();
+    window_->document().undoStack()->undo();
+    QVERIFY(rotationDistance(before, window_->document().scene().keys[1].rotation.quaternion()).degrees() < 1e-9);
   }
 
   void theWindowFitsA1024x640Screen() {

@@ -23,6 +23,7 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QScopedValueRollback>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSettings>
@@ -681,9 +682,35 @@ void MainWindow::buildMenus() {
       exportFigure(kind, path, {w, h});
     });
     animation->addAction(name + "...", this, [this, kind, name] {
-      const QString path = QFileDialog::getSaveFileName(this, "Export an animation of the " + name + " view (a folder for PNG frames, or .ogv)",
-                                                        QSettings().value("lastDir").toString());
-      if (!path.isEmpty()) exportAnimation(kind, path);
+      // How many frames, how large, and where: a folder of PNG frames or an Ogg video.
+      bool ok = false;
+      const int frames = QInputDialog::getInt(this, "Animation", "Frames over the motion:", QSettings().value("animationFrames", 48).toInt(), 2,
+                                              10000, 1, &ok);
+      if (!ok) return;
+      const QString size = QInputDialog::getText(this, "Animation", "Frame size, width x height:", QLineEdit::Normal,
+                                                 QSettings().value("animationSize", "960x720").toString(), &ok);
+      if (!ok) return;
+      const QStringList wh = size.split('x');
+      const int w = wh.size() == 2 ? wh[0].trimmed().toInt() : 0, h = wh.size() == 2 ? wh[1].trimmed().toInt() : 0;
+      if (w < 64 || h < 64 || w > viz::kMaxImageSide || h > viz::kMaxImageSide) {
+        statusBar()->showMessage(QString("'%1' is not a frame size: WIDTHxHEIGHT, each from 64 to %2").arg(size).arg(viz::kMaxImageSide), 10000);
+        return;
+      }
+      QMessageBox choose(QMessageBox::Question, "Animation", "Write the frames as PNG files into a folder, or as one Ogg Theora video?",
+                         QMessageBox::Cancel, this);
+      QPushButton* folder = choose.addButton("PNG frames into a folder...", QMessageBox::AcceptRole);
+      QPushButton* video = choose.addButton("Ogg video (.ogv)...", QMessageBox::AcceptRole);
+      choose.exec();
+      QString path;
+      if (choose.clickedButton() == folder) {
+        path = QFileDialog::getExistingDirectory(this, "Folder for the frames of the " + name + " view", saveFolder());
+      } else if (choose.clickedButton() == video) {
+        path = QFileDialog::getSaveFileName(this, "Video of the " + name + " view", QDir(saveFolder()).filePath(name + ".ogv"), "Ogg Theora (*.ogv)");
+      }
+      if (path.isEmpty()) return;
+      QSettings().setValue("animationFrames", frames);
+      QSettings().setValue("animationSize", size);
+      exportAnimation(kind, path, frames, {w, h});
     });
   }
   file->addAction("Export &Samples (CSV)...", this, [this] {
@@ -889,16 +916,25 @@ bool MainWindow::exportFigure(ViewKind view, const QString& path, QSize size) {
   }
 }
 
-bool MainWindow::exportAnimation(ViewKind view, const QString& path, int frames) {
+bool MainWindow::exportAnimation(ViewKind view, const QString& path, int frames, QSize size) {
   try {
     viz::RenderRequest request;
     request.view = view;
-    request.width = 960;
-    request.height = 720;
+    request.width = size.width();
+    request.height = size.height();
     request.theme = theme_.kind;
-    viz::renderAnimation(*document_.sampled(), request, frames, path.toStdString());
-    statusBar()->showMessage(QString("Wrote %1 frames to %2").arg(frames).arg(path), 5000);
-    return true;
+    // Frames take a while: the window says how far it is and can be told to stop.
+    QProgressDialog progress(QString("Writing %1 frames...").arg(frames), "Cancel", 0, frames, this);
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(300);
+    const bool done = viz::renderAnimation(*document_.sampled(), request, frames, path.toStdString(), [&](int k, int) {
+      progress.setValue(k);
+      QCoreApplication::processEvents();
+      return !progress.wasCanceled();
+    });
+    progress.setValue(frames);
+    statusBar()->showMessage(done ? QString("Wrote %1 frames to %2").arg(frames).arg(path) : QString("Animation cancelled; nothing kept"), 5000);
+    return done;
   } catch (const std::exception& e) {
     reportError(QString("Cannot export the animation: %1").arg(e.what()));
     return false;

@@ -43,7 +43,7 @@ class MainWindow : public QMainWindow {
   bool exportFigure(ViewKind view, const QString& path, QSize size = {1200, 900});
   /// Writes `frames` PNGs DIR/frame-0000.png ... of `view` over the key times, and a video if the
   /// path ends in .ogv.
-  bool exportAnimation(ViewKind view, const QString& path, int frames = 48);
+  bool exportAnimation(ViewKind view, const QString& path, int frames = 48, QSize size = {960, 720});
   bool exportSamples(const QString& path);
 
   double time() const { return time_; }

@@ -30,6 +30,7 @@
 #include "app/main_window.hpp"
 #include "quatviz/metrics.hpp"
 #include "quatviz/viz/plots.hpp"
+#include "quatviz/viz/render.hpp"
 
 using namespace quatviz;
 
@@ -261,6 +262,21 @@ class MainWindowTest : public QObject {
     window_->document().undoStack()->undo();
     window_->document().undoStack()->undo();
     QVERIFY(rotationDistance(before, window_->document().scene().keys[1].rotation.quaternion()).degrees() < 1e-9);
+  }
+
+  void aCancelledAnimationLeavesNothing() {
+    const QString dir = QDir::tempPath() + "/quatviz-cancelled-frames";
+    QDir(dir).removeRecursively();
+    viz::RenderRequest request;
+    request.width = 200, request.height = 150;
+    int seen = 0;
+    const bool done = viz::renderAnimation(*window_->document().sampled(), request, 10, dir.toStdString(), [&](int k, int total) {
+      seen = k;
+      return k < 3 && total == 10;
+    });
+    QVERIFY(!done);
+    QCOMPARE(seen, 3);
+    QVERIFY(QDir(dir).entryList({"*.png"}, QDir::Files).isEmpty());
   }
 
   void theWindowFitsA1024x640Screen() {

@@ -130,7 +130,8 @@ vtkSmartPointer<vtkImageData> toVtkImage(const Image& image) {
   return data;
 }
 
-void renderAnimation(const SampledScene& scene, RenderRequest request, int frames, const std::filesystem::path& output) {
+bool renderAnimation(const SampledScene& scene, RenderRequest request, int frames, const std::filesystem::path& output,
+                     const std::function<bool(int done, int total)>& progress) {
   if (frames < 1 || frames > 100000) throw InvalidInput("an animation needs 1 to 100000 frames");
   validate(request);
   auto timeOf = [&](int k) { return frames == 1 ? scene.keyTimes().front() : scene.keyTimes().uniform(k, frames - 1); };
@@ -150,6 +151,11 @@ void renderAnimation(const SampledScene& scene, RenderRequest request, int frame
       writer->SetInputData(image);
       if (k == 0) writer->Start();
       writer->Write();
+      if (progress && !progress(k + 1, frames)) {
+        writer->End();
+        std::filesystem::remove(temporary, ec);
+        return false;
+      }
     }
     writer->End();
     if (writer->GetError() || !std::filesystem::exists(temporary)) {
@@ -158,17 +164,26 @@ void renderAnimation(const SampledScene& scene, RenderRequest request, int frame
     }
     std::filesystem::rename(temporary, output, ec);
     if (ec) throw InvalidInput(output.string() + ": cannot write (" + ec.message() + ")");
-    return;
+    return true;
   }
   std::error_code ec;
   std::filesystem::create_directories(output, ec);
   if (!std::filesystem::is_directory(output)) throw InvalidInput(output.string() + ": cannot create the folder");
+  auto name = [](int k) {
+    char text[32];
+    std::snprintf(text, sizeof text, "frame-%04d.png", k);
+    return std::string(text);
+  };
   for (int k = 0; k < frames; ++k) {
     request.time = timeOf(k);
-    char name[32];
-    std::snprintf(name, sizeof name, "frame-%04d.png", k);
-    renderFigure(scene, request, output / name);
+    renderFigure(scene, request, output / name(k));
+    if (progress && !progress(k + 1, frames)) {
+      // Cancelled: the frames of this export go again.
+      for (int j = 0; j <= k; ++j) std::filesystem::remove(output / name(j), ec);
+      return false;
+    }
   }
+  return true;
 }
 
 void checkFigure(const SampledScene& scene, const RenderRequest& request) {

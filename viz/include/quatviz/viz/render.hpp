@@ -4,6 +4,7 @@
 /// vector SVG or PDF. Files are written atomically.
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 
 #include "quatviz/sampled_scene.hpp"
@@ -59,6 +60,9 @@ vtkSmartPointer<vtkImageData> toVtkImage(const Image& image);
 /// Renders `frames` images of the view at times evenly spread over the keys, and writes them as
 /// PNG files FRAME-0000.png ... into the folder `output` (made if missing), or as an Ogg Theora
 /// video when `output` ends in .ogv (written to a temporary file beside it, then renamed).
-void renderAnimation(const SampledScene& scene, RenderRequest request, int frames, const std::filesystem::path& output);
+/// `progress`, if given, is told after each frame how many are done; returning false cancels the
+/// export, which then removes what it wrote and returns false.
+bool renderAnimation(const SampledScene& scene, RenderRequest request, int frames, const std::filesystem::path& output,
+                     const std::function<bool(int done, int total)>& progress = {});
 
 }  // namespace quatviz::viz

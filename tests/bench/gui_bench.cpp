@@ -90,6 +90,32 @@ int main(int argc, char** argv) {
   }
   const int editFrames = frames - stepFrames;
 
+  // A key dragged on the S^3 view: each pointer move, until every view has drawn the key there.
+  std::vector<double> drag;
+  int dragFrames = 0;
+  {
+    auto* view = window.view(quatviz::ViewKind::S3);
+    const quatviz::viz::PageGlyph* key = nullptr;
+    for (const auto& g : view->layout().glyphs) {
+      if (g.key == 1) key = &g;
+    }
+    if (key) {
+      const double ratio = view->devicePixelRatioF();
+      const QPoint start(int(key->x / ratio), int(key->y / ratio));
+      QWindow* surface = view->embeddedOpenGLWindow();
+      const int before = frames;
+      QTest::mousePress(surface, Qt::LeftButton, Qt::NoModifier, start);
+      for (int i = 1; i <= kEdits; ++i) {
+        timer.start();
+        QTest::mouseMove(surface, start + QPoint(i % 30, -(i % 20)));
+        QApplication::processEvents();
+        drag.push_back(timer.nsecsElapsed() / 1e6);
+      }
+      QTest::mouseRelease(surface, Qt::LeftButton, Qt::NoModifier, start);
+      dragFrames = frames - before;
+    }
+  }
+
   // Playback of the whole motion at 1x: stated as 4 s, timed by the wall clock.
   window.setTime(0);
   QElapsedTimer playback;
@@ -108,6 +134,9 @@ int main(int argc, char** argv) {
             << " ms\n"
             << "key edit  -> frame: median " << percentile(edit, 0.5) << " ms, 95th percentile " << percentile(edit, 0.95)
             << " ms\n"
+            << "key drag on S3, a pointer move -> frame: median " << (drag.empty() ? 0.0 : percentile(drag, 0.5)) << " ms ("
+            << (drag.empty() ? 0.0 : 1000 / percentile(drag, 0.5)) << " frames/s), 95th percentile " << (drag.empty() ? 0.0 : percentile(drag, 0.95))
+            << " ms, " << dragFrames << " frames drawn\n"
             << "playback of the 4 s motion at 1x: " << played << " s\n";
   window.document().undoStack()->setClean();
   return 0;

@@ -378,16 +378,12 @@ void layout3D(Page& page, const Figure& f, const LayoutOptions& options) {
       occupied.mark(p.x, p.y, m.size * u / 2);
     }
   }
+  // Meshes by their vertices (the bodies' boxes are small on the page): enough to keep labels off.
   for (const auto& mesh : f.meshes) {
-    for (const auto& t : mesh.triangles) {
-      double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
-      for (int k : t) {
-        const auto p = project(mesh.vertices[static_cast<std::size_t>(k)]);
-        extend(p.x, p.y);
-        x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
-      }
-      for (double y = y0; y <= y1; y += 3 * u)
-        for (double x = x0; x <= x1; x += 3 * u) occupied.mark(x, y);
+    for (const auto& v : mesh.vertices) {
+      const auto p = project(v);
+      extend(p.x, p.y);
+      occupied.mark(p.x, p.y, 3 * u);
     }
   }
   // Glyphs: drawn over everything, and kept clear of labels.

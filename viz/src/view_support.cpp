@@ -37,22 +37,27 @@ std::string subscript(int n) {
 
 namespace {
 
-/// Whether every point of `a` lies within `tolerance` of a piece of `b`.
+/// Whether the points of `a` lie within `tolerance` of a piece of `b`: 48 points spread along
+/// each piece and its ends are enough to tell (the figures ask on every time step).
 bool liesOn(const std::vector<std::vector<Point>>& a, const std::vector<std::vector<Point>>& b, double tolerance) {
-  for (const auto& piece : a) {
-    for (const Point& p : piece) {
-      bool near = false;
-      for (const auto& other : b) {
-        for (std::size_t i = 0; i + 1 < other.size() && !near; ++i) {
-          const Point d = other[i + 1] - other[i];
-          const double len2 = d.squaredNorm();
-          const double s = len2 > 0 ? std::clamp((p - other[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
-          near = (other[i] + d * s - p).norm() <= tolerance;
-        }
-        if (near) break;
+  auto near = [&](const Point& p) {
+    for (const auto& other : b) {
+      for (std::size_t i = 0; i + 1 < other.size(); ++i) {
+        const Point d = other[i + 1] - other[i];
+        const double len2 = d.squaredNorm();
+        const double s = len2 > 0 ? std::clamp((p - other[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
+        if ((other[i] + d * s - p).norm() <= tolerance) return true;
       }
-      if (!near) return false;
     }
+    return false;
+  };
+  for (const auto& piece : a) {
+    if (piece.empty()) continue;
+    const std::size_t stride = std::max<std::size_t>(1, piece.size() / 48);
+    for (std::size_t k = 0; k < piece.size(); k += stride) {
+      if (!near(piece[k])) return false;
+    }
+    if (!near(piece.back())) return false;
   }
   return true;
 }

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's screenshots of the main window on three lessons, into data/screenshots/.
+# The README's screenshots of the main window on three lessons and in the dark theme, into data/screenshots/.
 #   scripts/screenshots.sh [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,3 +10,10 @@ for scene in default gimbal-lock curves; do
   xvfb-run -a -s "-screen 0 1920x1200x24" env QT_QPA_PLATFORM=xcb \
     "$build/tests/gui/gui_screenshot" "data/scenes/$scene.json" "data/screenshots/$scene.png" 1500x950 2>/dev/null
 done
+# The dark theme, end to end (its own settings, so the user's are not touched).
+config="$(mktemp -d)"
+mkdir -p "$config/quatviz"
+printf '[General]\ntheme=dark\n' > "$config/quatviz/quatviz-screenshot.conf"
+xvfb-run -a -s "-screen 0 1920x1200x24" env QT_QPA_PLATFORM=xcb XDG_CONFIG_HOME="$config" \
+  "$build/tests/gui/gui_screenshot" "data/scenes/lerp-vs-slerp.json" "data/screenshots/lerp-vs-slerp-dark.png" 1500x950 2>/dev/null
+rm -rf "$config"

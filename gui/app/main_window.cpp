@@ -668,18 +668,7 @@ void MainWindow::buildMenus() {
                                                         "PNG (*.png);;SVG (*.svg);;PDF (*.pdf)");
       if (path.isEmpty()) return;
       // PNG at a chosen size in pixels; SVG and PDF pages in points.
-      bool ok = false;
-      const QString size = QInputDialog::getText(this, "Figure size", "Width x height:", QLineEdit::Normal,
-                                                 QSettings().value("figureSize", "1200x900").toString(), &ok);
-      if (!ok) return;
-      const QStringList wh = size.split('x');
-      const int w = wh.size() == 2 ? wh[0].trimmed().toInt() : 0, h = wh.size() == 2 ? wh[1].trimmed().toInt() : 0;
-      if (w < 64 || h < 64 || w > viz::kMaxImageSide || h > viz::kMaxImageSide) {
-        reportError(QString("'%1' is not a figure size: WIDTHxHEIGHT, each from 64 to %2").arg(size).arg(viz::kMaxImageSide));
-        return;
-      }
-      QSettings().setValue("figureSize", size);
-      exportFigure(kind, path, {w, h});
+      if (const auto size = askSize("Figure size", "figureSize", "1200x900")) exportFigure(kind, path, *size);
     });
     animation->addAction(name + "...", this, [this, kind, name] {
       // How many frames, how large, and where: a folder of PNG frames or an Ogg video.
@@ -687,15 +676,8 @@ void MainWindow::buildMenus() {
       const int frames = QInputDialog::getInt(this, "Animation", "Frames over the motion:", QSettings().value("animationFrames", 48).toInt(), 2,
                                               10000, 1, &ok);
       if (!ok) return;
-      const QString size = QInputDialog::getText(this, "Animation", "Frame size, width x height:", QLineEdit::Normal,
-                                                 QSettings().value("animationSize", "960x720").toString(), &ok);
-      if (!ok) return;
-      const QStringList wh = size.split('x');
-      const int w = wh.size() == 2 ? wh[0].trimmed().toInt() : 0, h = wh.size() == 2 ? wh[1].trimmed().toInt() : 0;
-      if (w < 64 || h < 64 || w > viz::kMaxImageSide || h > viz::kMaxImageSide) {
-        statusBar()->showMessage(QString("'%1' is not a frame size: WIDTHxHEIGHT, each from 64 to %2").arg(size).arg(viz::kMaxImageSide), 10000);
-        return;
-      }
+      const auto size = askSize("Frame size", "animationSize", "960x720");
+      if (!size) return;
       QMessageBox choose(QMessageBox::Question, "Animation", "Write the frames as PNG files into a folder, or as one Ogg Theora video?",
                          QMessageBox::Cancel, this);
       QPushButton* folder = choose.addButton("PNG frames into a folder...", QMessageBox::AcceptRole);
@@ -709,8 +691,7 @@ void MainWindow::buildMenus() {
       }
       if (path.isEmpty()) return;
       QSettings().setValue("animationFrames", frames);
-      QSettings().setValue("animationSize", size);
-      exportAnimation(kind, path, frames, {w, h});
+      exportAnimation(kind, path, frames, *size);
     });
   }
   file->addAction("Export &Samples (CSV)...", this, [this] {
@@ -841,6 +822,20 @@ QString MainWindow::saveFolder() const {
   if (!last.isEmpty() && QDir(last).exists() && QDir(last).canonicalPath() != QDir(lessonDirectory()).canonicalPath()) return last;
   const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
   return documents.isEmpty() ? QDir::homePath() : documents;
+}
+
+std::optional<QSize> MainWindow::askSize(const QString& title, const QString& setting, const QString& fallback) {
+  bool ok = false;
+  const QString size = QInputDialog::getText(this, title, "Width x height:", QLineEdit::Normal, QSettings().value(setting, fallback).toString(), &ok);
+  if (!ok) return std::nullopt;
+  const QStringList wh = size.split('x');
+  const int w = wh.size() == 2 ? wh[0].trimmed().toInt() : 0, h = wh.size() == 2 ? wh[1].trimmed().toInt() : 0;
+  if (w < 64 || h < 64 || w > viz::kMaxImageSide || h > viz::kMaxImageSide) {
+    reportError(QString("'%1' is not a size: WIDTHxHEIGHT, each from 64 to %2").arg(size).arg(viz::kMaxImageSide));
+    return std::nullopt;
+  }
+  QSettings().setValue(setting, size);
+  return QSize(w, h);
 }
 
 QString MainWindow::askSavePath() {

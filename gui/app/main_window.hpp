@@ -93,6 +93,8 @@ class MainWindow : public QMainWindow {
   void rebuildRecentMenu();
   bool confirmDiscard();
   QString keyColumnFormat(int column) const;
+  /// Asks for an image size (kept in `setting`); nothing when cancelled or not a size (said why).
+  std::optional<QSize> askSize(const QString& title, const QString& setting, const QString& fallback);
   /// Asks where to save the scene (a file name in saveFolder()); empty when cancelled.
   QString askSavePath();
 

@@ -4,20 +4,14 @@
 
 #include <filesystem>
 
+#include "lessons.hpp"
 #include "quatviz/viz/layout.hpp"
 #include "quatviz/viz/views.hpp"
 
 namespace quatviz::viz {
 namespace {
 
-std::vector<std::filesystem::path> lessons() {
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(QUATVIZ_SCENE_DIR)) {
-    if (e.path().extension() == ".json") files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
+using test::lessons;
 
 TEST(SlideFit, EveryLessonFigureAtEverySize) {
   constexpr std::pair<int, int> sizes[] = {{640, 480}, {1600, 1200}, {3840, 2160}};

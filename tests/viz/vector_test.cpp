@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "../../viz/src/vector_export.hpp"
+#include "lessons.hpp"
 #include "quatviz/viz/layout.hpp"
 #include "quatviz/viz/plots.hpp"
 #include "quatviz/viz/views.hpp"
@@ -33,14 +34,7 @@ bool hasColour(const std::vector<Rgb>& colours, const Rgb& c) {
   });
 }
 
-std::vector<std::filesystem::path> lessons() {
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(QUATVIZ_SCENE_DIR)) {
-    if (e.path().extension() == ".json") files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
+using test::lessons;
 
 TEST(VectorFigure, SvgOfEveryLessonHasAPathPerMethodAndNoRaster) {
   for (const auto& file : lessons()) {

@@ -5,16 +5,13 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
-#include <vtkCoordinate.h>
 #include <vtkLight.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
-#include <vtkPolyDataMapper2D.h>
 #include <vtkProperty.h>
-#include <vtkProperty2D.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
@@ -46,13 +43,13 @@ vtkSmartPointer<vtkUnsignedCharArray> colourArray(const std::vector<Rgb>& colour
   return array;
 }
 
-/// Polylines (and polygons) into a polydata, replacing what it held.
-void fillLines(vtkPolyData* data, const std::vector<std::vector<Point>>& pieces, double flipY = 0) {
+/// Polylines into a polydata, replacing what it held.
+void fillLines(vtkPolyData* data, const std::vector<std::vector<Point>>& pieces) {
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> cells;
   for (const auto& piece : pieces) {
     cells->InsertNextCell(static_cast<vtkIdType>(piece.size()));
-    for (const auto& q : piece) cells->InsertCellPoint(points->InsertNextPoint(q.x(), flipY ? flipY - q.y() : q.y(), q.z()));
+    for (const auto& q : piece) cells->InsertCellPoint(points->InsertNextPoint(q.x(), q.y(), q.z()));
   }
   data->SetPoints(points);
   data->SetLines(cells);

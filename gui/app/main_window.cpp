@@ -35,6 +35,7 @@
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QToolButton>
+#include <QToolTip>
 #include <QVBoxLayout>
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -225,6 +226,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(&document_, &SceneDocument::replaced, this, [this] {
     sizeKeyColumns_ = true;
     time_ = sceneTime(document_.scene());
+    if (!highlight_.isEmpty()) setHighlight({});
     // The new scene is framed afresh when it is drawn, just after.
     for (ViewWidget* view : allViews()) view->forgetCamera();
     // The methods panel starts from the new scene: orders another scene added are gone.
@@ -348,25 +350,51 @@ void MainWindow::connectView(ViewWidget* view) {
     });
     if (finished) document_.commitPreview("Turn S³ in 4D");
   });
-  connect(view, &ViewWidget::samplePicked, this, [this](int method, double t) {
+  connect(view, &ViewWidget::samplePicked, this, [this](const QString& method, double t) {
     // The timeline goes there, and the status bar says what the sample is.
     setTime(t);
-    const MethodPath& path = document_.sampled()->paths().at(static_cast<std::size_t>(method));
-    const SceneSample s = document_.sampled()->at(static_cast<std::size_t>(method), t);
-    const Quaternion<double> q = s.q.normalized();
-    const double fromFirst = rotationDistance(document_.scene().keys.front().rotation.quaternion(), q).degrees();
-    statusBar()->showMessage(QString("%1 at t = %2: q = (%3, %4, %5, %6), %7° from q₀")
-                                 .arg(QString::fromStdString(path.method.name()))
-                                 .arg(t, 0, 'g', 4)
-                                 .arg(q.w(), 0, 'f', 4).arg(q.x(), 0, 'f', 4).arg(q.y(), 0, 'f', 4).arg(q.z(), 0, 'f', 4)
-                                 .arg(fromFirst, 0, 'f', 2),
-                             10000);
+    statusBar()->showMessage(describeSample(method, t), 10000);
   });
+  connect(view, &ViewWidget::sampleHovered, this, [this](const QString& method, double t, const QPoint& global) {
+    QToolTip::showText(global, describeSample(method, t));
+  });
+  connect(view, &ViewWidget::sampleLeft, this, [] { QToolTip::hideText(); });
+  connect(view, &ViewWidget::legendClicked, this, [this](const QString& method) { setHighlight(highlight_ == method ? QString() : method); });
   connect(view, &ViewWidget::keyDragRefused, this, [this](const QString& reason) { statusBar()->showMessage(reason, 4000); });
   connect(view, &ViewWidget::keyDragged, this, [this](int key, const Quaternion<double>& q, bool finished) {
     if (keyTable_->currentRow() != key) keyTable_->setCurrentCell(key, keyTable_->currentColumn() < 0 ? 0 : keyTable_->currentColumn());
     dragKey(key, q, finished, "Move key " + keyName(key));
   });
+}
+
+QString MainWindow::describeSample(const QString& method, double t) const {
+  const SampledScene& sampled = *document_.sampled();
+  const auto& paths = sampled.paths();
+  const auto found = std::find_if(paths.begin(), paths.end(), [&](const MethodPath& p) { return QString::fromStdString(p.method.name()) == method; });
+  if (found == paths.end()) return {};
+  const auto index = static_cast<std::size_t>(found - paths.begin());
+  const Quaternion<double> q = sampled.at(index, t).q.normalized();
+  const double fromFirst = rotationDistance(document_.scene().keys.front().rotation.quaternion(), q).degrees();
+  // The step is the angle to the next sample (the previous one at the end).
+  const auto& times = found->times;
+  const auto next = std::upper_bound(times.begin(), times.end(), t + 1e-12);
+  QString step;
+  if (times.size() > 1) {
+    const double other = next != times.end() ? *next : times[times.size() - 2];
+    step = QString(", step %1°").arg(rotationDistance(q, sampled.at(index, other).q.normalized()).degrees(), 0, 'f', 3);
+  }
+  return QString("%1 at t = %2: q = (%3, %4, %5, %6), %7° from q₀%8")
+      .arg(method)
+      .arg(t, 0, 'g', 4)
+      .arg(q.w(), 0, 'f', 4).arg(q.x(), 0, 'f', 4).arg(q.y(), 0, 'f', 4).arg(q.z(), 0, 'f', 4)
+      .arg(fromFirst, 0, 'f', 2)
+      .arg(step);
+}
+
+void MainWindow::setHighlight(const QString& method) {
+  highlight_ = method;
+  for (ViewWidget* view : allViews()) view->setHighlight(method.toStdString());
+  statusBar()->showMessage(method.isEmpty() ? QString("All methods alike") : method + " highlighted in every view; click its legend entry again for all alike", 6000);
 }
 
 void MainWindow::dragKey(int key, const Quaternion<double>& q, bool finished, const QString& what) {
@@ -392,6 +420,7 @@ ViewWidget* MainWindow::view(ViewKind kind) {
   if (dock->widget()->isVisible()) view->setVisible(true);
   views_[kind] = view;
   connectView(view);
+  view->setHighlight(highlight_.toStdString());
   view->show(document_.sampled(), time_, theme_);
   return view;
 }

@@ -70,6 +70,11 @@ class MainWindow : public QMainWindow {
   QString saveFolder() const;
   /// The view shown in the centre (the scene's first view).
   ViewKind mainView() const { return centralKind_; }
+  /// Draws `method` forward in every view, the others faded (empty: all alike).
+  void setHighlight(const QString& method);
+  const QString& highlight() const { return highlight_; }
+  /// What a sample is: method, t, quaternion, angle from the first key, step angle.
+  QString describeSample(const QString& method, double t) const;
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -148,6 +153,7 @@ class MainWindow : public QMainWindow {
   /// Set while playback itself moves the time.
   bool advancing_ = false;
   QString lastError_;
+  QString highlight_;
   bool refreshing_ = false;
   bool sizeKeyColumns_ = true;
 };

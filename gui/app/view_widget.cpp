@@ -102,25 +102,56 @@ Quaternion<double> ViewWidget::turnedPole(const PoleDrag& drag, const QPointF& m
   return (turn * drag.pole).normalized();
 }
 
-void ViewWidget::pick(const QPointF& at) {
-  if (!scene_ || !renderers_.scene || (view_ != ViewKind::S3)) return;
-  // The sample nearest the pointer on the screen, within 8 points, of any method's path.
+std::optional<ViewWidget::SampleAt> ViewWidget::sampleAt(const QPointF& at) const {
+  if (!renderers_.scene || figure_.samples.empty()) return std::nullopt;
+  // The sample nearest the pointer on the screen, within 8 points.
   const double ratio = devicePixelRatioF();
   const viz::FigureLayout& layout = figureView_.layout();
   const viz::ScreenProjection project(viz::cameraSpecOf(renderers_.scene->GetActiveCamera()), layout.plot);
-  const Projection& projection = scene_->scene().projection;
   double best = 8 * ratio;
-  std::optional<std::pair<std::size_t, std::size_t>> found;
-  for (std::size_t m = 0; m < scene_->paths().size(); ++m) {
-    const ProjectedPath<double>& path = scene_->projected(m, projection);
-    for (std::size_t i = 0; i < path.points.size(); ++i) {
-      if (path.flags[i] & kClamped) continue;
-      const auto p = project(path.points[i]);
-      const double d = std::hypot(p.x - at.x() * ratio, p.y - at.y() * ratio);
-      if (d < best) best = d, found = std::pair{m, i};
+  const viz::PickableSample* found = nullptr;
+  for (const auto& s : figure_.samples) {
+    const auto p = project(s.position);
+    const double d = std::hypot(p.x - at.x() * ratio, p.y - at.y() * ratio);
+    if (d < best) best = d, found = &s;
+  }
+  if (!found || found->method < 0 || found->method >= int(figure_.methods.size())) return std::nullopt;
+  return SampleAt{QString::fromStdString(figure_.methods[static_cast<std::size_t>(found->method)]), found->t};
+}
+
+std::optional<QString> ViewWidget::legendAt(const QPointF& at) const {
+  const double ratio = devicePixelRatioF();
+  const double x = at.x() * ratio, y = at.y() * ratio;
+  for (const auto& text : figureView_.layout().texts) {
+    if (text.method < 0 || text.method >= int(figure_.methods.size())) continue;
+    // The swatch left of the text counts too.
+    const viz::Rect& b = text.box;
+    if (x >= b.x - b.height * 2.5 && x <= b.right() && y >= b.y && y <= b.bottom()) {
+      return QString::fromStdString(figure_.methods[static_cast<std::size_t>(text.method)]);
     }
   }
-  if (found) emit samplePicked(int(found->first), scene_->paths()[found->first].times[found->second]);
+  return std::nullopt;
+}
+
+void ViewWidget::pick(const QPointF& at) {
+  if (const auto method = legendAt(at)) emit legendClicked(*method);
+  else if (const auto sample = sampleAt(at)) emit samplePicked(sample->method, sample->t);
+}
+
+void ViewWidget::hover(const QPointF& at) {
+  if (const auto sample = sampleAt(at)) {
+    hovering_ = true;
+    emit sampleHovered(sample->method, sample->t, mapToGlobal(at.toPoint()));
+  } else if (hovering_) {
+    hovering_ = false;
+    emit sampleLeft();
+  }
+}
+
+void ViewWidget::setHighlight(const std::string& method) {
+  if (method == highlight_) return;
+  highlight_ = method;
+  rebuild();
 }
 
 viz::CameraSpec ViewWidget::camera() const {
@@ -157,6 +188,10 @@ bool ViewWidget::eventFilter(QObject* watched, QEvent* event) {
   }
   if (type != QEvent::MouseButtonPress && type != QEvent::MouseMove && type != QEvent::MouseButtonRelease) return false;
   auto* mouse = static_cast<QMouseEvent*>(event);
+  if (type == QEvent::MouseMove && mouse->buttons() == Qt::NoButton) {
+    hover(mouse->localPos());
+    return false;
+  }
   // A click (press and release in one place) on a sample picks it; a drag turns the view.
   if (type == QEvent::MouseButtonPress) clickAt_ = mouse->localPos();
   if (type == QEvent::MouseButtonRelease && clickAt_ && !keyDrag_ && !poleDrag_ && !dragStart_ &&
@@ -280,6 +315,7 @@ void ViewWidget::rebuild(bool render) {
   viz::ViewOptions options = viz::ViewOptions::of(scene_->scene(), double(width) / height);
   options.time = time_;
   options.theme = theme_;
+  options.highlight = highlight_;
   // Text no smaller than 11 points on the screen, however small the view.
   const viz::ViewLayoutOptions layoutOptions{userCamera_, 11 * ratio};
   try {

@@ -44,6 +44,16 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   viz::CameraSpec camera() const;
   /// The figure last shown.
   const viz::Figure& figure() const { return figure_; }
+  /// Draws `method` forward and the others faded (empty: all alike).
+  void setHighlight(const std::string& method);
+  /// The method's sample nearest `at` (widget coordinates) within a few points, if any.
+  struct SampleAt {
+    QString method;
+    double t = 0;
+  };
+  std::optional<SampleAt> sampleAt(const QPointF& at) const;
+  /// The method whose legend entry is under `at`, if any.
+  std::optional<QString> legendAt(const QPointF& at) const;
 
  signals:
   /// VTK has drawn a frame of the view.
@@ -55,9 +65,13 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   void keyDragged(int key, const quatviz::Quaternion<double>& rotation, bool finished);
   /// Shift+drag on the S^3 view: the pole (and so the whole picture) turned in 4D.
   void poleDragged(const quatviz::Quaternion<double>& pole, bool finished);
-  /// A click on a sample of a method's path on the S^3 view: the method (an index into the
-  /// scene's paths) and the sample's time.
-  void samplePicked(int method, double t);
+  /// A click on a sample of a method's path: the method's name and the sample's time.
+  void samplePicked(const QString& method, double t);
+  /// The pointer rests over a sample (at `global`, screen coordinates); left when it is over none.
+  void sampleHovered(const QString& method, double t, const QPoint& global);
+  void sampleLeft();
+  /// A click on a method's legend entry.
+  void legendClicked(const QString& method);
   /// The point dragged to cannot be mapped back (the Hopf view).
   void keyDragRefused(const QString& reason);
 
@@ -105,8 +119,12 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   std::optional<PoleDrag> poleDrag_;
   /// Where the button went down, to tell a click from a drag.
   std::optional<QPointF> clickAt_;
-  /// Emits samplePicked for the sample under `at`, if any.
+  /// Emits legendClicked or samplePicked for what is under `at`, if anything.
   void pick(const QPointF& at);
+  /// Emits sampleHovered or sampleLeft for the pointer at `at`.
+  void hover(const QPointF& at);
+  std::string highlight_;
+  bool hovering_ = false;
   /// The pole after a Shift+drag by `moved` (pixels) from where `drag` started.
   Quaternion<double> turnedPole(const PoleDrag& drag, const QPointF& moved) const;
   /// The arcball's centre and radius in the view, set when a drag starts.

@@ -547,6 +547,22 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
     }
   }
   if (const auto t = o.get("t")) request.time = parseNumber(*t, "--t");
+  if (const auto highlight = o.get("highlight")) {
+    // One of every scene's methods, as the scene names it.
+    std::string name;
+    try {
+      name = Method::parse(*highlight).name();
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(std::string("--highlight: ") + e.what());
+    }
+    for (const auto& j : jobs) {
+      const auto& methods = j.scene->scene().methods;
+      if (std::none_of(methods.begin(), methods.end(), [&](const Method& m) { return m.name() == name; })) {
+        throw InvalidInput("--highlight: " + j.stem + " does not compare " + name);
+      }
+    }
+    request.highlight = name;
+  }
   viz::validate(request);
 
   const std::filesystem::path output = o.require("output");
@@ -616,7 +632,7 @@ const std::vector<Command>& commands() {
       {"reparam", {"bezier", "steps", "ease", "k1", "k2", "output"}, {}, reparam},
       {"incremental", {"axis", "delta", "frames"}, {}, incremental},
 #ifdef QUATVIZ_HAVE_VIZ
-      {"render", {"output", "view", "size", "scale", "theme", "t", "format"}, {}, render},
+      {"render", {"output", "view", "size", "scale", "theme", "t", "format", "highlight"}, {}, render},
 #endif
   };
   return list;
@@ -656,14 +672,16 @@ usage:
       max/min ratio, coefficient of variation, norm error, orthogonality error.
   quatviz incremental [--axis x,y,z] [--delta DEG] [--frames N]
       Drift of the three incremental-rotation strategies after N frames, in float and double.
-  quatviz render [SCENE...] -o OUT.png|OUT.svg|OUT.pdf [--view s3|body|gimbal|plots|curve|all]
-                 [--size WxH] [--scale K] [--theme light|dark] [--t T]
+  quatviz render [SCENE...] -o OUT.png|OUT.svg|OUT.pdf
+                 [--view s3|body|gimbal|plots|curve|circle|projections|all]
+                 [--size WxH] [--scale K] [--theme light|dark] [--t T] [--highlight M]
       Draw a scene's figure offscreen (no window) and print the path written. Default: the
       embedded default scene, its first view, 1200x900, the scene's theme and time. PNG is
-      WxH times K pixels; SVG and PDF are vectors of WxH points. With several scenes or
-      --view all, OUT is a directory (made if missing) and --format png|svg|pdf picks the
-      format: one file SCENE-VIEW.EXT per figure. Needs an X display: under xvfb-run -a
-      when there is none.
+      WxH times K pixels; SVG and PDF are vectors of WxH points. --highlight draws method M
+      forward and fades the others. With several figures, OUT.EXT gives OUT-VIEW.EXT (and
+      OUT-SCENE-VIEW.EXT for several scenes); a directory OUT/ gives SCENE-VIEW.EXT there,
+      in the --format png|svg|pdf. PNG needs an X display: under xvfb-run -a when there is
+      none.
 
 methods (M): lerp nlerp slerp slerp-power axis-angle euler:ORDER fixed:ORDER matrix incremental
              piecewise-slerp squad bezier bspline (curves through all keys)

@@ -264,6 +264,67 @@ class MainWindowTest : public QObject {
     QVERIFY(rotationDistance(before, window_->document().scene().keys[1].rotation.quaternion()).degrees() < 1e-9);
   }
 
+  void aClickOnALegendEntryHighlightsThatMethodInEveryView() {
+    QVERIFY(window_->openScene(lesson("default")));
+    QTest::qWait(300);
+    gui::ViewWidget* s3 = window_->view(ViewKind::S3);
+    window_->findChild<QDockWidget*>("view-body")->raise();
+    gui::ViewWidget* body = window_->view(ViewKind::Body);
+    QTest::qWait(200);
+    const double ratio = s3->devicePixelRatioF();
+    // Where the layout put the legend entry "nlerp".
+    const auto& texts = s3->layout().texts;
+    const auto entry = std::find_if(texts.begin(), texts.end(), [](const viz::PageText& t) { return t.text == "nlerp" && t.method >= 0; });
+    QVERIFY(entry != texts.end());
+    const QPoint at(int((entry->box.x + entry->box.width / 2) / ratio), int((entry->box.y + entry->box.height / 2) / ratio));
+    QTest::mouseClick(s3->embeddedOpenGLWindow(), Qt::LeftButton, Qt::NoModifier, at);
+    QCOMPARE(window_->highlight(), QString("nlerp"));
+    // Every view draws nlerp forward and the others faded, as highlightMethod does it.
+    for (gui::ViewWidget* view : {s3, body}) {
+      const viz::Figure& f = view->figure();
+      const int nlerp = int(std::find(f.methods.begin(), f.methods.end(), "nlerp") - f.methods.begin());
+      viz::Figure plain = viz::buildFigure(*window_->document().sampled(), view->view(),
+                                           [&] { auto o = viz::ViewOptions::of(window_->document().scene(), 1); o.time = window_->time(); return o; }());
+      QVERIFY2(f.lines.size() == plain.lines.size(), qPrintable(QString::fromStdString(viewName(view->view()) + ": " + (f.notes.empty() ? "" : f.notes[0]))));
+      bool faded = false, wider = false;
+      for (std::size_t i = 0; i < f.lines.size(); ++i) {
+        if (f.lines[i].method == nlerp) wider |= f.lines[i].width > plain.lines[i].width;
+        else if (f.lines[i].method >= 0) faded |= !(f.lines[i].colour == plain.lines[i].colour);
+      }
+      for (std::size_t i = 0; i < f.meshes.size(); ++i) {
+        if (f.meshes[i].method >= 0 && f.meshes[i].method != nlerp) faded |= !(f.meshes[i].colour == plain.meshes[i].colour);
+      }
+      QVERIFY2(faded, qPrintable(QString::fromStdString(viewName(view->view()))));
+      if (view == s3) QVERIFY(wider);
+    }
+    // A second click shows all alike again.
+    QTest::mouseClick(s3->embeddedOpenGLWindow(), Qt::LeftButton, Qt::NoModifier, at);
+    QVERIFY(window_->highlight().isEmpty());
+  }
+
+  void hoveringASampleSaysWhatItIs() {
+    QVERIFY(window_->openScene(lesson("lerp-vs-slerp")));
+    QTest::qWait(300);
+    gui::ViewWidget* main = window_->view(window_->mainView());
+    QVERIFY(!main->figure().samples.empty());
+    // Each method's sample 3 on the main view (the circle), where the view shows it.
+    const viz::ScreenProjection project(main->camera(), main->layout().plot);
+    const double ratio = main->devicePixelRatioF();
+    QString said;
+    connect(main, &gui::ViewWidget::sampleHovered, this, [&](const QString& method, double t, const QPoint&) { said = window_->describeSample(method, t); });
+    for (const auto& s : main->figure().samples) {
+      const auto p = project(s.position);
+      said.clear();
+      QTest::mouseMove(main->embeddedOpenGLWindow(), QPoint(int(std::lround(p.x / ratio)), int(std::lround(p.y / ratio))));
+      QTest::qWait(20);
+      if (said.isEmpty()) continue;
+      // The description is core's: the method's quaternion at that time and its angle from q0.
+      QVERIFY2(said.contains(" at t = ") && said.contains("from q₀") && said.contains("step"), qPrintable(said));
+      break;
+    }
+    QVERIFY(!said.isEmpty());
+  }
+
   void aCancelledAnimationLeavesNothing() {
     const QString dir = QDir::tempPath() + "/quatviz-cancelled-frames";
     QDir(dir).removeRecursively();

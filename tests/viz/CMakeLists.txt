@@ -119,3 +119,5 @@ add_test(NAME render.large_png COMMAND ${xvfb} ${CMAKE_COMMAND} -DPROGRAM=$<TARG
          -DOUT=${QUATVIZ_RENDER_OUT}/large.png -DWIDTH=4200 -DHEIGHT=3000 "-DARGS=--view;body;--size;2100x1500;--scale;2"
          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_png_size.cmake)
 set_tests_properties(render.large_png PROPERTIES LABELS render TIMEOUT 180)
+quatviz_render_refuses(highlight_unknown "--highlight" --highlight frobnicate -o ${QUATVIZ_RENDER_OUT}/x.svg)
+quatviz_render_refuses(highlight_not_compared "does not compare squad" --highlight squad -o ${QUATVIZ_RENDER_OUT}/x.svg)

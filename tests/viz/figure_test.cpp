@@ -48,6 +48,67 @@ std::vector<Point> drawnPath(const Figure& f, std::size_t m) {
   return drawn;
 }
 
+TEST(Figures, PickableSamplesAreTheMethodsSamplesWhereTheyAreDrawn) {
+  const Scene scene = lesson("default");
+  const SampledScene sampled(scene);
+  const Figure f = buildS3Figure(sampled, ViewOptions::of(scene, 4.0 / 3.0));
+  for (std::size_t m = 0; m < scene.methods.size(); ++m) {
+    const ProjectedPath<double>& path = sampled.projected(m, scene.projection);
+    std::size_t seen = 0;
+    for (const auto& s : f.samples) {
+      if (s.method != int(m)) continue;
+      // At the method's own time, where core projects the method's sample at that time.
+      const auto i = std::size_t(std::find(sampled.paths()[m].times.begin(), sampled.paths()[m].times.end(), s.t) - sampled.paths()[m].times.begin());
+      ASSERT_LT(i, path.points.size());
+      EXPECT_LT((path.points[i] - s.position).norm(), 1e-15);
+      ++seen;
+    }
+    EXPECT_GT(seen, path.points.size() / 2) << scene.methods[m].name();
+  }
+  for (ViewKind view : {ViewKind::Body, ViewKind::Circle, ViewKind::Projections}) {
+    const Figure g = buildFigure(sampled, view, ViewOptions::of(scene, 4.0 / 3.0));
+    EXPECT_FALSE(g.samples.empty()) << viewName(view);
+    for (const auto& s : g.samples) EXPECT_TRUE(s.method >= 0 && s.method < int(g.methods.size()));
+  }
+}
+
+TEST(Figures, AHighlightWidensOneMethodAndFadesTheRest) {
+  const Scene scene = lesson("default");
+  const SampledScene sampled(scene);
+  for (ViewKind view : {ViewKind::S3, ViewKind::Plots, ViewKind::Body}) {
+    ViewOptions options = ViewOptions::of(scene, 4.0 / 3.0);
+    const Figure plain = buildFigure(sampled, view, options);
+    options.highlight = "slerp";
+    const Figure lit = buildFigure(sampled, view, options);
+    const int slerp = int(std::find(plain.methods.begin(), plain.methods.end(), "slerp") - plain.methods.begin());
+    ASSERT_LT(slerp, int(plain.methods.size()));
+    ASSERT_EQ(lit.lines.size(), plain.lines.size());
+    for (std::size_t i = 0; i < plain.lines.size(); ++i) {
+      const auto &a = plain.lines[i], &b = lit.lines[i];
+      if (a.method == slerp) {
+        EXPECT_GT(b.width, a.width);
+      } else if (a.method < 0) {
+        EXPECT_TRUE(a.colour == b.colour && a.width == b.width);
+      } else {
+        // Toward the background, not onto it.
+        EXPECT_GT(deltaE(b.colour, plain.theme.background), 0.0);
+        EXPECT_LT(deltaE(b.colour, plain.theme.background), deltaE(a.colour, plain.theme.background));
+      }
+    }
+    for (std::size_t c = 0; c < plain.charts.size(); ++c) {
+      for (std::size_t s = 0; s < plain.charts[c].series.size(); ++s) {
+        if (plain.charts[c].series[s].method == slerp) {
+          EXPECT_GT(lit.charts[c].series[s].width, plain.charts[c].series[s].width);
+        }
+      }
+    }
+    // A method the figure does not draw changes nothing.
+    options.highlight = "squad";
+    const Figure none = buildFigure(sampled, view, options);
+    for (std::size_t i = 0; i < plain.lines.size(); ++i) EXPECT_TRUE(none.lines[i].colour == plain.lines[i].colour);
+  }
+}
+
 TEST(S3Figure, PathsAreCoresProjectedSamples) {
   for (const char* name : {"default", "curves", "long-way", "keyframes"}) {
     const Scene scene = lesson(name);

@@ -65,18 +65,20 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
 
   const Rgb accent = f.theme.ink;
   std::vector<Method> methods;
-  for (const auto& p : sampled.paths()) methods.push_back(p.method);
+  for (const auto& p : sampled.paths()) methods.push_back(p.method), f.methods.push_back(p.method.name());
   const std::vector<MethodStyle> styles = methodStyles(methods, f.theme);
   int row = 0;
   for (std::size_t index = 0; index < sampled.paths().size(); ++index) {
     const Method& method = sampled.paths()[index].method;
     const Rgb colour = styles[index].colour;
+    const std::size_t firstMesh = f.meshes.size();
     auto hullAt = [&](double t) { return scene.colourTrack ? [&] { const auto c = scene.colourTrack->value(t); return Rgb{c.x(), c.y(), c.z()}; }() : colour; };
     // Now, in full.
     const SceneSample current = sampled.at(index, now);
     const Matrix3<double> m = detail::bodyTransform(current);
     detail::addAircraft(f, m, cell(row, 0), hullAt(now), accent, 1, 1);
     detail::addTriad(f, m, cell(row, 0), 1.25, 2, 1);
+    f.samples.push_back({cell(row, 0), int(index), now});
     f.labels.push_back({cell(row, 0) - right * 3.3 + up * 0.25, method.name(), colour, 23, 3, true});
     if (current.matrix) {
       f.labels.push_back({cell(row, 0) - right * 3.3 - up * 0.45, "det M = " + detail::formatFixed(current.matrix->determinant(), 3),
@@ -91,6 +93,7 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
       const Matrix3<double> g = detail::bodyTransform(strip[static_cast<std::size_t>(k)]);
       const Point at = cell(row, k + 1) + right * 0.4;
       detail::addAircraft(f, g, at, fade(hullAt(ghostTimes[static_cast<std::size_t>(k)]), f.theme, 0.3), fade(accent, f.theme, 0.3), 1, 0.8);
+      f.samples.push_back({at, int(index), ghostTimes[static_cast<std::size_t>(k)]});
       if (row == 0) f.labels.push_back({at + up * 1.3, "t = " + detail::formatFixed(ghostTimes[static_cast<std::size_t>(k)], 2), f.theme.foreground, 19, 1, true});
     }
     // The tips of the body axes over the whole motion, on a unit sphere.
@@ -107,6 +110,8 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     Markers tipsNow{{}, {}, 11};
     for (int a = 0; a < 3; ++a) tipsNow.centres.push_back(centre + m.col(a)), tipsNow.colours.push_back(axisColour(a));
     f.markers.push_back(std::move(tipsNow));
+    // The row's bodies are the method's: a highlight of another method fades them.
+    for (std::size_t i = firstMesh; i < f.meshes.size(); ++i) f.meshes[i].method = int(index);
     if (row == 0) {
       f.labels.push_back({cell(row, 0) + up * 1.3, "now", f.theme.foreground, 19, 1, true});
       f.labels.push_back({centre + up * 1.3, "axis tips", f.theme.foreground, 19, 1, true});

@@ -81,8 +81,9 @@ Figure buildCircleFigure(const SampledScene& sampled, const ViewOptions& options
   int lane = 0;
   for (std::size_t m = 0; m < paths.size(); ++m) {
     std::vector<Quaternion<double>> q;
+    std::vector<double> times;
     for (const SceneSample& s : paths[m].samples) {
-      if (s.t >= ta - 1e-12 && s.t <= tb + 1e-12) q.push_back(s.q);
+      if (s.t >= ta - 1e-12 && s.t <= tb + 1e-12) q.push_back(s.q), times.push_back(s.t);
     }
     const bool inPlane = !q.empty() && std::all_of(q.begin(), q.end(), [&](const auto& x) {
       return plane.offPlane(x) <= 1e-9 * std::max(1.0, x.coeffs().norm());
@@ -94,6 +95,7 @@ Figure buildCircleFigure(const SampledScene& sampled, const ViewOptions& options
     const MethodStyle& style = styles[m];
     std::vector<Point> points;
     for (const auto& x : q) points.push_back(plane.at(x));
+    for (std::size_t i = 0; i < points.size(); ++i) f.samples.push_back({points[i], int(m), times[i]});
     const bool onCircle = std::all_of(points.begin(), points.end(), [](const Point& p) { return std::abs(p.norm() - 1) < 1e-9; });
     if (onCircle) {
       // On the arc: radial ticks in a lane of their own, outside the circle then inside, so
@@ -116,7 +118,7 @@ Figure buildCircleFigure(const SampledScene& sampled, const ViewOptions& options
     }
     const SceneSample current = sampled.at(m, std::clamp(now, ta, tb));
     f.glyphs.push_back({plane.at(current.q), style.shape, style.colour, fg, 15, int(m)});
-    f.legend.push_back({methods[m].name() + (onCircle ? "" : " (chord)"), style.colour, style.dash, style.shape});
+    f.legend.push_back({methods[m].name() + (onCircle ? "" : " (chord)"), style.colour, style.dash, style.shape, 1, int(m)});
   }
   if (scene.showLongWay) {
     const Arc other = scene.arc == Arc::Longest ? Arc::Shortest : Arc::Longest;

@@ -25,6 +25,34 @@ std::pair<Point, Point> figureBounds(const Figure& figure) {
   return {lo, hi};
 }
 
+void highlightMethod(Figure& figure, const std::string& name) {
+  const auto found = std::find(figure.methods.begin(), figure.methods.end(), name);
+  if (found == figure.methods.end()) return;
+  const int chosen = int(found - figure.methods.begin());
+  // Faded, not hidden: the others stay as context for the one looked at.
+  constexpr double kFade = 0.75;
+  auto other = [&](int method) { return method >= 0 && method != chosen; };
+  for (auto& line : figure.lines) {
+    if (line.method == chosen) line.width *= 1.4;
+    else if (other(line.method)) line.colour = fade(line.colour, figure.theme, kFade);
+  }
+  for (auto& mesh : figure.meshes) {
+    if (other(mesh.method)) mesh.colour = fade(mesh.colour, figure.theme, kFade);
+  }
+  for (auto& glyph : figure.glyphs) {
+    if (other(glyph.method)) glyph.fill = fade(glyph.fill, figure.theme, kFade), glyph.outline = fade(glyph.outline, figure.theme, kFade);
+  }
+  for (auto& entry : figure.legend) {
+    if (other(entry.method)) entry.colour = fade(entry.colour, figure.theme, kFade);
+  }
+  for (auto& chart : figure.charts) {
+    for (auto& series : chart.series) {
+      if (series.method == chosen) series.width *= 1.4;
+      else if (other(series.method)) series.colour = fade(series.colour, figure.theme, kFade);
+    }
+  }
+}
+
 const std::vector<double>& dashPattern(Dash dash) {
   // On and off lengths, in steps of the pattern unit.
   static const std::vector<double> solid{}, dashed{3, 2}, dotted{0.9, 1.5}, dashDot{3.2, 1.3, 0.9, 1.3};

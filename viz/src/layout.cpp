@@ -118,7 +118,9 @@ LegendBlock legendColumn(Page& page, const Figure& f, double x, double top, bool
   for (const auto& e : f.legend) {
     if (draw) {
       addSwatch(page, x, y - 0.3 * size, swatch, e);
-      page.add(page.text(x + swatch + gap, y, e.text, size, f.theme.foreground));
+      PageText text = page.text(x + swatch + gap, y, e.text, size, f.theme.foreground);
+      text.method = e.method;
+      page.add(text);
     }
     block.width = std::max(block.width, swatch + gap + textWidth(e.text, size));
     y += size * 1.45;
@@ -145,7 +147,9 @@ double legendRows(Page& page, const Figure& f, double left, double right, double
       x = left;
       for (std::size_t i : row) {
         addSwatch(page, x, y - 0.3 * size, swatch, f.legend[i]);
-        page.add(page.text(x + swatch + gap, y, f.legend[i].text, size, f.theme.foreground));
+        PageText text = page.text(x + swatch + gap, y, f.legend[i].text, size, f.theme.foreground);
+        text.method = f.legend[i].method;
+        page.add(text);
         x += swatch + gap + textWidth(f.legend[i].text, size) + spacing;
       }
       y += rowHeight;

@@ -234,7 +234,7 @@ Figure buildPlotsFigure(const SampledScene& sampled, const ViewOptions& options)
   for (const auto& c : f.charts) {
     for (const auto& s : c.series) {
       if (std::none_of(f.legend.begin(), f.legend.end(), [&](const LegendEntry& e) { return e.text == s.name; })) {
-        f.legend.push_back({s.name, s.colour, s.dash});
+        f.legend.push_back({s.name, s.colour, s.dash, std::nullopt, 1, s.method});
       }
     }
   }

@@ -44,6 +44,7 @@ ViewOptions optionsFor(const Scene& scene, const RenderRequest& request) {
   ViewOptions o = ViewOptions::of(scene, double(request.width) / double(request.height));
   if (request.theme) o.theme = Theme::of(*request.theme);
   if (request.time) o.time = *request.time;
+  o.highlight = request.highlight;
   return o;
 }
 

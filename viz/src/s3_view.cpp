@@ -255,7 +255,13 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
       }
     }
   }
-  for (std::size_t m = 0; m < paths.size(); ++m) f.legend.push_back({methods[m].name(), styles[m].colour, styles[m].dash, styles[m].shape});
+  for (std::size_t m = 0; m < paths.size(); ++m) {
+    f.legend.push_back({methods[m].name(), styles[m].colour, styles[m].dash, styles[m].shape, 1, int(m)});
+    const ProjectedPath<double>& projected = sampled.projected(m, projection);
+    for (std::size_t i = 0; i < projected.points.size(); ++i) {
+      if (!(projected.flags[i] & kClamped)) f.samples.push_back({projected.points[i], int(m), paths[m].times[i]});
+    }
+  }
   if (scene.showStepColours) {
     // Optional: every sample as a dot coloured by the step angle that follows it.
     double maxStep = 0;
@@ -383,6 +389,10 @@ Figure buildProjectionsFigure(const SampledScene& sampled, const ViewOptions& op
         }
         if (points.size() >= 2) f.lines.push_back({points, styles[m].colour, 3, 1, styles[m].dash, int(m)});
       }
+      const ProjectedPath<double>& all = sampled.projected(m, projection);
+      for (std::size_t i = 0; i < all.points.size(); ++i) {
+        if (!(all.flags[i] & kClamped) && all.points[i].norm() * scale <= 1.35) f.samples.push_back({place(all.points[i]), int(m), paths[m].times[i]});
+      }
       const ProjectedPath<double> x = project(std::vector<Quaternion<double>>{sampled.at(m, now).q}, projection);
       if (!(x.flags[0] & kClamped) && x.points[0].norm() * scale <= 1.35) {
         f.glyphs.push_back({place(x.points[0]), styles[m].shape, styles[m].colour, f.theme.foreground, 14, int(m)});
@@ -399,7 +409,7 @@ Figure buildProjectionsFigure(const SampledScene& sampled, const ViewOptions& op
     f.framing.fit.push_back(centre - (right + up) * 1.25);
     f.framing.fit.push_back(centre - up * 1.45);
   }
-  for (std::size_t m = 0; m < paths.size(); ++m) f.legend.push_back({methods[m].name(), styles[m].colour, styles[m].dash, styles[m].shape});
+  for (std::size_t m = 0; m < paths.size(); ++m) f.legend.push_back({methods[m].name(), styles[m].colour, styles[m].dash, styles[m].shape, 1, int(m)});
   f.notes.push_back(detail::formatNow(scene, now) + ";  the same samples in each picture; open circles are the keys");
   f.notes.push_back("Stereographic keeps great circles as circles; in the log ball slerp from 1 runs straight; the hemisphere "
                     "folds −q onto q; the Hopf map shows only where z goes.");

@@ -25,7 +25,9 @@ Method gimbalMethod(const Scene& scene) {
   return Method::parse("euler:ZYX");
 }
 
-Figure buildFigure(const SampledScene& scene, ViewKind view, const ViewOptions& options) {
+namespace {
+
+Figure buildViewFigure(const SampledScene& scene, ViewKind view, const ViewOptions& options) {
   switch (view) {
     case ViewKind::S3: return buildS3Figure(scene, options);
     case ViewKind::Body: return buildBodyFigure(scene, options);
@@ -36,6 +38,14 @@ Figure buildFigure(const SampledScene& scene, ViewKind view, const ViewOptions& 
     case ViewKind::Plots: return buildPlotsFigure(scene, options);
   }
   throw InvalidInput("unknown view");
+}
+
+}  // namespace
+
+Figure buildFigure(const SampledScene& scene, ViewKind view, const ViewOptions& options) {
+  Figure f = buildViewFigure(scene, view, options);
+  if (!options.highlight.empty()) highlightMethod(f, options.highlight);
+  return f;
 }
 
 }  // namespace quatviz::viz

@@ -43,6 +43,8 @@ struct Mesh {
   std::vector<std::array<int, 3>> triangles;
   Rgb colour;
   double opacity = 1;
+  /// The method whose body this is (an index into the figure's methods), or -1.
+  int method = -1;
 };
 
 /// A marker drawn flat on the page over the 3D content at a 3D point: keys, where each method
@@ -76,6 +78,15 @@ struct LegendEntry {
   Dash dash = Dash::Solid;
   std::optional<MarkerShape> shape;
   double opacity = 1;
+  /// The method the entry names (an index into the figure's methods), or -1.
+  int method = -1;
+};
+
+/// A sample of a method's path where it is drawn: what the window finds under the pointer.
+struct PickableSample {
+  Point position;
+  int method = -1;  ///< an index into the figure's methods
+  double t = 0;
 };
 
 /// A colour bar (the optional step-angle map).
@@ -150,10 +161,17 @@ struct Figure {
   std::vector<Chart> charts;
   /// The names of the methods the lines' and glyphs' `method` refer to.
   std::vector<std::string> methods;
+  /// Where the methods' samples are drawn, for picking (not drawn themselves).
+  std::vector<PickableSample> samples;
   Framing framing;
   Theme theme = Theme::light();
   double lightIntensity = 1;
 };
+
+/// Brings the method called `name` forward: its lines wider, every other method's lines, glyphs,
+/// series and legend entries faded toward the background. Nothing changes when the figure does
+/// not draw that method.
+void highlightMethod(Figure& figure, const std::string& name);
 
 /// On and off lengths of a pattern, in pattern units (empty for solid).
 const std::vector<double>& dashPattern(Dash dash);

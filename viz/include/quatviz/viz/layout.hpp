@@ -38,6 +38,8 @@ struct PageText {
   Rect box;
   /// Drawn on a translucent patch of the background (a label over the drawing).
   bool backed = false;
+  /// The method a legend entry's text names, or -1.
+  int method = -1;
 };
 
 struct PageLine {

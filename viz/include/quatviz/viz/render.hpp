@@ -28,6 +28,8 @@ struct RenderRequest {
   double scale = 1;
   std::optional<ThemeKind> theme;
   std::optional<double> time;
+  /// A method of the scene drawn forward, the others faded; empty for none.
+  std::string highlight;
 };
 
 /// Largest image side in pixels (after scaling).

@@ -16,6 +16,8 @@ struct ViewOptions {
   double aspect = 4.0 / 3.0;
   /// Ghost copies per method in the body view's strip.
   int ghosts = 6;
+  /// A method brought forward, the others faded (highlightMethod); empty for none.
+  std::string highlight;
 
   /// The scene's own time and theme.
   static ViewOptions of(const Scene& scene, double aspect);

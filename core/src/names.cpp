@@ -14,7 +14,8 @@ const NameTable<ViewKind>& viewNames() {
                                                   {ViewKind::Plots, "plots"},
                                                   {ViewKind::Curve, "curve"},
                                                   {ViewKind::Circle, "circle"},
-                                                  {ViewKind::Projections, "projections"}});
+                                                  {ViewKind::Projections, "projections"},
+                                                  {ViewKind::Rotate, "rotate"}});
   return table;
 }
 

@@ -49,7 +49,7 @@ class SceneReader {
     if (!root.is_object()) fail("", "expected a JSON object at the top level, got " + typeName(root));
     onlyKeys(root, "", {"name", "caption", "keys", "methods", "steps", "arc", "views", "projection", "pole", "hopf_axis",
                         "theme", "camera", "time", "antipodes", "long_way", "step_colours", "gimbal", "curve", "incremental",
-                        "tracks"});
+                        "tracks", "vector", "products"});
     Scene scene;
     if (root.contains("name")) scene.name = string(root["name"], "name");
     if (root.contains("caption")) scene.caption = string(root["caption"], "caption");
@@ -347,6 +347,11 @@ class SceneReader {
     if (root.contains("antipodes")) scene.showAntipodes = boolean(root["antipodes"], "antipodes");
     if (root.contains("long_way")) scene.showLongWay = boolean(root["long_way"], "long_way");
     if (root.contains("step_colours")) scene.showStepColours = boolean(root["step_colours"], "step_colours");
+    if (root.contains("vector")) {
+      scene.vector = vector3(root["vector"], "vector");
+      if (!(scene.vector.norm() > 1e-12)) fail("vector", "must not be zero");
+    }
+    if (root.contains("products")) scene.showProducts = boolean(root["products"], "products");
     if (root.contains("gimbal")) {
       Method m;
       try {

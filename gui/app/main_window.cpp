@@ -26,6 +26,7 @@
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
@@ -46,6 +47,7 @@
 #include <sstream>
 
 #include "quatviz/atomic_file.hpp"
+#include "quatviz/conversions.hpp"
 #include "quatviz/easing_text.hpp"
 #include "quatviz/sample_csv.hpp"
 #include "quatviz/viz/render.hpp"
@@ -259,9 +261,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resize(1500, 950);
   // A first layout that gives the keys room and the docked views a third of the width.
   auto dock = [&](const char* name) { return findChild<QDockWidget*>(name); };
-  resizeDocks({dock("keys"), dock("methods")}, {250, 440}, Qt::Vertical);
+  resizeDocks({dock("keys"), dock("methods")}, {420, 300}, Qt::Vertical);
   resizeDocks({dock("keys"), dock("view-body")}, {430, 520}, Qt::Horizontal);
-  resizeDocks({dock("timeline"), dock("readouts")}, {150, 150}, Qt::Vertical);
+  // The readouts show six methods before they scroll.
+  resizeDocks({dock("timeline"), dock("readouts")}, {215, 215}, Qt::Vertical);
   initialLayout_ = saveState();
   restoreGeometry(settings.value("geometry").toByteArray());
   restoreState(settings.value("layout").toByteArray());
@@ -398,11 +401,12 @@ void MainWindow::setHighlight(const QString& method) {
 }
 
 void MainWindow::dragKey(int key, const Quaternion<double>& q, bool finished, const QString& what) {
+  dragKeyText(key, "quat:" + formatNumber(q.w()) + "," + formatNumber(q.x()) + "," + formatNumber(q.y()) + "," + formatNumber(q.z()), finished, what);
+}
+
+void MainWindow::dragKeyText(int key, const std::string& rotation, bool finished, const QString& what) {
   // Every step of a drag shows at once; the whole drag is one step of undo.
-  tryEdit([&] {
-    document_.previewKeyRotation(key, "quat:" + formatNumber(q.w()) + "," + formatNumber(q.x()) + "," + formatNumber(q.y()) + "," +
-                                          formatNumber(q.z()));
-  });
+  tryEdit([&] { document_.previewKeyRotation(key, rotation); });
   if (finished) {
     document_.commitPreview(what);
     gestureKey_.reset();
@@ -442,6 +446,9 @@ void MainWindow::buildKeyEditor() {
   for (int c = 2; c < 7; ++c) keyTable_->setItemDelegateForColumn(c, new RoundedNumbers(keyTable_));
   keyTable_->setToolTip("Edit a key in any representation: the others follow. Entries that are not valid are refused "
                         "with the reason below, and the key keeps its value.");
+  // Room for three keys before it scrolls.
+  keyTable_->setMinimumHeight(keyTable_->horizontalHeader()->sizeHint().height() + 3 * keyTable_->verticalHeader()->defaultSectionSize() +
+                              keyTable_->horizontalScrollBar()->sizeHint().height() + 4);
   layout->addWidget(keyTable_);
   keyError_ = new QLabel(panel);
   keyError_->setStyleSheet("color: #d55e00");
@@ -449,8 +456,11 @@ void MainWindow::buildKeyEditor() {
   layout->addWidget(keyError_);
   auto* buttons = new QHBoxLayout;
   auto button = [&](const QString& text, const std::function<void()>& action) {
-    auto* b = new QPushButton(text, panel);
-    connect(b, &QPushButton::clicked, this, [this, action] { tryEdit(action); });
+    // Compact buttons: the panel stays narrow enough for a small screen.
+    auto* b = new QToolButton(panel);
+    b->setText(text);
+    b->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    connect(b, &QToolButton::clicked, this, [this, action] { tryEdit(action); });
     buttons->addWidget(b);
   };
   auto row = [this] { return std::max(0, keyTable_->currentRow()); };
@@ -463,15 +473,104 @@ void MainWindow::buildKeyEditor() {
   button("Up", [this, row] { document_.moveKey(row(), -1); });
   button("Down", [this, row] { document_.moveKey(row(), +1); });
   layout->addLayout(buttons);
+  buildKeySliders(layout);
   connect(keyTable_, &QTableWidget::cellChanged, this, [this](int r, int c) {
     if (refreshing_) return;
     editKeyCell(r, c, keyTable_->item(r, c)->text());
   });
-  connect(eulerOrder_, &QComboBox::currentTextChanged, this, [this] { refreshKeyTable(); });
+  connect(eulerOrder_, &QComboBox::currentTextChanged, this, [this] {
+    refreshKeyTable();
+    refreshKeySliders();
+  });
+  connect(keyTable_, &QTableWidget::currentCellChanged, this, [this] { refreshKeySliders(); });
   auto* dock = new QDockWidget("Keys", this);
   dock->setObjectName("keys");
   dock->setWidget(scrolling(panel));
   addDockWidget(Qt::LeftDockWidgetArea, dock);
+}
+
+void MainWindow::buildKeySliders(QVBoxLayout* layout) {
+  auto* grid = new QGridLayout;
+  keySliderTitle_ = new QLabel(this);
+  grid->addWidget(keySliderTitle_, 0, 0, 1, 3);
+  struct Row {
+    const char* name;
+    int min, max, group;
+  };
+  // Tenths of a degree. The axis is given by its direction's azimuth (about z, from x) and
+  // elevation (up from the x-y plane); the angle runs to 360 so that q and -q are both reached.
+  const Row rows[] = {{"angle", 0, 3600, 0},     {"axis azimuth", -1800, 1800, 0}, {"axis elevation", -900, 900, 0},
+                      {"", -1800, 1800, 1}, {"", -1800, 1800, 1},           {"", -1800, 1800, 1}};
+  int r = 1;
+  for (const Row& row : rows) {
+    auto* name = new QLabel(row.name, this);
+    if (row.group == 1) eulerSliderNames_.push_back(name);
+    auto* slider = new QSlider(Qt::Horizontal, this);
+    slider->setRange(row.min, row.max);
+    slider->setSingleStep(10);
+    slider->setPageStep(150);
+    auto* value = new QLabel(this);
+    value->setMinimumWidth(value->fontMetrics().horizontalAdvance("-180.0°") + 6);
+    value->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    grid->addWidget(name, r, 0);
+    grid->addWidget(slider, r, 1);
+    grid->addWidget(value, r, 2);
+    ++r;
+    keySliders_.push_back(slider);
+    keySliderValues_.push_back(value);
+    const int group = row.group;
+    // Live while dragged, one step of undo per drag; a step by the keyboard is a step of undo.
+    connect(slider, &QSlider::valueChanged, this, [this, group, slider] {
+      if (refreshing_) return;
+      guarded([&] { keySlid(group, !slider->isSliderDown()); });
+    });
+    connect(slider, &QSlider::sliderReleased, this, [this, group] { guarded([&] { keySlid(group, true); }); });
+  }
+  grid->setColumnStretch(1, 1);
+  layout->addLayout(grid);
+}
+
+void MainWindow::refreshKeySliders() {
+  if (keySliders_.empty()) return;
+  const auto& keys = document_.scene().keys;
+  const int row = std::clamp(keyTable_->currentRow(), 0, static_cast<int>(keys.size()) - 1);
+  const Quaternion<double> q = keys[static_cast<std::size_t>(row)].rotation.quaternion();
+  const AxisOrder order = AxisOrder::parse(eulerOrder_->currentText().toStdString());
+  keySliderTitle_->setText(QString("Turn %1 (the selected key):").arg(keyName(row)));
+  for (int i = 0; i < 3; ++i) {
+    eulerSliderNames_[static_cast<std::size_t>(i)]->setText(QString("Euler %1%2").arg(QChar("XYZ"[order.index(i)])).arg(i == 0 ? "" : i == 1 ? "′" : "″"));
+  }
+  // The axis of the identity is any: the sliders keep the one they show.
+  const double azimuthNow = keySliders_[1]->value() / 10.0 * M_PI / 180, elevationNow = keySliders_[2]->value() / 10.0 * M_PI / 180;
+  const Vector3<double> shownAxis(std::cos(elevationNow) * std::cos(azimuthNow), std::cos(elevationNow) * std::sin(azimuthNow), std::sin(elevationNow));
+  const AxisAngle<double> aa = axisAngleFromQuaternion(q, shownAxis);
+  const EulerAngles<double> e = eulerFromQuaternion(q, AngleConvention::Euler, order);
+  const double values[6] = {aa.angle.degrees(),
+                            std::atan2(aa.axis.y(), aa.axis.x()) * 180 / M_PI,
+                            std::asin(std::clamp(aa.axis.z(), -1.0, 1.0)) * 180 / M_PI,
+                            e.angles[0].degrees(), e.angles[1].degrees(), e.angles[2].degrees()};
+  const QScopedValueRollback<bool> quiet(refreshing_, true);
+  for (std::size_t i = 0; i < keySliders_.size(); ++i) {
+    QSlider* slider = keySliders_[i];
+    // The slider in the student's hand stays where the hand is.
+    if (!slider->isSliderDown()) slider->setValue(static_cast<int>(std::lround(values[i] * 10)));
+    keySliderValues_[i]->setText(QString("%1°").arg(slider->value() / 10.0, 0, 'f', 1));
+  }
+}
+
+void MainWindow::keySlid(int group, bool finished) {
+  const int row = std::max(0, keyTable_->currentRow());
+  auto degrees = [this](int i) { return keySliders_[static_cast<std::size_t>(i)]->value() / 10.0; };
+  std::string rotation;
+  if (group == 0) {
+    const double azimuth = degrees(1) * M_PI / 180, elevation = degrees(2) * M_PI / 180;
+    rotation = "axis-angle:" + formatNumber(std::cos(elevation) * std::cos(azimuth)) + "," + formatNumber(std::cos(elevation) * std::sin(azimuth)) +
+               "," + formatNumber(std::sin(elevation)) + "," + formatNumber(degrees(0));
+  } else {
+    rotation = "euler:" + eulerOrder_->currentText().toStdString() + ":" + formatNumber(degrees(3)) + "," + formatNumber(degrees(4)) + "," +
+               formatNumber(degrees(5));
+  }
+  dragKeyText(row, rotation, finished, "Turn key " + keyName(row));
 }
 
 QString MainWindow::keyColumnFormat(int column) const {
@@ -586,7 +685,11 @@ void MainWindow::buildMethodsPanel() {
 
 void MainWindow::buildTimeline() {
   auto* panel = new QWidget(this);
-  auto* layout = new QHBoxLayout(panel);
+  // The controls in one row at the top; the readouts beside take the height.
+  auto* column = new QVBoxLayout(panel);
+  auto* layout = new QHBoxLayout;
+  column->addLayout(layout);
+  column->addStretch();
   play_ = new QToolButton(panel);
   play_->setText("Play");
   // As wide as its longer label, so that Play/Pause never moves the slider.
@@ -644,6 +747,9 @@ void MainWindow::buildReadouts() {
   readouts_->setHorizontalHeaderLabels({"method", "quaternion (w, x, y, z)", "angle from key 0", "step angle", "angular speed"});
   readouts_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   readouts_->horizontalHeader()->setStretchLastSection(true);
+  // Compact rows, named by their method: more methods in sight.
+  readouts_->verticalHeader()->setDefaultSectionSize(readouts_->fontMetrics().height() + 8);
+  readouts_->verticalHeader()->hide();
   auto* dock = new QDockWidget("Readouts", this);
   dock->setObjectName("readouts");
   dock->setWidget(readouts_);
@@ -1023,6 +1129,7 @@ void MainWindow::refreshTitle() {
 }
 
 void MainWindow::refreshKeyTable() {
+  refreshKeySliders();
   refreshing_ = true;
   const auto& keys = document_.scene().keys;
   keyTable_->setRowCount(static_cast<int>(keys.size()));

@@ -64,6 +64,9 @@ class MainWindow : public QMainWindow {
   /// Applies a key entry typed in the editor (row, column as shown); false with the reason shown.
   bool editKeyCell(int row, int column, const QString& text);
   QTableWidget* keyTable() const { return keyTable_; }
+  /// The selected key's sliders: angle, axis azimuth, axis elevation, then the three Euler angles
+  /// of the chosen order, each in tenths of a degree.
+  const std::vector<QSlider*>& keySliders() const { return keySliders_; }
   /// The whole window as an image, the VTK views captured through VTK.
   QImage capture();
   /// Where Save first looks: the last folder used unless it is the lessons', else Documents.
@@ -111,6 +114,13 @@ class MainWindow : public QMainWindow {
   void connectView(ViewWidget* view);
   /// One step of a drag of a key (a move on S^3 or an arcball turn), live; `finished` ends it.
   void dragKey(int key, const Quaternion<double>& q, bool finished, const QString& what);
+  /// The same with the key as a ROT (the sliders keep the key in their own form).
+  void dragKeyText(int key, const std::string& rotation, bool finished, const QString& what);
+  void buildKeySliders(QVBoxLayout* layout);
+  /// The sliders follow the selected key (all but the one being dragged).
+  void refreshKeySliders();
+  /// The selected key from the sliders of `group` (0: axis and angle, 1: Euler angles).
+  void keySlid(int group, bool finished);
 
   SceneDocument document_;
   ViewWidget* central_ = nullptr;
@@ -128,6 +138,10 @@ class MainWindow : public QMainWindow {
   QTableWidget* keyTable_ = nullptr;
   QComboBox* eulerOrder_ = nullptr;
   QLabel* keyError_ = nullptr;
+  std::vector<QSlider*> keySliders_;
+  std::vector<QLabel*> keySliderValues_;
+  QLabel* keySliderTitle_ = nullptr;
+  std::vector<QLabel*> eulerSliderNames_;
   QGridLayout* methodBoxes_ = nullptr;
   std::map<std::string, QCheckBox*> methodChecks_;
   QLineEdit* extraMethod_ = nullptr;

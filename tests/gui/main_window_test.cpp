@@ -8,8 +8,12 @@
 #include <QMenuBar>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QStandardPaths>
+#include <QSlider>
 #include <QStatusBar>
+#include <QStyle>
+#include <QStyleOptionSlider>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -325,6 +329,89 @@ class MainWindowTest : public QObject {
     QVERIFY(!said.isEmpty());
   }
 
+  void theSlidersTurnTheSelectedKeyByAxisAngleAndEulerAngles() {
+    QVERIFY(window_->openScene(lesson("default")));
+    window_->keyTable()->setCurrentCell(1, 0);
+    const auto& sliders = window_->keySliders();
+    QCOMPARE(int(sliders.size()), 6);
+    auto key = [&] { return window_->document().scene().keys[1].rotation.quaternion(); };
+    auto degrees = [&](int i) { return sliders[std::size_t(i)]->value() / 10.0; };
+    // The sliders show the key: its angle and axis.
+    const AxisAngle<double> shown = axisAngleFromQuaternion(key());
+    QVERIFY(std::abs(degrees(0) - shown.angle.degrees()) <= 0.05);
+    // Right arrow on the angle slider: 1 degree more, one step of undo, the key as axis-angle.
+    const int undo = window_->document().undoStack()->count();
+    sliders[0]->setFocus();
+    QTest::keyClick(sliders[0], Qt::Key_Right);
+    QCOMPARE(window_->document().undoStack()->count(), undo + 1);
+    const double az = degrees(1) * M_PI / 180, el = degrees(2) * M_PI / 180;
+    const Quaternion<double> expected =
+        quaternionFromAxisAngle<double>(Vector3<double>(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)),
+                                        Angle<double>::degrees(degrees(0)));
+    QVERIFY(std::abs(expected.coeffs().dot(key().coeffs())) > 1 - 1e-12);
+    QVERIFY(QString::fromStdString(window_->document().scene().keys[1].text).startsWith("axis-angle:"));
+
+    // A mouse drag of the first Euler slider's handle: live at every step, one undo step in all.
+    QSlider* euler = sliders[3];
+    QStyleOptionSlider option;
+    option.initFrom(euler);
+    option.orientation = euler->orientation();
+    option.minimum = euler->minimum(), option.maximum = euler->maximum();
+    option.sliderPosition = option.sliderValue = euler->value();
+    const QRect handle = euler->style()->subControlRect(QStyle::CC_Slider, &option, QStyle::SC_SliderHandle, euler);
+    const int undoBefore = window_->document().undoStack()->count();
+    QTest::mousePress(euler, Qt::LeftButton, Qt::NoModifier, handle.center());
+    std::vector<Quaternion<double>> seen;
+    for (int dx = 10; dx <= 40; dx += 10) {
+      QMouseEvent move(QEvent::MouseMove, handle.center() + QPoint(dx, 0), euler->mapToGlobal(handle.center() + QPoint(dx, 0)), Qt::NoButton,
+                       Qt::LeftButton, Qt::NoModifier);
+      QApplication::sendEvent(euler, &move);
+      seen.push_back(key());
+      // Live: the key is the Euler angles the sliders show.
+      EulerAngles<double> e;
+      e.order = AxisOrder::parse("XYZ");
+      for (int i = 0; i < 3; ++i) e.angles[std::size_t(i)] = Angle<double>::degrees(degrees(3 + i));
+      QVERIFY(std::abs(quaternionFromEuler(e).coeffs().dot(key().coeffs())) > 1 - 1e-12);
+    }
+    QTest::mouseRelease(euler, Qt::LeftButton, Qt::NoModifier, handle.center() + QPoint(40, 0));
+    QVERIFY(rotationDistance(seen.front(), seen.back()).degrees() > 1);
+    QCOMPARE(window_->document().undoStack()->count(), undoBefore + 1);
+    QVERIFY(QString::fromStdString(window_->document().scene().keys[1].text).startsWith("euler:XYZ:"));
+  }
+
+  void theQuaternionExplorerFollowsTheSlidersLive() {
+    QVERIFY(window_->openScene(lesson("quaternion")));
+    QCOMPARE(window_->mainView(), ViewKind::Rotate);
+    window_->keyTable()->setCurrentCell(1, 0);
+    QSlider* angle = window_->keySliders()[0];
+    // Drag the angle of q1 from 90 to 150 degrees: every step shows at once.
+    angle->setSliderDown(true);
+    for (int tenths : {1000, 1200, 1500}) {
+      angle->setValue(tenths);
+      const Quaternion<double> q0 = window_->document().scene().keys[0].rotation.quaternion();
+      const Quaternion<double> q1 = window_->document().scene().keys[1].rotation.quaternion();
+      QVERIFY(std::abs(axisAngleFromQuaternion(q1).angle.degrees() - tenths / 10.0) < 1e-9);
+      const viz::Figure& f = window_->view(ViewKind::Rotate)->figure();
+      const Vector3<double> v = window_->document().scene().vector.normalized();
+      int checked = 0;
+      for (const auto& l : f.labels) {
+        if (l.text == "q₁ v q₁⁻¹") {
+          QVERIFY((l.position - rotate(q1, v)).norm() < 1e-12);
+          ++checked;
+        }
+        if (l.text == "q₀q₁ v (q₀q₁)⁻¹") {
+          QVERIFY((l.position - rotate(Quaternion<double>(q0 * q1), v)).norm() < 1e-12);
+          ++checked;
+        }
+      }
+      QCOMPARE(checked, 2);
+    }
+    angle->setSliderDown(false);
+    QVERIFY(window_->isWindowModified());
+    window_->document().undoStack()->undo();
+    QVERIFY(std::abs(axisAngleFromQuaternion(window_->document().scene().keys[1].rotation.quaternion()).angle.degrees() - 90) < 1e-9);
+  }
+
   void aCancelledAnimationLeavesNothing() {
     const QString dir = QDir::tempPath() + "/quatviz-cancelled-frames";
     QDir(dir).removeRecursively();
@@ -539,15 +626,26 @@ class MainWindowTest : public QObject {
     QCOMPARE(lessons->actions().size(), scenes.size());
   }
 
-  void theMainWindowLooksAsItDid() {
-    QVERIFY(window_->openScene(lesson("default")));
+  void eachLessonsWindowLooksAsItDid_data() {
+    QTest::addColumn<QString>("path");
+    for (const QString& path : gui::lessonFiles()) QTest::newRow(qPrintable(QFileInfo(path).completeBaseName())) << path;
+  }
+
+  // The whole window on every lesson: its teaching view in the centre, the panels set from the
+  // scene, as a student first sees it.
+  void eachLessonsWindowLooksAsItDid() {
+    QFETCH(QString, path);
+    const QString stem = QFileInfo(path).completeBaseName();
+    QVERIFY(window_->openScene(path));
     // Until the views rest (their last, anti-aliased frame is drawn 250 ms after the last change):
     // no frame for 600 ms, or 6 s at most on a busy machine.
     int frames = 0;
     vtkNew<vtkCallbackCommand> counter;
     counter->SetClientData(&frames);
     counter->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
-    const ViewKind kinds[2] = {ViewKind::S3, ViewKind::Body};
+    const auto& views = window_->document().scene().views;
+    std::vector<ViewKind> kinds{views.front()};
+    if (views.size() > 1) kinds.push_back(views[1]);
     for (ViewKind k : kinds) window_->view(k)->renderWindow()->AddObserver(vtkCommand::EndEvent, counter);
     for (int waited = 0, seen = -1; waited < 6000 && seen != frames; waited += 600) {
       seen = frames;
@@ -562,7 +660,7 @@ class MainWindowTest : public QObject {
       memcpy(static_cast<unsigned char*>(actual->GetScalarPointer(0, shot.height() - 1 - y, 0)), shot.constScanLine(y),
              static_cast<std::size_t>(shot.width()) * 3);
     }
-    const std::string baseline = std::string(QUATVIZ_BASELINE_DIR) + "/gui-main-window.png";
+    const std::string baseline = std::string(QUATVIZ_BASELINE_DIR) + "/gui-window-" + stem.toStdString() + ".png";
     const char* update = std::getenv("QUATVIZ_UPDATE_BASELINES");
     if ((update && std::string(update) == "1") || !std::filesystem::exists(baseline)) {
       vtkNew<vtkPNGWriter> writer;
@@ -587,15 +685,16 @@ class MainWindowTest : public QObject {
     difference->SetThreshold(16);
     difference->Update();
     if (difference->GetThresholdedError() > 1.0) {
-      const std::string out = std::string(QUATVIZ_RENDER_OUT) + "/gui-main-window.actual.png";
+      const std::string out = std::string(QUATVIZ_RENDER_OUT) + "/gui-window-" + stem.toStdString() + ".actual.png";
       std::filesystem::create_directories(QUATVIZ_RENDER_OUT);
       vtkNew<vtkPNGWriter> writer;
       writer->SetInputData(actual);
       writer->SetFileName(out.c_str());
       writer->Write();
-      QFAIL(qPrintable(QString("the window differs from its baseline by %1; actual image: %2")
+      QFAIL(qPrintable(QString("the window on %3 differs from its baseline by %1; actual image: %2")
                            .arg(difference->GetThresholdedError())
-                           .arg(QString::fromStdString(out))));
+                           .arg(QString::fromStdString(out))
+                           .arg(stem)));
     }
   }
 

@@ -109,6 +109,57 @@ TEST(Figures, AHighlightWidensOneMethodAndFadesTheRest) {
   }
 }
 
+TEST(RotateFigure, VectorsAreCoresTurnsAndProductsComposeBothWays) {
+  const Scene scene = lesson("quaternion");
+  const SampledScene sampled(scene);
+  const Figure f = buildRotateFigure(sampled, ViewOptions::of(scene, 4.0 / 3.0));
+  const Quaternion<double> q0 = scene.keys[0].rotation.quaternion(), q1 = scene.keys[1].rotation.quaternion();
+  const Point v = scene.vector.normalized();
+  auto tipOf = [&](const std::string& text) {
+    for (const auto& l : f.labels) {
+      if (l.text == text) return l.position;
+    }
+    ADD_FAILURE() << "no label " << text;
+    return Point(Point::Constant(1e9));
+  };
+  EXPECT_LT((tipOf("v") - v).norm(), 1e-15);
+  EXPECT_LT((tipOf("q₀ v q₀⁻¹") - rotate(q0, v)).norm(), 1e-14);
+  EXPECT_LT((tipOf("q₁ v q₁⁻¹") - rotate(q1, v)).norm(), 1e-14);
+  // Turning by q1 and then q0 is q0 q1; the other way round is q1 q0, and they differ here.
+  EXPECT_LT((tipOf("q₀q₁ v (q₀q₁)⁻¹") - rotate(Quaternion<double>(q0 * q1), v)).norm(), 1e-14);
+  EXPECT_LT((tipOf("q₁q₀ v (q₁q₀)⁻¹") - rotate(Quaternion<double>(q1 * q0), v)).norm(), 1e-14);
+  EXPECT_GT((rotate(Quaternion<double>(q0 * q1), v) - rotate(Quaternion<double>(q1 * q0), v)).norm(), 0.5);
+  // Every turn runs along a circle about its axis: each point of the arc is as far from the axis.
+  for (const auto& line : f.lines) {
+    if (line.width < 4) continue;
+    ASSERT_GT(line.points.size(), 10u);
+    const Point& a = line.points.front();
+    bool onCircleOf0 = true, onCircleOf1 = true;
+    const Point n0 = axisAngleFromQuaternion(q0).axis, n1 = axisAngleFromQuaternion(q1).axis;
+    for (const auto& p : line.points) {
+      onCircleOf0 &= std::abs(p.dot(n0) - a.dot(n0)) < 1e-12 && std::abs(p.norm() - 1) < 1e-12;
+      onCircleOf1 &= std::abs(p.dot(n1) - a.dot(n1)) < 1e-12 && std::abs(p.norm() - 1) < 1e-12;
+    }
+    EXPECT_TRUE(onCircleOf0 || onCircleOf1);
+  }
+  // slerp carries v from q0 v q0^-1 to q1 v q1^-1.
+  const auto& first = std::find_if(f.samples.begin(), f.samples.end(), [](const PickableSample& s) { return s.method == 0; });
+  ASSERT_NE(first, f.samples.end());
+  EXPECT_LT((first->position - rotate(q0, v)).norm(), 1e-14);
+  EXPECT_LT((f.samples.back().position - rotate(q1, v)).norm(), 1e-14);
+}
+
+TEST(RotateFigure, AZeroVectorIsRefusedWhereTheSceneIsRead) {
+  std::string text = readSceneFile(std::filesystem::path(QUATVIZ_SCENE_DIR) / "quaternion.json");
+  text.replace(text.find("[0.3, -0.9, 0.45]"), 17, "[0, 0, 0]");
+  try {
+    parseScene(text, "q.json");
+    FAIL();
+  } catch (const InvalidInput& e) {
+    EXPECT_STREQ(e.what(), "q.json: vector: must not be zero");
+  }
+}
+
 TEST(S3Figure, PathsAreCoresProjectedSamples) {
   for (const char* name : {"default", "curves", "long-way", "keyframes"}) {
     const Scene scene = lesson(name);

@@ -1,6 +1,7 @@
 // The S^3 view: every method's path through the keys, projected to 3D, with ticks at equal steps
 // of t, the keys, the landmarks 1, +-i, +-j, +-k and the great circle the keys lie on.
 #include <algorithm>
+#include <tuple>
 #include <cmath>
 #include <functional>
 
@@ -335,6 +336,20 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   }
 
   addAntipodalKeys(f, sampled, projection, [](const Point& p) { return p; }, 3 * std::max(r, reach));
+
+  if (scene.showProducts) {
+    // The two products of the first two keys: two different rotations.
+    const Quaternion<double> q0 = scene.keys[0].rotation.quaternion(), q1 = scene.keys[1].rotation.quaternion();
+    const std::string n0 = "q" + detail::subscript(0), n1 = "q" + detail::subscript(1);
+    for (const auto& [q, name, colour] : {std::tuple{Quaternion<double>(q0 * q1), n0 + n1, okabe_ito::bluishGreen},
+                                          std::tuple{Quaternion<double>(q1 * q0), n1 + n0, okabe_ito::vermillion}}) {
+      const ProjectedPath<double> p = project(std::vector<Quaternion<double>>{q}, projection);
+      if ((p.flags[0] & kClamped) || p.points[0].norm() > 3 * std::max(r, reach)) continue;
+      f.glyphs.push_back({p.points[0], MarkerShape::Diamond, colour, f.theme.foreground, 17});
+      f.labels.push_back({p.points[0], name, colour, 23, 3});
+      f.framing.fit.push_back(p.points[0]);
+    }
+  }
 
   // Where every method is now, in its own shape.
   for (std::size_t m = 0; m < paths.size(); ++m) {

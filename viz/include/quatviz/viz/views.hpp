@@ -46,6 +46,10 @@ Figure buildCircleFigure(const SampledScene& scene, const ViewOptions& options);
 /// The same paths in all four projections side by side (stereographic, log ball, hemisphere, Hopf).
 Figure buildProjectionsFigure(const SampledScene& scene, const ViewOptions& options);
 
+/// What the first two keys do to the scene's vector: v, q v q⁻¹ along its circle about q's axis,
+/// with "products" both compositions step by step; and v carried by each method over time.
+Figure buildRotateFigure(const SampledScene& scene, const ViewOptions& options);
+
 /// The builder for `view`. Throws InvalidInput when the scene lacks what the view needs.
 Figure buildFigure(const SampledScene& scene, ViewKind view, const ViewOptions& options);
 

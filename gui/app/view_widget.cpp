@@ -226,7 +226,8 @@ bool ViewWidget::eventFilter(QObject* watched, QEvent* event) {
         if (g.key < 0 || std::hypot(g.x - at.x(), g.y - at.y()) > g.size / 2 + 4 * ratio) continue;
         const viz::CameraSpec camera = viz::cameraSpecOf(renderers_.scene->GetActiveCamera());
         // The scale of the drag is the one the key was grabbed at, whatever the view does meanwhile.
-        keyDrag_ = KeyDrag{g.key, g.anchor, mouse->localPos(), camera, figureView_.layout().plot.height / (2 * camera.halfHeight)};
+        keyDrag_ = KeyDrag{g.key, g.anchor, mouse->localPos(), camera, figureView_.layout().plot.height / (2 * camera.halfHeight),
+                           scene_->scene().keys.at(static_cast<std::size_t>(g.key)).rotation.quaternion()};
         userCamera_ = true;
         return true;
       }
@@ -251,7 +252,10 @@ bool ViewWidget::eventFilter(QObject* watched, QEvent* event) {
     const Vector3<double> up = drag.camera.direction.cross(right).normalized();
     const Vector3<double> point = drag.anchor + right * (moved.x() / pixelsPerUnit) - up * (moved.y() / pixelsPerUnit);
     try {
-      emit keyDragged(drag.key, inverseProject(point, scene_->scene().projection), finished);
+      // The Hopf view moves the key's image of the reference axis; the rest is undone exactly.
+      const Projection& projection = scene_->scene().projection;
+      emit keyDragged(drag.key, projection.kind == ProjectionKind::Hopf ? liftHopf(point, drag.before, projection) : inverseProject(point, projection),
+                      finished);
     } catch (const InvalidInput& e) {
       emit keyDragRefused(QString::fromStdString(e.what()));
     }

@@ -108,6 +108,8 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
     QPointF start;
     viz::CameraSpec camera;
     double pixelsPerUnit;
+    /// The key when the drag began (the Hopf view keeps its place on the fibre).
+    Quaternion<double> before;
   };
   std::optional<KeyDrag> keyDrag_;
   /// The Shift+drag in progress on the S^3 view: where it started and the pole then.

@@ -185,5 +185,32 @@ TEST(Projection, InverseProjectUndoesEveryInvertibleProjection) {
   EXPECT_THROW(inverseProject(Vector3<double>(NAN, 0, 1), Projection{}), InvalidInput);
 }
 
+TEST(Projection, LiftHopfReachesThePointAndKeepsThePlaceOnTheFibre) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> normal;
+  Projection hopf;
+  hopf.kind = ProjectionKind::Hopf;
+  hopf.referenceAxis = Vector3<double>(1, 2, -0.5);
+  const Vector3<double> k = hopf.referenceAxis.normalized();
+  for (int i = 0; i < 200; ++i) {
+    const Quaternion<double> q = Quaternion<double>(normal(rng), normal(rng), normal(rng), normal(rng)).normalized();
+    const Vector3<double> target(normal(rng), normal(rng), normal(rng));
+    const Quaternion<double> lifted = liftHopf(target, q, hopf);
+    EXPECT_NEAR(lifted.norm(), 1, 1e-14);
+    // Its image is the point (projected back to the sphere).
+    EXPECT_LT((project(std::vector<Quaternion<double>>{lifted}, hopf).points[0] - target.normalized()).norm(), 1e-12);
+    // The turn from q is the shortest one: about an axis square to both images, by the angle between them.
+    const Vector3<double> from = rotate(q, k);
+    const Quaternion<double> turn = lifted * q.conjugate();
+    EXPECT_NEAR(turn.v().dot(from), 0, 1e-12);
+    EXPECT_NEAR(rotationDistance(q, lifted).radians(), std::acos(std::clamp(from.dot(target.normalized()), -1.0, 1.0)), 1e-9);
+  }
+  // Onto its own image: unchanged; onto the opposite point: half a turn; the centre: refused.
+  const Quaternion<double> q = Quaternion<double>(0.5, 0.5, -0.5, 0.5);
+  EXPECT_LT((liftHopf(Vector3<double>(rotate(q, k) * 3.0), q, hopf) - q).norm(), 1e-15);
+  EXPECT_LT((project(std::vector<Quaternion<double>>{liftHopf(Vector3<double>(-rotate(q, k)), q, hopf)}, hopf).points[0] + rotate(q, k)).norm(), 1e-12);
+  EXPECT_THROW(liftHopf(Vector3<double>(Vector3<double>::Zero()), q, hopf), InvalidInput);
+}
+
 }  // namespace
 }  // namespace quatviz

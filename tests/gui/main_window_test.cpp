@@ -156,8 +156,17 @@ class MainWindowTest : public QObject {
     QVERIFY(rotationDistance(before, window_->document().scene().keys[1].rotation.quaternion()).degrees() < 1e-6);
   }
 
+  void draggingAKeyOnS3MovesItThroughTheInverseProjectionLive_data() {
+    QTest::addColumn<QString>("projection");
+    for (const char* p : {"stereographic", "log-ball", "hemisphere", "hopf"}) QTest::newRow(p) << p;
+  }
+
   void draggingAKeyOnS3MovesItThroughTheInverseProjectionLive() {
+    QFETCH(QString, projection);
     QVERIFY(window_->openScene(lesson("lerp-vs-slerp")));
+    window_->document().setProjection(projection.toStdString());
+    const std::string given = window_->document().scene().keys[1].text;
+    const Quaternion<double> before = window_->document().scene().keys[1].rotation.quaternion();
     window_->findChild<QDockWidget*>("view-s3")->raise();
     (void)window_->view(ViewKind::S3);
     QTest::qWait(300);
@@ -181,13 +190,15 @@ class MainWindowTest : public QObject {
     const std::string during = window_->document().scene().keys[1].text;
     QTest::mouseMove(surface, start + QPoint(40, -25));
     QTest::mouseRelease(surface, Qt::LeftButton, Qt::NoModifier, start + QPoint(40, -25));
-    QVERIFY(during != "axis-angle:0,1,0,170");
+    QVERIFY(during != given);
     // Where the key must be: the grabbed point moved in the screen plane, mapped back to S^3.
     const double pixelsPerUnit = plot.height / (2 * camera.halfHeight);
     const Vector3<double> right = camera.viewUp.cross(camera.direction).normalized();
     const Vector3<double> up = camera.direction.cross(right).normalized();
     const Vector3<double> point = grabbed.anchor + right * (40 * ratio / pixelsPerUnit) + up * (25 * ratio / pixelsPerUnit);
-    const Quaternion<double> expected = inverseProject(point, window_->document().scene().projection);
+    const Projection& shown = window_->document().scene().projection;
+    // The Hopf view moves where the key takes the reference axis, the shortest way.
+    const Quaternion<double> expected = shown.kind == ProjectionKind::Hopf ? liftHopf(point, before, shown) : inverseProject(point, shown);
     const Quaternion<double> moved = window_->document().scene().keys[1].rotation.quaternion();
     QVERIFY2(std::min((moved - expected).norm(), (moved + expected).norm()) < 1e-9, qPrintable(QString::fromStdString(window_->document().scene().keys[1].text)));
     // The camera did not move, and the whole drag is one step of undo.
@@ -195,7 +206,7 @@ class MainWindowTest : public QObject {
     QVERIFY((after.direction - camera.direction).norm() < 1e-12 && std::abs(after.halfHeight - camera.halfHeight) < 1e-12);
     QCOMPARE(window_->document().undoStack()->count(), undoBefore + 1);
     window_->document().undoStack()->undo();
-    QCOMPARE(window_->document().scene().keys[1].text, std::string("axis-angle:0,1,0,170"));
+    QCOMPARE(window_->document().scene().keys[1].text, given);
   }
 
   void shiftDragOnS3TurnsTheWholePictureIn4D() {

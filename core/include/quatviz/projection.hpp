@@ -149,4 +149,23 @@ Quaternion<S> inverseProject(const Vector3<S>& x, const Projection& projection) 
   throw InvalidInput("the Hopf map cannot be undone: a point of its sphere is a whole circle of rotations");
 }
 
+/// The Hopf map undone as far as it can be: the rotation nearest `current` whose image of the
+/// reference axis is the direction of x. `current` is turned the shortest way, about the axis
+/// square to its image and x, so the turn about the image itself (the place on the fibre) is kept.
+template <typename S>
+Quaternion<S> liftHopf(const Vector3<S>& x, const Quaternion<S>& current, const Projection& projection) {
+  if (!x.allFinite() || !(x.norm() > S(0))) throw InvalidInput("the point to map back to S3 is not finite or is the centre");
+  const Vector3<S> from = rotate(current, projection.referenceAxis.cast<S>().normalized()), to = x.normalized();
+  const Vector3<S> across = from.cross(to);
+  const S angle = std::atan2(across.norm(), from.dot(to));
+  Vector3<S> axis = across;
+  if (!(across.norm() > S(0))) {
+    if (angle < Constants<S>::pi / S(2)) return current;
+    // Half a turn about any axis square to the image.
+    axis = from.unitOrthogonal();
+  }
+  const Quaternion<S> turn(std::cos(angle / S(2)), axis.normalized() * std::sin(angle / S(2)));
+  return (turn * current).normalized();
+}
+
 }  // namespace quatviz

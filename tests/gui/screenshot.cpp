@@ -1,16 +1,21 @@
 // Writes a screenshot of the main window on a scene (the README's pictures):
-//   gui_screenshot SCENE OUT.png [WIDTHxHEIGHT]
+//   gui_screenshot SCENE OUT.png [WIDTHxHEIGHT] [--drag-key K DX DY] [--highlight METHOD]
+// --drag-key presses on key K's circle on the S3 view, moves the pointer by (DX, DY) points and
+// takes the picture with the button still down: the window in the middle of a drag.
 #include <QApplication>
 #include <QTest>
+#include <QWindow>
 
+#include <cmath>
 #include <iostream>
+#include <string>
 
 #include "app/application.hpp"
 #include "app/main_window.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::cerr << "usage: gui_screenshot SCENE OUT.png [WIDTHxHEIGHT]\n";
+    std::cerr << "usage: gui_screenshot SCENE OUT.png [WIDTHxHEIGHT] [--drag-key K DX DY] [--highlight METHOD]\n";
     return 2;
   }
   quatviz::gui::prepareApplication();
@@ -18,7 +23,20 @@ int main(int argc, char** argv) {
   QApplication app(argc, argv);
   quatviz::gui::MainWindow window;
   int width = 1600, height = 1000;
-  if (argc > 3) std::sscanf(argv[3], "%dx%d", &width, &height);
+  int dragKey = -1, dx = 0, dy = 0;
+  QString highlight;
+  for (int i = 3; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--drag-key" && i + 3 < argc) {
+      dragKey = std::atoi(argv[i + 1]), dx = std::atoi(argv[i + 2]), dy = std::atoi(argv[i + 3]);
+      i += 3;
+    } else if (a == "--highlight" && i + 1 < argc) {
+      highlight = argv[++i];
+    } else if (std::sscanf(argv[i], "%dx%d", &width, &height) != 2) {
+      std::cerr << "gui_screenshot: unknown argument " << a << '\n';
+      return 2;
+    }
+  }
   window.resize(width, height);
   if (!window.openScene(argv[1])) {
     std::cerr << window.lastError().toStdString() << '\n';
@@ -27,6 +45,28 @@ int main(int argc, char** argv) {
   window.show();
   if (!QTest::qWaitForWindowExposed(&window)) return 1;
   QTest::qWait(300);
+  if (!highlight.isEmpty()) window.setHighlight(highlight);
+  if (dragKey >= 0) {
+    quatviz::gui::ViewWidget* s3 = window.view(quatviz::ViewKind::S3);
+    QTest::qWait(300);
+    const quatviz::viz::PageGlyph* key = nullptr;
+    for (const auto& g : s3->layout().glyphs) {
+      if (g.key == dragKey) key = &g;
+    }
+    if (!key) {
+      std::cerr << "gui_screenshot: key " << dragKey << " is not on the S3 view\n";
+      return 2;
+    }
+    const double ratio = s3->devicePixelRatioF();
+    const QPoint start(int(std::lround(key->x / ratio)), int(std::lround(key->y / ratio)));
+    QWindow* surface = s3->embeddedOpenGLWindow();
+    QTest::mousePress(surface, Qt::LeftButton, Qt::NoModifier, start);
+    for (int step = 1; step <= 10; ++step) {
+      QTest::mouseMove(surface, start + QPoint(dx * step / 10, dy * step / 10));
+      QTest::qWait(30);
+    }
+  }
+  QTest::qWait(400);
   if (!window.capture().save(argv[2])) {
     std::cerr << "cannot write " << argv[2] << '\n';
     return 1;

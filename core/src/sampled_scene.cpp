@@ -184,7 +184,16 @@ const IncrementalDrift& SampledScene::incrementalDrift() const {
 const CurveSampling& SampledScene::curveSampling() const {
   if (curve_) return *curve_;
   if (!scene_.curve) throw InvalidInput("the scene has no \"curve\"");
-  const SceneCurve& sc = *scene_.curve;
+  try {
+    curve_ = sampleCurve(*scene_.curve);
+  } catch (const InvalidInput& e) {
+    throw InvalidInput(std::string("curve: ") + e.what());
+  }
+  ++work_.curveTables;
+  return *curve_;
+}
+
+std::unique_ptr<CurveSampling> SampledScene::sampleCurve(const SceneCurve& sc) {
   auto c = std::make_unique<CurveSampling>(CurveSampling{sc.build(), sc.easing, nullptr, nullptr, 0, {}, 0, {}, {}, {}});
   c->table = std::make_unique<ArcLengthTable<double>>(c->curve, sc.tableIntervals);
   c->gauss = std::make_unique<ArcLengthParametrization<double>>(c->curve);
@@ -215,9 +224,7 @@ const CurveSampling& SampledScene::curveSampling() const {
     c->lengthByQuadrature.push_back(adaptiveGaussLength(c->curve, 0.0, u, 1e-12).length);
     c->lengthByTable.push_back(c->table->lengthTo(u));
   }
-  ++work_.curveTables;
-  curve_ = std::move(c);
-  return *curve_;
+  return c;
 }
 
 }  // namespace quatviz

@@ -507,7 +507,7 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
   // Everything is read and checked before the first figure is drawn: bad input writes nothing.
   struct Job {
     std::unique_ptr<SampledScene> scene;
-    std::string stem;
+    std::string source, stem;
     std::vector<ViewKind> views;
   };
   std::vector<Job> jobs;
@@ -517,6 +517,7 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
   for (const auto& source : sources) {
     Job job;
     Scene scene = source == "default" ? defaultScene() : loadScene(source);
+    job.source = source;
     job.stem = source == "default" ? "default" : std::filesystem::path(source).stem().string();
     printWarnings(scene.warnings, err);
     if (viewOption == "all") {
@@ -601,7 +602,11 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
   for (const auto& j : jobs) {
     for (ViewKind view : j.views) {
       request.view = view;
-      viz::checkFigure(*j.scene, request);
+      try {
+        viz::checkFigure(*j.scene, request);
+      } catch (const InvalidInput& e) {
+        throw InvalidInput(j.source + ": the " + viewName(view) + " view: " + e.what());
+      }
     }
   }
   for (const auto& j : jobs) {

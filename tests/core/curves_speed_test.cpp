@@ -75,6 +75,31 @@ TEST(ArcLength, ClosedFormsByQuadratureAndTable) {
   EXPECT_NEAR(adaptiveGaussLength(bez, 0.9, 0.1, 1e-13).length, -(a + b), 1e-12);
 }
 
+TEST(ArcLength, AnyScaleOfCurveIsMeasuredInBoundedWorkOrRefused) {
+  // An absolute tolerance below what rounding allows at this scale: the work stays small, and the
+  // length is right to rounding, from 1e-300 to 1e300 (lengths past 1e154 square to infinity).
+  for (double scale : {1e-300, 1e-5, 1.0, 1e5, 1e154, 1e200, 1e300}) {
+    std::vector<Vector3<double>> points;
+    for (const auto& p : kBezier) points.push_back(p * scale);
+    const auto bez = PositionCurve<double>::bezier(points);
+    const auto gauss = adaptiveGaussLength(bez, 0.0, 1.0, 1e-12);
+    EXPECT_LT(gauss.evaluations, 20000) << scale;
+    const double exact = referenceLength(PositionCurve<double>::bezier(kBezier)) * scale;
+    EXPECT_NEAR(gauss.length, exact, std::max(1e-12, 1e-11 * exact)) << scale;
+    const ArcLengthParametrization<double> inverse(bez);
+    EXPECT_LT(inverse.evaluations(), 200000) << scale;
+    const double half = inverse.parameterAt(inverse.totalLength() / 2);
+    EXPECT_NEAR(adaptiveGaussLength(bez, 0.0, half, 1e-12).length / inverse.totalLength(), 0.5, std::max(1e-10, 1e-12 / exact)) << scale;
+    EXPECT_NEAR(ArcLengthTable<double>(bez, 1000).totalLength() / gauss.length, 1.0, 1e-4) << scale;  // chords: 1/N^2
+  }
+  // A length past the largest double cannot be measured: refused, not looped on.
+  std::vector<Vector3<double>> huge;
+  for (const auto& p : kBezier) huge.push_back(p * 4e307);
+  const auto bez = PositionCurve<double>::bezier(huge);
+  EXPECT_THROW(adaptiveGaussLength(bez, 0.0, 1.0, 1e-12), InvalidInput);
+  EXPECT_THROW(ArcLengthTable<double>(bez, 100), InvalidInput);
+}
+
 TEST(ArcLength, GaussReachesOneTenBillionthWithFarFewerEvaluationsThanTheTable) {
   const auto bez = PositionCurve<double>::bezier(kBezier);
   const double exact = referenceLength(bez);

@@ -121,3 +121,14 @@ add_test(NAME render.large_png COMMAND ${xvfb} ${CMAKE_COMMAND} -DPROGRAM=$<TARG
 set_tests_properties(render.large_png PROPERTIES LABELS render TIMEOUT 180)
 quatviz_render_refuses(highlight_unknown "--highlight" --highlight frobnicate -o ${QUATVIZ_RENDER_OUT}/x.svg)
 quatviz_render_refuses(highlight_not_compared "does not compare squad" --highlight squad -o ${QUATVIZ_RENDER_OUT}/x.svg)
+
+# Curves of any finite size are measured in bounded work (they once took minutes): the curve and
+# plots views of each finish well inside the watchdog; a length past the largest double is refused.
+foreach(stem large-curve huge-curve tiny-curve)
+  quatviz_xvfb_command(xvfb)
+  add_test(NAME render.bounded.${stem} COMMAND ${xvfb} $<TARGET_FILE:quatviz> render ${PROJECT_SOURCE_DIR}/tests/data/${stem}.json
+           --view all -o ${QUATVIZ_RENDER_OUT}/bounded-${stem}/)
+  set_tests_properties(render.bounded.${stem} PROPERTIES LABELS render TIMEOUT 60)
+endforeach()
+quatviz_render_refuses(overflowing_curve "overflowing-curve.json: the plots view: curve: too large to measure"
+                       ${PROJECT_SOURCE_DIR}/tests/data/overflowing-curve.json --view all -o ${QUATVIZ_RENDER_OUT}/overflow.svg)

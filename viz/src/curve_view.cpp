@@ -25,12 +25,18 @@ Figure buildCurveFigure(const SampledScene& sampled, const ViewOptions& options)
   const auto& rows = cs.rows;
   const double nowParameter = cs.easedParameter(fraction);
 
-  // Rows stacked downwards by the curve's height plus a gap.
-  Point lo = Point::Constant(1e300), hi = Point::Constant(-1e300);
+  // A curve of any size is drawn at a size the renderers hold (they work in single precision):
+  // centred and scaled to about 1 when it is far larger or smaller, which a note says.
+  Point lo = Point::Constant(HUGE_VAL), hi = Point::Constant(-HUGE_VAL);
   for (int i = 0; i <= 400; ++i) {
     const Point p = curve.position(i / 400.0);
     lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   }
+  const double extent = std::max({hi.x() - lo.x(), hi.y() - lo.y(), hi.z() - lo.z()});
+  const bool rescaled = extent > 0 && (extent > 1e4 || extent < 1e-4);
+  const Point centre = (lo / 2 + hi / 2);
+  auto at = [&](double u) { return rescaled ? Point((curve.position(u) - centre) / extent) : curve.position(u); };
+  if (rescaled) lo = (lo - centre) / extent, hi = (hi - centre) / extent;
   const double size = std::max((hi - lo).head<2>().maxCoeff(), 1e-9);
   const double rowHeight = (hi.y() - lo.y()) + 0.35 * size;
   // Each row its own colour, its samples as ticks across the curve: where they crowd, the
@@ -41,13 +47,13 @@ Figure buildCurveFigure(const SampledScene& sampled, const ViewOptions& options)
     const Point offset(0, -double(r) * rowHeight, 0);
     const Rgb colour = rowColours[r % std::size(rowColours)];
     Polyline line{{}, fade(f.theme.faint, f.theme, 0.2), 2.5};
-    for (int i = 0; i <= 300; ++i) line.points.push_back(offset + curve.position(i / 300.0));
+    for (int i = 0; i <= 300; ++i) line.points.push_back(offset + at(i / 300.0));
     f.lines.push_back(std::move(line));
     Markers dots{{}, {}, 9};
     for (int i = 0; i < n; ++i) {
       const double u = rows[r].parameters[static_cast<std::size_t>(i)];
-      const Point p = offset + curve.position(u);
-      const Point tangent = curve.position(std::min(u + 1e-4, 1.0)) - curve.position(std::max(u - 1e-4, 0.0));
+      const Point p = offset + at(u);
+      const Point tangent = at(std::min(u + 1e-4, 1.0)) - at(std::max(u - 1e-4, 0.0));
       Point across(-tangent.y(), tangent.x(), 0);
       if (across.norm() > 0) f.lines.push_back({{p - across.normalized() * tick, p + across.normalized() * tick}, colour, 3});
       dots.centres.push_back(p);
@@ -56,12 +62,13 @@ Figure buildCurveFigure(const SampledScene& sampled, const ViewOptions& options)
     f.markers.push_back(std::move(dots));
     f.labels.push_back({offset + Point(0.5 * (lo.x() + hi.x()), hi.y() + 0.12 * size, 0), rows[r].name, colour, 21, 2, true});
     if (r + 1 == rows.size()) {
-      f.glyphs.push_back({offset + curve.position(nowParameter), MarkerShape::Circle, okabe_ito::vermillion, f.theme.foreground, 18});
+      f.glyphs.push_back({offset + at(nowParameter), MarkerShape::Circle, okabe_ito::vermillion, f.theme.foreground, 18});
       f.legend.push_back({"eased position now", okabe_ito::vermillion, Dash::Solid, MarkerShape::Circle});
     }
   }
   f.notes.push_back(detail::formatNow(scene, now) + "; " + std::to_string(n) + " samples a row, each a tick across the curve; length " +
                     detail::formatFixed(length, 4) + " (table: " + detail::formatFixed(cs.table->totalLength(), 4) + ")");
+  if (rescaled) f.notes.push_back("Drawn at 1 : " + detail::formatFixed(extent, 3) + " (the curve's extent), about its centre.");
   if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
   f.framing.direction = Point::UnitZ(), f.framing.viewUp = Point::UnitY(), f.framing.zoom = scene.camera.zoom;
   return f;

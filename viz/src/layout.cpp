@@ -89,6 +89,14 @@ std::string superscript(int n) {
 
 std::string tickText(double v, double step) {
   if (std::abs(v) < step * 1e-6) v = 0;
+  if (v != 0 && (std::abs(step) >= 1e6 || std::abs(step) < 1e-6)) {
+    // Scientific notation: as many digits as tell the ticks apart.
+    char text[48];
+    std::snprintf(text, sizeof text, "%.3g", v);
+    std::string s = text;
+    if (s[0] == '-') s = "−" + s.substr(1);
+    return s;
+  }
   // As many decimals as the step needs (0.25 needs two).
   int decimals = 0;
   while (decimals < 8 && std::abs(step * std::pow(10, decimals) - std::round(step * std::pow(10, decimals))) > 1e-6 * step * std::pow(10, decimals)) ++decimals;

@@ -18,6 +18,11 @@ std::vector<Point> circle(const Point& centre, const Point& a, const Point& b, d
 
 std::string formatFixed(double value, int decimals) {
   char text[64];
+  // Very large numbers in scientific notation, not hundreds of digits.
+  if (std::isfinite(value) && std::abs(value) >= 1e7) {
+    std::snprintf(text, sizeof text, "%.*e", std::max(decimals - 1, 2), value);
+    return text;
+  }
   std::snprintf(text, sizeof text, "%.*f", decimals, value);
   std::string s = text;
   if (s.find('.') != std::string::npos) {

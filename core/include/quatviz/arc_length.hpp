@@ -18,6 +18,17 @@ struct LengthEstimate {
   long long evaluations = 0;
 };
 
+namespace detail {
+/// |v| at any scale: the plain norm squares the coordinates, which overflows beyond about 1e154
+/// and underflows below about 1e-154; Eigen's scaled norm is used only there.
+template <typename S>
+S safeNorm(const Vector3<S>& v) {
+  const S n = v.norm();
+  if (n > S(1e-150) && n < S(1e150)) return n;
+  return v.stableNorm();
+}
+}  // namespace detail
+
 /// Gauss-Legendre nodes and weights on [-1, 1] (Golub-Welsch: eigen-decomposition of the Jacobi
 /// matrix with Eigen, in solvers.cpp), cached per order.
 const std::pair<std::vector<double>, std::vector<double>>& gaussLegendre(int order);
@@ -28,15 +39,23 @@ LengthEstimate<S> gaussLength(const ParametricCurve<S>& curve, S u1, S u2, int o
   const auto& [nodes, weights] = gaussLegendre(order);
   const S half = (u2 - u1) / S(2), mid = (u1 + u2) / S(2);
   S sum = 0;
-  for (int k = 0; k < order; ++k) sum += S(weights[k]) * curve.derivative(mid + half * S(nodes[k])).norm();
+  for (int k = 0; k < order; ++k) {
+    const Vector3<S> d = curve.derivative(mid + half * S(nodes[k]));
+    const S speed = detail::safeNorm(d);
+    sum += S(weights[k]) * speed;
+  }
   return {sum * half, order};
 }
 
 /// Adaptive Gauss-Legendre: a 5-point rule on each piece, split in two until the two halves agree
-/// with the whole to `tolerance` (absolute, shared out over the pieces). Pieces start at the
-/// curve's segment boundaries for a PositionCurve, where the speed is only piecewise smooth.
+/// with the whole to `tolerance` (absolute, shared out over the pieces), or to what rounding
+/// allows for a piece that long (64 ulps of it), whichever is larger. Pieces start at the curve's
+/// segment boundaries for a PositionCurve, where the speed is only piecewise smooth. The work is
+/// bounded: past `maxEvaluations` curve evaluations no piece is split again (best effort, the
+/// pieces so far summed). Throws InvalidInput when the length overflows.
 template <typename S>
-LengthEstimate<S> adaptiveGaussLength(const ParametricCurve<S>& curve, S u1, S u2, S tolerance, int maxDepth = 40) {
+LengthEstimate<S> adaptiveGaussLength(const ParametricCurve<S>& curve, S u1, S u2, S tolerance, int maxDepth = 40,
+                                      long long maxEvaluations = 4'000'000) {
   if (!(tolerance > S(0))) throw InvalidInput("arc length tolerance must be positive");
   LengthEstimate<S> total;
   if (u2 == u1) return total;
@@ -67,7 +86,9 @@ LengthEstimate<S> adaptiveGaussLength(const ParametricCurve<S>& curve, S u1, S u
       const auto left = gaussLength(curve, p.a, m), right = gaussLength(curve, m, p.b);
       total.evaluations += left.evaluations + right.evaluations;
       const S refined = left.length + right.length;
-      if (std::abs(refined - p.whole) <= p.tol || p.depth >= maxDepth) {
+      if (!std::isfinite(refined)) throw InvalidInput("too large to measure: the length overflows");
+      const S roundingFloor = S(64) * Constants<S>::epsilon * std::abs(refined);
+      if (std::abs(refined - p.whole) <= std::max(p.tol, roundingFloor) || p.depth >= maxDepth || total.evaluations >= maxEvaluations) {
         total.length += refined;
       } else {
         stack.push_back({p.a, m, left.length, p.tol / S(2), p.depth + 1});
@@ -99,10 +120,11 @@ class ArcLengthTable {
     Vector3<S> previous = curve.position(S(0));
     for (int k = 1; k <= intervals; ++k) {
       const Vector3<S> p = curve.position(k == intervals ? S(1) : S(k) / S(intervals));
-      cumulative_.push_back(cumulative_.back() + (p - previous).norm());
+      cumulative_.push_back(cumulative_.back() + detail::safeNorm(Vector3<S>(p - previous)));
       previous = p;
     }
     evaluations_ = intervals + 1;
+    if (!std::isfinite(cumulative_.back())) throw InvalidInput("too large to measure: the length overflows");
   }
   /// G(u): the tabulated length from 0 to u, interpolated linearly between grid points.
   S lengthTo(S u) const {
@@ -160,7 +182,8 @@ class ArcLengthParametrization {
       const auto piece = adaptiveGaussLength(curve_, lo, u, tolerance_ / S(64));
       evaluations_ += piece.evaluations;
       const S f = base + piece.length - s;
-      if (std::abs(f) <= tolerance_) return u;
+      // Not finer than rounding allows at this length.
+      if (std::abs(f) <= std::max(tolerance_, S(64) * Constants<S>::epsilon * totalLength())) return u;
       if (f > S(0)) {
         hi = u;
       } else {

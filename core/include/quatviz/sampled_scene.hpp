@@ -143,6 +143,7 @@ class SampledScene {
   mutable std::vector<std::unique_ptr<ProjectionEntry>> projections_;
   mutable std::unique_ptr<IncrementalDrift> drift_;
   mutable std::unique_ptr<CurveSampling> curve_;
+  static std::unique_ptr<CurveSampling> sampleCurve(const SceneCurve& curve);
   mutable Work work_;
 };
 

@@ -1,11 +1,17 @@
 #include "quatviz/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <array>
+#include <atomic>
 #include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 
 #include "quatviz/constants.hpp"
 
@@ -25,29 +31,136 @@ namespace {
     default: throw IoError(path.string() + ": cannot write (" + std::strerror(error) + ")");
   }
 }
+
+std::string kindOf(std::filesystem::file_type type) {
+  switch (type) {
+    case std::filesystem::file_type::character: return "it is a character device";
+    case std::filesystem::file_type::block: return "it is a block device";
+    case std::filesystem::file_type::fifo: return "it is a FIFO";
+    case std::filesystem::file_type::socket: return "it is a socket";
+    case std::filesystem::file_type::directory: return "it is a directory";
+    default: return "it is not a regular file";
+  }
+}
+
+/// Where a write to `path` lands: symlinks followed to the file they name (which may not exist yet).
+std::filesystem::path followLinks(const std::filesystem::path& path) {
+  std::filesystem::path p = path;
+  std::error_code ec;
+  for (int hops = 0; std::filesystem::is_symlink(p, ec); ++hops) {
+    if (hops == 40) fail(path, std::strerror(ELOOP));
+    const std::filesystem::path target = std::filesystem::read_symlink(p, ec);
+    if (ec) failSystem(path, ec.value());
+    p = target.is_absolute() ? target : p.parent_path() / target;
+  }
+  return p;
+}
+
+// Temporary files being written, removed if the process is told to stop (SIGTERM, SIGINT,
+// SIGHUP) before it renames them. Fixed storage: the signal handler may only unlink.
+constexpr std::size_t kSlots = 8;
+std::array<std::array<char, 4096>, kSlots> pendingTemps{};
+std::array<std::atomic<bool>, kSlots> pendingUsed{};
+std::once_flag handlersInstalled;
+
+extern "C" void removeTempsAndStop(int signal) {
+  for (std::size_t i = 0; i < kSlots; ++i) {
+    if (pendingUsed[i].load()) ::unlink(pendingTemps[i].data());
+  }
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+void installHandlers() {
+  for (int s : {SIGTERM, SIGINT, SIGHUP}) {
+    struct sigaction old {};
+    // A handler someone else installed stays theirs.
+    if (::sigaction(s, nullptr, &old) == 0 && old.sa_handler == SIG_DFL) std::signal(s, removeTempsAndStop);
+  }
+}
+
+/// Holds `temp` in a slot while it is written; the slot is freed when done.
+class PendingTemp {
+ public:
+  explicit PendingTemp(const std::string& temp) {
+    std::call_once(handlersInstalled, installHandlers);
+    if (temp.size() >= pendingTemps[0].size()) return;
+    for (std::size_t i = 0; i < kSlots; ++i) {
+      bool expected = false;
+      if (pendingUsed[i].load() || !pendingUsed[i].compare_exchange_strong(expected, true)) continue;
+      std::memcpy(pendingTemps[i].data(), temp.c_str(), temp.size() + 1);
+      slot_ = static_cast<int>(i);
+      return;
+    }
+  }
+  ~PendingTemp() {
+    if (slot_ >= 0) pendingUsed[static_cast<std::size_t>(slot_)].store(false);
+  }
+  PendingTemp(const PendingTemp&) = delete;
+  PendingTemp& operator=(const PendingTemp&) = delete;
+
+ private:
+  int slot_ = -1;
+};
+
+/// Temporary files of this target an earlier run left behind (killed with SIGKILL, a power cut):
+/// any older than an hour is stale.
+void removeStaleTemps(const std::filesystem::path& directory, const std::string& prefix) {
+  std::error_code ec;
+  const auto now = std::filesystem::file_time_type::clock::now();
+  for (std::filesystem::directory_iterator it(directory, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() != prefix.size() + 6 || name.compare(0, prefix.size(), prefix) != 0) continue;
+    std::error_code timeError;
+    const auto written = std::filesystem::last_write_time(it->path(), timeError);
+    if (!timeError && now - written > std::chrono::hours(1)) std::filesystem::remove(it->path(), timeError);
+  }
+}
 }  // namespace
 
-void writeFileAtomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write) {
-  if (path.empty()) throw InvalidInput("cannot write: the output path is empty");
-  const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+void writeFileAtomically(const std::filesystem::path& requested, const std::function<void(std::ostream&)>& write) {
+  if (requested.empty()) throw InvalidInput("cannot write: the output path is empty");
   std::error_code ec;
-  if (!std::filesystem::is_directory(directory, ec)) fail(path, "no directory " + directory.string());
-  if (std::filesystem::is_directory(path, ec)) fail(path, "it is a directory");
-  std::string name = ".";
-  name += path.filename().string();
-  name += ".tmp.XXXXXX";
-  std::string temp = (directory / name).string();
+  // Only a regular file (or nothing yet) is written; a device, FIFO or socket is refused, not
+  // replaced by a file. Through a symlink, the file it names is replaced.
+  const auto named = std::filesystem::status(requested, ec);
+  if (std::filesystem::exists(named) && !std::filesystem::is_regular_file(named)) fail(requested, kindOf(named.type()));
+  const std::filesystem::path path = followLinks(requested);
+  const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  if (!std::filesystem::is_directory(directory, ec)) fail(requested, "no directory " + directory.string());
+  // The file replaced keeps its mode and, where the user may give it, its owner; a new file
+  // gets the permissions of the umask.
+  struct stat existing {};
+  const bool replacing = ::stat(path.c_str(), &existing) == 0;
+  std::string prefix = ".";
+  prefix += path.filename().string();
+  prefix += ".tmp.";
+  removeStaleTemps(directory, prefix);
+  std::string temp = (directory / (prefix + "XXXXXX")).string();
   const int fd = ::mkstemp(temp.data());
-  if (fd < 0) failSystem(path, errno);
-  ::close(fd);
+  if (fd < 0) failSystem(requested, errno);
+  const PendingTemp pending(temp);
   auto removeTemp = [&] { std::filesystem::remove(temp, ec); };
   try {
+    if (replacing) {
+      ::fchmod(fd, existing.st_mode & 07777);
+      if (::fchown(fd, existing.st_uid, existing.st_gid) != 0) {
+        // Not allowed to give the file away: it keeps the group if it can, and the user owns it.
+        (void)::fchown(fd, static_cast<uid_t>(-1), existing.st_gid);
+        ::fchmod(fd, existing.st_mode & 07777);
+      }
+    } else {
+      const mode_t mask = ::umask(0);
+      ::umask(mask);
+      ::fchmod(fd, 0666 & ~mask);
+    }
+    ::close(fd);
     {
       std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-      if (!out) fail(path, "cannot open a temporary file in " + directory.string());
+      if (!out) fail(requested, "cannot open a temporary file in " + directory.string());
       write(out);
       out.flush();
-      if (!out) throw IoError(path.string() + ": cannot write (the write failed part-way; is the disk full?)");
+      if (!out) throw IoError(requested.string() + ": cannot write (the write failed part-way; is the disk full?)");
     }
     // Flush to the disk before the rename makes the new content visible under the real name.
     const int sync = ::open(temp.c_str(), O_RDONLY);
@@ -55,12 +168,7 @@ void writeFileAtomically(const std::filesystem::path& path, const std::function<
       ::fsync(sync);
       ::close(sync);
     }
-    // mkstemp creates 0600; give the file the usual permissions for a new file.
-    std::filesystem::permissions(temp,
-                                 std::filesystem::perms::owner_read | std::filesystem::perms::owner_write |
-                                     std::filesystem::perms::group_read | std::filesystem::perms::others_read,
-                                 ec);
-    if (::rename(temp.c_str(), path.c_str()) != 0) failSystem(path, errno);
+    if (::rename(temp.c_str(), path.c_str()) != 0) failSystem(requested, errno);
   } catch (...) {
     removeTemp();
     throw;

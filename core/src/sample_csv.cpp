@@ -60,14 +60,25 @@ std::vector<TimedSample> readSampleCsv(std::istream& in) {
   return samples;
 }
 
+namespace {
+void writeRows(const std::string& method, const std::vector<SceneSample>& samples, std::ostream& out) {
+  for (const SceneSample& s : samples) {
+    out << method << ',' << formatNumber(s.t) << ',' << formatNumber(s.q.w()) << ',' << formatNumber(s.q.x()) << ',' << formatNumber(s.q.y())
+        << ',' << formatNumber(s.q.z()) << '\n';
+  }
+}
+}  // namespace
+
 void writeSceneSamplesCsv(const SampledScene& scene, std::ostream& out) {
   out << "method,t,w,x,y,z\n";
-  for (const MethodPath& path : scene.paths()) {
-    for (const SceneSample& s : path.samples) {
-      out << path.method.name() << ',' << formatNumber(s.t) << ',' << formatNumber(s.q.w()) << ',' << formatNumber(s.q.x()) << ','
-          << formatNumber(s.q.y()) << ',' << formatNumber(s.q.z()) << '\n';
-    }
-  }
+  for (const MethodPath& path : scene.paths()) writeRows(path.method.name(), path.samples, out);
+}
+
+void writeSceneSamplesCsv(const Scene& scene, std::ostream& out) {
+  out << "method,t,w,x,y,z\n";
+  visitSceneSamples(scene, [&](const Method& method, const OrientationTrack<double>&, const std::vector<SceneSample>& samples) {
+    writeRows(method.name(), samples, out);
+  });
 }
 
 }  // namespace quatviz

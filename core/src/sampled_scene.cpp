@@ -62,6 +62,32 @@ std::vector<SceneSample> sampleScene(const Scene& scene, const Method& method) {
   return sampleSceneAt(scene, method, sceneKeyTimes(scene).uniformTimes(scene.steps));
 }
 
+void visitSceneSamples(const Scene& scene,
+                       const std::function<void(const Method&, const OrientationTrack<double>&, const std::vector<SceneSample>&)>& visit) {
+  if (scene.steps < 1 || scene.steps > kMaxSteps) throw InvalidInput("steps out of range");
+  // Every track first, tried on a few samples: a method that cannot interpolate the keys fails
+  // before anything is handed on (and so before any output is written).
+  std::vector<OrientationTrack<double>> tracks;
+  tracks.reserve(scene.methods.size());
+  for (const Method& method : scene.methods) {
+    try {
+      tracks.push_back(sceneTrack(scene, method));
+      (void)sampleUniformly(tracks.back(), std::min(scene.steps, 64));
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(method.name() + ": " + e.what());
+    }
+  }
+  for (std::size_t m = 0; m < tracks.size(); ++m) {
+    std::vector<SceneSample> samples;
+    try {
+      samples = sampleUniformly(tracks[m], scene.steps);
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(scene.methods[m].name() + ": " + e.what());
+    }
+    visit(scene.methods[m], tracks[m], samples);
+  }
+}
+
 double CurveSampling::easedParameter(double fraction) const { return gauss->parameterAt(easing.position(fraction) * length); }
 
 SampledScene::SampledScene(Scene scene) : scene_(std::move(scene)), times_(sceneKeyTimes(scene_)) {

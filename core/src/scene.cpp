@@ -381,6 +381,14 @@ PositionCurve<double> SceneCurve::build() const {
   return PositionCurve<double>::catmullRom(points);
 }
 
+Scene forFigures(Scene scene) {
+  if (scene.steps > kFigureSteps) {
+    scene.stepsWritten = scene.steps;
+    scene.steps = kFigureSteps;
+  }
+  return scene;
+}
+
 double sceneTime(const Scene& scene) {
   if (scene.time) return *scene.time;
   return scene.keys.empty() ? 0.0 : 0.5 * (scene.keys.front().time + scene.keys.back().time);

@@ -634,9 +634,12 @@ void MainWindow::buildMethodsPanel() {
   });
   form->addRow(longWay_);
   steps_ = new QSpinBox(panel);
-  steps_->setRange(1, 4096);
+  steps_->setRange(1, kMaxSteps);
+  steps_->setToolTip(QString("Samples per path. The views draw at most %1 of them; CSV export writes them all.").arg(kFigureSteps));
   connect(steps_, &QSpinBox::editingFinished, this, [this] {
-    if (!refreshing_ && steps_->value() != document_.scene().steps) tryEdit([this] { document_.setSteps(steps_->value()); });
+    const Scene& scene = document_.scene();
+    const int written = scene.stepsWritten > 0 ? scene.stepsWritten : scene.steps;
+    if (!refreshing_ && steps_->value() != written) tryEdit([this] { document_.setSteps(steps_->value()); });
   });
   form->addRow("steps", steps_);
   projection_ = new QComboBox(panel);
@@ -1074,7 +1077,12 @@ bool MainWindow::exportAnimation(ViewKind view, const QString& path, int frames,
 bool MainWindow::exportSamples(const QString& path) {
   try {
     std::ostringstream csv;
-    writeSceneSamplesCsv(*document_.sampled(), csv);
+    // Every step of the scene, not only the ones the views draw.
+    if (document_.scene().stepsWritten > 0) {
+      writeSceneSamplesCsv(SampledScene(parseScene(document_.text(), document_.source().toStdString())), csv);
+    } else {
+      writeSceneSamplesCsv(*document_.sampled(), csv);
+    }
     writeFileAtomically(path.toStdString(), csv.str());
     return true;
   } catch (const std::exception& e) {
@@ -1188,7 +1196,7 @@ void MainWindow::refreshMethods() {
     if (box->isChecked() != checked) box->setChecked(checked);
   }
   longWay_->setChecked(scene.arc == Arc::Longest);
-  steps_->setValue(scene.steps);
+  steps_->setValue(scene.stepsWritten > 0 ? scene.stepsWritten : scene.steps);
   projection_->setCurrentText(QString::fromStdString(projectionNames().name(scene.projection.kind)));
   const auto& p = scene.projection.pole;
   pole_->setText(QString::fromStdString("quat:" + formatNumber(p.w()) + "," + formatNumber(p.x()) + "," + formatNumber(p.y()) + "," +

@@ -27,7 +27,8 @@ namespace {
 /// Parses and samples a scene: one that parses can still be impossible to sample (nlerp between
 /// exact antipodes the long way), and is refused as a whole, like a parse error.
 std::shared_ptr<const SampledScene> sample(const std::string& text, const std::string& source) {
-  return std::make_shared<const SampledScene>(parseScene(text, source));
+  // The views draw at most kFigureSteps steps of a path; the JSON keeps the scene's own count.
+  return std::make_shared<const SampledScene>(forFigures(parseScene(text, source)));
 }
 }  // namespace
 

@@ -218,46 +218,62 @@ int sample(const Options& o, std::istream&, std::ostream& out, std::ostream& err
   if (!o.positional().empty()) throw InvalidInput("unexpected argument '" + o.positional()[0] + "'");
   const Format format = parseFormat(o);
   std::vector<std::string> warnings;
-  const SampledScene sampled(sceneFromOptions(o, warnings));
-  const Scene& scene = sampled.scene();
+  const Scene scene = sceneFromOptions(o, warnings);
   const bool single = !o.has("scene");
   // Say which keys a curve negated to keep to its predecessor's hemisphere (the same rotation).
-  for (const MethodPath& path : sampled.paths()) {
-    const Method& m = path.method;
+  for (const Method& m : scene.methods) {
     if (!m.isCurve()) continue;
-    const auto flipped = path.track.curve()->flipped();
+    const auto flipped = sceneTrack(scene, m).curve()->flipped();
     for (std::size_t i = 0; i < flipped.size(); ++i) {
       if (flipped[i]) {
-        warnings.push_back("note: " + m.name() + ": key " + std::to_string(i) + " (" + scene.keys[i].text +
-                           ") used as -q, on the " + (scene.arc == Arc::Shortest ? "same hemisphere as" : "far side from") +
-                           " key " + std::to_string(i - 1));
+        warnings.push_back("note: " + m.name() + ": key " + std::to_string(i) + " (" + scene.keys[i].text + ") used as -q, on the " +
+                           (scene.arc == Arc::Shortest ? "same hemisphere as" : "far side from") + " key " + std::to_string(i - 1));
       }
     }
   }
-  std::ostringstream text;
-  if (format == Format::Csv && !single) {
-    writeSceneSamplesCsv(sampled, text);
-  } else if (format == Format::Csv) {
-    const bool matrixColumns = scene.methods[0].kind == MethodKind::Matrix;
-    text << "t,w,x,y,z" << (matrixColumns ? ",orth_error,det" : "") << '\n';
-    for (const SceneSample& s : sampled.paths()[0].samples) {
-      text << formatNumber(s.t) << ',' << quatCsv(s.q);
-      if (matrixColumns) text << ',' << formatNumber(*s.orthogonalityError) << ',' << formatNumber(*s.determinant);
-      text << '\n';
+  // Written as sampled, one method at a time: memory stays flat however many steps.
+  auto write = [&](std::ostream& text) {
+    if (format == Format::Csv && !single) {
+      writeSceneSamplesCsv(scene, text);
+    } else if (format == Format::Csv) {
+      const bool matrixColumns = scene.methods[0].kind == MethodKind::Matrix;
+      text << "t,w,x,y,z" << (matrixColumns ? ",orth_error,det" : "") << '\n';
+      visitSceneSamples(scene, [&](const Method&, const OrientationTrack<double>&, const std::vector<SceneSample>& samples) {
+        for (const SceneSample& s : samples) {
+          text << formatNumber(s.t) << ',' << quatCsv(s.q);
+          if (matrixColumns) text << ',' << formatNumber(*s.orthogonalityError) << ',' << formatNumber(*s.determinant);
+          text << '\n';
+        }
+      });
+    } else {
+      // The layout of nlohmann's dump(2) of the whole document, written piece by piece.
+      using Json = nlohmann::ordered_json;
+      text << "{\n  \"scene\": " << Json(scene.name).dump() << ",\n  \"arc\": " << Json(arcNames().name(scene.arc)).dump()
+           << ",\n  \"methods\": [";
+      bool firstMethod = true;
+      visitSceneSamples(scene, [&](const Method& m, const OrientationTrack<double>&, const std::vector<SceneSample>& samples) {
+        text << (firstMethod ? "\n" : ",\n") << "    {\n      \"method\": " << Json(m.name()).dump() << ",\n      \"samples\": [";
+        firstMethod = false;
+        for (std::size_t i = 0; i < samples.size(); ++i) {
+          std::string one = sampleJson(samples[i]).dump(2);
+          // Indented to its depth in the document.
+          std::string indented = "        ";
+          for (char c : one) {
+            indented += c;
+            if (c == '\n') indented += "        ";
+          }
+          text << (i == 0 ? "\n" : ",\n") << indented;
+        }
+        text << (samples.empty() ? "]" : "\n      ]") << "\n    }";
+      });
+      text << (firstMethod ? "]" : "\n  ]") << "\n}\n";
     }
+  };
+  if (const auto file = o.get("output")) {
+    writeFileAtomically(*file, write);
   } else {
-    nlohmann::ordered_json root;
-    root["scene"] = scene.name;
-    root["arc"] = arcNames().name(scene.arc);
-    root["methods"] = nlohmann::ordered_json::array();
-    for (const MethodPath& p : sampled.paths()) {
-      nlohmann::ordered_json path{{"method", p.method.name()}, {"samples", nlohmann::ordered_json::array()}};
-      for (const SceneSample& s : p.samples) path["samples"].push_back(sampleJson(s));
-      root["methods"].push_back(path);
-    }
-    text << root.dump(2) << '\n';
+    write(out);
   }
-  emit(o, text.str(), out);
   printWarnings(warnings, err);
   return kExitOk;
 }
@@ -531,7 +547,8 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
       job.views = {scene.views.front()};
     }
     try {
-      job.scene = std::make_unique<SampledScene>(std::move(scene));
+      // A figure draws at most kFigureSteps steps of each path, whatever the scene has.
+      job.scene = std::make_unique<SampledScene>(forFigures(std::move(scene)));
     } catch (const InvalidInput& e) {
       throw InvalidInput(source + ": " + e.what());
     }

@@ -132,3 +132,9 @@ foreach(stem large-curve huge-curve tiny-curve)
 endforeach()
 quatviz_render_refuses(overflowing_curve "overflowing-curve.json: the plots view: curve: too large to measure"
                        ${PROJECT_SOURCE_DIR}/tests/data/overflowing-curve.json --view all -o ${QUATVIZ_RENDER_OUT}/overflow.svg)
+
+# A scene at the step limit: a small figure and every sample, in bounded time and memory.
+add_test(NAME render.bounded.million_steps COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:quatviz>
+         -DSCENE=${PROJECT_SOURCE_DIR}/tests/data/million-steps.json -DOUT=${QUATVIZ_RENDER_OUT}/million
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_huge_scene.cmake)
+set_tests_properties(render.bounded.million_steps PROPERTIES LABELS render TIMEOUT 300)

@@ -98,6 +98,10 @@ std::string formatNow(const Scene& scene, double t) {
 void addSceneText(Figure& figure, const Scene& scene, const std::string& viewTitle) {
   figure.title = scene.name.empty() ? viewTitle : scene.name + " — " + viewTitle;
   figure.caption = scene.caption;
+  if (scene.stepsWritten > 0) {
+    figure.notes.push_back("Drawn with " + std::to_string(scene.steps) + " of the scene's " + std::to_string(scene.stepsWritten) +
+                           " steps: more would not show.");
+  }
 }
 
 void addBox(Mesh& mesh, const Matrix3<double>& m, const Point& offset, const Point& centre, const Point& half) {

@@ -30,4 +30,8 @@ std::vector<TimedSample> readSampleCsv(std::istream& in);
 /// Writes every method's samples of a scene: header method,t,w,x,y,z, numbers with 17 digits.
 void writeSceneSamplesCsv(const SampledScene& scene, std::ostream& out);
 
+/// The same, sampled one method at a time as it is written (visitSceneSamples): memory stays flat
+/// for any number of steps.
+void writeSceneSamplesCsv(const Scene& scene, std::ostream& out);
+
 }  // namespace quatviz

@@ -7,6 +7,7 @@
 /// time is recomputed when only the time changes.
 
 #include <map>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -72,6 +73,13 @@ struct CurveSampling {
   /// The curve parameter of the eased position at a fraction of the motion.
   double easedParameter(double fraction) const;
 };
+
+/// Samples each method of `scene` in turn with the same numbers as SampledScene, handing each
+/// its track and samples and freeing them before the next: memory for one path at a time,
+/// however many steps. Throws InvalidInput naming the method, before `visit` sees any method,
+/// when a method cannot interpolate the keys.
+void visitSceneSamples(const Scene& scene,
+                       const std::function<void(const Method&, const OrientationTrack<double>&, const std::vector<SceneSample>&)>& visit);
 
 class SampledScene {
  public:

@@ -22,6 +22,9 @@ namespace quatviz {
 
 /// Largest number of steps a path may be sampled with (steps + 1 samples).
 inline constexpr int kMaxSteps = 1'000'000;
+/// The most steps a figure draws of each path: past a few thousand points a path looks the same
+/// at any output size, while memory and file size grow with every step.
+inline constexpr int kFigureSteps = 4096;
 /// Largest number of keys in a scene or on the command line.
 inline constexpr std::size_t kMaxKeys = 100'000;
 /// Largest scene file read (a scene of kMaxKeys keys takes a few MiB).
@@ -93,6 +96,8 @@ struct Scene {
   std::optional<ColourTrack<double>> colourTrack;
   std::optional<IntensityTrack<double>> lightTrack;
   std::optional<ZoomTrack<double>> zoomTrack;
+  /// The scene's own step count when it is sampled with fewer for figures (forFigures); else 0.
+  int stepsWritten = 0;
   /// Warnings met while reading (normalized quaternions), one line each.
   std::vector<std::string> warnings;
 };
@@ -111,6 +116,10 @@ Scene loadScene(const std::filesystem::path& path);
 /// The scene every command and the window start from (data/scenes/default.json, built in).
 const std::string& defaultSceneJson();
 Scene defaultScene();
+
+/// The scene as the figures sample it: at most kFigureSteps steps (the scene's own count kept in
+/// stepsWritten when it has more). Exports of the samples use the scene itself.
+Scene forFigures(Scene scene);
 
 /// The scene's current time: its "time", else halfway between the first and last key.
 double sceneTime(const Scene& scene);

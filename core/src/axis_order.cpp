@@ -1,4 +1,5 @@
 #include "quatviz/axis_order.hpp"
+#include "quatviz/number_text.hpp"
 
 #include <cctype>
 
@@ -7,9 +8,9 @@
 namespace quatviz {
 
 AxisOrder AxisOrder::parse(std::string_view text) {
-  const std::string shown(text);
+  const std::string shown = quoted(text);
   if (text.size() != 3) {
-    throw InvalidInput("axis order '" + shown + "' must be three letters from X, Y, Z");
+    throw InvalidInput("axis order " + shown + " must be three letters from X, Y, Z");
   }
   std::array<Axis, 3> axes{};
   for (std::size_t i = 0; i < 3; ++i) {
@@ -18,7 +19,7 @@ AxisOrder AxisOrder::parse(std::string_view text) {
       case 'Y': axes[i] = Axis::Y; break;
       case 'Z': axes[i] = Axis::Z; break;
       default:
-        throw InvalidInput("axis order '" + shown + "': '" + std::string(1, text[i]) + "' is not X, Y or Z");
+        throw InvalidInput("axis order " + shown + ": " + quoted(std::string(1, text[i])) + " is not X, Y or Z");
     }
   }
   if (axes[0] == axes[1] || axes[1] == axes[2]) {

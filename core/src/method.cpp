@@ -1,6 +1,7 @@
 #include "quatviz/method.hpp"
 
 #include "quatviz/constants.hpp"
+#include "quatviz/number_text.hpp"
 
 namespace quatviz {
 
@@ -26,14 +27,14 @@ Method Method::parse(std::string_view text) {
       try {
         return Method{kind, AxisOrder::parse(text.substr(prefix.size()))};
       } catch (const InvalidInput& e) {
-        throw InvalidInput("method '" + std::string(text) + "': " + e.what());
+        throw InvalidInput("method " + quoted(text) + ": " + e.what());
       }
     }
   }
   if (text == "euler" || text == "fixed") {
-    throw InvalidInput("method '" + std::string(text) + "' needs an axis order, e.g. " + std::string(text) + ":XYZ");
+    throw InvalidInput("method " + quoted(text) + " needs an axis order, e.g. " + quoted(std::string(text) + ":XYZ"));
   }
-  throw InvalidInput("unknown method '" + std::string(text) + "' (expected one of " + methodSpellings() + ")");
+  throw InvalidInput("unknown method " + quoted(text) + " (expected one of " + methodSpellings() + ")");
 }
 
 std::string Method::name() const {

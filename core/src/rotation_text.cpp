@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace quatviz {
 
@@ -18,7 +19,7 @@ std::string_view trim(std::string_view s) {
 std::vector<double> parseList(std::string_view rot, std::string_view body, std::size_t count, const char* names) {
   const auto parts = splitFields(body, ',');
   if (parts.size() != count) {
-    throw InvalidInput("'" + std::string(rot) + "': expected " + std::to_string(count) + " numbers (" + names +
+    throw InvalidInput(quoted(rot) + ": expected " + std::to_string(count) + " numbers (" + names +
                        "), got " + std::to_string(parts.size()));
   }
   std::vector<double> values;
@@ -26,7 +27,7 @@ std::vector<double> parseList(std::string_view rot, std::string_view body, std::
     try {
       values.push_back(parseNumber(parts[i], "number " + std::to_string(i + 1)));
     } catch (const InvalidInput& e) {
-      throw InvalidInput("'" + std::string(rot) + "': " + e.what());
+      throw InvalidInput(quoted(rot) + ": " + e.what());
     }
   }
   return values;
@@ -35,14 +36,14 @@ std::vector<double> parseList(std::string_view rot, std::string_view body, std::
 EulerAngles<double> parseTriad(std::string_view rot, std::string_view rest, AngleConvention convention) {
   const std::size_t colon = rest.find(':');
   if (colon == std::string_view::npos) {
-    throw InvalidInput("'" + std::string(rot) + "': expected ORDER:a,b,c (e.g. XYZ:10,20,30)");
+    throw InvalidInput(quoted(rot) + ": expected ORDER:a,b,c (e.g. XYZ:10,20,30)");
   }
   EulerAngles<double> e;
   e.convention = convention;
   try {
     e.order = AxisOrder::parse(rest.substr(0, colon));
   } catch (const InvalidInput& err) {
-    throw InvalidInput("'" + std::string(rot) + "': " + err.what());
+    throw InvalidInput(quoted(rot) + ": " + err.what());
   }
   const auto v = parseList(rot, rest.substr(colon + 1), 3, "a,b,c in degrees");
   for (int i = 0; i < 3; ++i) e.angles[i] = Angle<double>::degrees(v[i]);
@@ -64,14 +65,46 @@ std::vector<std::string> splitFields(std::string_view text, char separator) {
 
 double parseNumber(std::string_view text, const std::string& what) {
   std::string_view s = trim(text);
-  if (s.starts_with('+')) s.remove_prefix(1);
+  // One sign at most: "+1" and "-1", never "+-1".
+  if (s.starts_with('+') && !(s.size() > 1 && (s[1] == '-' || s[1] == '+'))) s.remove_prefix(1);
   double value = 0;
   const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), value);
-  if (s.empty() || error != std::errc() || end != s.data() + s.size()) {
-    throw InvalidInput(what + " '" + std::string(text) + "' is not a number");
+  const bool whole = !s.empty() && end == s.data() + s.size();
+  if (whole && error == std::errc::result_out_of_range) {
+    // Too large is not finite; too small is 0 (or the nearest subnormal), as JSON reads it.
+    const double read = std::strtod(std::string(s).c_str(), nullptr);
+    if (!std::isfinite(read)) throw InvalidInput(what + " " + quoted(text) + " is not finite");
+    return read;
   }
-  if (!std::isfinite(value)) throw InvalidInput(what + " '" + std::string(text) + "' is not finite");
+  if (!whole || error != std::errc()) throw InvalidInput(what + " " + quoted(text) + " is not a number");
+  if (!std::isfinite(value)) throw InvalidInput(what + " " + quoted(text) + " is not finite");
   return value;
+}
+
+std::string quoted(std::string_view text) {
+  // Short and on one line: control characters escaped, long input cut (at a character boundary).
+  constexpr std::size_t kShown = 60;
+  std::string out = "'";
+  std::size_t shown = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (shown >= kShown && (c & 0xC0) != 0x80) {
+      out += "…' (" + std::to_string(text.size()) + " bytes)";
+      return out;
+    }
+    if (c == '\n') out += "\\n";
+    else if (c == '\t') out += "\\t";
+    else if (c == '\r') out += "\\r";
+    else if (c < 0x20 || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    } else {
+      out += static_cast<char>(c);
+    }
+    if ((c & 0xC0) != 0x80) ++shown;
+  }
+  return out + "'";
 }
 
 std::string formatNumber(double value) {
@@ -81,28 +114,31 @@ std::string formatNumber(double value) {
 }
 
 ParsedRotation parseRotation(std::string_view rot) {
-  const std::string shown(rot);
+  const std::string shown = quoted(rot);
   const std::size_t colon = rot.find(':');
   if (colon == std::string_view::npos) {
-    throw InvalidInput("rotation '" + shown +
-                       "' has no kind; expected quat:, axis-angle:, euler:, fixed: or matrix:");
+    throw InvalidInput("rotation " + shown +
+                       " has no kind; expected quat:, axis-angle:, euler:, fixed: or matrix:");
   }
   const std::string_view kind = rot.substr(0, colon), body = rot.substr(colon + 1);
   ParsedRotation result;
   if (kind == "quat") {
     const auto v = parseList(rot, body, 4, "w,x,y,z");
     const Quaternion<double> q(v[0], v[1], v[2], v[3]);
-    const double n = q.norm();
-    if (!(n > 0) || !std::isfinite(n)) throw InvalidInput("'" + shown + "': a zero quaternion is not a rotation");
+    // Any non-zero length: scaled before its norm is taken, which would overflow past 1e154.
+    const double largest = q.coeffs().cwiseAbs().maxCoeff();
+    if (!(largest > 0)) throw InvalidInput(shown + ": a zero quaternion is not a rotation");
+    const double n = largest * (q.coeffs() / largest).norm();
     if (std::abs(n - 1) > kQuaternionNormWarning) {
-      result.warnings.push_back("warning: '" + shown + "' has norm " + formatNumber(n) + "; normalized to unit length");
+      result.warnings.push_back("warning: " + shown + " has norm " + (std::isfinite(n) ? formatNumber(n) : std::string("beyond 1.8e308")) +
+                                "; normalized to unit length");
     }
     result.key = KeyRotation<double>::fromQuaternion(q);
   } else if (kind == "axis-angle") {
     const auto v = parseList(rot, body, 4, "x,y,z,DEG");
     const Vector3<double> axis(v[0], v[1], v[2]);
     if (axis.stableNorm() == 0 && v[3] != 0) {
-      throw InvalidInput("'" + shown + "': a zero axis cannot turn by " + formatNumber(v[3]) + " deg");
+      throw InvalidInput(shown + ": a zero axis cannot turn by " + formatNumber(v[3]) + " deg");
     }
     result.key = KeyRotation<double>::fromAxisAngle(axis, Angle<double>::degrees(v[3]));
   } else if (kind == "euler" || kind == "fixed") {
@@ -115,11 +151,11 @@ ParsedRotation parseRotation(std::string_view rot) {
     try {
       result.key = KeyRotation<double>::fromMatrix(m, kMatrixTolerance);
     } catch (const InvalidInput& e) {
-      throw InvalidInput("'" + shown + "': " + e.what() + "; a rotation must be within 1e-6");
+      throw InvalidInput(shown + ": " + e.what() + "; a rotation must be within 1e-6");
     }
   } else {
-    throw InvalidInput("rotation '" + shown + "': unknown kind '" + std::string(kind) +
-                       "'; expected quat, axis-angle, euler, fixed or matrix");
+    throw InvalidInput("rotation " + shown + ": unknown kind " + quoted(kind) +
+                       "; expected quat, axis-angle, euler, fixed or matrix");
   }
   return result;
 }

@@ -58,6 +58,9 @@ class SceneReader {
     if (root.contains("steps")) {
       const json& s = root["steps"];
       if (!s.is_number_integer()) fail("steps", "expected an integer, got " + typeName(s));
+      if (s.is_number_unsigned() && s.get<unsigned long long>() > static_cast<unsigned long long>(kMaxSteps)) {
+        fail("steps", "must be in [1, " + std::to_string(kMaxSteps) + "], got " + s.dump());
+      }
       const auto value = s.get<long long>();
       if (value < 1 || value > kMaxSteps) {
         fail("steps", "must be in [1, " + std::to_string(kMaxSteps) + "], got " + std::to_string(value));
@@ -325,8 +328,10 @@ class SceneReader {
     if (root.contains("pole")) scene.projection.pole = unitQuaternion(root["pole"], "pole").normalized();
     if (root.contains("hopf_axis")) {
       const Vector3<double> a = vector3(root["hopf_axis"], "hopf_axis");
-      if (a.norm() == 0) fail("hopf_axis", "must not be zero");
-      scene.projection.referenceAxis = a.normalized();
+      // Any non-zero length, however small or large: scaled before it is normalized.
+      const double largest = a.cwiseAbs().maxCoeff();
+      if (!(largest > 0)) fail("hopf_axis", "must not be zero");
+      scene.projection.referenceAxis = (a / largest).normalized();
     }
     if (root.contains("theme")) scene.theme = named(themeNames(), root["theme"], "theme");
     if (root.contains("camera")) {
@@ -395,9 +400,24 @@ double sceneTime(const Scene& scene) {
 }
 
 Scene parseScene(const std::string& text, const std::string& source) {
+  // A NUL would end the text for some readers and not for others: refused, not skipped.
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    throw InvalidInput(source + ": not valid JSON (a NUL byte at byte " + std::to_string(nul + 1) + ")");
+  }
   json root;
+  // A key given twice in one object would silently drop the first: refused, naming the key.
+  std::vector<std::set<std::string>> seen;
+  std::optional<std::string> duplicate;
+  const json::parser_callback_t noDuplicates = [&](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) seen.emplace_back();
+    else if (event == json::parse_event_t::object_end && !seen.empty()) seen.pop_back();
+    else if (event == json::parse_event_t::key && !seen.empty() && !seen.back().insert(parsed.get<std::string>()).second && !duplicate) {
+      duplicate = parsed.get<std::string>();
+    }
+    return true;
+  };
   try {
-    root = json::parse(text);
+    root = json::parse(text, noDuplicates);
   } catch (const json::parse_error& e) {
     // e.byte locates the problem; nlohmann's own message repeats the library's prefix.
     throw InvalidInput(source + ": not valid JSON (at byte " + std::to_string(e.byte) + ")");
@@ -406,6 +426,7 @@ Scene parseScene(const std::string& text, const std::string& source) {
   } catch (const json::exception&) {
     throw InvalidInput(source + ": not valid JSON");
   }
+  if (duplicate) throw InvalidInput(source + ": not valid JSON (the key " + quatviz::quoted(*duplicate) + " appears twice in one object)");
   try {
     return SceneReader(source).read(root);
   } catch (const json::exception& e) {

@@ -82,8 +82,8 @@ class Options {
 
 long long parseInteger(const std::string& text, const std::string& what) {
   const double value = parseNumber(text, what);
-  if (value != std::floor(value)) throw InvalidInput(what + " '" + text + "' is not an integer");
-  if (std::abs(value) > 9e15) throw InvalidInput(what + " '" + text + "' is absurdly large");
+  if (value != std::floor(value)) throw InvalidInput(what + " " + quatviz::quoted(text) + " is not an integer");
+  if (std::abs(value) > 9e15) throw InvalidInput(what + " " + quatviz::quoted(text) + " is absurdly large");
   return static_cast<long long>(value);
 }
 
@@ -418,7 +418,7 @@ PositionCurve<double> parseBezier(const std::string& text) {
     for (const std::string& field : splitFields(list[i], ',')) {
       v.push_back(parseNumber(field, label + " coordinate " + std::to_string(v.size() + 1)));
     }
-    if (v.size() != 3) throw InvalidInput(label + " '" + list[i] + "' needs 3 coordinates x,y,z, got " + std::to_string(v.size()));
+    if (v.size() != 3) throw InvalidInput(label + " " + quatviz::quoted(list[i]) + " needs 3 coordinates x,y,z, got " + std::to_string(v.size()));
     points.emplace_back(v[0], v[1], v[2]);
   }
   if (points.size() < 4 || (points.size() - 1) % 3 != 0) {
@@ -775,6 +775,12 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
     out << "quatviz " << kVersion << '\n';
     return kExitOk;
   }
+  // Every message one line, however odd the input it names (a newline in a file name).
+  auto line = [](std::string_view message) {
+    std::string out;
+    for (char c : message.substr(0, 2000)) out += c == '\n' ? std::string("\\n") : std::string(1, c);
+    return out + (message.size() > 2000 ? "…" : "");
+  };
   for (const auto& c : commands()) {
     if (args[0] != c.name) continue;
     try {
@@ -784,24 +790,24 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
       }
       return c.run(Options(args, 1, c.valued, c.flags), in, out, err);
     } catch (const InvalidInput& e) {
-      err << "quatviz " << c.name << ": " << e.what() << '\n';
+      err << "quatviz " << c.name << ": " << line(e.what()) << '\n';
       return kExitBadInput;
     } catch (const IoError& e) {
-      err << "quatviz " << c.name << ": " << e.what() << '\n';
+      err << "quatviz " << c.name << ": " << line(e.what()) << '\n';
       return kExitIoError;
     } catch (const Unavailable& e) {
-      err << "quatviz " << c.name << ": " << e.what() << '\n';
+      err << "quatviz " << c.name << ": " << line(e.what()) << '\n';
       return kExitUnavailable;
     } catch (const std::bad_alloc&) {
       err << "quatviz " << c.name << ": out of memory\n";
       return kExitFailure;
     } catch (const std::exception& e) {
-      err << "quatviz " << c.name << ": internal error: " << e.what() << '\n';
+      err << "quatviz " << c.name << ": internal error: " << line(e.what()) << '\n';
       return kExitFailure;
     }
   }
   const std::string nearest = nearestCommand(args[0]);
-  err << "quatviz: unknown command '" << args[0] << "' ("
+  err << "quatviz: unknown command " << quatviz::quoted(args[0]) << " ("
       << (nearest.empty() ? "try quatviz --help" : "did you mean quatviz " + nearest + "?") << ")\n";
   return kExitBadInput;
 }

@@ -75,6 +75,31 @@ TEST(RotationText, NamesTheBadPart) {
   EXPECT_EQ(errorOf("matrix:1,0,0,0,1,0,0,0,1.0000001"), "(accepted)");
 }
 
+TEST(RotationText, NumbersAtTheEdgesOfDoubleAndOddInputInMessages) {
+  // One sign at most.
+  EXPECT_THAT(errorOf("quat:+-1,0,0,0"), HasSubstr("number 1 '+-1' is not a number"));
+  EXPECT_THAT(errorOf("quat:++1,0,0,0"), HasSubstr("is not a number"));
+  EXPECT_EQ(parseNumber("+1", "x"), 1.0);
+  // Too small for a double is 0, as JSON reads it; too large is not finite.
+  EXPECT_EQ(parseNumber("1e-400", "x"), 0.0);
+  EXPECT_EQ(parseNumber("-1e-400", "x"), 0.0);
+  EXPECT_EQ(parseNumber("4.9e-324", "x"), 4.9e-324);
+  EXPECT_THAT(errorOf("quat:1e400,0,0,0"), HasSubstr("not finite"));
+  // A quaternion of any non-zero length is a rotation: scaled before its norm is taken.
+  const auto huge = parseRotation("quat:1e308,1e308,1e308,1e308");
+  EXPECT_LT((huge.key.quaternion().coeffs() - Vector4<double>::Constant(0.5)).norm(), 1e-15);
+  EXPECT_LT((parseRotation("quat:1e-320,0,0,0").key.quaternion().coeffs() - Vector4<double>(1, 0, 0, 0)).norm(), 1e-15);
+  // Input echoed in a message is cut and kept on one line.
+  const std::string longest = errorOf("quat:" + std::string(128 * 1024, '7'));
+  EXPECT_LT(longest.size(), 200u) << longest;
+  EXPECT_THAT(longest, HasSubstr("131077 bytes"));
+  const std::string broken = errorOf("quat:1,0\n,0,0");
+  EXPECT_EQ(broken.find('\n'), std::string::npos) << broken;
+  EXPECT_THAT(broken, HasSubstr("'0\\n'"));
+  // Cut after whole characters only.
+  EXPECT_THAT(quatviz::quoted(std::string(59, 'x') + "éé" + std::string(10, 'x')), HasSubstr("xé…' (73 bytes)"));
+}
+
 TEST(RotationText, EveryFormatReadsBackAsTheSameRotation) {
   for (int n = 0; n < 100; ++n) {
     const auto key = KeyRotation<double>::fromQuaternion(test::randomUnit<double>());

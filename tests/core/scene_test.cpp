@@ -75,6 +75,19 @@ TEST(Scene, RefusesBadFilesNamingTheJsonPath) {
   EXPECT_THAT(errorOf("{" + base + R"(, "arc": "long"})"), HasSubstr("arc: unknown arc 'long' (expected shortest or longest)"));
   EXPECT_THAT(errorOf("{" + base + R"(, "name": 3})"), HasSubstr("name: expected a string"));
   EXPECT_THAT(errorOf(kTwoKeys), HasSubstr("(accepted)"));
+  // A key twice in one object is refused, not the first silently dropped.
+  EXPECT_THAT(errorOf(R"({"keys": [{"rotation": "quat:nan,0,0,0", "rotation": "quat:1,0,0,0"}, {"rotation": "quat:0,1,0,0"}]})"),
+              HasSubstr("lesson.json: not valid JSON (the key 'rotation' appears twice in one object)"));
+  EXPECT_THAT(errorOf("{" + base + R"(, "steps": 5, "steps": 6})"), HasSubstr("'steps' appears twice"));
+  // The same key in different objects is fine.
+  EXPECT_EQ(errorOf(kTwoKeys), "(accepted)");
+  // Bytes after a NUL are not ignored.
+  EXPECT_THAT(errorOf(std::string(kTwoKeys) + std::string(1, '\0') + "tail"), HasSubstr("a NUL byte at byte"));
+  EXPECT_THAT(errorOf("{" + base + R"(, "steps": 18446744073709551615})"), HasSubstr("got 18446744073709551615"));
+  // Key times whose span overflows are refused where they are read, naming the key.
+  EXPECT_THAT(errorOf(R"({"keys": [{"rotation": "quat:1,0,0,0", "time": -1e308}, {"rotation": "quat:0,1,0,0", "time": 1e308}]})"),
+              HasSubstr("keys[1].time: is too far from the first key's time"));
+  EXPECT_THAT(errorOf("{" + base + R"(, "hopf_axis": [1e-320, 0, 0]})"), "(accepted)");
 }
 
 TEST(Scene, MissingFileIsAnError) {

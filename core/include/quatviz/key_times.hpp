@@ -28,6 +28,10 @@ std::optional<KeyTimeProblem> findKeyTimeProblem(const std::vector<S>& times) {
     if (i > 0 && !(times[i] > times[i - 1])) {
       return KeyTimeProblem{i, "must be greater than the time of the key before it (" + formatNumber(double(times[i - 1])) + ")"};
     }
+    // Times in between are found from the span: it must itself be a number.
+    if (i > 0 && !std::isfinite(times[i] - times[0])) {
+      return KeyTimeProblem{i, "is too far from the first key's time (" + formatNumber(double(times[0])) + "): the span overflows"};
+    }
   }
   return std::nullopt;
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "quatviz/errors.hpp"
+#include "quatviz/number_text.hpp"
 
 namespace quatviz {
 
@@ -25,7 +26,7 @@ class NameTable {
     for (const auto& [value, spelling] : entries_) {
       if (name == spelling) return value;
     }
-    throw InvalidInput("unknown " + what_ + " '" + std::string(name) + "' (expected " + spellings() + ")");
+    throw InvalidInput("unknown " + what_ + " " + quoted(name) + " (expected " + spellings() + ")");
   }
 
   /// The spelling of `value` ("?" for a value not in the table).

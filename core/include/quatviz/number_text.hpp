@@ -8,11 +8,16 @@
 
 namespace quatviz {
 
-/// Parses a finite number (no NaN or infinity); `what` names it in the error message.
+/// Parses a finite number (no NaN or infinity, one sign at most); `what` names it in the error
+/// message. A number too small for a double reads as 0 (or the nearest subnormal), as in JSON.
 double parseNumber(std::string_view text, const std::string& what);
 
 /// The fields of `text` between `separator`s ("a,,b" -> {"a", "", "b"}; "" -> {""}).
 std::vector<std::string> splitFields(std::string_view text, char separator);
+
+/// Input echoed in a message: in single quotes, control characters escaped (\n), cut after 60
+/// characters with the whole length said, so that every message stays one short line.
+std::string quoted(std::string_view text);
 
 /// A number with 17 significant digits (reads back to the same double); -0 prints as 0.
 std::string formatNumber(double value);

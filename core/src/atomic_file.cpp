@@ -116,9 +116,9 @@ void removeStaleTemps(const std::filesystem::path& directory, const std::string&
     if (!timeError && now - written > std::chrono::hours(1)) std::filesystem::remove(it->path(), timeError);
   }
 }
-}  // namespace
 
-void writeFileAtomically(const std::filesystem::path& requested, const std::function<void(std::ostream&)>& write) {
+/// Where a write to `requested` goes, refusing what may not be written (see writeFileAtomically).
+std::filesystem::path writeTarget(const std::filesystem::path& requested) {
   if (requested.empty()) throw InvalidInput("cannot write: the output path is empty");
   std::error_code ec;
   // Only a regular file (or nothing yet) is written; a device, FIFO or socket is refused, not
@@ -128,6 +128,25 @@ void writeFileAtomically(const std::filesystem::path& requested, const std::func
   const std::filesystem::path path = followLinks(requested);
   const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   if (!std::filesystem::is_directory(directory, ec)) fail(requested, "no directory " + directory.string());
+  return path;
+}
+}  // namespace
+
+void checkWritable(const std::filesystem::path& requested) {
+  const std::filesystem::path path = writeTarget(requested);
+  const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
+  // The one way to know a file can be made there is to make one.
+  std::string probe = (directory / ("." + path.filename().string() + ".tmp.XXXXXX")).string();
+  const int fd = ::mkstemp(probe.data());
+  if (fd < 0) failSystem(requested, errno);
+  ::close(fd);
+  ::unlink(probe.c_str());
+}
+
+void writeFileAtomically(const std::filesystem::path& requested, const std::function<void(std::ostream&)>& write) {
+  const std::filesystem::path path = writeTarget(requested);
+  std::error_code ec;
+  const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   // The file replaced keeps its mode and, where the user may give it, its owner; a new file
   // gets the permissions of the umask.
   struct stat existing {};

@@ -303,8 +303,10 @@ class SceneReader {
     onlyKeys(c, "incremental", {"axis", "degrees_per_frame", "frames", "precision"});
     SceneIncremental inc;
     if (c.contains("axis")) inc.axis = vector3(c["axis"], "incremental.axis");
-    if (inc.axis.norm() == 0) fail("incremental.axis", "must not be zero");
+    if (!(inc.axis.cwiseAbs().maxCoeff() > 0)) fail("incremental.axis", "must not be zero");
     if (c.contains("degrees_per_frame")) inc.degreesPerFrame = finite(c["degrees_per_frame"], "incremental.degrees_per_frame");
+    // A frame's turn is applied in single precision too: at most one whole turn.
+    if (std::abs(inc.degreesPerFrame) > 360) fail("incremental.degrees_per_frame", "must be within ±360 (one turn a frame), got " + formatNumber(inc.degreesPerFrame));
     // Plotted per frame: keep it to what a figure can show.
     if (c.contains("frames")) inc.frames = integer(c["frames"], "incremental.frames", 1, 1'000'000);
     static const NameTable<bool> precisions("precision", {{true, "float"}, {false, "double"}});

@@ -994,7 +994,8 @@ bool MainWindow::openScene(const QString& path) {
     addRecent(path);
     return true;
   } catch (const std::exception& e) {
-    reportError(QString("Cannot open %1: %2").arg(path, e.what()));
+    // The message names the file already.
+    reportError(QString("Cannot open the scene: %1").arg(QString::fromUtf8(e.what())));
     return false;
   }
 }

@@ -57,9 +57,11 @@ class Options {
           value = args[++i];
         }
         if (values_.contains(name)) throw InvalidInput("option --" + name + " is given twice");
+        // An empty value is a mistake (an unset shell variable), not a request for the default.
+        if (value.find_first_not_of(" \t") == std::string::npos) throw InvalidInput("option --" + name + " needs a value, got an empty one");
         values_[name] = value;
       } else {
-        throw InvalidInput("unknown option '" + a + "'");
+        throw InvalidInput("unknown option " + quatviz::quoted(a));
       }
     }
   }
@@ -615,7 +617,11 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
     const std::string name = output.stem().string() + (jobs.size() > 1 ? "-" + stem : "") + "-" + viewName(view) + extension;
     return output.parent_path() / name;
   };
-  // Every figure is built before the first file is written: a view that fails leaves nothing half done.
+  // Every output can be written, and every figure is built, before the first file is written: a
+  // view that fails leaves nothing half done.
+  for (const auto& j : jobs) {
+    for (ViewKind view : j.views) checkWritable(fileFor(j.stem, view));
+  }
   for (const auto& j : jobs) {
     for (ViewKind view : j.views) {
       request.view = view;

@@ -87,7 +87,9 @@ TEST(Scene, RefusesBadFilesNamingTheJsonPath) {
   // Key times whose span overflows are refused where they are read, naming the key.
   EXPECT_THAT(errorOf(R"({"keys": [{"rotation": "quat:1,0,0,0", "time": -1e308}, {"rotation": "quat:0,1,0,0", "time": 1e308}]})"),
               HasSubstr("keys[1].time: is too far from the first key's time"));
-  EXPECT_THAT(errorOf("{" + base + R"(, "hopf_axis": [1e-320, 0, 0]})"), "(accepted)");
+  EXPECT_EQ(errorOf("{" + base + R"(, "hopf_axis": [1e-320, 0, 0]})"), "(accepted)");
+  EXPECT_THAT(errorOf("{" + base + R"(, "incremental": {"degrees_per_frame": 1e300}})"),
+              HasSubstr("incremental.degrees_per_frame: must be within ±360"));
 }
 
 TEST(Scene, MissingFileIsAnError) {

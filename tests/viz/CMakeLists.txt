@@ -138,3 +138,8 @@ add_test(NAME render.bounded.million_steps COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<
          -DSCENE=${PROJECT_SOURCE_DIR}/tests/data/million-steps.json -DOUT=${QUATVIZ_RENDER_OUT}/million
          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_huge_scene.cmake)
 set_tests_properties(render.bounded.million_steps PROPERTIES LABELS render TIMEOUT 300)
+quatviz_render_refuses(empty_view "option --view needs a value" --view= -o ${QUATVIZ_RENDER_OUT}/x.svg)
+# A figure name that is a link to a device: refused, the device untouched.
+file(MAKE_DIRECTORY ${QUATVIZ_RENDER_OUT})
+file(CREATE_LINK /dev/null ${QUATVIZ_RENDER_OUT}/device.svg SYMBOLIC)
+quatviz_render_refuses(device_output "it is a character device" --view s3 -o ${QUATVIZ_RENDER_OUT}/device.svg)

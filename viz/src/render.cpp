@@ -208,7 +208,11 @@ void renderFigure(const SampledScene& scene, const RenderRequest& request, const
   }
   const Figure figure = buildFigure(scene, request.view, optionsFor(scene.scene(), request));
   writeFileAtomically(output, [&](std::ostream& out) {
-    detail::writeVectorFigure(figure, format, request.width, request.height, out);
+    try {
+      detail::writeVectorFigure(figure, format, request.width, request.height, out);
+    } catch (const IoError& e) {
+      throw IoError(output.string() + ": " + e.what());
+    }
   });
 }
 

@@ -16,6 +16,11 @@ namespace quatviz {
 /// exception) is thrown with a one-line message naming the file.
 void writeFileAtomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
 
+/// Checks now that writeFileAtomically(path, ...) could write there (a regular file or none, in a
+/// folder it may create files in), so that a long job fails before its work, not after.
+/// Throws InvalidInput (or IoError) with the message the write would give.
+void checkWritable(const std::filesystem::path& path);
+
 /// The same for a complete string.
 void writeFileAtomically(const std::filesystem::path& path, const std::string& content);
 

@@ -8,6 +8,7 @@ add_executable(gui_tests main_window_test.cpp)
 set_target_properties(gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(gui_tests PRIVATE quatviz_app Qt5::Test)
 target_compile_definitions(gui_tests PRIVATE QUATVIZ_SCENE_DIR="${PROJECT_SOURCE_DIR}/data/scenes"
+                           QUATVIZ_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
                            QUATVIZ_BASELINE_DIR="${PROJECT_SOURCE_DIR}/data/baselines"
                            QUATVIZ_RENDER_OUT="${CMAKE_CURRENT_BINARY_DIR}/render-out")
 vtk_module_autoinit(TARGETS gui_tests MODULES ${QUATVIZ_VIZ_VTK} VTK::GUISupportQt)

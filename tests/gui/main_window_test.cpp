@@ -423,6 +423,25 @@ class MainWindowTest : public QObject {
     QVERIFY(std::abs(axisAngleFromQuaternion(window_->document().scene().keys[1].rotation.quaternion()).angle.degrees() - 90) < 1e-9);
   }
 
+  // Soak: a scene at the step limit and curves from 1e-300 to 1e300 open, draw and answer (the
+  // test's watchdog is ctest's timeout; the time they take is the benchmark's business).
+  void scenesAtTheLimitsOpenDrawAndAnswer() {
+    for (const char* name : {"million-steps", "huge-curve", "tiny-curve", "large-curve"}) {
+      const QString path = QString(QUATVIZ_TEST_DATA_DIR) + "/" + name + ".json";
+      QVERIFY2(window_->openScene(path), qPrintable(window_->lastError()));
+      QTest::qWait(200);
+      const viz::Figure& main = window_->view(window_->mainView())->figure();
+      QVERIFY2(!main.lines.empty() || !main.charts.empty(), name);
+      window_->setTime(0.25);
+      QCOMPARE(window_->time(), 0.25);
+    }
+    // The million steps: the views draw 4096 of them, the steps box and the file keep them all.
+    QVERIFY(window_->openScene(QString(QUATVIZ_TEST_DATA_DIR) + "/million-steps.json"));
+    QCOMPARE(window_->document().scene().steps, kFigureSteps);
+    QCOMPARE(window_->document().scene().stepsWritten, 1000000);
+    QCOMPARE(window_->document().json()["steps"].get<int>(), 1000000);
+  }
+
   void aCancelledAnimationLeavesNothing() {
     const QString dir = QDir::tempPath() + "/quatviz-cancelled-frames";
     QDir(dir).removeRecursively();

@@ -14,6 +14,7 @@ add_library(quatviz_core
   src/rotation_text.cpp
   src/sample_csv.cpp
   src/sampled_scene.cpp
+  src/spacetime.cpp
   src/scene.cpp
   src/solvers.cpp)
 target_include_directories(quatviz_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/src)

@@ -19,6 +19,7 @@
 #include "quatviz/sample_csv.hpp"
 #include "quatviz/easing_text.hpp"
 #include "quatviz/sampled_scene.hpp"
+#include "quatviz/spacetime.hpp"
 #include "quatviz/version.hpp"
 #ifdef QUATVIZ_HAVE_VIZ
 #include "quatviz/viz/render.hpp"
@@ -162,6 +163,8 @@ int convert(const Options& o, std::istream&, std::ostream& out, std::ostream& er
 
 // --- sample -----------------------------------------------------------------------------------
 
+void readKeyOptions(const Options& o, Scene& scene, std::vector<std::string>& warnings);
+
 Scene sceneFromOptions(const Options& o, std::vector<std::string>& warnings) {
   const bool fromScene = o.has("scene");
   const bool fromKeys = o.has("method") || o.has("from") || o.has("to") || o.has("steps") || o.has("long-path") ||
@@ -176,6 +179,14 @@ Scene sceneFromOptions(const Options& o, std::vector<std::string>& warnings) {
   Scene scene;
   scene.name = "command line";
   scene.methods = {Method::parse(o.require("method"))};
+  readKeyOptions(o, scene, warnings);
+  scene.steps = parseSteps(o.require("steps"));
+  scene.arc = o.has("long-path") ? Arc::Longest : Arc::Shortest;
+  return scene;
+}
+
+/// The keys of --from/--to or --keys, with --times (evenly spread over [0, 1] without it).
+void readKeyOptions(const Options& o, Scene& scene, std::vector<std::string>& warnings) {
   auto addKey = [&](const std::string& text, const std::string& label) {
     ParsedRotation parsed;
     try {
@@ -211,9 +222,6 @@ Scene sceneFromOptions(const Options& o, std::vector<std::string>& warnings) {
     }
     for (std::size_t i = 0; i < count; ++i) scene.keys[i].time = values[i];
   }
-  scene.steps = parseSteps(o.require("steps"));
-  scene.arc = o.has("long-path") ? Arc::Longest : Arc::Shortest;
-  return scene;
 }
 
 int sample(const Options& o, std::istream&, std::ostream& out, std::ostream& err) {
@@ -277,6 +285,50 @@ int sample(const Options& o, std::istream&, std::ostream& out, std::ostream& err
     write(out);
   }
   printWarnings(warnings, err);
+  return kExitOk;
+}
+
+// --- optimize ---------------------------------------------------------------------------------
+
+int optimize(const Options& o, std::istream&, std::ostream& out, std::ostream& err) {
+  if (!o.positional().empty()) throw InvalidInput("unexpected argument '" + o.positional()[0] + "'");
+  const Format format = parseFormat(o);
+  std::vector<std::string> warnings;
+  Scene scene;
+  if (!o.has("keys") && !(o.has("from") && o.has("to"))) throw InvalidInput("give --keys \"ROT;ROT;...\" (or --from ROT --to ROT) and --steps N");
+  readKeyOptions(o, scene, warnings);
+  const int steps = parseSteps(o.require("steps"));
+  const std::string endsText = o.get("ends").value_or("free");
+  if (endsText != "free" && endsText != "rest") throw InvalidInput("--ends " + quatviz::quoted(endsText) + " (expected free or rest)");
+  const EndCondition ends = endsText == "rest" ? EndCondition::Rest : EndCondition::Free;
+  std::vector<Quaternion<double>> keys;
+  std::vector<double> times;
+  for (const auto& k : scene.keys) keys.push_back(k.rotation.quaternion()), times.push_back(k.time);
+  const SpaceTimePath path = optimizeSpaceTime(keys, times, steps, ends);
+  auto write = [&](std::ostream& text) {
+    if (format == Format::Csv) {
+      text << "t,w,x,y,z\n";
+      for (std::size_t i = 0; i < path.samples.size(); ++i) text << formatNumber(path.times[i]) << ',' << quatCsv(path.samples[i]) << '\n';
+    } else {
+      nlohmann::ordered_json root{{"ends", endsText}, {"energy", path.energy}, {"max_acceleration", path.maxAcceleration},
+                                  {"iterations", path.iterations}, {"key_residual", path.keyResidual}, {"last_step", path.lastStep}};
+      root["samples"] = nlohmann::ordered_json::array();
+      for (std::size_t i = 0; i < path.samples.size(); ++i) {
+        root["samples"].push_back(sampleJson(SceneSample{path.times[i], path.samples[i], {}, {}, {}, {}}));
+      }
+      text << root.dump(2) << '\n';
+    }
+  };
+  if (const auto file = o.get("output")) {
+    writeFileAtomically(*file, write);
+  } else {
+    write(out);
+  }
+  printWarnings(warnings, err);
+  // What the optimum achieved, for comparison with squad, Bezier and B-spline (quatviz metrics).
+  err << "energy=" << formatNumber(path.energy) << " (integral of |angular acceleration|^2, rad^2/time^3)\n"
+      << "max_acceleration=" << formatNumber(path.maxAcceleration) << " rad/time^2\n"
+      << "iterations=" << path.iterations << " key_residual=" << formatNumber(path.keyResidual) << " rad\n";
   return kExitOk;
 }
 
@@ -654,6 +706,7 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> list{
       {"convert", {"to"}, {}, convert},
       {"sample", {"scene", "method", "from", "to", "keys", "times", "steps", "format", "output"}, {"long-path"}, sample},
+      {"optimize", {"from", "to", "keys", "times", "steps", "ends", "format", "output"}, {}, optimize},
       {"metrics", {"scene", "method", "from", "to", "keys", "times", "steps"}, {"long-path"}, metrics},
       {"project", {"projection", "pole", "axis", "output"}, {}, projectCommand},
       {"arclength", {"bezier", "method", "tolerance", "samples"}, {}, arclength},
@@ -695,6 +748,11 @@ usage:
   quatviz reparam --bezier "..." --steps N [--ease linear|sine|parabolic|smoothstep|smootherstep] [--k1 A --k2 B]
       N+1 samples equally spaced in (eased) arc length: t,u,s,x,y,z with s = L ease(t) and
       u = G^-1(s). sine/parabolic ease in over [0, k1] and out over [k2, 1] (default 0.25, 0.75).
+  quatviz optimize --keys "ROT;ROT;..." [--times "t0;t1;..."] --steps N [--ends free|rest] [--format csv|json]
+      Space-time optimization: the path through the keys with the least integral of squared
+      angular acceleration, N steps (each key a sample), solved on S3 by Gauss-Newton. Free ends
+      leave the end velocities free; rest ends start and stop at rest. Prints t,w,x,y,z (JSON
+      adds the figures); the energy, largest angular acceleration and key residual on stderr.
   quatviz metrics [--scene FILE | --method M --from ROT --to ROT --steps N [--long-path]]
       Compare the spacing of every method: total angle, smallest and largest step (deg),
       max/min ratio, coefficient of variation, norm error, orthogonality error.

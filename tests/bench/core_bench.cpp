@@ -9,6 +9,9 @@
 #include <vector>
 
 #include "quatviz/batch.hpp"
+#include "quatviz/conversions.hpp"
+#include "quatviz/orientation_curve.hpp"
+#include "quatviz/spacetime.hpp"
 
 namespace {
 
@@ -228,6 +231,42 @@ void PathTimedEigenSlerpLoop(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(n));
 }
 
+/// Space-time optimization of 5 keys (rest ends) against sampling squad through the same keys at
+/// the same grid, the smooth curve it is compared with.
+struct FiveKeys {
+  std::vector<quatviz::Quaternion<double>> keys;
+  std::vector<double> times{0, 0.7, 1.5, 2.0, 3.1};
+  FiveKeys() {
+    const double axes[5][4] = {{0, 0, 1, 0}, {1, 0, 0, 90}, {0, 1, 1, 160}, {1, -1, 0.5, 60}, {0.3, 0.2, 1, 200}};
+    for (const auto& a : axes) {
+      keys.push_back(quatviz::quaternionFromAxisAngle<double>(Eigen::Vector3d(a[0], a[1], a[2]).normalized(),
+                                                              quatviz::Angle<double>::degrees(a[3])));
+    }
+  }
+};
+
+void SpaceTimeFiveKeys(benchmark::State& state) {
+  const FiveKeys k;
+  for (auto _ : state) {
+    auto path = quatviz::optimizeSpaceTime(k.keys, k.times, static_cast<int>(state.range(0)), quatviz::EndCondition::Rest);
+    benchmark::DoNotOptimize(path.samples.data());
+    state.counters["iterations"] = path.iterations;
+  }
+}
+
+void SquadFiveKeys(benchmark::State& state) {
+  const FiveKeys k;
+  const std::vector<double> grid = quatviz::spaceTimeGrid(k.times, static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    const quatviz::OrientationCurve<double> curve(quatviz::MethodKind::Squad, k.keys, quatviz::KeyTimes<double>(k.times));
+    std::vector<quatviz::Quaternion<double>> q;
+    for (double t : grid) q.push_back(curve.value(t));
+    benchmark::DoNotOptimize(q.data());
+  }
+}
+
+BENCHMARK(SpaceTimeFiveKeys)->Arg(1024)->Unit(benchmark::kMillisecond);
+BENCHMARK(SquadFiveKeys)->Arg(1024)->Unit(benchmark::kMillisecond);
 BENCHMARK(PathBatchSlerp)->Arg(64)->Arg(1024)->Arg(65536);
 BENCHMARK(PathTimedSlerp)->Arg(1024);
 BENCHMARK(PathTimedEigenSlerpLoop)->Arg(1024);

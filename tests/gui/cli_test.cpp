@@ -339,3 +339,31 @@ TEST(Cli, HelpDocumentsTheOrderConvention) {
 
 }  // namespace
 }  // namespace quatviz
+
+namespace quatviz {
+namespace {
+
+TEST(Cli, OptimizePrintsTheSpaceTimePathAndItsEnergy) {
+  // Two keys at rest at both ends: slerp timed by 3t^2 - 2t^3.
+  const Result r = run({"optimize", "--from", "axis-angle:0,0,1,0", "--to", "axis-angle:0,0,1,120", "--steps", "256", "--ends", "rest"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = lines(r.out);
+  ASSERT_EQ(rows.size(), 258u);
+  EXPECT_EQ(rows[0], "t,w,x,y,z");
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const auto v = numbers(rows[i]);
+    const double t = v[0], s = 3 * t * t - 2 * t * t * t;
+    const Quaternion<double> expected = slerp(Quaternion<double>(1, 0, 0, 0), Quaternion<double>(std::cos(M_PI / 3), 0, 0, std::sin(M_PI / 3)), s);
+    EXPECT_LT(rotationDistance(Quaternion<double>(v[1], v[2], v[3], v[4]), expected).radians(), 1e-4) << rows[i];
+  }
+  EXPECT_THAT(r.err, HasSubstr("energy="));
+  EXPECT_THAT(r.err, HasSubstr("key_residual=0 rad"));
+  const Result json = run({"optimize", "--keys", "quat:1,0,0,0;axis-angle:1,0,0,90;axis-angle:0,1,0,90", "--steps", "30", "--format", "json"});
+  ASSERT_EQ(json.code, 0) << json.err;
+  EXPECT_THAT(json.out, HasSubstr("\"energy\""));
+  EXPECT_EQ(run({"optimize", "--keys", "quat:1,0,0,0;quat:0,1,0,0", "--steps", "10", "--ends", "still"}).code, 2);
+  EXPECT_EQ(run({"optimize", "--steps", "10"}).code, 2);
+}
+
+}  // namespace
+}  // namespace quatviz

@@ -15,10 +15,6 @@ xvfb-run -a -s "-screen 0 1920x1200x24" env QT_QPA_PLATFORM=xcb \
   "$build/tests/gui/gui_screenshot" data/scenes/default.json data/screenshots/drag-on-s3.png 1500x950 --drag-key 1 -60 70 --highlight slerp 2>/dev/null
 xvfb-run -a -s "-screen 0 1920x1200x24" env QT_QPA_PLATFORM=xcb \
   "$build/tests/gui/gui_screenshot" data/scenes/quaternion.json data/screenshots/quaternion.png 1500x950 2>/dev/null
-# The dark theme, end to end (its own settings, so the user's are not touched).
-config="$(mktemp -d)"
-mkdir -p "$config/quatviz"
-printf '[General]\ntheme=dark\n' > "$config/quatviz/quatviz-screenshot.conf"
-xvfb-run -a -s "-screen 0 1920x1200x24" env QT_QPA_PLATFORM=xcb XDG_CONFIG_HOME="$config" \
-  "$build/tests/gui/gui_screenshot" "data/scenes/lerp-vs-slerp.json" "data/screenshots/lerp-vs-slerp-dark.png" 1500x950 2>/dev/null
-rm -rf "$config"
+# The dark theme, end to end, switched to as a student does it (from the Methods panel).
+xvfb-run -a -s "-screen 0 1920x1200x24" env QT_QPA_PLATFORM=xcb \
+  "$build/tests/gui/gui_screenshot" "data/scenes/lerp-vs-slerp.json" "data/screenshots/lerp-vs-slerp-dark.png" 1500x950 --switch-theme dark 2>/dev/null

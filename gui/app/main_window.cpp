@@ -243,6 +243,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         ++it;
       }
     }
+    // The second key selected: the one a student turns first (the first is where motion starts).
+    refreshKeyTable();
+    keyTable_->setCurrentCell(document_.scene().keys.size() > 1 ? 1 : 0, 0);
     // Each lesson opens on the view that teaches it, its second view in front of the tabs.
     const auto& views = document_.scene().views;
     setMainView(views.front());
@@ -261,10 +264,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   resize(1500, 950);
   // A first layout that gives the keys room and the docked views a third of the width.
   auto dock = [&](const char* name) { return findChild<QDockWidget*>(name); };
-  resizeDocks({dock("keys"), dock("methods")}, {420, 300}, Qt::Vertical);
+  resizeDocks({dock("keys"), dock("methods")}, {450, 270}, Qt::Vertical);
   resizeDocks({dock("keys"), dock("view-body")}, {430, 520}, Qt::Horizontal);
   // The readouts show six methods before they scroll.
-  resizeDocks({dock("timeline"), dock("readouts")}, {215, 215}, Qt::Vertical);
+  resizeDocks({dock("readouts")}, {190}, Qt::Vertical);
   initialLayout_ = saveState();
   restoreGeometry(settings.value("geometry").toByteArray());
   restoreState(settings.value("layout").toByteArray());
@@ -309,6 +312,7 @@ void MainWindow::buildViews() {
     else first = dock;
   }
   dockOf(ViewKind::S3)->hide();  // shown in the centre
+  dockOf(ViewKind::S3)->toggleViewAction()->setEnabled(false);
   dockOf(ViewKind::Body)->raise();
 }
 
@@ -329,9 +333,12 @@ void MainWindow::setMainView(ViewKind kind) {
     const ViewKind old = centralKind_;
     centralKind_ = kind;
     central_->setView(kind);
-    // The view now in the centre leaves its tab; the one it replaces takes a tab.
+    // The view now in the centre leaves its tab; the one it replaces takes a tab. The View menu
+    // cannot show the centre's view a second time.
     dockOf(kind)->hide();
+    dockOf(kind)->toggleViewAction()->setEnabled(false);
     QDockWidget* back = dockOf(old);
+    back->toggleViewAction()->setEnabled(true);
     back->show();
     if (QDockWidget* neighbour = dockOf(kind == ViewKind::Body ? ViewKind::Gimbal : ViewKind::Body); neighbour && neighbour != back) {
       tabifyDockWidget(neighbour, back);
@@ -362,6 +369,13 @@ void MainWindow::connectView(ViewWidget* view) {
     QToolTip::showText(global, describeSample(method, t));
   });
   connect(view, &ViewWidget::sampleLeft, this, [] { QToolTip::hideText(); });
+  connect(view, &ViewWidget::keyHovered, this, [this](int key, const QPoint& global) {
+    const auto& keys = document_.scene().keys;
+    if (key < 0 || key >= static_cast<int>(keys.size())) return;
+    QToolTip::showText(global, QString("%1 = %2 at t = %3: drag to move it; Shift+drag turns S³ in 4D")
+                                   .arg(keyName(key), QString::fromStdString(keys[static_cast<std::size_t>(key)].text))
+                                   .arg(keys[static_cast<std::size_t>(key)].time, 0, 'g', 4));
+  });
   connect(view, &ViewWidget::legendClicked, this, [this](const QString& method) { setHighlight(highlight_ == method ? QString() : method); });
   connect(view, &ViewWidget::keyDragRefused, this, [this](const QString& reason) { statusBar()->showMessage(reason, 4000); });
   connect(view, &ViewWidget::keyDragged, this, [this](int key, const Quaternion<double>& q, bool finished) {
@@ -534,17 +548,27 @@ void MainWindow::refreshKeySliders() {
   if (keySliders_.empty()) return;
   const auto& keys = document_.scene().keys;
   const int row = std::clamp(keyTable_->currentRow(), 0, static_cast<int>(keys.size()) - 1);
-  const Quaternion<double> q = keys[static_cast<std::size_t>(row)].rotation.quaternion();
+  const KeyRotation<double>& key = keys[static_cast<std::size_t>(row)].rotation;
   const AxisOrder order = AxisOrder::parse(eulerOrder_->currentText().toStdString());
+  // The key as it was given where it was given so (the sliders then stay where the hand put
+  // them); a key given as fixed angles gets fixed-angle sliders.
+  const auto* givenTriad = std::get_if<EulerAngles<double>>(&key.given());
+  sliderConvention_ = givenTriad && givenTriad->convention == AngleConvention::Fixed ? AngleConvention::Fixed : AngleConvention::Euler;
+  const bool fixed = sliderConvention_ == AngleConvention::Fixed;
   keySliderTitle_->setText(QString("Turn %1 (the selected key):").arg(keyName(row)));
   for (int i = 0; i < 3; ++i) {
-    eulerSliderNames_[static_cast<std::size_t>(i)]->setText(QString("Euler %1%2").arg(QChar("XYZ"[order.index(i)])).arg(i == 0 ? "" : i == 1 ? "′" : "″"));
+    const QChar axis = QChar("XYZ"[order.index(i)]);
+    eulerSliderNames_[static_cast<std::size_t>(i)]->setText(fixed ? QString("fixed %1").arg(axis)
+                                                                  : QString("Euler %1%2").arg(axis).arg(i == 0 ? "" : i == 1 ? "′" : "″"));
+    eulerSliderNames_[static_cast<std::size_t>(i)]->setToolTip(fixed ? QString("Turn about the world's %1 axis (fixed angles, %2 order)").arg(axis).arg(eulerOrder_->currentText())
+                                                                     : QString("Turn about the body's own %1 axis, as turned so far (Euler angles, %2 order)").arg(axis).arg(eulerOrder_->currentText()));
   }
   // The axis of the identity is any: the sliders keep the one they show.
   const double azimuthNow = keySliders_[1]->value() / 10.0 * M_PI / 180, elevationNow = keySliders_[2]->value() / 10.0 * M_PI / 180;
   const Vector3<double> shownAxis(std::cos(elevationNow) * std::cos(azimuthNow), std::cos(elevationNow) * std::sin(azimuthNow), std::sin(elevationNow));
-  const AxisAngle<double> aa = axisAngleFromQuaternion(q, shownAxis);
-  const EulerAngles<double> e = eulerFromQuaternion(q, AngleConvention::Euler, order);
+  AxisAngle<double> aa = key.axisAngle();
+  if (!(aa.axis.norm() > 0)) aa.axis = shownAxis;
+  const EulerAngles<double> e = key.euler(sliderConvention_, order);
   const double values[6] = {aa.angle.degrees(),
                             std::atan2(aa.axis.y(), aa.axis.x()) * 180 / M_PI,
                             std::asin(std::clamp(aa.axis.z(), -1.0, 1.0)) * 180 / M_PI,
@@ -567,8 +591,8 @@ void MainWindow::keySlid(int group, bool finished) {
     rotation = "axis-angle:" + formatNumber(std::cos(elevation) * std::cos(azimuth)) + "," + formatNumber(std::cos(elevation) * std::sin(azimuth)) +
                "," + formatNumber(std::sin(elevation)) + "," + formatNumber(degrees(0));
   } else {
-    rotation = "euler:" + eulerOrder_->currentText().toStdString() + ":" + formatNumber(degrees(3)) + "," + formatNumber(degrees(4)) + "," +
-               formatNumber(degrees(5));
+    rotation = std::string(sliderConvention_ == AngleConvention::Fixed ? "fixed:" : "euler:") + eulerOrder_->currentText().toStdString() + ":" +
+               formatNumber(degrees(3)) + "," + formatNumber(degrees(4)) + "," + formatNumber(degrees(5));
   }
   dragKeyText(row, rotation, finished, "Turn key " + keyName(row));
 }
@@ -688,11 +712,7 @@ void MainWindow::buildMethodsPanel() {
 
 void MainWindow::buildTimeline() {
   auto* panel = new QWidget(this);
-  // The controls in one row at the top; the readouts beside take the height.
-  auto* column = new QVBoxLayout(panel);
-  auto* layout = new QHBoxLayout;
-  column->addLayout(layout);
-  column->addStretch();
+  auto* layout = new QHBoxLayout(panel);
   play_ = new QToolButton(panel);
   play_->setText("Play");
   // As wide as its longer label, so that Play/Pause never moves the slider.
@@ -736,13 +756,15 @@ void MainWindow::buildTimeline() {
     if (isPlaying()) play();
   });
   layout->addWidget(speed_);
+  // One row across the window above the readouts, as in a video player: a dock without a title.
   auto* dock = new QDockWidget("Timeline", this);
   dock->setObjectName("timeline");
   dock->setWidget(panel);
+  dock->setTitleBarWidget(new QWidget(dock));
+  dock->setFeatures(QDockWidget::NoDockWidgetFeatures);
+  panel->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+  layout->setContentsMargins(6, 3, 6, 3);
   addDockWidget(Qt::BottomDockWidgetArea, dock);
-  caption_ = new QLabel(this);
-  caption_->setWordWrap(true);
-  statusBar()->addWidget(caption_, 1);
 }
 
 void MainWindow::buildReadouts() {
@@ -757,6 +779,7 @@ void MainWindow::buildReadouts() {
   dock->setObjectName("readouts");
   dock->setWidget(readouts_);
   addDockWidget(Qt::BottomDockWidgetArea, dock);
+  splitDockWidget(findChild<QDockWidget*>("timeline"), dock, Qt::Vertical);
 }
 
 void MainWindow::buildMenus() {
@@ -1103,7 +1126,10 @@ void MainWindow::setTime(double t) {
   refreshing_ = true;
   slider_->setValue(static_cast<int>(std::lround((time_ - t0) / (t1 - t0) * kSliderSteps)));
   refreshing_ = false;
-  timeLabel_->setText(QString("t = %1").arg(time_, 0, 'f', 3));
+  // Rounded as the figures round it (half to even), so the two never disagree.
+  char shown[48];
+  std::snprintf(shown, sizeof shown, "t = %.3f", time_);
+  timeLabel_->setText(shown);
   for (ViewWidget* view : allViews()) view->show(document_.sampled(), time_, theme_);
   // The readouts are text to read, not to watch: while the time moves they follow at most ten
   // times a second (repainting the table costs as much as a frame), and show the exact time when
@@ -1115,7 +1141,6 @@ void MainWindow::refresh() {
   refreshTitle();
   refreshKeyTable();
   refreshMethods();
-  caption_->setText(QString::fromStdString(document_.scene().caption));
   setTime(time_);
   readoutTimer_.stop();
   refreshReadouts();

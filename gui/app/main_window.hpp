@@ -141,6 +141,8 @@ class MainWindow : public QMainWindow {
   std::vector<QSlider*> keySliders_;
   std::vector<QLabel*> keySliderValues_;
   QLabel* keySliderTitle_ = nullptr;
+  /// Whether the angle sliders are Euler or fixed angles (fixed for a key given so).
+  AngleConvention sliderConvention_ = AngleConvention::Euler;
   std::vector<QLabel*> eulerSliderNames_;
   QGridLayout* methodBoxes_ = nullptr;
   std::map<std::string, QCheckBox*> methodChecks_;
@@ -155,7 +157,6 @@ class MainWindow : public QMainWindow {
   QCheckBox* loop_ = nullptr;
   QComboBox* speed_ = nullptr;
   QLabel* timeLabel_ = nullptr;
-  QLabel* caption_ = nullptr;
   QTableWidget* readouts_ = nullptr;
   QMenu* recentMenu_ = nullptr;
   QTimer playTimer_;

@@ -139,6 +139,17 @@ void ViewWidget::pick(const QPointF& at) {
 }
 
 void ViewWidget::hover(const QPointF& at) {
+  if (view_ == ViewKind::S3) {
+    // A key's circle first: it is what a drag there moves.
+    const double ratio = devicePixelRatioF();
+    for (const auto& g : figureView_.layout().glyphs) {
+      if (g.key >= 0 && std::hypot(g.x - at.x() * ratio, g.y - at.y() * ratio) <= g.size / 2 + 4 * ratio) {
+        hovering_ = true;
+        emit keyHovered(g.key, mapToGlobal(at.toPoint()));
+        return;
+      }
+    }
+  }
   if (const auto sample = sampleAt(at)) {
     hovering_ = true;
     emit sampleHovered(sample->method, sample->t, mapToGlobal(at.toPoint()));
@@ -283,8 +294,12 @@ bool ViewWidget::eventFilter(QObject* watched, QEvent* event) {
 
 void ViewWidget::showEvent(QShowEvent* event) {
   QVTKOpenGLStereoWidget::showEvent(event);
-  if (stale_) rebuild();
-  else if (smoothingDue_) smooth_.start();
+  // While it is being shown the view may not have a visible region yet: brought up to date just
+  // after, once it has.
+  QTimer::singleShot(0, this, [this] {
+    if (stale_) rebuild();
+    else if (smoothingDue_) smooth_.start();
+  });
 }
 
 void ViewWidget::resizeEvent(QResizeEvent* event) {
@@ -307,7 +322,7 @@ void ViewWidget::followCamera() {
 void ViewWidget::rebuild(bool render) {
   if (!scene_) return;
   // A view behind another tab is brought up to date when it is shown.
-  if (!isVisible() || visibleRegion().isEmpty()) {
+  if (!isVisible()) {
     stale_ = true;
     return;
   }
@@ -336,7 +351,7 @@ void ViewWidget::rebuild(bool render) {
   cameraStamp_ = renderers_.scene->GetActiveCamera()->GetMTime();
   renderers_.scene->UseFXAAOff();
   smooth_.start();
-  if (window_->GetRenderers()->GetNumberOfItems() == 0) viz::showRenderers(window_, renderers_);
+  viz::showRenderers(window_, renderers_);
   // New data needs an explicit render: Qt's paint only re-blits VTK's framebuffer.
   if (render) renderWindow()->Render();
 }

@@ -70,6 +70,8 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   /// The pointer rests over a sample (at `global`, screen coordinates); left when it is over none.
   void sampleHovered(const QString& method, double t, const QPoint& global);
   void sampleLeft();
+  /// The pointer rests on a key's circle (one the student can drag).
+  void keyHovered(int key, const QPoint& global);
   /// A click on a method's legend entry.
   void legendClicked(const QString& method);
   /// The point dragged to cannot be mapped back (the Hopf view).

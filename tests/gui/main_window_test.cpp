@@ -1,6 +1,7 @@
 // The window, driven as a student would drive it, checked against core's numbers. Runs under
 // Xvfb with the xcb platform.
 #include <QAction>
+#include <QComboBox>
 #include <QApplication>
 #include <QDir>
 #include <QMenu>
@@ -244,7 +245,8 @@ class MainWindowTest : public QObject {
     window_->findChild<QDockWidget*>("view-body")->raise();
     QTest::qWait(200);
     const auto& notes = window_->view(ViewKind::Body)->figure().notes;
-    QVERIFY(std::any_of(notes.begin(), notes.end(), [](const std::string& n) { return n.find("t = 0.542") != std::string::npos; }));
+    QVERIFY2(std::any_of(notes.begin(), notes.end(), [](const std::string& n) { return n.find("t = 0.542") != std::string::npos; }),
+             qPrintable(QString::fromStdString(notes.empty() ? std::string("no notes") : notes.back())));
   }
 
   void clickingASampleMovesTheTimelineThereAndArrowsNudgeTheKey() {
@@ -440,6 +442,49 @@ class MainWindowTest : public QObject {
     QCOMPARE(window_->document().scene().steps, kFigureSteps);
     QCOMPARE(window_->document().scene().stepsWritten, 1000000);
     QCOMPARE(window_->document().json()["steps"].get<int>(), 1000000);
+  }
+
+  void switchingToTheDarkThemeDarkensEveryViewEndToEnd() {
+    QVERIFY(window_->openScene(lesson("default")));
+    QTest::qWait(300);
+    QComboBox* theme = nullptr;
+    for (QComboBox* box : window_->findChildren<QComboBox*>()) {
+      if (box->findText("dark") >= 0) theme = box;
+    }
+    QVERIFY(theme);
+    theme->setCurrentText("dark");
+    QTest::qWait(400);
+    const QImage shot = window_->capture();
+    // Every visible view is dark at its margins and behind its text, not only in its 3D area.
+    for (ViewKind kind : {window_->mainView(), window_->document().scene().views[1]}) {
+      gui::ViewWidget* view = window_->view(kind);
+      const QPoint corner = view->mapTo(window_.get(), QPoint(4, 4));
+      const QPoint middleRight = view->mapTo(window_.get(), QPoint(view->width() - 4, view->height() / 2));
+      for (const QPoint& at : {corner, middleRight}) {
+        QVERIFY2(qGray(shot.pixel(at)) < 80, qPrintable(QString("%1 at %2,%3: grey %4").arg(QString::fromStdString(viewName(kind))).arg(at.x()).arg(at.y()).arg(qGray(shot.pixel(at)))));
+      }
+    }
+    theme->setCurrentText("light");
+    QTest::qWait(400);
+    const QImage light = window_->capture();
+    gui::ViewWidget* main = window_->view(window_->mainView());
+    QVERIFY(qGray(light.pixel(main->mapTo(window_.get(), QPoint(4, 4)))) > 200);
+  }
+
+  void theSlidersShowAKeyAsItWasGiven() {
+    // A key given as fixed angles gets fixed-angle sliders at its own angles.
+    QVERIFY(window_->openScene(lesson("gimbal-lock")));
+    window_->keyTable()->setCurrentCell(1, 0);
+    const auto& sliders = window_->keySliders();
+    QCOMPARE(window_->document().scene().keys[1].text, std::string("fixed:XYZ:90,120,-45"));
+    QCOMPARE(sliders[3]->value(), 900);
+    QCOMPARE(sliders[4]->value(), 1200);
+    QCOMPARE(sliders[5]->value(), -450);
+    // Past 90 degrees in the middle, the slider stays where it was put (the key keeps its form).
+    sliders[4]->setValue(1350);
+    QCOMPARE(window_->document().scene().keys[1].text.rfind("fixed:XYZ:", 0), 0u);
+    QCOMPARE(sliders[4]->value(), 1350);
+    QCOMPARE(sliders[3]->value(), 900);
   }
 
   void aCancelledAnimationLeavesNothing() {

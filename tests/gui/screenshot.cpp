@@ -1,8 +1,11 @@
 // Writes a screenshot of the main window on a scene (the README's pictures):
-//   gui_screenshot SCENE OUT.png [WIDTHxHEIGHT] [--drag-key K DX DY] [--highlight METHOD]
+//   gui_screenshot SCENE OUT.png [WIDTHxHEIGHT] [--drag-key K DX DY] [--highlight METHOD] [--switch-theme light|dark]
 // --drag-key presses on key K's circle on the S3 view, moves the pointer by (DX, DY) points and
 // takes the picture with the button still down: the window in the middle of a drag.
 #include <QApplication>
+#include <QComboBox>
+#include <QSettings>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QWindow>
 
@@ -19,17 +22,23 @@ int main(int argc, char** argv) {
     return 2;
   }
   quatviz::gui::prepareApplication();
-  QCoreApplication::setApplicationName("quatviz-screenshot");  // its own settings, not the user's
+  QCoreApplication::setApplicationName("quatviz-screenshot");
   QApplication app(argc, argv);
+  // Settings of its own, fresh each run: a picture never depends on the one before.
+  QTemporaryDir settings;
+  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings.path());
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings.path());
   quatviz::gui::MainWindow window;
   int width = 1600, height = 1000;
   int dragKey = -1, dx = 0, dy = 0;
-  QString highlight;
+  QString highlight, switchTheme;
   for (int i = 3; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--drag-key" && i + 3 < argc) {
       dragKey = std::atoi(argv[i + 1]), dx = std::atoi(argv[i + 2]), dy = std::atoi(argv[i + 3]);
       i += 3;
+    } else if (a == "--switch-theme" && i + 1 < argc) {
+      switchTheme = argv[++i];
     } else if (a == "--highlight" && i + 1 < argc) {
       highlight = argv[++i];
     } else if (std::sscanf(argv[i], "%dx%d", &width, &height) != 2) {
@@ -46,6 +55,12 @@ int main(int argc, char** argv) {
   if (!QTest::qWaitForWindowExposed(&window)) return 1;
   QTest::qWait(300);
   if (!highlight.isEmpty()) window.setHighlight(highlight);
+  if (!switchTheme.isEmpty()) {
+    // As a student does it: the theme box of the Methods panel, with the window already up.
+    for (QComboBox* box : window.findChildren<QComboBox*>()) {
+      if (box->findText("dark") >= 0 && box->findText("light") >= 0) box->setCurrentText(switchTheme);
+    }
+  }
   if (dragKey >= 0) {
     quatviz::gui::ViewWidget* s3 = window.view(quatviz::ViewKind::S3);
     QTest::qWait(300);

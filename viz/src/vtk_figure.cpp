@@ -356,12 +356,21 @@ FigureRenderers buildRenderers(const Figure& figure, int width, int height) {
 }
 
 void showRenderers(vtkRenderWindow* window, const FigureRenderers& renderers) {
+  double rgb[3];
+  renderers.scene->GetBackground(rgb);
+  // Shown already: only the margins' colour may have changed (a new theme).
+  vtkRendererCollection* shown = window->GetRenderers();
+  if (shown->GetNumberOfItems() == 3 && shown->IsItemPresent(renderers.scene) && shown->IsItemPresent(renderers.overlay)) {
+    auto* background = vtkRenderer::SafeDownCast(shown->GetItemAsObject(0));
+    if (background && background != renderers.scene && background != renderers.overlay) {
+      background->SetBackground(rgb);
+      return;
+    }
+  }
   window->GetRenderers()->RemoveAllItems();
   window->SetNumberOfLayers(2);
   // The scene renderer's viewport leaves margins: a full-window background renderer fills them.
   auto background = vtkSmartPointer<vtkRenderer>::New();
-  double rgb[3];
-  renderers.scene->GetBackground(rgb);
   background->SetBackground(rgb);
   background->InteractiveOff();
   window->AddRenderer(background);

@@ -59,6 +59,7 @@ class FigureView {
 FigureRenderers buildRenderers(const Figure& figure, int width, int height);
 
 /// Adds the renderers to `window` (layer 0 and 1), replacing what it showed.
+/// Called again with the same renderers, it only brings the margins to the scene's background.
 void showRenderers(vtkRenderWindow* window, const FigureRenderers& renderers);
 
 }  // namespace quatviz::viz

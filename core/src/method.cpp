@@ -15,7 +15,8 @@ constexpr Spelling kSimple[] = {{"lerp", MethodKind::Lerp},        {"nlerp", Met
                                 {"axis-angle", MethodKind::AxisAngle}, {"matrix", MethodKind::Matrix},
                                 {"incremental", MethodKind::Incremental},
                                 {"piecewise-slerp", MethodKind::PiecewiseSlerp}, {"squad", MethodKind::Squad},
-                                {"bezier", MethodKind::Bezier}, {"bspline", MethodKind::BSpline}};
+                                {"bezier", MethodKind::Bezier}, {"bspline", MethodKind::BSpline},
+                                {"spacetime", MethodKind::SpaceTime}};
 }  // namespace
 
 Method Method::parse(std::string_view text) {
@@ -56,7 +57,7 @@ bool Method::usesQuaternionSign() const {
 
 bool Method::isCurve() const {
   return kind == MethodKind::PiecewiseSlerp || kind == MethodKind::Squad || kind == MethodKind::Bezier ||
-         kind == MethodKind::BSpline;
+         kind == MethodKind::BSpline || kind == MethodKind::SpaceTime;
 }
 
 bool Method::operator==(const Method& other) const {
@@ -68,7 +69,7 @@ const std::vector<Method>& Method::all() {
   static const std::vector<Method> methods = [] {
     std::vector<Method> m;
     for (const char* name : {"lerp", "nlerp", "slerp", "slerp-power", "axis-angle", "euler:XYZ", "fixed:XYZ", "matrix",
-                             "incremental", "piecewise-slerp", "squad", "bezier", "bspline"}) {
+                             "incremental", "piecewise-slerp", "squad", "bezier", "bspline", "spacetime"}) {
       m.push_back(parse(name));
     }
     return m;

@@ -148,7 +148,21 @@ AccelerationMeasure measureAcceleration(const std::vector<Quaternion<double>>& s
   return m;
 }
 
-SpaceTimePath optimizeSpaceTime(const std::vector<Quaternion<double>>& keys, const std::vector<double>& keyTimes, int steps, EndCondition ends) {
+std::vector<double> angularAccelerations(const std::vector<Quaternion<double>>& samples, const std::vector<double>& times) {
+  if (samples.size() != times.size() || samples.size() < 3) throw InvalidInput("angular accelerations need 3 or more samples with their times");
+  std::vector<Quaternion<double>> q;
+  for (const auto& s : samples) q.push_back(s.normalized());
+  const std::vector<Vec3> phi = stepVectors(q);
+  std::vector<double> a;
+  for (std::size_t i = 1; i + 1 < q.size(); ++i) {
+    const double h0 = times[i] - times[i - 1], h1 = times[i + 1] - times[i];
+    a.push_back((phi[i] / h1 - phi[i - 1] / h0).norm() / ((h0 + h1) / 2));
+  }
+  return a;
+}
+
+SpaceTimePath optimizeSpaceTime(const std::vector<Quaternion<double>>& keys, const std::vector<double>& keyTimes, int steps, EndCondition ends,
+                                bool chainKeys) {
   if (keys.size() != keyTimes.size()) throw InvalidInput("space-time optimization: " + std::to_string(keys.size()) + " keys but " +
                                                          std::to_string(keyTimes.size()) + " key times");
   std::vector<Quaternion<double>> chained;
@@ -158,7 +172,7 @@ SpaceTimePath optimizeSpaceTime(const std::vector<Quaternion<double>>& keys, con
     }
     Quaternion<double> q = keys[k].normalized();
     // Each key on the side of the one before: the path takes the short way between keys.
-    if (!chained.empty() && chained.back().dot(q) < 0) q = -q;
+    if (chainKeys && !chained.empty() && chained.back().dot(q) < 0) q = -q;
     chained.push_back(q);
   }
   SpaceTimePath out;

@@ -96,6 +96,9 @@ QString tooltipFor(const Method& m) {
              "slerps with inner control points.";
     case MethodKind::Bezier: return "A spherical Bezier curve through the keys (de Casteljau with slerp), smooth at every key.";
     case MethodKind::BSpline: return "A cumulative B-spline on S3: smoother still, but it only approaches the inner keys.";
+    case MethodKind::SpaceTime:
+      return "Space-time optimization: of all paths through the keys, the one with the least squared angular acceleration "
+             "(free ends), found by Gauss-Newton on S3.";
   }
   return {};
 }

@@ -841,9 +841,9 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
   }
   // Every message one line, however odd the input it names (a newline in a file name).
   auto line = [](std::string_view message) {
-    std::string out;
-    for (char c : message.substr(0, 2000)) out += c == '\n' ? std::string("\\n") : std::string(1, c);
-    return out + (message.size() > 2000 ? "…" : "");
+    std::string shown;
+    for (char c : message.substr(0, 2000)) shown += c == '\n' ? std::string("\\n") : std::string(1, c);
+    return shown + (message.size() > 2000 ? "…" : "");
   };
   for (const auto& c : commands()) {
     if (args[0] != c.name) continue;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "quatviz/spacetime.hpp"
 #include "view_support.hpp"
 
 namespace quatviz::viz {
@@ -106,6 +107,33 @@ std::optional<Chart> matrixChart(const SampledScene& sampled, const std::vector<
     return c;
   }
   return std::nullopt;
+}
+
+/// Beside the space-time optimum, every curve's angular acceleration and the energy it minimizes.
+std::optional<Chart> accelerationChart(const SampledScene& sampled, const std::vector<MethodStyle>& styles, double now) {
+  const auto& paths = sampled.paths();
+  if (std::none_of(paths.begin(), paths.end(), [](const MethodPath& p) { return p.method.kind == MethodKind::SpaceTime; })) return std::nullopt;
+  Chart c{"Angular acceleration: what space-time optimization keeps least", "t", "degrees per unit of t² (log scale)", {}, true, now,
+          keyMarks(sampled.scene()), {}, {}, {}};
+  std::vector<std::pair<double, std::string>> energies;
+  for (std::size_t m = 0; m < paths.size(); ++m) {
+    const MethodPath& p = paths[m];
+    if (p.quaternions.size() < 3) continue;
+    const std::vector<double> a = angularAccelerations(p.quaternions, p.times);
+    Series s{p.method.name(), {}, {}, styles[m].colour, styles[m].dash, int(m)};
+    // A log axis cannot show 0: a path at constant speed sits at 1.
+    for (std::size_t i = 0; i < a.size(); ++i) s.x.push_back(p.times[i + 1]), s.y.push_back(std::max(a[i] * kDegrees, 1.0));
+    c.series.push_back(std::move(s));
+    energies.emplace_back(measureAcceleration(p.quaternions, p.times, EndCondition::Free).energy, p.method.name());
+  }
+  std::sort(energies.begin(), energies.end());
+  std::string line = "∫|angular acceleration|² dt (rad²/t³): ";
+  for (std::size_t i = 0; i < energies.size(); ++i) {
+    line += (i ? ", " : "") + energies[i].second + " " + detail::formatFixed(energies[i].first, energies[i].first < 100 ? 2 : 0);
+  }
+  c.notes = {line, "Where a path turns at constant speed (0) it is drawn at 1."};
+  c.xRange = timeRange(sampled.scene());
+  return c;
 }
 
 /// slerp's sine formula against its power form q1 (q1^-1 q2)^t: the angle between them.
@@ -220,6 +248,7 @@ std::vector<Chart> buildCharts(const SampledScene& sampled, const ViewOptions& o
   std::vector<Chart> charts = {angularSpeedChart(sampled, styles, now)};
   if (auto c = matrixChart(sampled, styles, options.theme, now)) charts.push_back(std::move(*c));
   if (auto c = slerpFormsChart(sampled, styles, options.theme)) charts.push_back(std::move(*c));
+  if (auto c = accelerationChart(sampled, styles, now)) charts.push_back(std::move(*c));
   return charts;
 }
 

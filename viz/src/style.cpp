@@ -37,6 +37,7 @@ MethodStyle ownStyle(const Method& method, const Theme& theme) {
     case MethodKind::Squad: return {vermillion, Dash::Dashed, MarkerShape::Square};
     case MethodKind::Bezier: return {bluishGreen, Dash::DashDot, MarkerShape::Diamond};
     case MethodKind::BSpline: return {reddishPurple, Dash::Dotted, MarkerShape::TriangleDown};
+    case MethodKind::SpaceTime: return {theme.ink, Dash::Solid, MarkerShape::TriangleUp};
   }
   return {theme.ink};
 }

@@ -15,6 +15,8 @@ enum class MethodKind {
   Lerp, Nlerp, Slerp, SlerpPower, AxisAngle, Euler, Fixed, Matrix, Incremental,
   // Curves through all keys at once.
   PiecewiseSlerp, Squad, Bezier, BSpline,
+  // The space-time optimum through all keys (least squared angular acceleration, free ends).
+  SpaceTime,
 };
 
 /// @brief An interpolation method; Euler and fixed methods carry their axis order.
@@ -23,7 +25,7 @@ struct Method {
   AxisOrder order = AxisOrder(Axis::X, Axis::Y, Axis::Z);
 
   /// Parses `lerp nlerp slerp slerp-power axis-angle euler:ORDER fixed:ORDER matrix incremental` and the
-  /// curves `piecewise-slerp squad bezier bspline`;
+  /// curves `piecewise-slerp squad bezier bspline spacetime`;
   /// throws InvalidInput naming the bad part.
   static Method parse(std::string_view text);
   /// The spelling parse() accepts, e.g. "euler:ZYX".

@@ -9,6 +9,7 @@
 
 #include "quatviz/interpolation.hpp"
 #include "quatviz/key_times.hpp"
+#include "quatviz/spacetime.hpp"
 
 namespace quatviz {
 
@@ -32,7 +33,7 @@ class OrientationCurve {
   OrientationCurve(MethodKind kind, std::vector<Quaternion<S>> keys, KeyTimes<S> times, Arc arc = Arc::Shortest)
       : kind_(kind), keys_(std::move(keys)), times_(std::move(times)) {
     if (kind != MethodKind::PiecewiseSlerp && kind != MethodKind::Squad && kind != MethodKind::Bezier &&
-        kind != MethodKind::BSpline) {
+        kind != MethodKind::BSpline && kind != MethodKind::SpaceTime) {
       throw InvalidInput("method '" + Method{kind}.name() + "' is not a curve through all keys");
     }
     if (keys_.size() < 2) throw InvalidInput("an orientation curve needs at least 2 keys");
@@ -80,6 +81,14 @@ class OrientationCurve {
         const Quaternion<S>& b = incoming_[i + 1];
         const Quaternion<S> p01 = slerpAsGiven(q0, a, u), p12 = slerpAsGiven(a, b, u), p23 = slerpAsGiven(b, q1, u);
         return slerpAsGiven(slerpAsGiven(p01, p12, u), slerpAsGiven(p12, p23, u), u);
+      }
+      case MethodKind::SpaceTime: {
+        // Between the optimum's samples along the great arc (they are at most a few degrees apart).
+        const S t = times_[i] + u * (times_[i + 1] - times_[i]);
+        const auto next = std::upper_bound(gridTimes_.begin(), gridTimes_.end(), t);
+        const std::size_t j = std::min<std::size_t>(std::size_t(std::max<std::ptrdiff_t>(next - gridTimes_.begin(), 1) - 1), gridTimes_.size() - 2);
+        const S local = std::clamp((t - gridTimes_[j]) / (gridTimes_[j + 1] - gridTimes_[j]), S(0), S(1));
+        return slerpAsGiven(grid_[j], grid_[j + 1], local);
       }
       case MethodKind::BSpline: {
         // q(u) = p_{i-1} prod_{j=1..3} exp(B~_j(u) w_{i+j-1}), w_k = log(p_{k-1}^-1 p_k), over the
@@ -158,6 +167,19 @@ class OrientationCurve {
         }
         break;
       }
+      case MethodKind::SpaceTime: {
+        // The optimum on a grid of 64 steps a segment (2048 at most), the keys' signs as arranged.
+        std::vector<Quaternion<double>> keys;
+        std::vector<double> times;
+        for (std::size_t i = 0; i < k; ++i) keys.push_back(keys_[i].template cast<double>()), times.push_back(double(times_[i]));
+        const int steps = int(std::clamp<std::size_t>(64 * (k - 1), 64, std::max<std::size_t>(2048, k - 1)));
+        const SpaceTimePath path = optimizeSpaceTime(keys, times, steps, EndCondition::Free, false);
+        for (std::size_t i = 0; i < path.samples.size(); ++i) {
+          grid_.push_back(path.samples[i].template cast<S>());
+          gridTimes_.push_back(S(path.times[i]));
+        }
+        break;
+      }
       case MethodKind::BSpline: {
         control_.push_back(keys_[0] * keys_[1].conjugate() * keys_[0]);
         for (const auto& q : keys_) control_.push_back(q);
@@ -177,6 +199,9 @@ class OrientationCurve {
   std::vector<bool> flipped_;
   std::vector<SlerpPath<S>> segments_, inner_;
   std::vector<Quaternion<S>> squad_, outgoing_, incoming_, control_, logs_;
+  /// The space-time optimum's samples and their times.
+  std::vector<Quaternion<S>> grid_;
+  std::vector<S> gridTimes_;
 };
 
 }  // namespace quatviz

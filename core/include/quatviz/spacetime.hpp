@@ -43,9 +43,14 @@ struct AccelerationMeasure {
 };
 AccelerationMeasure measureAcceleration(const std::vector<Quaternion<double>>& samples, const std::vector<double>& times, EndCondition ends);
 
+/// |a_i| at every inner sample (rad / time^2), as measureAcceleration has them.
+std::vector<double> angularAccelerations(const std::vector<Quaternion<double>>& samples, const std::vector<double>& times);
+
 /// The optimal path through unit `keys` at strictly increasing `keyTimes` with `steps` steps
-/// (2 to 100000). Throws InvalidInput for bad keys, times or step counts.
+/// (one per segment to 100000). Each key is put on the side of the one before (the short way)
+/// unless `chainKeys` is false (the keys' signs already arranged). Throws InvalidInput for bad
+/// keys, times or step counts.
 SpaceTimePath optimizeSpaceTime(const std::vector<Quaternion<double>>& keys, const std::vector<double>& keyTimes, int steps,
-                                EndCondition ends);
+                                EndCondition ends, bool chainKeys = true);
 
 }  // namespace quatviz

@@ -372,6 +372,10 @@ void MainWindow::connectView(ViewWidget* view) {
     QToolTip::showText(global, describeSample(method, t));
   });
   connect(view, &ViewWidget::sampleLeft, this, [] { QToolTip::hideText(); });
+  connect(view, &ViewWidget::timePicked, this, [this](double t) {
+    setTime(t);
+    statusBar()->showMessage(QString("t = %1").arg(time_, 0, 'g', 4), 4000);
+  });
   connect(view, &ViewWidget::keyHovered, this, [this](int key, const QPoint& global) {
     const auto& keys = document_.scene().keys;
     if (key < 0 || key >= static_cast<int>(keys.size())) return;

@@ -134,8 +134,24 @@ std::optional<QString> ViewWidget::legendAt(const QPointF& at) const {
 }
 
 void ViewWidget::pick(const QPointF& at) {
-  if (const auto method = legendAt(at)) emit legendClicked(*method);
-  else if (const auto sample = sampleAt(at)) emit samplePicked(sample->method, sample->t);
+  if (const auto method = legendAt(at)) {
+    emit legendClicked(*method);
+    return;
+  }
+  if (const auto sample = sampleAt(at)) {
+    emit samplePicked(sample->method, sample->t);
+    return;
+  }
+  // A click in a chart over time: the time under the pointer.
+  const double ratio = devicePixelRatioF();
+  const double x = at.x() * ratio, y = at.y() * ratio;
+  for (const auto& chart : figureView_.layout().charts) {
+    const viz::Rect& d = chart.data;
+    if (!chart.time || x < d.x || x > d.right() || y < d.y || y > d.bottom()) continue;
+    const double value = chart.xLo + (x - d.x) / d.width * (chart.xHi - chart.xLo);
+    emit timePicked(chart.time->first + chart.time->second * value);
+    return;
+  }
 }
 
 void ViewWidget::hover(const QPointF& at) {

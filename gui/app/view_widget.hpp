@@ -72,6 +72,8 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   void sampleLeft();
   /// The pointer rests on a key's circle (one the student can drag).
   void keyHovered(int key, const QPoint& global);
+  /// A click in a chart whose x axis is time: the time there.
+  void timePicked(double t);
   /// A click on a method's legend entry.
   void legendClicked(const QString& method);
   /// The point dragged to cannot be mapped back (the Hopf view).

@@ -319,6 +319,22 @@ class MainWindowTest : public QObject {
     QVERIFY(window_->highlight().isEmpty());
   }
 
+  void aClickInAChartOverTimeMovesTheTimelineThere() {
+    QVERIFY(window_->openScene(lesson("default")));
+    window_->findChild<QDockWidget*>("view-plots")->raise();
+    gui::ViewWidget* plots = window_->view(ViewKind::Plots);
+    QTest::qWait(300);
+    QVERIFY(!plots->layout().charts.empty());
+    const viz::ChartArea& speed = plots->layout().charts.front();
+    QVERIFY(speed.time.has_value());
+    // Where t = 0.7 is on the angular speed chart's x axis.
+    const double x = speed.data.x + (0.7 - speed.xLo) / (speed.xHi - speed.xLo) * speed.data.width;
+    const double ratio = plots->devicePixelRatioF();
+    QTest::mouseClick(plots->embeddedOpenGLWindow(), Qt::LeftButton, Qt::NoModifier,
+                      QPoint(int(std::lround(x / ratio)), int(std::lround((speed.data.y + speed.data.height / 2) / ratio))));
+    QVERIFY2(std::abs(window_->time() - 0.7) < 2.0 / speed.data.width + 1e-3, qPrintable(QString::number(window_->time())));
+  }
+
   void hoveringASampleSaysWhatItIs() {
     QVERIFY(window_->openScene(lesson("lerp-vs-slerp")));
     QTest::qWait(300);

@@ -272,6 +272,7 @@ void layoutCharts(Page& page, const Figure& f) {
       d.x = std::min(d.x, data.x), d.y = std::min(d.y, data.y), d.width = r - d.x, d.height = b - d.y;
     }
 
+    page.out.charts.push_back({data, xLo, xHi, c.time});
     auto X = [&](double x) { return data.x + (x - xLo) / (xHi - xLo) * data.width; };
     auto Y = [&](double y) {
       const double fr = c.logY ? (std::log10(std::max(y, yLo * 1e-3)) - std::log10(yLo)) / (std::log10(yHi) - std::log10(yLo))

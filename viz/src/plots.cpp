@@ -67,6 +67,7 @@ Chart angularSpeedChart(const SampledScene& sampled, const std::vector<MethodSty
   }
   c.notes = coincidences(c.series, "speed");
   c.xRange = timeRange(sampled.scene());
+  c.time = std::pair{0.0, 1.0};
   // Speeds that differ by a few per cent are shown from 0, so that they look it.
   double lo = 1e300, hi = 0;
   for (const auto& s : c.series)
@@ -104,6 +105,7 @@ std::optional<Chart> matrixChart(const SampledScene& sampled, const std::vector<
     }
     c.series = {det, ortho};
     c.xRange = timeRange(sampled.scene());
+    c.time = std::pair{0.0, 1.0};
     return c;
   }
   return std::nullopt;
@@ -133,6 +135,7 @@ std::optional<Chart> accelerationChart(const SampledScene& sampled, const std::v
   }
   c.notes = {line, "Where a path turns at constant speed (0) it is drawn at 1."};
   c.xRange = timeRange(sampled.scene());
+  c.time = std::pair{0.0, 1.0};
   return c;
 }
 
@@ -154,6 +157,7 @@ std::optional<Chart> slerpFormsChart(const SampledScene& sampled, const std::vec
   c.series = {s};
   c.notes = {"Where the two agree to the last bit the angle is 0, drawn at 10⁻¹⁷."};
   c.xRange = timeRange(sampled.scene());
+  c.time = std::pair{0.0, 1.0};
   return c;
 }
 
@@ -181,6 +185,8 @@ std::vector<Chart> curveCharts(const SampledScene& sampled, double fraction) {
   }
   motion.series = {s, v};
   motion.xRange = {{0.0, 1.0}};
+  const auto [t0, t1] = timeRange(sampled.scene());
+  motion.time = std::pair{t0, t1 - t0};
   return {g, motion};
 }
 

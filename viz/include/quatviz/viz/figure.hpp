@@ -122,6 +122,8 @@ struct Chart {
   std::optional<std::pair<double, double>> xRange, yRange;
   /// Notes drawn in the chart's corner: which series coincide.
   std::vector<std::string> notes;
+  /// When the x axis is time (or a fraction of it): t = first + second * x, so a click picks a time.
+  std::optional<std::pair<double, double>> time;
 };
 
 struct CameraSpec {

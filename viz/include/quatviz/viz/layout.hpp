@@ -89,6 +89,13 @@ class ScreenProjection {
   double pixelsPerUnit_;
 };
 
+/// Where a chart's data are drawn, and the x range they span.
+struct ChartArea {
+  Rect data;
+  double xLo = 0, xHi = 1;
+  std::optional<std::pair<double, double>> time;  ///< as the chart's
+};
+
 struct FigureLayout {
   int width = 0, height = 0;
   /// Page pixels per pixel of the 1200 x 900 reference canvas.
@@ -102,6 +109,7 @@ struct FigureLayout {
   std::vector<PageLine> lines;
   std::vector<PageGlyph> glyphs;
   std::vector<PageText> texts;
+  std::vector<ChartArea> charts;
   /// Labels left out because no free place was found beside their anchors.
   std::vector<std::string> dropped;
 };

@@ -136,7 +136,10 @@ void checkWritable(const std::filesystem::path& requested) {
   const std::filesystem::path path = writeTarget(requested);
   const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   // The one way to know a file can be made there is to make one.
-  std::string probe = (directory / ("." + path.filename().string() + ".tmp.XXXXXX")).string();
+  std::string name = ".";
+  name += path.filename().string();
+  name += ".tmp.XXXXXX";
+  std::string probe = (directory / name).string();
   const int fd = ::mkstemp(probe.data());
   if (fd < 0) failSystem(requested, errno);
   ::close(fd);

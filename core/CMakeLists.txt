@@ -15,6 +15,7 @@ add_library(quatviz_core
   src/sample_csv.cpp
   src/sampled_scene.cpp
   src/spacetime.cpp
+  src/rbf.cpp
   src/scene.cpp
   src/solvers.cpp)
 target_include_directories(quatviz_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/src)

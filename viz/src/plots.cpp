@@ -111,29 +111,43 @@ std::optional<Chart> matrixChart(const SampledScene& sampled, const std::vector<
   return std::nullopt;
 }
 
-/// Beside the space-time optimum, every curve's angular acceleration and the energy it minimizes.
+/// Beside the space-time optimum, every curve's angular acceleration and the energy it minimizes,
+/// all measured on the optimum's own grid (64 steps a segment, every key a sample), so the numbers
+/// are the ones the optimization compares and do not change with the scene's step count.
 std::optional<Chart> accelerationChart(const SampledScene& sampled, const std::vector<MethodStyle>& styles, double now) {
   const auto& paths = sampled.paths();
   if (std::none_of(paths.begin(), paths.end(), [](const MethodPath& p) { return p.method.kind == MethodKind::SpaceTime; })) return std::nullopt;
-  Chart c{"Angular acceleration: what space-time optimization keeps least", "t", "degrees per unit of t² (log scale)", {}, true, now,
-          keyMarks(sampled.scene()), {}, {}, {}};
+  Chart c{"Angular acceleration: the optimum keeps its square least", "t", "radians per unit of t²", {}, false, now, keyMarks(sampled.scene()),
+          {}, {}, {}};
+  const KeyTimes<double>& keys = sampled.keyTimes();
+  std::vector<double> keyTimes;
+  for (std::size_t k = 0; k < keys.size(); ++k) keyTimes.push_back(keys[k]);
+  const std::vector<double> grid = spaceTimeGrid(keyTimes, int(std::min<std::size_t>(64 * (keys.size() - 1), 4096)));
   std::vector<std::pair<double, std::string>> energies;
+  std::vector<std::string> unbounded;
   for (std::size_t m = 0; m < paths.size(); ++m) {
     const MethodPath& p = paths[m];
-    if (p.quaternions.size() < 3) continue;
-    const std::vector<double> a = angularAccelerations(p.quaternions, p.times);
+    // Piecewise slerp's speed jumps at every key: its acceleration there (and its energy) has no
+    // bound, and any number for it would only measure the grid.
+    if (p.method.kind == MethodKind::PiecewiseSlerp || !p.method.isCurve()) {
+      unbounded.push_back(p.method.name());
+      continue;
+    }
+    std::vector<Quaternion<double>> q;
+    for (double t : grid) q.push_back(p.track.value(t));
+    const std::vector<double> a = angularAccelerations(q, grid);
     Series s{p.method.name(), {}, {}, styles[m].colour, styles[m].dash, int(m)};
-    // A log axis cannot show 0: a path at constant speed sits at 1.
-    for (std::size_t i = 0; i < a.size(); ++i) s.x.push_back(p.times[i + 1]), s.y.push_back(std::max(a[i] * kDegrees, 1.0));
+    for (std::size_t i = 0; i < a.size(); ++i) s.x.push_back(grid[i + 1]), s.y.push_back(a[i]);
     c.series.push_back(std::move(s));
-    energies.emplace_back(measureAcceleration(p.quaternions, p.times, EndCondition::Free).energy, p.method.name());
+    energies.emplace_back(measureAcceleration(q, grid, EndCondition::Free).energy, p.method.name());
   }
   std::sort(energies.begin(), energies.end());
   std::string line = "∫|angular acceleration|² dt (rad²/t³): ";
   for (std::size_t i = 0; i < energies.size(); ++i) {
-    line += (i ? ", " : "") + energies[i].second + " " + detail::formatFixed(energies[i].first, energies[i].first < 100 ? 2 : 0);
+    line += (i ? ", " : "") + energies[i].second + " " + detail::formatFixed(energies[i].first, energies[i].first < 100 ? 1 : 0);
   }
-  c.notes = {line, "Where a path turns at constant speed (0) it is drawn at 1."};
+  c.notes = {line};
+  for (const auto& name : unbounded) c.notes.push_back(name + " is not drawn: its speed jumps at the keys, so its acceleration there has no bound.");
   c.xRange = timeRange(sampled.scene());
   c.time = std::pair{0.0, 1.0};
   return c;

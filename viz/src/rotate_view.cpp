@@ -97,8 +97,8 @@ Figure buildRotateFigure(const SampledScene& sampled, const ViewOptions& options
     const Quaternion<double> p01 = q0 * q1, p10 = q1 * q0;
     f.notes.push_back(n0 + n1 + " = " + formatQuaternion(p01) + ": " + formatTurn(p01) + ";  " + n1 + n0 + " = " + formatQuaternion(p10) + ": " +
                       formatTurn(p10));
-    f.legend.push_back({"turned by " + n0 + ", then by " + n1 + " = " + n1 + n0, first, Dash::Solid});
-    f.legend.push_back({"turned by " + n1 + ", then by " + n0 + " = " + n0 + n1, second, Dash::Solid});
+    f.legend.push_back({n0 + " first (solid), then " + n1 + " (dashed): the product " + n1 + n0, first, Dash::Solid});
+    f.legend.push_back({n1 + " first (solid), then " + n0 + " (dashed): the product " + n0 + n1, second, Dash::Solid});
   } else {
     f.legend.push_back({"turned by " + n0, first, Dash::Solid});
     f.legend.push_back({"turned by " + n1, second, Dash::Solid});
@@ -118,7 +118,8 @@ Figure buildRotateFigure(const SampledScene& sampled, const ViewOptions& options
     }
     f.lines.push_back(std::move(trace));
     f.glyphs.push_back({detail::bodyTransform(sampled.at(m, now)) * v, styles[m].shape, styles[m].colour, fg, 14, int(m)});
-    f.legend.push_back({path.method.name() + ": R(t) v", styles[m].colour, styles[m].dash, styles[m].shape, 1, int(m)});
+    f.legend.push_back({path.method.name() + " carries v from " + n0 + " v " + n0 + "⁻¹ to " + n1 + " v " + n1 + "⁻¹", styles[m].colour, styles[m].dash,
+                        styles[m].shape, 1, int(m)});
   }
   f.notes.push_back(detail::formatNow(scene, now) + ";  v = (" + detail::formatFixed(v.x(), 2) + ", " + detail::formatFixed(v.y(), 2) + ", " +
                     detail::formatFixed(v.z(), 2) + ") on the unit sphere");

@@ -22,7 +22,7 @@ double referenceRadius(const Projection& projection) {
 std::string projectionNote(const Projection& projection) {
   switch (projection.kind) {
     case ProjectionKind::Stereographic:
-      return "Stereographic projection of S³: straight lines and circles are great circles; the grey sphere is w = 0.";
+      return "Stereographic projection of S³: great circles appear as circles or straight lines; the grey sphere is w = 0.";
     case ProjectionKind::LogBall: return "Log ball: each rotation as its rotation vector (angle × axis); the sphere of radius π is the half turns.";
     case ProjectionKind::Hemisphere: return "Hemisphere ball: the (x, y, z) of q with w ≥ 0; the unit sphere is w = 0.";
     case ProjectionKind::Hopf: return "Hopf map: where each rotation takes the reference axis, on the unit sphere.";

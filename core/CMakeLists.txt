@@ -16,6 +16,7 @@ add_library(quatviz_core
   src/sampled_scene.cpp
   src/spacetime.cpp
   src/rbf.cpp
+  src/shape.cpp
   src/scene.cpp
   src/solvers.cpp)
 target_include_directories(quatviz_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/src)

@@ -4,6 +4,7 @@ add_library(quatviz_viz
   src/body_view.cpp
   src/circle_view.cpp
   src/rotate_view.cpp
+  src/shape_view.cpp
   src/curve_view.cpp
   src/figure.cpp
   src/gimbal_view.cpp

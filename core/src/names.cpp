@@ -15,7 +15,8 @@ const NameTable<ViewKind>& viewNames() {
                                                   {ViewKind::Curve, "curve"},
                                                   {ViewKind::Circle, "circle"},
                                                   {ViewKind::Projections, "projections"},
-                                                  {ViewKind::Rotate, "rotate"}});
+                                                  {ViewKind::Rotate, "rotate"},
+                                                  {ViewKind::Shape, "shape"}});
   return table;
 }
 

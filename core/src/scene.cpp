@@ -49,7 +49,7 @@ class SceneReader {
     if (!root.is_object()) fail("", "expected a JSON object at the top level, got " + typeName(root));
     onlyKeys(root, "", {"name", "caption", "keys", "methods", "steps", "arc", "views", "projection", "pole", "hopf_axis",
                         "theme", "camera", "time", "antipodes", "long_way", "step_colours", "gimbal", "curve", "incremental",
-                        "tracks", "vector", "products"});
+                        "tracks", "vector", "products", "shape"});
     Scene scene;
     if (root.contains("name")) scene.name = string(root["name"], "name");
     if (root.contains("caption")) scene.caption = string(root["caption"], "caption");
@@ -372,6 +372,38 @@ class SceneReader {
     if (root.contains("curve")) readCurve(root["curve"], scene);
     if (root.contains("incremental")) readIncremental(root["incremental"], scene);
     if (root.contains("tracks")) readTracks(root["tracks"], scene);
+    if (root.contains("shape")) readShape(root["shape"], scene);
+  }
+
+  void readShape(const json& s, Scene& scene) const {
+    if (!s.is_object()) fail("shape", "expected an object, got " + typeName(s));
+    onlyKeys(s, "shape", {"keys", "interpolation"});
+    if (!s.contains("keys") || !s["keys"].is_array() || s["keys"].size() < 2) fail("shape.keys", "expected an array of at least 2 shape keys");
+    std::vector<double> times;
+    std::vector<AircraftShape> shapes;
+    std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> vertices;
+    for (std::size_t i = 0; i < s["keys"].size(); ++i) {
+      const json& k = s["keys"][i];
+      const std::string path = "shape.keys[" + std::to_string(i) + "]";
+      if (!k.is_object()) fail(path, "expected an object with \"time\" and span, sweep or fin");
+      onlyKeys(k, path, {"time", "span", "sweep", "fin"});
+      if (!k.contains("time")) fail(path + ".time", "missing");
+      times.push_back(finite(k["time"], path + ".time"));
+      AircraftShape a;
+      if (k.contains("span")) a.span = finite(k["span"], path + ".span");
+      if (k.contains("sweep")) a.sweep = finite(k["sweep"], path + ".sweep");
+      if (k.contains("fin")) a.fin = finite(k["fin"], path + ".fin");
+      try {
+        vertices.push_back(aircraftVertices(a));
+      } catch (const InvalidInput& e) {
+        fail(path, e.what());
+      }
+      shapes.push_back(a);
+    }
+    if (const auto problem = findKeyTimeProblem(times)) fail("shape.keys[" + std::to_string(problem->key) + "].time", problem->message);
+    Scene::ShapeKeys keys{times, shapes, ShapeTrack<double>(times, vertices)};
+    keys.track.timing().setInterpolation(interpolation(s, "shape"));
+    scene.shape = std::move(keys);
   }
 
   std::string source_;

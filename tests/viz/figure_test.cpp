@@ -12,6 +12,7 @@
 #include <vtkRenderer.h>
 #include <vtkTable.h>
 
+#include "quatviz/conversions.hpp"
 #include "quatviz/viz/layout.hpp"
 #include "quatviz/viz/plots.hpp"
 #include "quatviz/viz/views.hpp"
@@ -158,6 +159,27 @@ TEST(RotateFigure, AZeroVectorIsRefusedWhereTheSceneIsRead) {
   } catch (const InvalidInput& e) {
     EXPECT_STREQ(e.what(), "q.json: vector: must not be zero");
   }
+}
+
+TEST(ShapeFigure, TheShapeNowIsTheBlendAtThatTimeTurnedByTheFirstMethod) {
+  const Scene scene = lesson("shape-keys");
+  ASSERT_TRUE(scene.shape);
+  const SampledScene sampled(scene);
+  for (double t : {0.0, 0.8, 1.0, 2.0}) {
+    const Figure f = buildShapeFigure(sampled, at(scene, t));
+    const std::size_t keys = scene.shape->shapes.size();
+    // Meshes: hull and accent per key, then the shape now.
+    ASSERT_GE(f.meshes.size(), 2 * keys + 2);
+    const Mesh& now = f.meshes[2 * keys];
+    const auto blended = scene.shape->track.value(t);
+    const Matrix3<double> turn = matrixFromQuaternion(sampled.at(0, t).q.normalized());
+    ASSERT_EQ(now.vertices.size(), std::size_t(blended.cols()));
+    for (std::size_t i = 1; i < now.vertices.size(); ++i) {
+      const Point expected = turn * (blended.col(long(i)) - blended.col(0));
+      EXPECT_LT((now.vertices[i] - now.vertices[0] - expected).norm(), 1e-12) << t << " " << i;
+    }
+  }
+  EXPECT_THROW(buildShapeFigure(SampledScene(lesson("default")), at(lesson("default"), 0.5)), InvalidInput);
 }
 
 TEST(S3Figure, PathsAreCoresProjectedSamples) {

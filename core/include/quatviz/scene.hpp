@@ -16,6 +16,7 @@
 #include "quatviz/presentation.hpp"
 #include "quatviz/projection.hpp"
 #include "quatviz/rotation_text.hpp"
+#include "quatviz/shape.hpp"
 #include "quatviz/track.hpp"
 
 namespace quatviz {
@@ -96,6 +97,13 @@ struct Scene {
   std::optional<ColourTrack<double>> colourTrack;
   std::optional<IntensityTrack<double>> lightTrack;
   std::optional<ZoomTrack<double>> zoomTrack;
+  /// Shape keys of the aircraft (at the keys' own times) and their per-vertex blend.
+  struct ShapeKeys {
+    std::vector<double> times;
+    std::vector<AircraftShape> shapes;
+    ShapeTrack<double> track;
+  };
+  std::optional<ShapeKeys> shape;
   /// The scene's own step count when it is sampled with fewer for figures (forFigures); else 0.
   int stepsWritten = 0;
   /// Warnings met while reading (normalized quaternions), one line each.

@@ -231,6 +231,7 @@ class ShapeTrack {
   ShapeTrack(std::vector<S> times, std::vector<Shape> shapes) : track_(std::move(times), check(shapes), "shape track") {}
   Shape value(S t) const { return track_.value(t); }
   TrackTiming<S>& timing() { return track_.timing(); }
+  const TrackTiming<S>& timing() const { return track_.timing(); }
 
  private:
   static std::vector<Shape> check(std::vector<Shape> shapes) {

@@ -50,6 +50,10 @@ Figure buildProjectionsFigure(const SampledScene& scene, const ViewOptions& opti
 /// with "products" both compositions step by step; and v carried by each method over time.
 Figure buildRotateFigure(const SampledScene& scene, const ViewOptions& options);
 
+/// The scene's shape keys (as given, at their times) and the blended shape at evenly spaced times,
+/// turned by the scene's first method. Throws InvalidInput without a "shape".
+Figure buildShapeFigure(const SampledScene& scene, const ViewOptions& options);
+
 /// The builder for `view`. Throws InvalidInput when the scene lacks what the view needs.
 Figure buildFigure(const SampledScene& scene, ViewKind view, const ViewOptions& options);
 

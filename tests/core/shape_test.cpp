@@ -25,7 +25,9 @@ TEST(Shape, TheBlendReproducesEveryKeyAtItsTimeAndIsC1ForTheCubic) {
   // One-sided difference quotients at the inner key agree as h -> 0 (C1); the linear blend's do not.
   const double t = shape.times[1];
   auto slopes = [&](const ShapeTrack<double>& track, double h) {
-    return std::pair{(track.value(t + h) - track.value(t)) / h, (track.value(t) - track.value(t - h)) / h};
+    using Shape = ShapeTrack<double>::Shape;
+    const Shape after = track.value(t + h), here = track.value(t), before = track.value(t - h);
+    return std::pair<Shape, Shape>{(after - here) / h, (here - before) / h};
   };
   const auto [right, left] = slopes(shape.track, 1e-6);
   EXPECT_LT((right - left).norm(), 1e-4 * std::max(1.0, right.norm()));

@@ -173,7 +173,8 @@ TEST(ShapeFigure, TheShapeNowIsTheBlendAtThatTimeTurnedByTheFirstMethod) {
     const Mesh& now = f.meshes[2 * keys];
     const auto blended = scene.shape->track.value(t);
     const Matrix3<double> turn = matrixFromQuaternion(sampled.at(0, t).q.normalized());
-    ASSERT_EQ(now.vertices.size(), std::size_t(blended.cols()));
+    // The hull mesh holds the first three boxes' vertices (the accent mesh the rest).
+    ASSERT_EQ(now.vertices.size() + f.meshes[2 * keys + 1].vertices.size(), std::size_t(blended.cols()));
     for (std::size_t i = 1; i < now.vertices.size(); ++i) {
       const Point expected = turn * (blended.col(long(i)) - blended.col(0));
       EXPECT_LT((now.vertices[i] - now.vertices[0] - expected).norm(), 1e-12) << t << " " << i;

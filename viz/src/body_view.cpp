@@ -4,27 +4,37 @@
 #include <cmath>
 
 #include "quatviz/conversions.hpp"
+#include "quatviz/shape.hpp"
 #include "view_support.hpp"
 
 namespace quatviz::viz {
 
 namespace detail {
 
-void addAircraft(Figure& f, const Matrix3<double>& m, const Point& at, const Rgb& hull, const Rgb& accent, double opacity,
-                 double size) {
-  // Fuselage and wings in the hull colour; the nose, the fin (on top only) and the left wing tip
-  // in the accent colour, so no two orientations look alike.
-  Mesh body{{}, {}, hull, opacity};
-  Mesh marks{{}, {}, accent, opacity};
-  const Matrix3<double> s = m * size;
-  addBox(body, s, at, {-0.05, 0, 0}, {0.85, 0.13, 0.13});
-  addBox(body, s, at, {0.1, 0, 0}, {0.24, 0.95, 0.03});
-  addBox(body, s, at, {-0.8, 0, 0}, {0.12, 0.38, 0.025});
-  addBox(marks, s, at, {0.95, 0, 0}, {0.15, 0.08, 0.08});
-  addBox(marks, s, at, {-0.8, 0, 0.28}, {0.13, 0.025, 0.26});
-  addBox(marks, s, at, {0.1, 0.85, 0.01}, {0.2, 0.12, 0.035});
+void addAircraftShape(Figure& f, const Eigen::Matrix<double, 3, Eigen::Dynamic>& vertices, const Matrix3<double>& m, const Point& at,
+                      const Rgb& hull, const Rgb& accent, double opacity) {
+  // Fuselage, wings and tailplane in the hull colour; the nose, the fin (on top only) and the
+  // left wing tip in the accent colour, so no two orientations look alike.
+  Mesh body{{}, {}, hull, opacity}, marks{{}, {}, accent, opacity};
+  const long hullVertices = 24;
+  for (long i = 0; i < vertices.cols(); ++i) (i < hullVertices ? body : marks).vertices.push_back(at + m * vertices.col(i));
+  const auto& triangles = aircraftTriangles();
+  for (std::size_t k = 0; k < triangles.size(); ++k) {
+    if (k < kAircraftHullTriangles) {
+      body.triangles.push_back(triangles[k]);
+    } else {
+      const auto& t = triangles[k];
+      marks.triangles.push_back({t[0] - int(hullVertices), t[1] - int(hullVertices), t[2] - int(hullVertices)});
+    }
+  }
   f.meshes.push_back(std::move(body));
   f.meshes.push_back(std::move(marks));
+}
+
+void addAircraft(Figure& f, const Matrix3<double>& m, const Point& at, const Rgb& hull, const Rgb& accent, double opacity,
+                 double size) {
+  static const Eigen::Matrix<double, 3, Eigen::Dynamic> standard = aircraftVertices({});
+  addAircraftShape(f, standard, m * size, at, hull, accent, opacity);
 }
 
 void addTriad(Figure& f, const Matrix3<double>& m, const Point& at, double length, double width, double opacity) {

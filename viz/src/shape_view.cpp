@@ -11,20 +11,6 @@ namespace quatviz::viz {
 
 namespace {
 
-/// The aircraft of `vertices` (body coordinates) turned by m and placed at `at`.
-void addShape(Figure& f, const Eigen::Matrix<double, 3, Eigen::Dynamic>& vertices, const Matrix3<double>& m, const Point& at, const Rgb& hull,
-              const Rgb& accent, double opacity) {
-  Mesh body{{}, {}, hull, opacity}, marks{{}, {}, accent, opacity};
-  const auto& triangles = aircraftTriangles();
-  for (long i = 0; i < vertices.cols(); ++i) {
-    const Point p = at + m * vertices.col(i);
-    body.vertices.push_back(p), marks.vertices.push_back(p);
-  }
-  for (std::size_t k = 0; k < triangles.size(); ++k) (k < kAircraftHullTriangles ? body : marks).triangles.push_back(triangles[k]);
-  f.meshes.push_back(std::move(body));
-  f.meshes.push_back(std::move(marks));
-}
-
 std::string interpolationName(Interpolation mode) {
   switch (mode) {
     case Interpolation::Step: return "held until the next key (step)";
@@ -60,7 +46,7 @@ Figure buildShapeFigure(const SampledScene& sampled, const ViewOptions& options)
   std::string given = "Shape keys:";
   for (std::size_t k = 0; k < keys; ++k) {
     const Point at = right * (spacing * double(k));
-    addShape(f, aircraftVertices(shape.shapes[k]), Matrix3<double>::Identity(), at, keyHull, accent, 1);
+    detail::addAircraftShape(f, aircraftVertices(shape.shapes[k]), Matrix3<double>::Identity(), at, keyHull, accent, 1);
     const AircraftShape& a = shape.shapes[k];
     f.labels.push_back({at - up * 1.45, "key " + std::to_string(k) + ", t = " + detail::formatFixed(shape.times[k], 2), f.theme.foreground, 20, 2, true});
     given += std::string(k ? ";" : "") + " " + std::to_string(k) + ": span ×" + detail::formatFixed(a.span, 2) + ", sweep " +
@@ -70,12 +56,12 @@ Figure buildShapeFigure(const SampledScene& sampled, const ViewOptions& options)
   const int columns = std::max<int>(5, int(keys));
   const Point row = -up * 4.3;
   const Matrix3<double> turnNow = detail::bodyTransform(sampled.at(0, now));
-  addShape(f, shape.track.value(now), turnNow, row, hull, accent, 1);
+  detail::addAircraftShape(f, shape.track.value(now), turnNow, row, hull, accent, 1);
   f.labels.push_back({row - up * 1.45, "now, t = " + detail::formatFixed(now, 2), f.theme.foreground, 21, 3, true});
   for (int c = 1; c < columns; ++c) {
     const double t = t0 + (t1 - t0) * double(c - 1) / double(columns - 2);
     const Point at = row + right * (spacing * double(c));
-    addShape(f, shape.track.value(t), detail::bodyTransform(sampled.at(0, t)), at, fade(hull, f.theme, 0.35), fade(accent, f.theme, 0.35), 1);
+    detail::addAircraftShape(f, shape.track.value(t), detail::bodyTransform(sampled.at(0, t)), at, fade(hull, f.theme, 0.35), fade(accent, f.theme, 0.35), 1);
     f.labels.push_back({at - up * 1.45, "t = " + detail::formatFixed(t, 2), f.theme.foreground, 19, 1, true});
   }
   f.notes.push_back(detail::formatNow(scene, now) + "; top: the shape keys as given; below: the shape " +

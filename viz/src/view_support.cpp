@@ -104,20 +104,6 @@ void addSceneText(Figure& figure, const Scene& scene, const std::string& viewTit
   }
 }
 
-void addBox(Mesh& mesh, const Matrix3<double>& m, const Point& offset, const Point& centre, const Point& half) {
-  const int base = static_cast<int>(mesh.vertices.size());
-  for (int corner = 0; corner < 8; ++corner) {
-    const Point local(centre.x() + ((corner & 1) ? half.x() : -half.x()), centre.y() + ((corner & 2) ? half.y() : -half.y()),
-                      centre.z() + ((corner & 4) ? half.z() : -half.z()));
-    mesh.vertices.push_back(offset + m * local);
-  }
-  // Two triangles per face, wound outward.
-  static constexpr int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& f : faces) {
-    mesh.triangles.push_back({base + f[0], base + f[1], base + f[2]});
-    mesh.triangles.push_back({base + f[0], base + f[2], base + f[3]});
-  }
-}
 
 }  // namespace quatviz::viz::detail
 

@@ -32,13 +32,15 @@ std::string formatFixed(double value, int decimals);
 /// Appends the title and caption lines every view shows.
 void addSceneText(Figure& figure, const Scene& scene, const std::string& viewTitle);
 
-/// Appends a mesh of a box with the given centre, half-extents along the local axes, transformed by M.
-void addBox(Mesh& mesh, const Matrix3<double>& m, const Point& offset, const Point& centre, const Point& half);
 
 }  // namespace quatviz::viz::detail
 
 namespace quatviz::viz::detail {
-/// An aircraft-like body: fuselage and wings in `hull`, nose, fin and left wing tip in `accent`.
+/// The aircraft of `vertices` (aircraftVertices, body coordinates) turned by m and placed at `at`:
+/// fuselage, wings and tailplane in `hull`, nose, fin and left wing tip in `accent`.
+void addAircraftShape(Figure& f, const Eigen::Matrix<double, 3, Eigen::Dynamic>& vertices, const Matrix3<double>& m, const Point& at,
+                      const Rgb& hull, const Rgb& accent, double opacity);
+/// The standard aircraft, scaled by `size`.
 void addAircraft(Figure& f, const Matrix3<double>& m, const Point& at, const Rgb& hull, const Rgb& accent, double opacity,
                  double size);
 /// The body axes M e_x, M e_y, M e_z from `at`.

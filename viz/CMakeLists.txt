@@ -5,6 +5,7 @@ add_library(quatviz_viz
   src/circle_view.cpp
   src/rotate_view.cpp
   src/shape_view.cpp
+  src/rbf_view.cpp
   src/curve_view.cpp
   src/figure.cpp
   src/gimbal_view.cpp

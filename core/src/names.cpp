@@ -16,7 +16,7 @@ const NameTable<ViewKind>& viewNames() {
                                                   {ViewKind::Circle, "circle"},
                                                   {ViewKind::Projections, "projections"},
                                                   {ViewKind::Rotate, "rotate"},
-                                                  {ViewKind::Shape, "shape"}});
+                                                  {ViewKind::Shape, "shape"}, {ViewKind::Rbf, "rbf"}});
   return table;
 }
 

@@ -3,13 +3,64 @@
 #include <Eigen/Dense>
 
 #include <cmath>
+#include <map>
+#include <utility>
 
 #include "quatviz/number_text.hpp"
 
 namespace quatviz {
 
+TriangleMesh icosphere(int levels) {
+  if (levels < 0 || levels > 5) throw InvalidInput("icosphere: levels must be 0 to 5, got " + std::to_string(levels));
+  const double g = (1 + std::sqrt(5.0)) / 2;
+  TriangleMesh mesh;
+  for (const auto& v : {Vector3<double>(-1, g, 0), Vector3<double>(1, g, 0), Vector3<double>(-1, -g, 0), Vector3<double>(1, -g, 0),
+                        Vector3<double>(0, -1, g), Vector3<double>(0, 1, g), Vector3<double>(0, -1, -g), Vector3<double>(0, 1, -g),
+                        Vector3<double>(g, 0, -1), Vector3<double>(g, 0, 1), Vector3<double>(-g, 0, -1), Vector3<double>(-g, 0, 1)}) {
+    mesh.vertices.push_back(v.normalized());
+  }
+  mesh.triangles = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                    {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  for (int level = 0; level < levels; ++level) {
+    // Each triangle into four, the new vertices (shared along an edge) pushed out to the sphere.
+    std::map<std::pair<int, int>, int> middles;
+    auto middle = [&](int a, int b) {
+      const auto edge = std::minmax(a, b);
+      if (const auto it = middles.find(edge); it != middles.end()) return it->second;
+      mesh.vertices.push_back((mesh.vertices[std::size_t(a)] + mesh.vertices[std::size_t(b)]).normalized());
+      return middles[edge] = int(mesh.vertices.size() - 1);
+    };
+    std::vector<std::array<int, 3>> finer;
+    finer.reserve(mesh.triangles.size() * 4);
+    for (const auto& [a, b, c] : mesh.triangles) {
+      const int ab = middle(a, b), bc = middle(b, c), ca = middle(c, a);
+      finer.push_back({a, ab, ca});
+      finer.push_back({b, bc, ab});
+      finer.push_back({c, ca, bc});
+      finer.push_back({ab, bc, ca});
+    }
+    mesh.triangles = std::move(finer);
+  }
+  return mesh;
+}
+
+const std::vector<RbfKernel>& allRbfKernels() {
+  static const std::vector<RbfKernel> all = {RbfKernel::Gaussian, RbfKernel::Multiquadric, RbfKernel::InverseMultiquadric, RbfKernel::ThinPlate};
+  return all;
+}
+
+std::string rbfKernelFormula(RbfKernel kernel) {
+  switch (kernel) {
+    case RbfKernel::Gaussian: return "exp(−r²/s²)";
+    case RbfKernel::Multiquadric: return "√(r² + s²)";
+    case RbfKernel::InverseMultiquadric: return "1/√(r² + s²)";
+    case RbfKernel::ThinPlate: return "r";
+  }
+  return "?";
+}
+
 RbfKernel parseRbfKernel(const std::string& name) {
-  for (RbfKernel k : {RbfKernel::Gaussian, RbfKernel::Multiquadric, RbfKernel::InverseMultiquadric, RbfKernel::ThinPlate}) {
+  for (RbfKernel k : allRbfKernels()) {
     if (rbfKernelName(k) == name) return k;
   }
   throw InvalidInput("unknown RBF kernel " + quoted(name) + " (expected gaussian, multiquadric, inverse-multiquadric or thin-plate)");

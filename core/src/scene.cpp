@@ -49,7 +49,7 @@ class SceneReader {
     if (!root.is_object()) fail("", "expected a JSON object at the top level, got " + typeName(root));
     onlyKeys(root, "", {"name", "caption", "keys", "methods", "steps", "arc", "views", "projection", "pole", "hopf_axis",
                         "theme", "camera", "time", "antipodes", "long_way", "step_colours", "gimbal", "curve", "incremental",
-                        "tracks", "vector", "products", "shape"});
+                        "tracks", "vector", "products", "shape", "rbf"});
     Scene scene;
     if (root.contains("name")) scene.name = string(root["name"], "name");
     if (root.contains("caption")) scene.caption = string(root["caption"], "caption");
@@ -373,6 +373,64 @@ class SceneReader {
     if (root.contains("incremental")) readIncremental(root["incremental"], scene);
     if (root.contains("tracks")) readTracks(root["tracks"], scene);
     if (root.contains("shape")) readShape(root["shape"], scene);
+    if (root.contains("rbf")) readRbf(root["rbf"], scene);
+  }
+
+  void readRbf(const json& r, Scene& scene) const {
+    if (!r.is_object()) fail("rbf", "expected an object, got " + typeName(r));
+    onlyKeys(r, "rbf", {"handles", "kernels", "scale", "affine"});
+    Scene::RbfEdit edit;
+    if (r.contains("kernels")) {
+      const json& k = r["kernels"];
+      if (!k.is_array() || k.empty() || k.size() > allRbfKernels().size()) fail("rbf.kernels", "expected an array of 1 to 4 kernel names");
+      for (std::size_t i = 0; i < k.size(); ++i) {
+        const std::string path = "rbf.kernels[" + std::to_string(i) + "]";
+        RbfKernel kernel;
+        try {
+          kernel = parseRbfKernel(string(k[i], path));
+        } catch (const InvalidInput& e) {
+          fail(path, e.what());
+        }
+        if (std::find(edit.kernels.begin(), edit.kernels.end(), kernel) != edit.kernels.end()) fail(path, "kernel listed twice");
+        edit.kernels.push_back(kernel);
+      }
+    } else {
+      edit.kernels = allRbfKernels();
+    }
+    if (r.contains("scale")) {
+      edit.scale = finite(r["scale"], "rbf.scale");
+      if (!(edit.scale >= 1e-3 && edit.scale <= 1e3)) fail("rbf.scale", "must be within [0.001, 1000], got " + formatNumber(edit.scale));
+    }
+    if (r.contains("affine")) edit.affine = boolean(r["affine"], "rbf.affine");
+    constexpr std::size_t kMaxHandles = 64;
+    if (!r.contains("handles") || !r["handles"].is_array() || r["handles"].empty() || r["handles"].size() > kMaxHandles) {
+      fail("rbf.handles", "expected an array of 1 to " + std::to_string(kMaxHandles) + " handles {\"at\": [x, y, z], \"to\": [x, y, z]}");
+    }
+    for (std::size_t i = 0; i < r["handles"].size(); ++i) {
+      const json& h = r["handles"][i];
+      const std::string path = "rbf.handles[" + std::to_string(i) + "]";
+      if (!h.is_object()) fail(path, "expected an object with \"at\" and \"to\"");
+      onlyKeys(h, path, {"at", "to"});
+      if (!h.contains("at")) fail(path + ".at", "missing");
+      edit.at.push_back(vector3(h["at"], path + ".at"));
+      // A handle without "to" stays where it is: a pin.
+      edit.to.push_back(h.contains("to") ? vector3(h["to"], path + ".to") : edit.at.back());
+      // Handles belong near the unit sphere they edit.
+      for (const auto& [p, name] : {std::pair{edit.at.back(), ".at"}, std::pair{edit.to.back(), ".to"}}) {
+        if (!(p.cwiseAbs().maxCoeff() <= 10)) fail(path + name, "must lie within 10 of the centre (the sphere has radius 1)");
+      }
+    }
+    for (RbfKernel kernel : edit.kernels) {
+      try {
+        edit.deformations.emplace_back(edit.at, edit.to, RbfOptions{kernel, edit.scale, edit.affine});
+      } catch (const InvalidInput& e) {
+        // Coincident or too few handles fail every kernel alike; conditioning is the kernel's own.
+        std::string why = e.what();
+        if (why.starts_with("RBF editing: ")) why.erase(0, 13);
+        fail("rbf.handles", why.find("ill-conditioned") != std::string::npos ? "with the " + rbfKernelName(kernel) + " kernel, " + why : why);
+      }
+    }
+    scene.rbf = std::move(edit);
   }
 
   void readShape(const json& s, Scene& scene) const {

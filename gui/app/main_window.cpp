@@ -385,6 +385,20 @@ void MainWindow::connectView(ViewWidget* view) {
   });
   connect(view, &ViewWidget::legendClicked, this, [this](const QString& method) { setHighlight(highlight_ == method ? QString() : method); });
   connect(view, &ViewWidget::keyDragRefused, this, [this](const QString& reason) { statusBar()->showMessage(reason, 4000); });
+  connect(view, &ViewWidget::handleDragged, this, [this](int handle, const Vector3<double>& to, bool finished) {
+    tryEdit([&] { document_.previewRbfHandle(handle, to); });
+    if (finished) document_.commitPreview(QString("Move handle h%1").arg(handle));
+  });
+  connect(view, &ViewWidget::handleHovered, this, [this](int handle, const QPoint& global) {
+    const auto& rbf = document_.scene().rbf;
+    if (!rbf || handle < 0 || handle >= static_cast<int>(rbf->at.size())) return;
+    const auto& at = rbf->at[static_cast<std::size_t>(handle)];
+    const auto& to = rbf->to[static_cast<std::size_t>(handle)];
+    auto point = [](const Vector3<double>& p) { return QString("(%1, %2, %3)").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2).arg(p.z(), 0, 'f', 2); };
+    QToolTip::showText(global, (at == to ? QString("Handle h%1, pinned at %2").arg(handle).arg(point(at))
+                                         : QString("Handle h%1, moved from %2 to %3").arg(handle).arg(point(at), point(to))) +
+                                   ": drag to move it; every kernel follows");
+  });
   connect(view, &ViewWidget::keyDragged, this, [this](int key, const Quaternion<double>& q, bool finished) {
     if (keyTable_->currentRow() != key) keyTable_->setCurrentCell(key, keyTable_->currentColumn() < 0 ? 0 : keyTable_->currentColumn());
     dragKey(key, q, finished, "Move key " + keyName(key));

@@ -1,6 +1,7 @@
 #include "scene_document.hpp"
 
 #include <QFileInfo>
+#include <cmath>
 #include <QUndoCommand>
 
 #include "quatviz/atomic_file.hpp"
@@ -95,6 +96,18 @@ void SceneDocument::previewKeyRotation(int key, const std::string& rotation) {
   requireKey(j["keys"], key);
   (void)parseRotation(rotation);
   j["keys"][static_cast<std::size_t>(key)]["rotation"] = rotation;
+  preview(j);
+}
+
+void SceneDocument::previewRbfHandle(int handle, const Vector3<double>& to) {
+  Json j = json_;
+  if (!j.contains("rbf") || !j["rbf"].contains("handles") || handle < 0 || handle >= static_cast<int>(j["rbf"]["handles"].size())) {
+    throw InvalidInput("there is no RBF handle " + std::to_string(handle));
+  }
+  // To a millionth: finer than a pixel, and the saved file stays readable.
+  Json point = Json::array();
+  for (int a = 0; a < 3; ++a) point.push_back(std::round(to[a] * 1e6) / 1e6);
+  j["rbf"]["handles"][static_cast<std::size_t>(handle)]["to"] = point;
   preview(j);
 }
 

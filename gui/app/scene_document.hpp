@@ -52,6 +52,8 @@ class SceneDocument : public QObject {
   void setKeyRotation(int key, const std::string& rotation);
   /// A key moved by a drag: shown at once, not yet a step of undo. Throws InvalidInput like edit().
   void previewKeyRotation(int key, const std::string& rotation);
+  /// An RBF handle moved to `to` by a drag, shown at once like a key drag. Throws InvalidInput like edit().
+  void previewRbfHandle(int handle, const Vector3<double>& to);
   /// The stereographic pole moved by a drag (S^3 turned in 4D), shown at once like a key drag.
   void previewPole(const std::string& rotation);
   /// The previews since the last commit become one undoable edit called `what`.

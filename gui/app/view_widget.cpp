@@ -155,16 +155,12 @@ void ViewWidget::pick(const QPointF& at) {
 }
 
 void ViewWidget::hover(const QPointF& at) {
-  if (view_ == ViewKind::S3) {
-    // A key's circle first: it is what a drag there moves.
-    const double ratio = devicePixelRatioF();
-    for (const auto& g : figureView_.layout().glyphs) {
-      if (g.key >= 0 && std::hypot(g.x - at.x() * ratio, g.y - at.y() * ratio) <= g.size / 2 + 4 * ratio) {
-        hovering_ = true;
-        emit keyHovered(g.key, mapToGlobal(at.toPoint()));
-        return;
-      }
-    }
+  // A key's circle or a handle first: it is what a drag there moves.
+  if (const viz::PageGlyph* g = draggableAt(at)) {
+    hovering_ = true;
+    if (g->handle >= 0) emit handleHovered(g->handle, mapToGlobal(at.toPoint()));
+    else emit keyHovered(g->key, mapToGlobal(at.toPoint()));
+    return;
   }
   if (const auto sample = sampleAt(at)) {
     hovering_ = true;
@@ -173,6 +169,18 @@ void ViewWidget::hover(const QPointF& at) {
     hovering_ = false;
     emit sampleLeft();
   }
+}
+
+const viz::PageGlyph* ViewWidget::draggableAt(const QPointF& at) const {
+  if (view_ != ViewKind::S3 && view_ != ViewKind::Rbf) return nullptr;
+  const double ratio = devicePixelRatioF();
+  const auto& glyphs = figureView_.layout().glyphs;
+  // The last drawn is on top.
+  for (auto g = glyphs.rbegin(); g != glyphs.rend(); ++g) {
+    const bool draggable = view_ == ViewKind::S3 ? g->key >= 0 : g->handle >= 0;
+    if (draggable && std::hypot(g->x - at.x() * ratio, g->y - at.y() * ratio) <= g->size / 2 + 4 * ratio) return &*g;
+  }
+  return nullptr;
 }
 
 void ViewWidget::setHighlight(const std::string& method) {
@@ -221,7 +229,7 @@ bool ViewWidget::eventFilter(QObject* watched, QEvent* event) {
   }
   // A click (press and release in one place) on a sample picks it; a drag turns the view.
   if (type == QEvent::MouseButtonPress) clickAt_ = mouse->localPos();
-  if (type == QEvent::MouseButtonRelease && clickAt_ && !keyDrag_ && !poleDrag_ && !dragStart_ &&
+  if (type == QEvent::MouseButtonRelease && clickAt_ && !keyDrag_ && !handleDrag_ && !poleDrag_ && !dragStart_ &&
       (mouse->localPos() - *clickAt_).manhattanLength() < 4) {
     clickAt_.reset();
     pick(mouse->localPos());
@@ -245,16 +253,18 @@ bool ViewWidget::eventFilter(QObject* watched, QEvent* event) {
       userCamera_ = true;
       return true;
     }
-    if (view_ == ViewKind::S3 && mouse->modifiers() == Qt::NoModifier) {
-      // A key's circle under the pointer: the drag moves the key, and the camera stays.
-      const double ratio = devicePixelRatioF();
-      const QPointF at = mouse->localPos() * ratio;
-      for (const auto& g : figureView_.layout().glyphs) {
-        if (g.key < 0 || std::hypot(g.x - at.x(), g.y - at.y()) > g.size / 2 + 4 * ratio) continue;
+    if (mouse->modifiers() == Qt::NoModifier) {
+      // A key's circle or a handle under the pointer: the drag moves it, and the camera stays.
+      if (const viz::PageGlyph* g = draggableAt(mouse->localPos())) {
         const viz::CameraSpec camera = viz::cameraSpecOf(renderers_.scene->GetActiveCamera());
-        // The scale of the drag is the one the key was grabbed at, whatever the view does meanwhile.
-        keyDrag_ = KeyDrag{g.key, g.anchor, mouse->localPos(), camera, figureView_.layout().plot.height / (2 * camera.halfHeight),
-                           scene_->scene().keys.at(static_cast<std::size_t>(g.key)).rotation.quaternion()};
+        // The scale of the drag is the one it was grabbed at, whatever the view does meanwhile.
+        const double pixelsPerUnit = figureView_.layout().plot.height / (2 * camera.halfHeight);
+        if (g->handle >= 0) {
+          handleDrag_ = HandleDrag{g->handle, scene_->scene().rbf->to.at(static_cast<std::size_t>(g->handle)), mouse->localPos(), camera, pixelsPerUnit};
+        } else {
+          keyDrag_ = KeyDrag{g->key, g->anchor, mouse->localPos(), camera, pixelsPerUnit,
+                             scene_->scene().keys.at(static_cast<std::size_t>(g->key)).rotation.quaternion()};
+        }
         userCamera_ = true;
         return true;
       }
@@ -266,6 +276,16 @@ bool ViewWidget::eventFilter(QObject* watched, QEvent* event) {
     const PoleDrag drag = *poleDrag_;
     if (finished) poleDrag_.reset();
     emit poleDragged(turnedPole(drag, mouse->localPos() - drag.start), finished);
+    return true;
+  }
+  if (handleDrag_) {
+    const HandleDrag drag = *handleDrag_;
+    if (finished) handleDrag_.reset();
+    // In the screen plane through the handle.
+    const QPointF moved = (mouse->localPos() - drag.start) * devicePixelRatioF();
+    const Vector3<double> right = drag.camera.viewUp.cross(drag.camera.direction).normalized();
+    const Vector3<double> up = drag.camera.direction.cross(right).normalized();
+    emit handleDragged(drag.handle, drag.to + (right * moved.x() - up * moved.y()) / drag.pixelsPerUnit, finished);
     return true;
   }
   if (keyDrag_) {

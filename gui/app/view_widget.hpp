@@ -63,6 +63,10 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   void arcballDragged(const quatviz::Quaternion<double>& rotation, bool finished);
   /// A key's circle dragged on the S^3 view: where the key is now, at every step of the drag.
   void keyDragged(int key, const quatviz::Quaternion<double>& rotation, bool finished);
+  /// A handle dragged on the rbf view: where it is moved to now, at every step of the drag.
+  void handleDragged(int handle, const quatviz::Vector3<double>& to, bool finished);
+  /// The pointer rests on an RBF handle.
+  void handleHovered(int handle, const QPoint& global);
   /// Shift+drag on the S^3 view: the pole (and so the whole picture) turned in 4D.
   void poleDragged(const quatviz::Quaternion<double>& pole, bool finished);
   /// A click on a sample of a method's path: the method's name and the sample's time.
@@ -116,6 +120,18 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
     Quaternion<double> before;
   };
   std::optional<KeyDrag> keyDrag_;
+  /// The handle drag in progress on the rbf view: which handle, where it was moved to when the
+  /// drag began, where the pointer started and the camera it is seen through.
+  struct HandleDrag {
+    int handle;
+    Vector3<double> to;
+    QPointF start;
+    viz::CameraSpec camera;
+    double pixelsPerUnit;
+  };
+  std::optional<HandleDrag> handleDrag_;
+  /// The glyph under `at` (widget coordinates) that marks a key (S^3 view) or a handle (rbf view).
+  const viz::PageGlyph* draggableAt(const QPointF& at) const;
   /// The Shift+drag in progress on the S^3 view: where it started and the pole then.
   struct PoleDrag {
     QPointF start;

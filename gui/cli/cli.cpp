@@ -568,7 +568,7 @@ std::pair<int, int> parseSize(const std::string& text) {
 std::vector<ViewKind> drawableViews(const Scene& scene) {
   std::vector<ViewKind> views;
   for (ViewKind v : viewNames().values()) {
-    if ((v != ViewKind::Curve || scene.curve) && (v != ViewKind::Shape || scene.shape)) views.push_back(v);
+    if ((v != ViewKind::Curve || scene.curve) && (v != ViewKind::Shape || scene.shape) && (v != ViewKind::Rbf || scene.rbf)) views.push_back(v);
   }
   return views;
 }
@@ -599,6 +599,9 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
       }
       if (job.views[0] == ViewKind::Shape && !scene.shape) {
         throw InvalidInput(source + ": the shape view needs a \"shape\" in the scene");
+      }
+      if (job.views[0] == ViewKind::Rbf && !scene.rbf) {
+        throw InvalidInput(source + ": the rbf view needs an \"rbf\" in the scene");
       }
     } else {
       job.views = {scene.views.front()};

@@ -210,6 +210,44 @@ class MainWindowTest : public QObject {
     QCOMPARE(window_->document().scene().keys[1].text, given);
   }
 
+  void draggingAnRbfHandleMovesItLiveAndEveryKernelFollows() {
+    QVERIFY(window_->openScene(lesson("rbf-editing")));
+    QTest::qWait(300);
+    gui::ViewWidget* rbf = window_->view(ViewKind::Rbf);
+    QCOMPARE(rbf->view(), ViewKind::Rbf);
+    const viz::PageGlyph* handle = nullptr;
+    for (const auto& g : rbf->layout().glyphs) {
+      if (!handle && g.handle == 1) handle = &g;
+    }
+    QVERIFY(handle);
+    const Vector3<double> before = window_->document().scene().rbf->to[1];
+    const double ratio = rbf->devicePixelRatioF();
+    const QPoint start(int(std::lround(handle->x / ratio)), int(std::lround(handle->y / ratio)));
+    const viz::CameraSpec camera = rbf->camera();
+    const viz::Rect plot = rbf->layout().plot;
+    const int undoBefore = window_->document().undoStack()->count();
+    QWindow* surface = rbf->embeddedOpenGLWindow();
+    QTest::mousePress(surface, Qt::LeftButton, Qt::NoModifier, start);
+    QTest::mouseMove(surface, start + QPoint(10, 15));
+    // Live: the handle and the deformations have moved before the button is released.
+    QVERIFY((window_->document().scene().rbf->to[1] - before).norm() > 1e-3);
+    QTest::mouseMove(surface, start + QPoint(30, 20));
+    QTest::mouseRelease(surface, Qt::LeftButton, Qt::NoModifier, start + QPoint(30, 20));
+    // In the screen plane: 30 points right and 20 down, at the scale the handle was grabbed at.
+    const double pixelsPerUnit = plot.height / (2 * camera.halfHeight);
+    const Vector3<double> right = camera.viewUp.cross(camera.direction).normalized();
+    const Vector3<double> up = camera.direction.cross(right).normalized();
+    const Vector3<double> expected = before + right * (30 * ratio / pixelsPerUnit) - up * (20 * ratio / pixelsPerUnit);
+    const auto& edit = *window_->document().scene().rbf;
+    QVERIFY2((edit.to[1] - expected).norm() < 1e-6, qPrintable(QString::fromStdString(window_->document().json()["rbf"]["handles"][1].dump())));
+    for (const auto& deformation : edit.deformations) QVERIFY((deformation.apply(edit.at[1]) - edit.to[1]).norm() < 1e-10);
+    // The camera stayed, the drag is one step of undo, and undo puts the handle back.
+    QVERIFY((rbf->camera().direction - camera.direction).norm() < 1e-12);
+    QCOMPARE(window_->document().undoStack()->count(), undoBefore + 1);
+    window_->document().undoStack()->undo();
+    QVERIFY((window_->document().scene().rbf->to[1] - before).norm() < 1e-12);
+  }
+
   void shiftDragOnS3TurnsTheWholePictureIn4D() {
     QVERIFY(window_->openScene(lesson("default")));
     QTest::qWait(300);

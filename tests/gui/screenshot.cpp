@@ -1,7 +1,9 @@
 // Writes a screenshot of the main window on a scene (the README's pictures):
-//   gui_screenshot SCENE OUT.png [WIDTHxHEIGHT] [--drag-key K DX DY] [--highlight METHOD] [--switch-theme light|dark]
-// --drag-key presses on key K's circle on the S3 view, moves the pointer by (DX, DY) points and
-// takes the picture with the button still down: the window in the middle of a drag.
+//   gui_screenshot SCENE OUT.png [WIDTHxHEIGHT] [--drag-key K DX DY] [--drag-handle H DX DY] [--highlight METHOD]
+//                  [--switch-theme light|dark]
+// --drag-key presses on key K's circle on the S3 view (--drag-handle: on RBF handle H in the first
+// panel of the rbf view), moves the pointer by (DX, DY) points and takes the picture with the
+// button still down: the window in the middle of a drag.
 #include <QApplication>
 #include <QComboBox>
 #include <QSettings>
@@ -18,7 +20,7 @@
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::cerr << "usage: gui_screenshot SCENE OUT.png [WIDTHxHEIGHT] [--drag-key K DX DY] [--highlight METHOD]\n";
+    std::cerr << "usage: gui_screenshot SCENE OUT.png [WIDTHxHEIGHT] [--drag-key K DX DY] [--drag-handle H DX DY] [--highlight METHOD]\n";
     return 2;
   }
   quatviz::gui::prepareApplication();
@@ -30,12 +32,15 @@ int main(int argc, char** argv) {
   QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings.path());
   quatviz::gui::MainWindow window;
   int width = 1600, height = 1000;
-  int dragKey = -1, dx = 0, dy = 0;
+  int dragKey = -1, dragHandle = -1, dx = 0, dy = 0;
   QString highlight, switchTheme;
   for (int i = 3; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--drag-key" && i + 3 < argc) {
       dragKey = std::atoi(argv[i + 1]), dx = std::atoi(argv[i + 2]), dy = std::atoi(argv[i + 3]);
+      i += 3;
+    } else if (a == "--drag-handle" && i + 3 < argc) {
+      dragHandle = std::atoi(argv[i + 1]), dx = std::atoi(argv[i + 2]), dy = std::atoi(argv[i + 3]);
       i += 3;
     } else if (a == "--switch-theme" && i + 1 < argc) {
       switchTheme = argv[++i];
@@ -61,20 +66,21 @@ int main(int argc, char** argv) {
       if (box->findText("dark") >= 0 && box->findText("light") >= 0) box->setCurrentText(switchTheme);
     }
   }
-  if (dragKey >= 0) {
-    quatviz::gui::ViewWidget* s3 = window.view(quatviz::ViewKind::S3);
+  if (dragKey >= 0 || dragHandle >= 0) {
+    const bool key = dragKey >= 0;
+    quatviz::gui::ViewWidget* view = window.view(key ? quatviz::ViewKind::S3 : quatviz::ViewKind::Rbf);
     QTest::qWait(300);
-    const quatviz::viz::PageGlyph* key = nullptr;
-    for (const auto& g : s3->layout().glyphs) {
-      if (g.key == dragKey) key = &g;
+    const quatviz::viz::PageGlyph* grabbed = nullptr;
+    for (const auto& g : view->layout().glyphs) {
+      if (!grabbed && (key ? g.key == dragKey : g.handle == dragHandle)) grabbed = &g;
     }
-    if (!key) {
-      std::cerr << "gui_screenshot: key " << dragKey << " is not on the S3 view\n";
+    if (!grabbed) {
+      std::cerr << "gui_screenshot: " << (key ? "key " + std::to_string(dragKey) + " is not on the S3 view" : "handle " + std::to_string(dragHandle) + " is not on the rbf view") << '\n';
       return 2;
     }
-    const double ratio = s3->devicePixelRatioF();
-    const QPoint start(int(std::lround(key->x / ratio)), int(std::lround(key->y / ratio)));
-    QWindow* surface = s3->embeddedOpenGLWindow();
+    const double ratio = view->devicePixelRatioF();
+    const QPoint start(int(std::lround(grabbed->x / ratio)), int(std::lround(grabbed->y / ratio)));
+    QWindow* surface = view->embeddedOpenGLWindow();
     QTest::mousePress(surface, Qt::LeftButton, Qt::NoModifier, start);
     for (int step = 1; step <= 10; ++step) {
       QTest::mouseMove(surface, start + QPoint(dx * step / 10, dy * step / 10));

@@ -183,6 +183,48 @@ TEST(ShapeFigure, TheShapeNowIsTheBlendAtThatTimeTurnedByTheFirstMethod) {
   EXPECT_THROW(buildShapeFigure(SampledScene(lesson("default")), at(lesson("default"), 0.5)), InvalidInput);
 }
 
+TEST(RbfFigure, EachPanelIsTheSphereDeformedByItsKernelWithTheHandlesWhereTheyWereMoved) {
+  const Scene scene = lesson("rbf-editing");
+  ASSERT_TRUE(scene.rbf);
+  const auto& edit = *scene.rbf;
+  const Figure f = buildRbfFigure(SampledScene(scene), at(scene, 0.5));
+  const TriangleMesh sphere = icosphere(4);
+  ASSERT_EQ(f.meshes.size(), edit.kernels.size());
+  double largest = 0;
+  for (std::size_t k = 0; k < edit.kernels.size(); ++k) {
+    const Mesh& mesh = f.meshes[k];
+    ASSERT_EQ(mesh.vertices.size(), sphere.vertices.size());
+    ASSERT_EQ(mesh.triangleColours.size(), mesh.triangles.size());
+    // The drawn surface is the deformation of the sphere, moved to its panel.
+    const Point offset = mesh.vertices[0] - edit.deformations[k].apply(sphere.vertices[0]);
+    for (std::size_t v = 0; v < sphere.vertices.size(); ++v) {
+      const Point moved = edit.deformations[k].apply(sphere.vertices[v]);
+      ASSERT_LT((mesh.vertices[v] - offset - moved).norm(), 1e-12) << k << " " << v;
+      largest = std::max(largest, (moved - sphere.vertices[v]).norm());
+    }
+    // A draggable glyph on every handle where it was moved to, in this panel.
+    for (std::size_t h = 0; h < edit.at.size(); ++h) {
+      const bool found = std::any_of(f.glyphs.begin(), f.glyphs.end(), [&](const Glyph& g) {
+        return g.handle == int(h) && (g.position - offset - edit.to[h]).norm() < 1e-12;
+      });
+      EXPECT_TRUE(found) << k << " " << h;
+    }
+  }
+  ASSERT_TRUE(f.colourBar);
+  EXPECT_NEAR(f.colourBar->maximum, largest, 1e-12);
+  auto label = [&](const std::string& start) {
+    for (const auto& l : f.labels) {
+      if (l.text.starts_with(start)) return l.text;
+    }
+    return std::string();
+  };
+  EXPECT_EQ(label("thin-plate"), "thin-plate spline");
+  // The first panel's condition number, as rounded for the figure.
+  const double condition = edit.deformations[0].condition();
+  EXPECT_NEAR(std::stod(label("condition ").substr(10)), condition, 0.05 * condition);
+  EXPECT_THROW(buildRbfFigure(SampledScene(lesson("default")), at(lesson("default"), 0.5)), InvalidInput);
+}
+
 TEST(S3Figure, PathsAreCoresProjectedSamples) {
   for (const char* name : {"default", "curves", "long-way", "keyframes"}) {
     const Scene scene = lesson(name);

@@ -407,7 +407,7 @@ void layout3D(Page& page, const Figure& f, const LayoutOptions& options) {
     // Drawn on the page over everything: only the glyphs inside the plot area.
     if (p.x - size / 2 < plot.x || p.x + size / 2 > plot.right() || p.y - size / 2 < plot.y || p.y + size / 2 > plot.bottom()) continue;
     extend(p.x, p.y);
-    out.glyphs.push_back({p.x, p.y, g.shape, g.fill, g.outline, size, 1.6 * u, g.method, g.key, g.position});
+    out.glyphs.push_back({p.x, p.y, g.shape, g.fill, g.outline, size, 1.6 * u, g.method, g.key, g.position, g.handle});
     taken.push_back({p.x - size / 2, p.y - size / 2, size, size});
   }
   if (lo[0] <= hi[0]) {

@@ -278,7 +278,7 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
       for (std::size_t i = 0; i < projected.points.size(); ++i) {
         if (projected.flags[i] & kClamped || steps.empty()) continue;
         dots.centres.push_back(projected.points[i]);
-        dots.colours.push_back(stepColour(steps[std::min(i, steps.size() - 1)] * 180 / M_PI / maxStep));
+        dots.colours.push_back(sequentialColour(steps[std::min(i, steps.size() - 1)] * 180 / M_PI / maxStep));
       }
       f.markers.push_back(std::move(dots));
     }

@@ -124,7 +124,7 @@ double deltaE(const Rgb& a, const Rgb& b) {
   return std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]);
 }
 
-Rgb stepColour(double fraction) {
+Rgb sequentialColour(double fraction) {
   // Viridis at nine evenly spaced stops, interpolated linearly.
   static constexpr std::array<Rgb, 9> stops = {{{0.267, 0.005, 0.329},
                                                 {0.283, 0.141, 0.458},

@@ -110,7 +110,9 @@ void writeVectorFigure(const Figure& figure, FigureFormat format, int width, int
   }
   const Point toViewer = layout.camera.direction;
   for (const auto& mesh : figure.meshes) {
-    for (const auto& t : mesh.triangles) {
+    for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
+      const auto& t = mesh.triangles[k];
+      const Rgb& base = k < mesh.triangleColours.size() ? mesh.triangleColours[k] : mesh.colour;
       const Point& a = mesh.vertices[static_cast<std::size_t>(t[0])];
       const Point& b = mesh.vertices[static_cast<std::size_t>(t[1])];
       const Point& c = mesh.vertices[static_cast<std::size_t>(t[2])];
@@ -118,7 +120,7 @@ void writeVectorFigure(const Figure& figure, FigureFormat format, int width, int
       if (!(n.norm() > 0)) continue;
       // The VTK scene's lighting: a headlight, ambient 0.25, diffuse 0.75, two-sided.
       const double shade = std::clamp((0.25 + 0.75 * std::abs(n.normalized().dot(toViewer))) * figure.lightIntensity, 0.0, 1.0);
-      const Rgb colour{mesh.colour.r * shade, mesh.colour.g * shade, mesh.colour.b * shade};
+      const Rgb colour{base.r * shade, base.g * shade, base.b * shade};
       const Projected pa = project(a), pb = project(b), pc = project(c);
       items.push_back({(pa.depth + pb.depth + pc.depth) / 3, [pa, pb, pc, colour, o = mesh.opacity, unit](cairo_t* cr) {
                          cairo_move_to(cr, pa.x, pa.y);

@@ -37,6 +37,7 @@ Figure buildViewFigure(const SampledScene& scene, ViewKind view, const ViewOptio
     case ViewKind::Projections: return buildProjectionsFigure(scene, options);
     case ViewKind::Rotate: return buildRotateFigure(scene, options);
     case ViewKind::Shape: return buildShapeFigure(scene, options);
+    case ViewKind::Rbf: return buildRbfFigure(scene, options);
     case ViewKind::Plots: return buildPlotsFigure(scene, options);
   }
   throw InvalidInput("unknown view");

@@ -275,6 +275,7 @@ void FigureView::update(const Figure& figure, int width, int height, const ViewL
       source.insert(source.end(), {double(mesh->vertices.size()), mesh->colour.r, mesh->colour.g, mesh->colour.b});
       for (const auto& v : mesh->vertices) source.insert(source.end(), {v.x(), v.y(), v.z()});
       for (const auto& t : mesh->triangles) source.insert(source.end(), {double(t[0]), double(t[1]), double(t[2])});
+      for (const auto& c : mesh->triangleColours) source.insert(source.end(), {c.r, c.g, c.b});
     }
     if (slot.changed(std::move(source))) {
       vtkNew<vtkPoints> points;
@@ -283,10 +284,11 @@ void FigureView::update(const Figure& figure, int width, int height, const ViewL
       for (const Mesh* mesh : meshBatches[i]) {
         const vtkIdType base = points->GetNumberOfPoints();
         for (const auto& v : mesh->vertices) points->InsertNextPoint(v.x(), v.y(), v.z());
-        for (const auto& t : mesh->triangles) {
+        for (std::size_t k = 0; k < mesh->triangles.size(); ++k) {
+          const auto& t = mesh->triangles[k];
           const vtkIdType ids[3] = {base + t[0], base + t[1], base + t[2]};
           cells->InsertNextCell(3, ids);
-          colours.push_back(mesh->colour);
+          colours.push_back(k < mesh->triangleColours.size() ? mesh->triangleColours[k] : mesh->colour);
         }
       }
       slot.data->SetPoints(points);

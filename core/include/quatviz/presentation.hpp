@@ -11,7 +11,7 @@
 namespace quatviz {
 
 /// The figures a scene can be drawn as.
-enum class ViewKind { S3, Body, Gimbal, Plots, Curve, Circle, Projections, Rotate, Shape };
+enum class ViewKind { S3, Body, Gimbal, Plots, Curve, Circle, Projections, Rotate, Shape, Rbf };
 /// s3, body, gimbal, plots, curve -- also the menu order.
 const NameTable<ViewKind>& viewNames();
 /// viewNames().name(view).

@@ -9,6 +9,7 @@
 /// Eigen's pivoted LU; its condition number is reported, and a handle set that leaves the system
 /// singular or ill-conditioned is refused, naming the handles.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -16,11 +17,25 @@
 
 namespace quatviz {
 
+/// A closed triangle mesh.
+struct TriangleMesh {
+  std::vector<Vector3<double>> vertices;
+  /// Counter-clockwise seen from outside.
+  std::vector<std::array<int, 3>> triangles;
+};
+
+/// The unit sphere as an icosahedron subdivided `levels` times (0 to 5): 20 * 4^levels triangles
+/// of nearly equal size, the shape the RBF lesson edits. Throws InvalidInput outside 0 to 5.
+TriangleMesh icosphere(int levels);
+
 enum class RbfKernel { Gaussian, Multiquadric, InverseMultiquadric, ThinPlate };
 
-/// "gaussian", "multiquadric", "inverse-multiquadric", "thin-plate".
+/// "gaussian", "multiquadric", "inverse-multiquadric", "thin-plate": also the order of allRbfKernels.
 RbfKernel parseRbfKernel(const std::string& name);
 std::string rbfKernelName(RbfKernel kernel);
+const std::vector<RbfKernel>& allRbfKernels();
+/// The kernel φ(r) as a formula in r and the scale s, e.g. "exp(−r²/s²)".
+std::string rbfKernelFormula(RbfKernel kernel);
 
 struct RbfOptions {
   RbfKernel kernel = RbfKernel::ThinPlate;

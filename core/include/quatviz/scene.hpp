@@ -15,6 +15,7 @@
 #include "quatviz/position_curve.hpp"
 #include "quatviz/presentation.hpp"
 #include "quatviz/projection.hpp"
+#include "quatviz/rbf.hpp"
 #include "quatviz/rotation_text.hpp"
 #include "quatviz/shape.hpp"
 #include "quatviz/track.hpp"
@@ -104,6 +105,18 @@ struct Scene {
     ShapeTrack<double> track;
   };
   std::optional<ShapeKeys> shape;
+  /// RBF shape editing of a sphere: handles moved from `at` to `to`, the deformation solved with
+  /// each kernel (one panel each in the rbf view).
+  struct RbfEdit {
+    std::vector<RbfKernel> kernels;
+    double scale = 0.8;
+    /// An affine part for the kernels other than the thin-plate spline (which always has one).
+    bool affine = false;
+    std::vector<Vector3<double>> at, to;
+    /// One per kernel, solved when the scene is read.
+    std::vector<RbfDeformation> deformations;
+  };
+  std::optional<RbfEdit> rbf;
   /// The scene's own step count when it is sampled with fewer for figures (forFigures); else 0.
   int stepsWritten = 0;
   /// Warnings met while reading (normalized quaternions), one line each.

@@ -45,6 +45,8 @@ struct Mesh {
   double opacity = 1;
   /// The method whose body this is (an index into the figure's methods), or -1.
   int method = -1;
+  /// A colour per triangle (a colour map over the surface); empty: all `colour`.
+  std::vector<Rgb> triangleColours = {};
 };
 
 /// A marker drawn flat on the page over the 3D content at a 3D point: keys, where each method
@@ -57,6 +59,8 @@ struct Glyph {
   int method = -1;
   /// The key this glyph marks (a handle the window lets the student drag), or -1.
   int key = -1;
+  /// The RBF handle this glyph marks (dragged in the window to move the handle), or -1.
+  int handle = -1;
 };
 
 /// Text anchored at a 3D point. The layout places it beside its anchor where it overlaps no other

@@ -63,6 +63,8 @@ struct PageGlyph {
   int key = -1;
   /// The 3D point it marks.
   Point anchor = Point::Zero();
+  /// The RBF handle it marks, or -1.
+  int handle = -1;
 };
 
 /// A filled rectangle (the colour bar's gradient when `gradient`).

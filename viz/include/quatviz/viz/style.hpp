@@ -70,8 +70,8 @@ Rgb simulateDeficiency(const Rgb& colour, int deficiency);
 /// CIE76 colour difference in CIELAB.
 double deltaE(const Rgb& a, const Rgb& b);
 
-/// Sequential colour map (viridis) for step angles: fraction in [0, 1] -> colour.
-Rgb stepColour(double fraction);
+/// Sequential colour map (viridis), for step angles and displacements: fraction in [0, 1] -> colour.
+Rgb sequentialColour(double fraction);
 
 /// Mixes a colour toward the background: amount 0 keeps it, 1 gives the background.
 Rgb fade(const Rgb& colour, const Theme& theme, double amount);

@@ -54,6 +54,11 @@ Figure buildRotateFigure(const SampledScene& scene, const ViewOptions& options);
 /// turned by the scene's first method. Throws InvalidInput without a "shape".
 Figure buildShapeFigure(const SampledScene& scene, const ViewOptions& options);
 
+/// The scene's sphere edited by its RBF handles, one panel per kernel: the sphere before (faint)
+/// and after, the handles' arrows and pins, each system's condition number. Throws InvalidInput
+/// without an "rbf".
+Figure buildRbfFigure(const SampledScene& scene, const ViewOptions& options);
+
 /// The builder for `view`. Throws InvalidInput when the scene lacks what the view needs.
 Figure buildFigure(const SampledScene& scene, ViewKind view, const ViewOptions& options);
 

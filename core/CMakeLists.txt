@@ -17,6 +17,7 @@ add_library(quatviz_core
   src/spacetime.cpp
   src/rbf.cpp
   src/shape.cpp
+  src/rotation_set.cpp
   src/scene.cpp
   src/solvers.cpp)
 target_include_directories(quatviz_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/src)

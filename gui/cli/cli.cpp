@@ -765,7 +765,7 @@ usage:
   quatviz incremental [--axis x,y,z] [--delta DEG] [--frames N]
       Drift of the three incremental-rotation strategies after N frames, in float and double.
   quatviz render [SCENE...] -o OUT.png|OUT.svg|OUT.pdf
-                 [--view s3|body|gimbal|plots|curve|circle|projections|all]
+                 [--view s3|body|gimbal|plots|curve|circle|projections|rotate|shape|rbf|all]
                  [--size WxH] [--scale K] [--theme light|dark] [--t T] [--highlight M]
       Draw a scene's figure offscreen (no window) and print the path written. Default: the
       embedded default scene, its first view, 1200x900, the scene's theme and time. PNG is

@@ -211,17 +211,20 @@ TEST(RbfFigure, EachPanelIsTheSphereDeformedByItsKernelWithTheHandlesWhereTheyWe
     }
   }
   ASSERT_TRUE(f.colourBar);
-  EXPECT_NEAR(f.colourBar->maximum, largest, 1e-12);
+  // One colour scale for all panels, capped at half the largest move so that small moves show.
+  EXPECT_NEAR(f.colourBar->maximum, largest / 2, 1e-12);
   auto label = [&](const std::string& start) {
     for (const auto& l : f.labels) {
       if (l.text.starts_with(start)) return l.text;
     }
     return std::string();
   };
-  EXPECT_EQ(label("thin-plate"), "thin-plate spline");
+  EXPECT_EQ(label("biharmonic"), "biharmonic + affine");
   // The first panel's condition number, as rounded for the figure.
   const double condition = edit.deformations[0].condition();
-  EXPECT_NEAR(std::stod(label("condition ").substr(10)), condition, 0.05 * condition);
+  EXPECT_NEAR(std::stod(label("cond₂ ").substr(std::string("cond₂ ").size())), condition, 0.005 * condition);
+  // The Gaussian leaves the far side where it was; the biharmonic spline moves it.
+  EXPECT_EQ(label("far side moves "), "far side moves 0.00");
   EXPECT_THROW(buildRbfFigure(SampledScene(lesson("default")), at(lesson("default"), 0.5)), InvalidInput);
 }
 

@@ -118,8 +118,8 @@ void writeVectorFigure(const Figure& figure, FigureFormat format, int width, int
       const Point& c = mesh.vertices[static_cast<std::size_t>(t[2])];
       const Point n = (b - a).cross(c - a);
       if (!(n.norm() > 0)) continue;
-      // The VTK scene's lighting: a headlight, ambient 0.25, diffuse 0.75, two-sided.
-      const double shade = std::clamp((0.25 + 0.75 * std::abs(n.normalized().dot(toViewer))) * figure.lightIntensity, 0.0, 1.0);
+      // The VTK scene's lighting: a headlight, the mesh's ambient share, the rest diffuse, two-sided.
+      const double shade = std::clamp((mesh.ambient + (1 - mesh.ambient) * std::abs(n.normalized().dot(toViewer))) * figure.lightIntensity, 0.0, 1.0);
       const Rgb colour{base.r * shade, base.g * shade, base.b * shade};
       const Projected pa = project(a), pb = project(b), pc = project(c);
       items.push_back({(pa.depth + pb.depth + pc.depth) / 3, [pa, pb, pc, colour, o = mesh.opacity, unit](cairo_t* cr) {

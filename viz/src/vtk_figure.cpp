@@ -264,7 +264,7 @@ void FigureView::update(const Figure& figure, int width, int height, const ViewL
 
   std::vector<std::vector<const Mesh*>> meshBatches;
   for (const Mesh& mesh : figure.meshes) {
-    auto batch = std::find_if(meshBatches.begin(), meshBatches.end(), [&](const auto& b) { return b.front()->opacity == mesh.opacity; });
+    auto batch = std::find_if(meshBatches.begin(), meshBatches.end(), [&](const auto& b) { return b.front()->opacity == mesh.opacity && b.front()->ambient == mesh.ambient; });
     if (batch == meshBatches.end()) meshBatches.push_back({&mesh});
     else batch->push_back(&mesh);
   }
@@ -298,8 +298,8 @@ void FigureView::update(const Figure& figure, int width, int height, const ViewL
     vtkProperty* property = slot.actor->GetProperty();
     property->SetInterpolationToFlat();
     property->SetOpacity(meshBatches[i].front()->opacity);
-    property->SetAmbient(0.25);
-    property->SetDiffuse(0.75);
+    property->SetAmbient(meshBatches[i].front()->ambient);
+    property->SetDiffuse(1 - meshBatches[i].front()->ambient);
     property->BackfaceCullingOff();
   }
   Pools::hideFrom(pools.meshes, meshBatches.size());

@@ -47,6 +47,9 @@ struct Mesh {
   int method = -1;
   /// A colour per triangle (a colour map over the surface); empty: all `colour`.
   std::vector<Rgb> triangleColours = {};
+  /// The share of the colour lit from everywhere (the rest by the headlight): high for a colour
+  /// map, which the shading would otherwise misread.
+  double ambient = 0.25;
 };
 
 /// A marker drawn flat on the page over the 3D content at a 3D point: keys, where each method

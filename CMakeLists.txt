@@ -18,6 +18,7 @@ option(QUATVIZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(QUATVIZ_BUILD_APP "Build the quatviz executable" ON)
 option(QUATVIZ_BUILD_GUI "Build the Qt window (needs Qt5 and VTK's Qt support; with QUATVIZ_BUILD_VIZ)" ON)
 option(QUATVIZ_BUILD_FUZZERS "Build the libFuzzer targets (clang; see the fuzz preset)" OFF)
+option(QUATVIZ_BUILD_PYTHON "Build the Python module (needs pybind11, Python 3 and numpy)" ON)
 
 include(GNUInstallDirs)
 include(cmake/quatvizWarnings.cmake)
@@ -48,9 +49,20 @@ if(QUATVIZ_BUILD_VIZ)
   find_package(X11 REQUIRED)
 endif()
 
+if(QUATVIZ_BUILD_PYTHON)
+  # The static libraries are linked into the Python module, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 add_subdirectory(core)
 if(QUATVIZ_BUILD_VIZ)
   add_subdirectory(viz)
+endif()
+if(QUATVIZ_BUILD_PYTHON)
+  # Debian's interpreter, the one whose numpy and scipy apt installs, unless told otherwise.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+  endif()
+  add_subdirectory(python)
 endif()
 if(QUATVIZ_BUILD_APP)
   add_subdirectory(gui)

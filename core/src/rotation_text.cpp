@@ -1,5 +1,8 @@
 #include "quatviz/rotation_text.hpp"
 
+#include <algorithm>
+#include <cctype>
+
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -51,6 +54,27 @@ EulerAngles<double> parseTriad(std::string_view rot, std::string_view rest, Angl
 }
 
 }  // namespace
+
+std::string scipySequence(AngleConvention convention, const AxisOrder& order) {
+  std::string name = order.name();
+  if (convention == AngleConvention::Fixed) {
+    for (char& c : name) c = char(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return name;
+}
+
+std::pair<AngleConvention, AxisOrder> parseScipySequence(std::string_view sequence) {
+  const bool upper = std::all_of(sequence.begin(), sequence.end(), [](char c) { return c >= 'A' && c <= 'Z'; });
+  const bool lower = std::all_of(sequence.begin(), sequence.end(), [](char c) { return c >= 'a' && c <= 'z'; });
+  if (sequence.empty() || !(upper || lower)) {
+    throw InvalidInput("scipy sequence " + quoted(sequence) + ": expected three axes all in capitals (intrinsic, \"XYZ\") or all in lower case (extrinsic, \"xyz\")");
+  }
+  try {
+    return {upper ? AngleConvention::Euler : AngleConvention::Fixed, AxisOrder::parse(sequence)};
+  } catch (const InvalidInput& e) {
+    throw InvalidInput("scipy sequence " + quoted(sequence) + ": " + e.what());
+  }
+}
 
 std::vector<std::string> splitFields(std::string_view text, char separator) {
   std::vector<std::string> parts;
@@ -118,7 +142,7 @@ ParsedRotation parseRotation(std::string_view rot) {
   const std::size_t colon = rot.find(':');
   if (colon == std::string_view::npos) {
     throw InvalidInput("rotation " + shown +
-                       " has no kind; expected quat:, axis-angle:, euler:, fixed: or matrix:");
+                       " has no kind; expected quat:, axis-angle:, euler:, fixed:, scipy: or matrix:");
   }
   const std::string_view kind = rot.substr(0, colon), body = rot.substr(colon + 1);
   ParsedRotation result;
@@ -144,6 +168,21 @@ ParsedRotation parseRotation(std::string_view rot) {
   } else if (kind == "euler" || kind == "fixed") {
     const auto convention = kind == "euler" ? AngleConvention::Euler : AngleConvention::Fixed;
     result.key = KeyRotation<double>::fromEuler(parseTriad(rot, body, convention));
+  } else if (kind == "scipy") {
+    const std::size_t colon = body.find(':');
+    if (colon == std::string_view::npos) throw InvalidInput(shown + ": expected scipy:SEQ:a,b,c (e.g. scipy:xyz:10,20,30)");
+    std::pair<AngleConvention, AxisOrder> convention{AngleConvention::Euler, AxisOrder(Axis::X, Axis::Y, Axis::Z)};
+    try {
+      convention = parseScipySequence(body.substr(0, colon));
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(shown + ": " + e.what());
+    }
+    EulerAngles<double> e;
+    e.convention = convention.first;
+    e.order = convention.second;
+    const auto v = parseList(rot, body.substr(colon + 1), 3, "a,b,c in degrees");
+    for (int i = 0; i < 3; ++i) e.angles[i] = Angle<double>::degrees(v[i]);
+    result.key = KeyRotation<double>::fromEuler(e);
   } else if (kind == "matrix") {
     const auto v = parseList(rot, body, 9, "r00,r01,r02,r10,r11,r12,r20,r21,r22");
     Matrix3<double> m;
@@ -155,7 +194,7 @@ ParsedRotation parseRotation(std::string_view rot) {
     }
   } else {
     throw InvalidInput("rotation " + shown + ": unknown kind " + quoted(kind) +
-                       "; expected quat, axis-angle, euler, fixed or matrix");
+                       "; expected quat, axis-angle, euler, fixed, scipy or matrix");
   }
   return result;
 }
@@ -189,8 +228,13 @@ std::string formatRotation(const KeyRotation<double>& key, std::string_view form
              join({e.angles[0].degrees(), e.angles[1].degrees(), e.angles[2].degrees()});
     }
   }
+  if (format.starts_with("scipy:")) {
+    const auto [convention, order] = parseScipySequence(format.substr(6));
+    const auto e = eulerFromQuaternion(key.quaternion(), convention, order);
+    return "scipy:" + scipySequence(convention, order) + ":" + join({e.angles[0].degrees(), e.angles[1].degrees(), e.angles[2].degrees()});
+  }
   throw InvalidInput("unknown format '" + std::string(format) +
-                     "' (expected quat, matrix, axis-angle, euler:ORDER or fixed:ORDER)");
+                     "' (expected quat, matrix, axis-angle, euler:ORDER, fixed:ORDER or scipy:SEQ)");
 }
 
 std::vector<std::string> allRotationFormats() {

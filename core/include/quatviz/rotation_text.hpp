@@ -10,6 +10,7 @@
 ///   matrix:r00,r01,...,r22  row-major; a rotation within 1e-6
 
 #include <string>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -32,7 +33,15 @@ struct ParsedRotation {
 /// Parses a ROT; throws InvalidInput naming the bad part.
 ParsedRotation parseRotation(std::string_view text);
 
-/// The formats `quatviz convert --to` accepts: quat, matrix, axis-angle, euler:ORDER, fixed:ORDER.
+/// scipy's name for a convention: Euler (intrinsic, turned axes) orders in capitals, "XYZ", fixed
+/// (extrinsic, global axes) ones in lower case, "xyz" -- scipy.spatial.transform.Rotation's
+/// from_euler("XYZ", ...) is euler:XYZ and from_euler("xyz", ...) is fixed:XYZ, angles in order.
+std::string scipySequence(AngleConvention convention, const AxisOrder& order);
+/// The convention and order of a scipy sequence; throws InvalidInput for mixed case or a bad order.
+std::pair<AngleConvention, AxisOrder> parseScipySequence(std::string_view sequence);
+
+/// The formats `quatviz convert --to` accepts: quat, matrix, axis-angle, euler:ORDER, fixed:ORDER,
+/// and scipy:SEQ (scipy's name for an Euler or fixed order, read back as a ROT too).
 /// Returns the ROT text of `key` in `format`; throws InvalidInput for an unknown format.
 /// The quaternion printed is the key's own: as typed (normalized), [cos(t/2), sin(t/2) a] for
 /// axis-angle, the product of the elementary quaternions for Euler and fixed angles, w >= 0 for a

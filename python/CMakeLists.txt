@@ -1,0 +1,34 @@
+# The Python module: quatviz._core (pybind11, over quatviz::core and, with the views, quatviz::viz)
+# and the package around it, laid out in the build tree as an importable package:
+#   PYTHONPATH=build/release/python python3 -c "import quatviz"
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.10 CONFIG REQUIRED)
+
+set(QUATVIZ_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/quatviz)
+pybind11_add_module(quatviz_python MODULE src/module.cpp)
+set_target_properties(quatviz_python PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${QUATVIZ_PYTHON_DIR})
+target_link_libraries(quatviz_python PRIVATE quatviz::core)
+quatviz_target_options(quatviz_python)
+target_compile_definitions(quatviz_python PRIVATE QUATVIZ_SOURCE_SCENES="${PROJECT_SOURCE_DIR}/data/scenes"
+                           QUATVIZ_INSTALLED_SCENES="${CMAKE_INSTALL_FULL_DATADIR}/quatviz/scenes")
+if(QUATVIZ_BUILD_VIZ)
+  target_link_libraries(quatviz_python PRIVATE quatviz::viz)
+  target_compile_definitions(quatviz_python PRIVATE QUATVIZ_HAVE_VIZ)
+  vtk_module_autoinit(TARGETS quatviz_python MODULES ${QUATVIZ_VIZ_VTK})
+endif()
+
+# The pure-Python part, copied beside the extension whenever it changes.
+set(quatviz_python_sources quatviz/__init__.py)
+foreach(source ${quatviz_python_sources})
+  configure_file(${source} ${PROJECT_BINARY_DIR}/python/${source} COPYONLY)
+endforeach()
+
+# Installed into the interpreter's site directory under the install prefix
+# (/usr/local/lib/python3/dist-packages on Debian).
+if(NOT DEFINED QUATVIZ_PYTHON_INSTALL_DIR)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c
+                          "import sysconfig; print(sysconfig.get_path('platlib', vars={'platbase': '${CMAKE_INSTALL_PREFIX}', 'base': '${CMAKE_INSTALL_PREFIX}'}))"
+                  OUTPUT_VARIABLE QUATVIZ_PYTHON_INSTALL_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+install(TARGETS quatviz_python LIBRARY DESTINATION ${QUATVIZ_PYTHON_INSTALL_DIR}/quatviz COMPONENT python)
+install(FILES ${quatviz_python_sources} DESTINATION ${QUATVIZ_PYTHON_INSTALL_DIR}/quatviz COMPONENT python)

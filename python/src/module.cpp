@@ -1,0 +1,630 @@
+// quatviz._core: quatviz's core library (and its figures, when built with the views) for Python.
+// Arrays cross as numpy arrays of (w, x, y, z) rows; the package (quatviz/__init__.py) adds the
+// component order, scipy conversions and the notebook figure on top. Every InvalidInput becomes
+// quatviz.InvalidInput (a ValueError) with the library's message unchanged.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+
+#include "quatviz/arc_length.hpp"
+#include "quatviz/atomic_file.hpp"
+#include "quatviz/batch.hpp"
+#include "quatviz/easing_text.hpp"
+#include "quatviz/incremental.hpp"
+#include "quatviz/metrics.hpp"
+#include "quatviz/rotation_set.hpp"
+#include "quatviz/rotation_text.hpp"
+#include "quatviz/sampled_scene.hpp"
+#include "quatviz/version.hpp"
+#ifdef QUATVIZ_HAVE_VIZ
+#include "quatviz/viz/render.hpp"
+#endif
+
+namespace py = pybind11;
+using namespace quatviz;
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// Rows of 4 from an (N, 4) or (4,) array, each a quaternion (w, x, y, z).
+std::vector<Quaternion<double>> quaternions(const Array& a, const char* what) {
+  if (!((a.ndim() == 2 && a.shape(1) == 4) || (a.ndim() == 1 && a.shape(0) == 4))) {
+    throw InvalidInput(std::string(what) + " must be an array of shape (N, 4) or (4,)");
+  }
+  const py::ssize_t n = a.ndim() == 2 ? a.shape(0) : 1;
+  const double* d = a.data();
+  std::vector<Quaternion<double>> out;
+  out.reserve(std::size_t(n));
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const Quaternion<double> q(d[4 * i], d[4 * i + 1], d[4 * i + 2], d[4 * i + 3]);
+    if (!q.coeffs().allFinite()) throw InvalidInput(std::string(what) + " row " + std::to_string(i) + " is not finite");
+    out.push_back(q);
+  }
+  return out;
+}
+
+Quaternion<double> oneQuaternion(const Array& a, const char* what) {
+  if (a.ndim() != 1 || a.shape(0) != 4) throw InvalidInput(std::string(what) + " must be one quaternion (w, x, y, z)");
+  return quaternions(a, what)[0];
+}
+
+std::vector<Vector3<double>> vectors(const Array& a, const char* what) {
+  if (!((a.ndim() == 2 && a.shape(1) == 3) || (a.ndim() == 1 && a.shape(0) == 3))) {
+    throw InvalidInput(std::string(what) + " must be an array of shape (N, 3) or (3,)");
+  }
+  const py::ssize_t n = a.ndim() == 2 ? a.shape(0) : 1;
+  const double* d = a.data();
+  std::vector<Vector3<double>> out;
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const Vector3<double> v(d[3 * i], d[3 * i + 1], d[3 * i + 2]);
+    if (!v.allFinite()) throw InvalidInput(std::string(what) + " row " + std::to_string(i) + " is not finite");
+    out.push_back(v);
+  }
+  return out;
+}
+
+std::vector<double> values(const Array& a, const char* what) {
+  if (a.ndim() != 1) throw InvalidInput(std::string(what) + " must be a 1-D array");
+  std::vector<double> out(a.data(), a.data() + a.shape(0));
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (!std::isfinite(out[i])) throw InvalidInput(std::string(what) + "[" + std::to_string(i) + "] is not finite");
+  }
+  return out;
+}
+
+Array toArray(const std::vector<Quaternion<double>>& q) {
+  Array out({py::ssize_t(q.size()), py::ssize_t(4)});
+  double* d = out.mutable_data();
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const Vector4<double> c = q[i].coeffs();
+    for (int k = 0; k < 4; ++k) d[4 * i + std::size_t(k)] = c[k];
+  }
+  return out;
+}
+
+Array toArray(const std::vector<Vector3<double>>& v) {
+  Array out({py::ssize_t(v.size()), py::ssize_t(3)});
+  double* d = out.mutable_data();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    for (int k = 0; k < 3; ++k) d[3 * i + std::size_t(k)] = v[i][k];
+  }
+  return out;
+}
+
+Array toArray(const std::vector<double>& v) {
+  Array out = Array(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), out.mutable_data());
+  return out;
+}
+
+/// A ROT text or a quaternion array, as a key.
+KeyRotation<double> keyOf(const py::handle& h, const char* what) {
+  if (py::isinstance<py::str>(h)) return parseRotation(h.cast<std::string>()).key;
+  return KeyRotation<double>::fromQuaternion(oneQuaternion(h.cast<Array>(), what));
+}
+
+std::string keyText(const py::handle& h, const char* what) {
+  if (py::isinstance<py::str>(h)) {
+    const std::string text = h.cast<std::string>();
+    (void)parseRotation(text);
+    return text;
+  }
+  const Quaternion<double> q = oneQuaternion(h.cast<Array>(), what);
+  if (!(q.coeffs().cwiseAbs().maxCoeff() > 0)) throw InvalidInput(std::string(what) + ": a zero quaternion is not a rotation");
+  return "quat:" + formatNumber(q.w()) + "," + formatNumber(q.x()) + "," + formatNumber(q.y()) + "," + formatNumber(q.z());
+}
+
+/// A scene of `keys` (ROT texts or quaternions) and one method, as the CLI's sample builds it.
+Scene keyScene(const std::string& method, const py::sequence& keys, const std::optional<std::vector<double>>& times, int steps, bool longPath) {
+  if (keys.size() < 2) throw InvalidInput("sampling needs at least two keys");
+  if (times && times->size() != keys.size()) {
+    throw InvalidInput("times: " + std::to_string(times->size()) + " times for " + std::to_string(keys.size()) + " keys");
+  }
+  if (steps < 1 || steps > 1'000'000) throw InvalidInput("steps must be in [1, 1000000], got " + std::to_string(steps));
+  Scene scene;
+  scene.name = "python";
+  scene.methods = {Method::parse(method)};
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    const std::string label = "keys[" + std::to_string(i) + "]";
+    std::string text;
+    KeyRotation<double> key;
+    try {
+      text = keyText(keys[i], label.c_str());
+      key = parseRotation(text).key;
+    } catch (const InvalidInput& e) {
+      throw InvalidInput(label + ": " + e.what());
+    }
+    scene.keys.push_back(SceneKey{key, text, times ? (*times)[i] : double(i) / double(keys.size() - 1)});
+  }
+  if (times) {
+    std::vector<double> t = *times;
+    if (const auto problem = findKeyTimeProblem(t)) throw InvalidInput("times[" + std::to_string(problem->key) + "]: " + problem->message);
+  }
+  scene.steps = steps;
+  scene.arc = longPath ? Arc::Longest : Arc::Shortest;
+  return scene;
+}
+
+py::tuple samplesOf(const std::vector<SceneSample>& samples) {
+  Array t = Array(static_cast<py::ssize_t>(samples.size()));
+  Array q({py::ssize_t(samples.size()), py::ssize_t(4)});
+  double* td = t.mutable_data();
+  double* qd = q.mutable_data();
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    td[i] = samples[i].t;
+    const Vector4<double> c = samples[i].q.coeffs();
+    for (int k = 0; k < 4; ++k) qd[4 * i + std::size_t(k)] = c[k];
+  }
+  return py::make_tuple(t, q);
+}
+
+/// steps + 1 samples of a two-key method at t = i / steps. Slerp and nlerp are written by the batch
+/// samplers straight into the array, the others through the track, point by point.
+py::tuple sampleTwo(const std::string& methodText, const py::handle& from, const py::handle& to, int steps, bool longPath) {
+  const Method method = Method::parse(methodText);
+  if (steps < 1 || steps > 100'000'000) throw InvalidInput("steps must be in [1, 100000000], got " + std::to_string(steps));
+  const Arc arc = longPath ? Arc::Longest : Arc::Shortest;
+  if (method.kind == MethodKind::Slerp || method.kind == MethodKind::Nlerp) {
+    const Quaternion<double> q0 = keyOf(from, "from").quaternion(), q1 = keyOf(to, "to").quaternion();
+    const std::size_t n = std::size_t(steps) + 1;
+    Array t = Array(static_cast<py::ssize_t>(n));
+    Array q({py::ssize_t(n), py::ssize_t(4)});
+    // A (w, x, y, z) row is an unaligned Vector4 in the array's memory.
+    std::span<Vector4<double>> rows(reinterpret_cast<Vector4<double>*>(q.mutable_data()), n);
+    {
+      py::gil_scoped_release free;
+      if (method.kind == MethodKind::Slerp) SlerpFrame<double>(q0, q1, arc).sampleUniform(rows);
+      else sampleNlerpUniform(q0, q1, arc, rows);
+      double* td = t.mutable_data();
+      for (std::size_t i = 0; i < n; ++i) td[i] = double(i) / double(steps);
+      td[n - 1] = 1;
+    }
+    return py::make_tuple(t, q);
+  }
+  py::list keys;
+  keys.append(from);
+  keys.append(to);
+  const Scene scene = keyScene(methodText, keys, std::nullopt, steps, longPath);
+  return samplesOf(sampleScene(scene, scene.methods[0]));
+}
+
+/// A scene read from JSON, kept with its text (what save writes back).
+struct PyScene {
+  std::string text, source;
+  Scene scene;
+};
+
+PyScene readScene(const std::string& text, const std::string& source) { return {text, source, parseScene(text, source)}; }
+
+PyScene loadSceneFile(const std::filesystem::path& path) {
+  if (path == "default") return {defaultSceneJson(), "default", defaultScene()};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InvalidInput(path.string() + ": cannot be read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  // loadScene's checks (a regular file, a size limit) and messages.
+  Scene scene = loadScene(path);
+  return {text.str(), path.string(), std::move(scene)};
+}
+
+py::dict metricsDict(const PathMetrics<double>& m) {
+  py::dict d;
+  d["step_angles"] = toArray(m.stepAngles);
+  d["angular_speed"] = toArray(m.angularSpeed);
+  d["max_step"] = m.maxStep;
+  d["min_step"] = m.minStep;
+  d["spacing_ratio"] = m.spacingRatio;
+  d["coefficient_of_variation"] = m.coefficientOfVariation;
+  d["max_norm_error"] = m.maxNormError;
+  return d;
+}
+
+AngularFrame frameOf(const std::string& frame) {
+  if (frame == "world") return AngularFrame::World;
+  if (frame == "body") return AngularFrame::Body;
+  throw InvalidInput("frame " + quatviz::quoted(frame) + ": expected \"world\" or \"body\"");
+}
+
+Projection projectionOf(const std::string& kind, const std::optional<py::object>& pole, const std::optional<Array>& axis) {
+  Projection p;
+  p.kind = projectionNames().parse(kind);
+  if (pole) p.pole = keyOf(*pole, "pole").quaternion().normalized();
+  if (axis) {
+    const auto a = vectors(*axis, "axis");
+    if (a.size() != 1 || !(a[0].norm() > 0)) throw InvalidInput("axis must be one non-zero vector (x, y, z)");
+    p.referenceAxis = a[0].normalized();
+  }
+  return p;
+}
+
+PositionCurve<double> bezierOf(const Array& points) {
+  const auto p = vectors(points, "points");
+  if (p.size() < 4 || (p.size() - 1) % 3 != 0) {
+    throw InvalidInput("a Bezier curve needs 3n + 1 control points (4 for one cubic), got " + std::to_string(p.size()));
+  }
+  return PositionCurve<double>::bezier(p);
+}
+
+double polygonLength(const PositionCurve<double>& c) {
+  double total = 0;
+  for (std::size_t i = 0; i < c.segmentCount(); ++i) {
+    for (int k = 0; k < 3; ++k) total += (c.segment(i)[k + 1] - c.segment(i)[k]).norm();
+  }
+  return total;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "quatviz's interpolation library: rotations, methods, metrics, projections, scenes and figures";
+  m.attr("__version__") = kVersion;
+  static py::exception<InvalidInput> invalid(m, "InvalidInput", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InvalidInput& e) {
+      PyErr_SetString(invalid.ptr(), e.what());
+    }
+  });
+
+  // -- Rotations as text ----------------------------------------------------------------------
+  m.def("rotation", [](const std::string& text) { return toArray(std::vector{parseRotation(text).key.quaternion()})[py::int_(0)]; },
+        py::arg("rot"), "The unit quaternion (w, x, y, z) a ROT defines (quat:, axis-angle:, euler:, fixed:, scipy:, matrix:).");
+  m.def("rotation_warnings", [](const std::string& text) { return parseRotation(text).warnings; }, py::arg("rot"));
+  m.def("convert", [](const py::object& rot, const std::string& to) { return formatRotation(keyOf(rot, "rot"), to); }, py::arg("rot"),
+        py::arg("to"), "The ROT text of a rotation in another format: quat, matrix, axis-angle, euler:ORDER, fixed:ORDER, scipy:SEQ.");
+  m.def("formats", &allRotationFormats);
+  m.def("scipy_sequence", [](const std::string& method) {
+    const Method parsed = Method::parse(method);
+    if (parsed.kind != MethodKind::Euler && parsed.kind != MethodKind::Fixed) throw InvalidInput(quatviz::quoted(method) + ": expected euler:ORDER or fixed:ORDER");
+    return scipySequence(parsed.kind == MethodKind::Euler ? AngleConvention::Euler : AngleConvention::Fixed, parsed.order);
+  }, py::arg("convention"), "scipy's sequence for euler:ORDER (capitals, intrinsic) or fixed:ORDER (lower case, extrinsic).");
+  m.def("from_scipy_sequence", [](const std::string& seq) {
+    const auto [convention, order] = parseScipySequence(seq);
+    return std::string(convention == AngleConvention::Euler ? "euler:" : "fixed:") + order.name();
+  }, py::arg("seq"));
+  m.def("euler_angles", [](const Array& q, const std::string& convention) {
+    const Method parsed = Method::parse(convention);
+    if (parsed.kind != MethodKind::Euler && parsed.kind != MethodKind::Fixed) throw InvalidInput(quatviz::quoted(convention) + ": expected euler:ORDER or fixed:ORDER");
+    const auto all = quaternions(q, "q");
+    std::vector<Vector3<double>> out;
+    for (const auto& one : all) {
+      const auto e = eulerFromQuaternion(one.normalized(), parsed.kind == MethodKind::Euler ? AngleConvention::Euler : AngleConvention::Fixed, parsed.order);
+      out.emplace_back(e.angles[0].radians(), e.angles[1].radians(), e.angles[2].radians());
+    }
+    return toArray(out);
+  }, py::arg("q"), py::arg("convention"));
+  m.def("from_euler_angles", [](const Array& angles, const std::string& convention) {
+    const Method parsed = Method::parse(convention);
+    if (parsed.kind != MethodKind::Euler && parsed.kind != MethodKind::Fixed) throw InvalidInput(quatviz::quoted(convention) + ": expected euler:ORDER or fixed:ORDER");
+    std::vector<Quaternion<double>> out;
+    for (const auto& a : vectors(angles, "angles")) {
+      EulerAngles<double> e;
+      e.convention = parsed.kind == MethodKind::Euler ? AngleConvention::Euler : AngleConvention::Fixed;
+      e.order = parsed.order;
+      for (int k = 0; k < 3; ++k) e.angles[k] = Angle<double>::radians(a[k]);
+      out.push_back(quaternionFromEuler(e));
+    }
+    return toArray(out);
+  }, py::arg("angles"), py::arg("convention"));
+  m.def("matrix", [](const Array& q) {
+    const auto all = quaternions(q, "q");
+    py::array_t<double> out({py::ssize_t(all.size()), py::ssize_t(3), py::ssize_t(3)});
+    auto w = out.mutable_unchecked<3>();
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      const Matrix3<double> r = matrixFromQuaternion(all[i].normalized());
+      for (int a = 0; a < 3; ++a) {
+        for (int b = 0; b < 3; ++b) w(py::ssize_t(i), a, b) = r(a, b);
+      }
+    }
+    return out;
+  }, py::arg("q"));
+  m.def("from_matrix", [](const py::array_t<double, py::array::c_style | py::array::forcecast>& r) {
+    if (r.ndim() != 3 || r.shape(1) != 3 || r.shape(2) != 3) throw InvalidInput("matrices must be an array of shape (N, 3, 3)");
+    auto v = r.unchecked<3>();
+    std::vector<Quaternion<double>> out;
+    for (py::ssize_t i = 0; i < r.shape(0); ++i) {
+      Matrix3<double> m3;
+      for (int a = 0; a < 3; ++a) {
+        for (int b = 0; b < 3; ++b) m3(a, b) = v(i, a, b);
+      }
+      try {
+        out.push_back(KeyRotation<double>::fromMatrix(m3, kMatrixTolerance).quaternion());
+      } catch (const InvalidInput& e) {
+        throw InvalidInput("matrix " + std::to_string(i) + ": " + e.what() + "; a rotation must be within 1e-6");
+      }
+    }
+    return toArray(out);
+  }, py::arg("matrices"));
+
+  // -- Quaternion algebra (row by row; one row broadcasts) -------------------------------------
+  auto pairwise = [](const Array& a, const Array& b, auto op) {
+    const auto x = quaternions(a, "a"), y = quaternions(b, "b");
+    if (x.size() != y.size() && x.size() != 1 && y.size() != 1) throw InvalidInput("a and b must have the same number of rows, or one row");
+    std::vector<Quaternion<double>> out;
+    for (std::size_t i = 0; i < std::max(x.size(), y.size()); ++i) out.push_back(op(x[x.size() == 1 ? 0 : i], y[y.size() == 1 ? 0 : i]));
+    return toArray(out);
+  };
+  m.def("multiply", [pairwise](const Array& a, const Array& b) { return pairwise(a, b, [](auto& p, auto& q) { return p * q; }); }, py::arg("a"), py::arg("b"));
+  auto each = [](const Array& a, auto op) {
+    std::vector<Quaternion<double>> out;
+    for (const auto& q : quaternions(a, "q")) out.push_back(op(q));
+    return toArray(out);
+  };
+  m.def("conjugate", [each](const Array& q) { return each(q, [](auto& x) { return x.conjugate(); }); }, py::arg("q"));
+  m.def("inverse", [each](const Array& q) {
+    return each(q, [](auto& x) {
+      if (!(x.norm() > 0)) throw InvalidInput("a zero quaternion has no inverse");
+      return x.inverse();
+    });
+  }, py::arg("q"));
+  m.def("normalize", [each](const Array& q) {
+    return each(q, [](auto& x) {
+      if (!(x.norm() > 0)) throw InvalidInput("a zero quaternion has no direction");
+      return x.normalized();
+    });
+  }, py::arg("q"));
+  m.def("exp", [each](const Array& q) { return each(q, [](auto& x) { return quatviz::exp(x); }); }, py::arg("q"));
+  m.def("log", [each](const Array& q) {
+    return each(q, [](auto& x) {
+      if (!(x.norm() > 0)) throw InvalidInput("a zero quaternion has no logarithm");
+      return quatviz::log(x);
+    });
+  }, py::arg("q"));
+  m.def("rotate", [](const Array& q, const Array& v) {
+    const auto qs = quaternions(q, "q");
+    const auto vs = vectors(v, "v");
+    if (qs.size() != vs.size() && qs.size() != 1 && vs.size() != 1) throw InvalidInput("q and v must have the same number of rows, or one row");
+    std::vector<Vector3<double>> out;
+    for (std::size_t i = 0; i < std::max(qs.size(), vs.size()); ++i) {
+      const Quaternion<double>& one = qs[qs.size() == 1 ? 0 : i];
+      if (!(one.norm() > 0)) throw InvalidInput("a zero quaternion is not a rotation");
+      out.push_back(rotate(one.normalized(), vs[vs.size() == 1 ? 0 : i]));
+    }
+    return toArray(out);
+  }, py::arg("q"), py::arg("v"), "q v q⁻¹ for each row.");
+
+  // -- Methods ---------------------------------------------------------------------------------
+  m.def("methods", [] {
+    std::vector<std::string> names;
+    for (const Method& method : Method::all()) names.push_back(method.name());
+    return names;
+  });
+  m.def("sample", &sampleTwo, py::arg("method"), py::arg("q0"), py::arg("q1"), py::arg("steps"), py::arg("long_path") = false);
+  m.def("sample_keys", [](const std::string& method, const py::sequence& keys, int steps, const std::optional<std::vector<double>>& times, bool longPath) {
+    const Scene scene = keyScene(method, keys, times, steps, longPath);
+    return samplesOf(sampleScene(scene, scene.methods[0]));
+  }, py::arg("method"), py::arg("keys"), py::arg("steps"), py::arg("times") = std::nullopt, py::arg("long_path") = false);
+  m.def("sample_keys_at", [](const std::string& method, const py::sequence& keys, const Array& at, const std::optional<std::vector<double>>& times, bool longPath) {
+    const Scene scene = keyScene(method, keys, times, 1, longPath);
+    return samplesOf(sampleSceneAt(scene, scene.methods[0], values(at, "t")));
+  }, py::arg("method"), py::arg("keys"), py::arg("t"), py::arg("times") = std::nullopt, py::arg("long_path") = false);
+  m.def("measure_path", [](const Array& q, const std::optional<Array>& t) {
+    const auto samples = quaternions(q, "q");
+    return metricsDict(t ? measurePath(samples, values(*t, "t")) : measurePath(samples));
+  }, py::arg("q"), py::arg("t") = std::nullopt);
+  m.def("_bench_slerp_batch", [](int samples, int repeats) {
+    // The C++ batch call the module's sample() is measured against: the same SlerpFrame into a vector.
+    const Quaternion<double> q0(1, 0, 0, 0), q1(std::cos(0.7), std::sin(0.7) * 0.6, 0, std::sin(0.7) * 0.8);
+    std::vector<Vector4<double>> out(static_cast<std::size_t>(samples));
+    std::vector<double> t(static_cast<std::size_t>(samples));
+    double best = HUGE_VAL;
+    for (int r = 0; r < repeats; ++r) {
+      const auto start = std::chrono::steady_clock::now();
+      SlerpFrame<double>(q0, q1).sampleUniform(out);
+      for (std::size_t i = 0; i < t.size(); ++i) t[i] = double(i) / double(samples - 1);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      best = std::min(best, seconds);
+      if (out[std::size_t(samples) / 2].squaredNorm() < 0.5) throw std::runtime_error("slerp left S^3");
+    }
+    return best;
+  }, py::arg("samples"), py::arg("repeats"));
+
+  // -- Rotation sets and sequences ------------------------------------------------------------
+  m.def("geodesic_distance", [](const Array& a, const Array& b) {
+    const auto x = quaternions(a, "a"), y = quaternions(b, "b");
+    if (x.size() != y.size()) throw InvalidInput("a and b must have the same number of rows");
+    std::vector<double> d;
+    for (std::size_t i = 0; i < x.size(); ++i) d.push_back(geodesicDistance(x[i], y[i]));
+    return toArray(d);
+  }, py::arg("a"), py::arg("b"));
+  m.def("chordal_distance", [](const Array& a, const Array& b) {
+    const auto x = quaternions(a, "a"), y = quaternions(b, "b");
+    if (x.size() != y.size()) throw InvalidInput("a and b must have the same number of rows");
+    std::vector<double> d;
+    for (std::size_t i = 0; i < x.size(); ++i) d.push_back(chordalDistance(x[i], y[i]));
+    return toArray(d);
+  }, py::arg("a"), py::arg("b"));
+  m.def("quaternion_distance", [](const Array& a, const Array& b) {
+    const auto x = quaternions(a, "a"), y = quaternions(b, "b");
+    if (x.size() != y.size()) throw InvalidInput("a and b must have the same number of rows");
+    std::vector<double> d;
+    for (std::size_t i = 0; i < x.size(); ++i) d.push_back(quaternionDistance(x[i], y[i]));
+    return toArray(d);
+  }, py::arg("a"), py::arg("b"));
+  m.def("chordal_mean", [](const Array& q, const std::optional<Array>& w) {
+    return toArray(std::vector{chordalMean(quaternions(q, "q"), w ? values(*w, "weights") : std::vector<double>{})})[py::int_(0)];
+  }, py::arg("q"), py::arg("weights") = std::nullopt);
+  m.def("geodesic_mean", [](const Array& q, const std::optional<Array>& w, double tolerance, int maxIterations) {
+    const GeodesicMean g = geodesicMean(quaternions(q, "q"), w ? values(*w, "weights") : std::vector<double>{}, tolerance, maxIterations);
+    return py::make_tuple(toArray(std::vector{g.mean})[py::int_(0)], g.iterations);
+  }, py::arg("q"), py::arg("weights") = std::nullopt, py::arg("tolerance") = 1e-14, py::arg("max_iterations") = 200);
+  m.def("random_rotations", [](std::size_t count, std::uint64_t seed) { return toArray(randomRotations(count, seed)); }, py::arg("count"), py::arg("seed"));
+  m.def("slerp_angular_velocity", [](const py::object& q0, const py::object& q1, const std::string& frame, bool longPath) {
+    return toArray(std::vector{slerpAngularVelocity(keyOf(q0, "q0").quaternion(), keyOf(q1, "q1").quaternion(), frameOf(frame), longPath ? Arc::Longest : Arc::Shortest)})[py::int_(0)];
+  }, py::arg("q0"), py::arg("q1"), py::arg("frame") = "world", py::arg("long_path") = false);
+  m.def("angular_velocity", [](const Array& q, const Array& t, const std::string& frame) {
+    return toArray(angularVelocities(quaternions(q, "q"), values(t, "t"), frameOf(frame)));
+  }, py::arg("q"), py::arg("t"), py::arg("frame") = "world");
+  m.def("angular_acceleration", [](const Array& q, const Array& t, const std::string& frame) {
+    return toArray(angularAccelerations(quaternions(q, "q"), values(t, "t"), frameOf(frame)));
+  }, py::arg("q"), py::arg("t"), py::arg("frame") = "world");
+  m.def("sign_continuous", [](const Array& q) {
+    auto all = quaternions(q, "q");
+    const std::size_t flipped = makeSignContinuous(all);
+    return py::make_tuple(toArray(all), flipped);
+  }, py::arg("q"));
+  m.def("unwrap_euler", [](const Array& angles, const std::string& convention) {
+    const Method parsed = Method::parse(convention);
+    if (parsed.kind != MethodKind::Euler && parsed.kind != MethodKind::Fixed) throw InvalidInput(quatviz::quoted(convention) + ": expected euler:ORDER or fixed:ORDER");
+    auto all = vectors(angles, "angles");
+    unwrapEuler(all, parsed.order);
+    return toArray(all);
+  }, py::arg("angles"), py::arg("convention"));
+
+  // -- Projections, curves, easing, drift ------------------------------------------------------
+  m.def("project", [](const Array& q, const std::string& projection, const std::optional<py::object>& pole, const std::optional<Array>& axis) {
+    const ProjectedPath<double> p = quatviz::project(quaternions(q, "q"), projectionOf(projection, pole, axis));
+    std::vector<double> flags(p.flags.begin(), p.flags.end());
+    py::array_t<std::uint8_t> f(static_cast<py::ssize_t>(p.flags.size()));
+    std::copy(p.flags.begin(), p.flags.end(), f.mutable_data());
+    return py::make_tuple(toArray(p.points), f);
+  }, py::arg("q"), py::arg("projection") = "stereographic", py::arg("pole") = std::nullopt, py::arg("axis") = std::nullopt);
+  m.def("unproject", [](const Array& points, const std::string& projection, const std::optional<py::object>& pole) {
+    const Projection p = projectionOf(projection, pole, std::nullopt);
+    std::vector<Quaternion<double>> out;
+    for (const auto& x : vectors(points, "points")) out.push_back(inverseProject(x, p));
+    return toArray(out);
+  }, py::arg("points"), py::arg("projection") = "stereographic", py::arg("pole") = std::nullopt);
+  m.def("arc_length", [](const Array& points, const std::string& method, double tolerance, int samples) {
+    const PositionCurve<double> curve = bezierOf(points);
+    if (method == "gauss") {
+      if (!(tolerance > 0) || tolerance >= 1) throw InvalidInput("tolerance must be in (0, 1) (relative to the length)");
+      const auto e = adaptiveGaussLength(curve, 0.0, 1.0, tolerance * std::max(polygonLength(curve), std::numeric_limits<double>::min()));
+      return py::make_tuple(e.length, e.evaluations);
+    }
+    if (method == "table") {
+      const ArcLengthTable<double> table(curve, samples);
+      return py::make_tuple(table.totalLength(), table.evaluations());
+    }
+    throw InvalidInput("method " + quatviz::quoted(method) + ": expected gauss or table");
+  }, py::arg("points"), py::arg("method") = "gauss", py::arg("tolerance") = 1e-12, py::arg("samples") = 1000);
+  m.def("reparameterize", [](const Array& points, int steps, const std::string& ease, double k1, double k2) {
+    const PositionCurve<double> curve = bezierOf(points);
+    if (steps < 1 || steps > 1'000'000) throw InvalidInput("steps must be in [1, 1000000]");
+    const Easing<double> easing = makeEasing(easeKindNames().parse(ease), k1, k2);
+    const ArcLengthParametrization<double> arc(curve, 1e-13 * std::max(polygonLength(curve), std::numeric_limits<double>::min()));
+    std::vector<double> t, u, s;
+    std::vector<Vector3<double>> p;
+    for (int i = 0; i <= steps; ++i) {
+      t.push_back(i == steps ? 1.0 : double(i) / double(steps));
+      s.push_back(i == steps ? arc.totalLength() : arc.totalLength() * easing.position(t.back()));
+      u.push_back(arc.parameterAt(s.back()));
+      p.push_back(curve.position(u.back()));
+    }
+    py::dict d;
+    d["t"] = toArray(t), d["u"] = toArray(u), d["s"] = toArray(s), d["points"] = toArray(p);
+    return d;
+  }, py::arg("points"), py::arg("steps"), py::arg("ease") = "linear", py::arg("k1") = 0.25, py::arg("k2") = 0.75);
+  m.def("ease", [](const std::string& name, const Array& t, double k1, double k2) {
+    const Easing<double> easing = name.find(':') == std::string::npos ? makeEasing(easeKindNames().parse(name), k1, k2) : parseEasing(name);
+    std::vector<double> out;
+    for (double x : values(t, "t")) out.push_back(easing.position(x));
+    return toArray(out);
+  }, py::arg("name"), py::arg("t"), py::arg("k1") = 0.25, py::arg("k2") = 0.75);
+  m.def("easings", &easingPresets);
+  m.def("incremental", [](const Array& axis, double degrees, int frames, const std::string& precision) {
+    const auto a = vectors(axis, "axis");
+    if (a.size() != 1) throw InvalidInput("axis must be one vector (x, y, z)");
+    if (precision != "float" && precision != "double") throw InvalidInput("precision " + quatviz::quoted(precision) + ": expected float or double");
+    py::dict d;
+    for (auto [strategy, name] : {std::pair{IncrementalStrategy::RotateObject, "rotate-object"}, std::pair{IncrementalStrategy::AccumulateMatrix, "accumulate-matrix"},
+                                  std::pair{IncrementalStrategy::RebuildMatrix, "rebuild-matrix"}}) {
+      py::dict run;
+      if (precision == "float") {
+        const auto r = simulateIncremental<float>(strategy, a[0].cast<float>(), Angle<float>::degrees(float(degrees)), frames);
+        run["error_to_exact"] = toArray(std::vector<double>(r.errorToExact.begin(), r.errorToExact.end()));
+        run["orthogonality_error"] = toArray(std::vector<double>(r.orthogonalityError.begin(), r.orthogonalityError.end()));
+      } else {
+        const auto r = simulateIncremental<double>(strategy, a[0], Angle<double>::degrees(degrees), frames);
+        run["error_to_exact"] = toArray(r.errorToExact);
+        run["orthogonality_error"] = toArray(r.orthogonalityError);
+      }
+      d[name] = run;
+    }
+    return d;
+  }, py::arg("axis"), py::arg("degrees_per_frame"), py::arg("frames"), py::arg("precision") = "float");
+
+  // -- Scenes -----------------------------------------------------------------------------------
+  py::class_<PyScene>(m, "_Scene")
+      .def_readonly("text", &PyScene::text)
+      .def_readonly("source", &PyScene::source)
+      .def_property_readonly("name", [](const PyScene& s) { return s.scene.name; })
+      .def_property_readonly("caption", [](const PyScene& s) { return s.scene.caption; })
+      .def_property_readonly("steps", [](const PyScene& s) { return s.scene.steps; })
+      .def_property_readonly("keys", [](const PyScene& s) {
+        py::list keys;
+        for (const auto& k : s.scene.keys) keys.append(py::make_tuple(k.text, k.time));
+        return keys;
+      })
+      .def_property_readonly("methods", [](const PyScene& s) {
+        std::vector<std::string> names;
+        for (const auto& method : s.scene.methods) names.push_back(method.name());
+        return names;
+      })
+      .def_property_readonly("views", [](const PyScene& s) {
+        std::vector<std::string> names;
+        for (ViewKind v : s.scene.views) names.push_back(viewName(v));
+        return names;
+      })
+      .def_property_readonly("warnings", [](const PyScene& s) { return s.scene.warnings; })
+      .def("sample", [](const PyScene& s) {
+        py::dict out;
+        visitSceneSamples(s.scene, [&](const Method& method, const OrientationTrack<double>&, const std::vector<SceneSample>& samples) {
+          out[py::str(method.name())] = samplesOf(samples);
+        });
+        return out;
+      })
+      .def("save", [](const PyScene& s, const std::filesystem::path& path) {
+        writeFileAtomically(path.string(), [&](std::ostream& out) { out << s.text; });
+      }, py::arg("path"));
+  m.def("_parse_scene", &readScene, py::arg("text"), py::arg("source") = "scene");
+  m.def("_load_scene", &loadSceneFile, py::arg("path"));
+  // Where the lessons are: the source tree's, else the installed ones.
+  m.attr("_scene_dirs") = py::make_tuple(QUATVIZ_SOURCE_SCENES, QUATVIZ_INSTALLED_SCENES);
+
+  // -- Figures ----------------------------------------------------------------------------------
+#ifdef QUATVIZ_HAVE_VIZ
+  m.attr("_has_figures") = true;
+  auto request = [](const std::string& view, int width, int height, double scale, const std::optional<std::string>& theme,
+                    const std::optional<double>& time, const std::string& highlight) {
+    viz::RenderRequest r;
+    r.view = viewNames().parse(view);
+    r.width = width, r.height = height, r.scale = scale;
+    if (theme) r.theme = themeNames().parse(*theme);
+    r.time = time;
+    r.highlight = highlight;
+    viz::validate(r);
+    return r;
+  };
+  m.def("_render", [request](const PyScene& s, const std::filesystem::path& output, const std::string& view, int width, int height, double scale,
+                             const std::optional<std::string>& theme, const std::optional<double>& time, const std::string& highlight) {
+    const viz::RenderRequest r = request(view, width, height, scale, theme, time, highlight);
+    if (viz::formatOf(output) == viz::FigureFormat::Png) viz::requireDisplay();
+    checkWritable(output);
+    const SampledScene sampled(forFigures(s.scene));
+    viz::checkFigure(sampled, r);
+    viz::renderFigure(sampled, r, output);
+    return output;
+  }, py::arg("scene"), py::arg("output"), py::arg("view"), py::arg("width"), py::arg("height"), py::arg("scale") = 1.0, py::arg("theme") = std::nullopt,
+     py::arg("time") = std::nullopt, py::arg("highlight") = "");
+  m.def("_animate", [request](const PyScene& s, const std::filesystem::path& output, const std::string& view, int frames, int width, int height,
+                              const std::optional<std::string>& theme) {
+    if (frames < 2 || frames > 10000) throw InvalidInput("frames must be in [2, 10000]");
+    viz::requireDisplay();
+    const viz::RenderRequest r = request(view, width, height, 1.0, theme, std::nullopt, "");
+    const SampledScene sampled(forFigures(s.scene));
+    viz::checkFigure(sampled, r);
+    viz::renderAnimation(sampled, r, frames, output);
+    return output;
+  }, py::arg("scene"), py::arg("output"), py::arg("view"), py::arg("frames"), py::arg("width"), py::arg("height"), py::arg("theme") = std::nullopt);
+#else
+  m.attr("_has_figures") = false;
+#endif
+}

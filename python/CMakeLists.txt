@@ -23,12 +23,16 @@ foreach(source ${quatviz_python_sources})
   configure_file(${source} ${PROJECT_BINARY_DIR}/python/${source} COPYONLY)
 endforeach()
 
-# Installed into the interpreter's site directory under the install prefix
-# (/usr/local/lib/python3/dist-packages on Debian).
+# Installed under the install prefix where that interpreter looks: lib/python3.X/dist-packages on
+# Debian (/usr/local/lib/python3.11/dist-packages by default), site-packages elsewhere. Relative, so
+# that cmake --install --prefix moves it too.
 if(NOT DEFINED QUATVIZ_PYTHON_INSTALL_DIR)
-  execute_process(COMMAND ${Python3_EXECUTABLE} -c
-                          "import sysconfig; print(sysconfig.get_path('platlib', vars={'platbase': '${CMAKE_INSTALL_PREFIX}', 'base': '${CMAKE_INSTALL_PREFIX}'}))"
-                  OUTPUT_VARIABLE QUATVIZ_PYTHON_INSTALL_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(EXISTS /usr/lib/python3/dist-packages)
+    set(site dist-packages)
+  else()
+    set(site site-packages)
+  endif()
+  set(QUATVIZ_PYTHON_INSTALL_DIR lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/${site})
 endif()
 install(TARGETS quatviz_python LIBRARY DESTINATION ${QUATVIZ_PYTHON_INSTALL_DIR}/quatviz COMPONENT python)
 install(FILES ${quatviz_python_sources} DESTINATION ${QUATVIZ_PYTHON_INSTALL_DIR}/quatviz COMPONENT python)

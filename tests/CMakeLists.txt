@@ -60,6 +60,10 @@ if(QUATVIZ_BUILD_VIZ)
   add_subdirectory(viz)
 endif()
 
+if(QUATVIZ_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 if(QUATVIZ_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -47,12 +47,21 @@ void checkTimes(std::size_t samples, const std::vector<double>& times) {
   }
 }
 
-/// The time derivative of a sequence of vectors: second order inside on uneven times, first order at the ends.
+/// The time derivative of a sequence of vectors, second order on uneven times (as numpy's gradient with edge_order 2).
 std::vector<Vector3<double>> derivative(const std::vector<Vector3<double>>& f, const std::vector<double>& t) {
   const std::size_t n = f.size();
   std::vector<Vector3<double>> d(n);
-  d[0] = (f[1] - f[0]) / (t[1] - t[0]);
-  d[n - 1] = (f[n - 1] - f[n - 2]) / (t[n - 1] - t[n - 2]);
+  if (n == 2) {
+    d[0] = d[1] = (f[1] - f[0]) / (t[1] - t[0]);
+    return d;
+  }
+  // Second order at the ends too: the one-sided differences through three samples.
+  auto edge = [&](std::size_t a, std::size_t b, std::size_t c) -> Vector3<double> {
+    const double h1 = t[b] - t[a], h2 = t[c] - t[a];
+    return ((f[b] - f[a]) * (h2 * h2) - (f[c] - f[a]) * (h1 * h1)) / (h1 * h2 * (h2 - h1));
+  };
+  d[0] = edge(0, 1, 2);
+  d[n - 1] = edge(n - 1, n - 2, n - 3);
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const double h1 = t[i] - t[i - 1], h2 = t[i + 1] - t[i];
     d[i] = (f[i + 1] * (h1 * h1) - f[i - 1] * (h2 * h2) + f[i] * (h2 * h2 - h1 * h1)) / (h1 * h2 * (h1 + h2));
@@ -137,15 +146,25 @@ std::vector<Vector3<double>> angularVelocities(const std::vector<Quaternion<doub
   std::vector<Quaternion<double>> q;
   q.reserve(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) q.push_back(unit(samples[i], "sample " + std::to_string(i)));
-  auto between = [&](std::size_t i, std::size_t j) {
+  auto between = [&](std::size_t i, std::size_t j) -> Vector3<double> {
     const Quaternion<double> r = frame == AngularFrame::World ? q[j] * q[i].conjugate() : q[i].conjugate() * q[j];
     return rotationVectorOf(r) / (times[j] - times[i]);
   };
   const std::size_t n = q.size();
   std::vector<Vector3<double>> w(n);
-  w[0] = between(0, 1);
-  w[n - 1] = between(n - 2, n - 1);
   for (std::size_t i = 1; i + 1 < n; ++i) w[i] = between(i - 1, i + 1);
+  if (n == 2) {
+    w[0] = w[1] = between(0, 1);
+    return w;
+  }
+  // At the ends, the rotation vectors to the next two samples, r(h) = h w + h^2 w'/2 + O(h^3),
+  // combined to cancel the h^2 term: second order as inside.
+  auto edge = [&](std::size_t a, std::size_t b, std::size_t c) -> Vector3<double> {
+    const double h1 = times[b] - times[a], h2 = times[c] - times[a];
+    return (between(a, b) * h1 * (h2 * h2) - between(a, c) * h2 * (h1 * h1)) / (h1 * h2 * (h2 - h1));
+  };
+  w[0] = edge(0, 1, 2);
+  w[n - 1] = edge(n - 1, n - 2, n - 3);
   return w;
 }
 

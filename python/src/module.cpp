@@ -97,6 +97,19 @@ Array toArray(const std::vector<Vector3<double>>& v) {
   return out;
 }
 
+Array toArray(const Quaternion<double>& q) {
+  Array out = Array(static_cast<py::ssize_t>(4));
+  const Vector4<double> c = q.coeffs();
+  std::copy(c.data(), c.data() + 4, out.mutable_data());
+  return out;
+}
+
+Array toArray(const Vector3<double>& v) {
+  Array out = Array(static_cast<py::ssize_t>(3));
+  std::copy(v.data(), v.data() + 3, out.mutable_data());
+  return out;
+}
+
 Array toArray(const std::vector<double>& v) {
   Array out = Array(static_cast<py::ssize_t>(v.size()));
   std::copy(v.begin(), v.end(), out.mutable_data());
@@ -274,7 +287,7 @@ PYBIND11_MODULE(_core, m) {
   });
 
   // -- Rotations as text ----------------------------------------------------------------------
-  m.def("rotation", [](const std::string& text) { return toArray(std::vector{parseRotation(text).key.quaternion()})[py::int_(0)]; },
+  m.def("rotation", [](const std::string& text) { return toArray(parseRotation(text).key.quaternion()); },
         py::arg("rot"), "The unit quaternion (w, x, y, z) a ROT defines (quat:, axis-angle:, euler:, fixed:, scipy:, matrix:).");
   m.def("rotation_warnings", [](const std::string& text) { return parseRotation(text).warnings; }, py::arg("rot"));
   m.def("convert", [](const py::object& rot, const std::string& to) { return formatRotation(keyOf(rot, "rot"), to); }, py::arg("rot"),
@@ -449,15 +462,15 @@ PYBIND11_MODULE(_core, m) {
     return toArray(d);
   }, py::arg("a"), py::arg("b"));
   m.def("chordal_mean", [](const Array& q, const std::optional<Array>& w) {
-    return toArray(std::vector{chordalMean(quaternions(q, "q"), w ? values(*w, "weights") : std::vector<double>{})})[py::int_(0)];
+    return toArray(chordalMean(quaternions(q, "q"), w ? values(*w, "weights") : std::vector<double>{}));
   }, py::arg("q"), py::arg("weights") = std::nullopt);
   m.def("geodesic_mean", [](const Array& q, const std::optional<Array>& w, double tolerance, int maxIterations) {
     const GeodesicMean g = geodesicMean(quaternions(q, "q"), w ? values(*w, "weights") : std::vector<double>{}, tolerance, maxIterations);
-    return py::make_tuple(toArray(std::vector{g.mean})[py::int_(0)], g.iterations);
+    return py::make_tuple(toArray(g.mean), g.iterations);
   }, py::arg("q"), py::arg("weights") = std::nullopt, py::arg("tolerance") = 1e-14, py::arg("max_iterations") = 200);
   m.def("random_rotations", [](std::size_t count, std::uint64_t seed) { return toArray(randomRotations(count, seed)); }, py::arg("count"), py::arg("seed"));
   m.def("slerp_angular_velocity", [](const py::object& q0, const py::object& q1, const std::string& frame, bool longPath) {
-    return toArray(std::vector{slerpAngularVelocity(keyOf(q0, "q0").quaternion(), keyOf(q1, "q1").quaternion(), frameOf(frame), longPath ? Arc::Longest : Arc::Shortest)})[py::int_(0)];
+    return toArray(slerpAngularVelocity(keyOf(q0, "q0").quaternion(), keyOf(q1, "q1").quaternion(), frameOf(frame), longPath ? Arc::Longest : Arc::Shortest));
   }, py::arg("q0"), py::arg("q1"), py::arg("frame") = "world", py::arg("long_path") = false);
   m.def("angular_velocity", [](const Array& q, const Array& t, const std::string& frame) {
     return toArray(angularVelocities(quaternions(q, "q"), values(t, "t"), frameOf(frame)));

@@ -67,7 +67,8 @@ Vector3<double> slerpAngularVelocity(const Quaternion<double>& q0, const Quatern
 
 /// The angular velocity at each sample of a sampled path: from the rotations between neighbours,
 /// 2 log(q_{i+1} q_{i-1}^-1) / (t_{i+1} - t_{i-1}) inside (exact for a path of constant angular
-/// velocity, second order otherwise) and one-sided at the ends. Throws InvalidInput for fewer
+/// velocity, second order otherwise) and one-sided through three samples at the ends (second order
+/// too). Throws InvalidInput for fewer
 /// than 2 samples, times that do not increase, or zero or non-finite quaternions.
 std::vector<Vector3<double>> angularVelocities(const std::vector<Quaternion<double>>& samples, const std::vector<double>& times,
                                                AngularFrame frame = AngularFrame::World);

@@ -1,0 +1,18 @@
+"""Executes a notebook headlessly (nbclient, the python3 kernel) and checks that every cell ran
+and that it shows at least one figure inline. Usage: run_notebook.py NOTEBOOK.ipynb [EXECUTED.ipynb]
+(the executed notebook, with its outputs, is written to EXECUTED.ipynb when given)."""
+import sys
+
+import nbformat
+from nbclient import NotebookClient
+
+path = sys.argv[1]
+notebook = nbformat.read(path, as_version=4)
+NotebookClient(notebook, timeout=300, kernel_name="python3", resources={"metadata": {"path": "."}}).execute()
+figures = [o for cell in notebook.cells if cell.cell_type == "code" for o in cell.get("outputs", [])
+           if "image/svg+xml" in o.get("data", {}) or "image/png" in o.get("data", {})]
+if len(sys.argv) > 2:
+    nbformat.write(notebook, sys.argv[2])
+if not figures:
+    sys.exit(f"{path}: ran, but showed no figure inline")
+print(f"{path}: {sum(c.cell_type == 'code' for c in notebook.cells)} code cells ran, {len(figures)} figures shown inline")

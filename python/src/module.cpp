@@ -207,6 +207,15 @@ py::tuple sampleTwo(const std::string& methodText, const py::handle& from, const
   return samplesOf(sampleScene(scene, scene.methods[0]));
 }
 
+/// The convention and order of "euler:ORDER" or "fixed:ORDER".
+std::pair<AngleConvention, AxisOrder> anglesOf(const std::string& convention) {
+  const Method parsed = Method::parse(convention);
+  if (parsed.kind != MethodKind::Euler && parsed.kind != MethodKind::Fixed) {
+    throw InvalidInput(quatviz::quoted(convention) + ": expected euler:ORDER or fixed:ORDER");
+  }
+  return {parsed.kind == MethodKind::Euler ? AngleConvention::Euler : AngleConvention::Fixed, parsed.order};
+}
+
 /// A scene read from JSON, kept with its text (what save writes back).
 struct PyScene {
   std::string text, source;
@@ -294,33 +303,30 @@ PYBIND11_MODULE(_core, m) {
         py::arg("to"), "The ROT text of a rotation in another format: quat, matrix, axis-angle, euler:ORDER, fixed:ORDER, scipy:SEQ.");
   m.def("formats", &allRotationFormats);
   m.def("scipy_sequence", [](const std::string& method) {
-    const Method parsed = Method::parse(method);
-    if (parsed.kind != MethodKind::Euler && parsed.kind != MethodKind::Fixed) throw InvalidInput(quatviz::quoted(method) + ": expected euler:ORDER or fixed:ORDER");
-    return scipySequence(parsed.kind == MethodKind::Euler ? AngleConvention::Euler : AngleConvention::Fixed, parsed.order);
+    const auto [angleConvention, order] = anglesOf(method);
+    return scipySequence(angleConvention, order);
   }, py::arg("convention"), "scipy's sequence for euler:ORDER (capitals, intrinsic) or fixed:ORDER (lower case, extrinsic).");
   m.def("from_scipy_sequence", [](const std::string& seq) {
     const auto [convention, order] = parseScipySequence(seq);
     return std::string(convention == AngleConvention::Euler ? "euler:" : "fixed:") + order.name();
   }, py::arg("seq"));
   m.def("euler_angles", [](const Array& q, const std::string& convention) {
-    const Method parsed = Method::parse(convention);
-    if (parsed.kind != MethodKind::Euler && parsed.kind != MethodKind::Fixed) throw InvalidInput(quatviz::quoted(convention) + ": expected euler:ORDER or fixed:ORDER");
+    const auto [angleConvention, order] = anglesOf(convention);
     const auto all = quaternions(q, "q");
     std::vector<Vector3<double>> out;
     for (const auto& one : all) {
-      const auto e = eulerFromQuaternion(one.normalized(), parsed.kind == MethodKind::Euler ? AngleConvention::Euler : AngleConvention::Fixed, parsed.order);
+      const auto e = eulerFromQuaternion(one.normalized(), angleConvention, order);
       out.emplace_back(e.angles[0].radians(), e.angles[1].radians(), e.angles[2].radians());
     }
     return toArray(out);
   }, py::arg("q"), py::arg("convention"));
   m.def("from_euler_angles", [](const Array& angles, const std::string& convention) {
-    const Method parsed = Method::parse(convention);
-    if (parsed.kind != MethodKind::Euler && parsed.kind != MethodKind::Fixed) throw InvalidInput(quatviz::quoted(convention) + ": expected euler:ORDER or fixed:ORDER");
+    const auto [angleConvention, order] = anglesOf(convention);
     std::vector<Quaternion<double>> out;
     for (const auto& a : vectors(angles, "angles")) {
       EulerAngles<double> e;
-      e.convention = parsed.kind == MethodKind::Euler ? AngleConvention::Euler : AngleConvention::Fixed;
-      e.order = parsed.order;
+      e.convention = angleConvention;
+      e.order = order;
       for (int k = 0; k < 3; ++k) e.angles[k] = Angle<double>::radians(a[k]);
       out.push_back(quaternionFromEuler(e));
     }
@@ -484,10 +490,9 @@ PYBIND11_MODULE(_core, m) {
     return py::make_tuple(toArray(all), flipped);
   }, py::arg("q"));
   m.def("unwrap_euler", [](const Array& angles, const std::string& convention) {
-    const Method parsed = Method::parse(convention);
-    if (parsed.kind != MethodKind::Euler && parsed.kind != MethodKind::Fixed) throw InvalidInput(quatviz::quoted(convention) + ": expected euler:ORDER or fixed:ORDER");
+    const auto [angleConvention, order] = anglesOf(convention);
     auto all = vectors(angles, "angles");
-    unwrapEuler(all, parsed.order);
+    unwrapEuler(all, order);
     return toArray(all);
   }, py::arg("angles"), py::arg("convention"));
 

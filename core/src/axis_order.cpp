@@ -23,7 +23,7 @@ AxisOrder AxisOrder::parse(std::string_view text) {
     }
   }
   if (axes[0] == axes[1] || axes[1] == axes[2]) {
-    throw InvalidInput("axis order '" + shown + "' repeats an axis immediately (like XXY); use e.g. XYZ or XYX");
+    throw InvalidInput("axis order " + shown + " repeats an axis immediately (like XXY); use e.g. XYZ or XYX");
   }
   return AxisOrder(axes[0], axes[1], axes[2]);
 }

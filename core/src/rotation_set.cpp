@@ -146,13 +146,19 @@ std::vector<Vector3<double>> angularVelocities(const std::vector<Quaternion<doub
   std::vector<Quaternion<double>> q;
   q.reserve(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) q.push_back(unit(samples[i], "sample " + std::to_string(i)));
-  auto between = [&](std::size_t i, std::size_t j) -> Vector3<double> {
-    const Quaternion<double> r = frame == AngularFrame::World ? q[j] * q[i].conjugate() : q[i].conjugate() * q[j];
-    return rotationVectorOf(r) / (times[j] - times[i]);
+  // The rotation vector from sample i to sample j, in the frame asked for.
+  auto turn = [&](std::size_t i, std::size_t j) -> Vector3<double> {
+    return rotationVectorOf(frame == AngularFrame::World ? q[j] * q[i].conjugate() : q[i].conjugate() * q[j]);
   };
+  auto between = [&](std::size_t i, std::size_t j) -> Vector3<double> { return turn(i, j) / (times[j] - times[i]); };
   const std::size_t n = q.size();
   std::vector<Vector3<double>> w(n);
-  for (std::size_t i = 1; i + 1 < n; ++i) w[i] = between(i - 1, i + 1);
+  // Inside, the turns back and forward, r(-h1) and r(h2) with r(h) = h w + h^2 w'/2 + O(h^3),
+  // weighted to cancel the h^2 term on uneven times too.
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double h1 = times[i] - times[i - 1], h2 = times[i + 1] - times[i];
+    w[i] = (turn(i, i + 1) * (h1 * h1) - turn(i, i - 1) * (h2 * h2)) / (h1 * h2 * (h1 + h2));
+  }
   if (n == 2) {
     w[0] = w[1] = between(0, 1);
     return w;

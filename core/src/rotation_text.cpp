@@ -169,18 +169,18 @@ ParsedRotation parseRotation(std::string_view rot) {
     const auto convention = kind == "euler" ? AngleConvention::Euler : AngleConvention::Fixed;
     result.key = KeyRotation<double>::fromEuler(parseTriad(rot, body, convention));
   } else if (kind == "scipy") {
-    const std::size_t colon = body.find(':');
-    if (colon == std::string_view::npos) throw InvalidInput(shown + ": expected scipy:SEQ:a,b,c (e.g. scipy:xyz:10,20,30)");
+    const std::size_t sequenceEnd = body.find(':');
+    if (sequenceEnd == std::string_view::npos) throw InvalidInput(shown + ": expected scipy:SEQ:a,b,c (e.g. scipy:xyz:10,20,30)");
     std::pair<AngleConvention, AxisOrder> convention{AngleConvention::Euler, AxisOrder(Axis::X, Axis::Y, Axis::Z)};
     try {
-      convention = parseScipySequence(body.substr(0, colon));
+      convention = parseScipySequence(body.substr(0, sequenceEnd));
     } catch (const InvalidInput& e) {
       throw InvalidInput(shown + ": " + e.what());
     }
     EulerAngles<double> e;
     e.convention = convention.first;
     e.order = convention.second;
-    const auto v = parseList(rot, body.substr(colon + 1), 3, "a,b,c in degrees");
+    const auto v = parseList(rot, body.substr(sequenceEnd + 1), 3, "a,b,c in degrees");
     for (int i = 0; i < 3; ++i) e.angles[i] = Angle<double>::degrees(v[i]);
     result.key = KeyRotation<double>::fromEuler(e);
   } else if (kind == "matrix") {

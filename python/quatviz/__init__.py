@@ -31,13 +31,13 @@ except ImportError:  # pragma: no cover - depends on the interpreter
     import numpy as np
 
 from . import _core
-from ._core import InvalidInput, __version__, convert, easings, formats, methods
+from ._core import InvalidInput, __version__, easings, formats, methods
 
 __all__ = [
     "InvalidInput", "Samples", "Scene", "Figure",
     "rotation", "convert", "formats", "methods", "sample", "sample_keys", "sample_at",
     "multiply", "conjugate", "inverse", "normalize", "exp", "log", "rotate",
-    "as_matrix", "from_matrix", "as_euler", "from_euler", "scipy_sequence", "from_scipy_sequence",
+    "as_matrix", "from_matrix", "as_rotvec", "from_rotvec", "magnitude", "identity", "as_euler", "from_euler", "scipy_sequence", "from_scipy_sequence",
     "from_scipy", "to_scipy", "metrics", "project", "unproject", "arc_length", "reparameterize",
     "ease", "easings", "incremental", "geodesic_distance", "chordal_distance", "quaternion_distance",
     "chordal_mean", "geodesic_mean", "random_rotations", "angular_velocity", "angular_acceleration",
@@ -57,12 +57,39 @@ def _check_order(order):
 
 
 def _in(q, order, name="q"):
-    """A quaternion array in the library's (w, x, y, z) layout."""
+    """A quaternion array in the library's (w, x, y, z) layout (a scipy Rotation is taken as it is)."""
     _check_order(order)
-    a = np.asarray(q, dtype=float)
+    if hasattr(q, "as_quat") and hasattr(q, "as_matrix"):
+        return np.roll(np.asarray(q.as_quat(), dtype=float), 1, axis=-1)
+    try:
+        a = np.asarray(q, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidInput(f"{name} must be quaternions: an array of shape (N, 4) or (4,), or a scipy Rotation") from None
     if a.ndim not in (1, 2) or a.shape[-1] != 4:
         raise InvalidInput(f"{name} must be an array of shape (N, 4) or (4,), got shape {a.shape}")
     return a if order == "wxyz" else np.roll(a, 1, axis=-1)
+
+
+def _vectors(v, name, width=3):
+    """An array of rows of `width` numbers, or InvalidInput naming it."""
+    try:
+        a = np.asarray(v, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidInput(f"{name} must be an array of shape (N, {width}) or ({width},)") from None
+    if a.ndim not in (1, 2) or a.shape[-1] != width:
+        raise InvalidInput(f"{name} must be an array of shape (N, {width}) or ({width},), got shape {a.shape}")
+    return a
+
+
+def _count(n, name, largest):
+    """A whole number in [0, largest] (or [1, largest] for steps), or InvalidInput naming it."""
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) and not (isinstance(n, float) and n.is_integer()):
+        raise InvalidInput(f"{name} must be a whole number, got {n!r}")
+    n = int(n)
+    smallest = 1 if name == "steps" else 0
+    if not smallest <= n <= largest:
+        raise InvalidInput(f"{name} must be in [{smallest}, {largest}], got {n}")
+    return n
 
 
 def _out(q, order):
@@ -70,12 +97,28 @@ def _out(q, order):
     return q if order == "wxyz" else np.roll(q, -1, axis=-1)
 
 
-def _key(k, order):
-    return k if isinstance(k, str) else _in(k, order, "key")
+def _key(k, order, name="key"):
+    return k if isinstance(k, str) else _in(k, order, name)
 
 
 def _same_shape(result, given):
+    """One row in, one row out: a 1-D input gives a 1-D result (or a number)."""
     return result[0] if np.ndim(given) == 1 else result
+
+
+def _pair(a, b, order):
+    """Two quaternion arrays of the same number of rows, a single row broadcast to the other's, and
+    whether both were single quaternions (then a result is one row)."""
+    x0, y0 = _in(a, order, "a"), _in(b, order, "b")
+    x, y = np.atleast_2d(x0), np.atleast_2d(y0)
+    if len(x) != len(y) and 1 not in (len(x), len(y)):
+        raise InvalidInput(f"a and b must have the same number of rows, or one row: {len(x)} and {len(y)}")
+    n = max(len(x), len(y))
+    return np.ascontiguousarray(np.broadcast_to(x, (n, 4))), np.ascontiguousarray(np.broadcast_to(y, (n, 4))), x0.ndim == 1 and y0.ndim == 1
+
+
+def _one(result, single):
+    return result[0] if single else result
 
 
 # -- Rotations -------------------------------------------------------------------------------
@@ -83,85 +126,155 @@ def _same_shape(result, given):
 
 def rotation(rot, order="wxyz"):
     """The unit quaternion of a ROT text, e.g. rotation("axis-angle:0,0,1,90")."""
+    if not isinstance(rot, str):
+        raise InvalidInput(f"a ROT is text such as 'axis-angle:0,0,1,90', got {type(rot).__name__}")
     return _out(_core.rotation(rot), order)
+
+
+def convert(rot, to, order="wxyz"):
+    """The ROT text of a rotation (a ROT or a quaternion) in another format: quat, matrix,
+    axis-angle, euler:ORDER, fixed:ORDER, scipy:SEQ."""
+    return _core.convert(_key(rot, order, "rot"), to)
+
+
+def identity(count=None, order="wxyz"):
+    """The identity rotation (4,), or count of them (count, 4)."""
+    q = np.array([1.0, 0, 0, 0]) if count is None else np.tile([1.0, 0, 0, 0], (_count(count, "count", 10**9), 1))
+    return _out(q, order)
 
 
 def multiply(a, b, order="wxyz"):
     """The Hamilton product a b, row by row (a single row broadcasts)."""
-    r = _core.multiply(_in(a, order, "a"), _in(b, order, "b"))
-    return _out(r[0] if np.ndim(a) == 1 and np.ndim(b) == 1 else r, order)
+    x, y, single = _pair(a, b, order)
+    return _out(_one(_core.multiply(x, y), single), order)
 
 
 def _each(function, q, order):
-    return _out(_same_shape(function(_in(q, order)), q), order)
+    a = _in(q, order)
+    return _out(_same_shape(function(a), a), order)
 
 
 def conjugate(q, order="wxyz"):
+    """[w, -v] for each row: the inverse rotation of a unit quaternion."""
     return _each(_core.conjugate, q, order)
 
 
 def inverse(q, order="wxyz"):
+    """q^-1 = conj(q) / |q|^2 for each row; a zero quaternion is refused."""
     return _each(_core.inverse, q, order)
 
 
 def normalize(q, order="wxyz"):
+    """q / |q| for each row; a zero quaternion is refused."""
     return _each(_core.normalize, q, order)
 
 
 def exp(q, order="wxyz"):
+    """The quaternion exponential e^w [cos|v|, v/|v| sin|v|] of each row."""
     return _each(_core.exp, q, order)
 
 
 def log(q, order="wxyz"):
+    """The quaternion logarithm [ln|q|, v/|v| atan2(|v|, w)] of each row, of the quaternion as
+    given: for w < 0 (the long way round to the rotation) it is longer than half the rotation
+    vector. as_rotvec gives the rotation's own, the short way."""
     return _each(_core.log, q, order)
+
+
+def as_rotvec(q, order="wxyz"):
+    """Rotation vectors (axis times angle in radians, angle in [0, pi]) of the rotations, as scipy's as_rotvec."""
+    a = _in(q, order)
+    unit = np.atleast_2d(_core.normalize(a))
+    unit = unit * np.where(unit[:, :1] < 0, -1.0, 1.0)
+    return _same_shape(2 * np.atleast_2d(_core.log(unit))[:, 1:], a)
+
+
+def from_rotvec(v, order="wxyz"):
+    """Unit quaternions of rotation vectors (axis times angle in radians)."""
+    a = _vectors(v, "v")
+    r = _core.exp(np.column_stack([np.zeros(len(np.atleast_2d(a))), np.atleast_2d(a) / 2]))
+    return _out(_same_shape(r, a), order)
+
+
+def magnitude(q, order="wxyz"):
+    """The rotation angle in [0, pi] of each rotation (scipy's magnitude)."""
+    a = _in(q, order)
+    return geodesic_distance(a, identity())
 
 
 def rotate(q, v, order="wxyz"):
     """q v q^-1: the vectors v (N, 3) turned by the rotations q."""
-    r = _core.rotate(_in(q, order), np.asarray(v, dtype=float))
-    return r[0] if np.ndim(q) == 1 and np.ndim(v) == 1 else r
+    a, vectors = _in(q, order), _vectors(v, "v")
+    r = _core.rotate(a, vectors)
+    return r[0] if a.ndim == 1 and vectors.ndim == 1 else r
 
 
 def as_matrix(q, order="wxyz"):
     """Rotation matrices (N, 3, 3) of the quaternions."""
-    return _same_shape(_core.matrix(_in(q, order)), q)
+    a = _in(q, order)
+    return _same_shape(_core.matrix(a), a)
 
 
-def from_matrix(matrices, order="wxyz"):
-    """Unit quaternions (w >= 0) of rotation matrices; a matrix more than 1e-6 from a rotation is refused."""
-    m = np.asarray(matrices, dtype=float)
-    r = _core.from_matrix(m.reshape(1, 3, 3) if m.ndim == 2 else m)
+def from_matrix(matrices, order="wxyz", orthonormalize=False):
+    """Unit quaternions (w >= 0) of rotation matrices (3, 3) or (N, 3, 3). A matrix more than 1e-6
+    from a rotation is refused, as the CLI refuses it, unless orthonormalize=True, which takes the
+    nearest rotation (by SVD) of any matrix with a positive determinant, as scipy does."""
+    try:
+        m = np.asarray(matrices, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidInput("matrices must be an array of shape (3, 3) or (N, 3, 3)") from None
+    if m.shape[-2:] != (3, 3) or m.ndim not in (2, 3):
+        raise InvalidInput(f"matrices must be an array of shape (3, 3) or (N, 3, 3), got shape {m.shape}")
+    stack = m.reshape(-1, 3, 3)
+    if orthonormalize:
+        if not np.all(np.isfinite(stack)):
+            raise InvalidInput("matrices must be finite")
+        u, _, vt = np.linalg.svd(stack)
+        if np.any(np.linalg.det(stack) <= 0):
+            bad = int(np.argmax(np.linalg.det(stack) <= 0))
+            raise InvalidInput(f"matrix {bad} has a determinant <= 0: no rotation is near it")
+        stack = u @ vt
+    r = _core.from_matrix(np.ascontiguousarray(stack))
     return _out(r[0] if m.ndim == 2 else r, order)
 
 
 def _convention(convention):
     """euler:ORDER or fixed:ORDER, from either quatviz's name or scipy's sequence ("XYZ", "xyz")."""
+    if not isinstance(convention, str):
+        raise InvalidInput(f"a convention is text such as 'euler:ZYX', 'fixed:XYZ', 'ZYX' or 'xyz', got {type(convention).__name__}")
     if ":" in convention:
-        return convention
+        _core.scipy_sequence(convention)  # checks it
+        kind, _, order = convention.partition(":")
+        return kind + ":" + order.upper()
+    if len(convention) != 3:
+        raise InvalidInput(f"convention {convention!r}: three axes are needed (single- and two-axis sequences are not supported)")
     return _core.from_scipy_sequence(convention)
 
 
 def as_euler(q, convention, degrees=False, order="wxyz"):
     """Angles (N, 3) of the rotations in a convention: "euler:ZYX", "fixed:XYZ", or scipy's "ZYX" / "xyz"."""
-    a = _core.euler_angles(_in(q, order), _convention(convention))
-    return _same_shape(np.degrees(a) if degrees else a, q)
+    given = _in(q, order)
+    a = _core.euler_angles(given, _convention(convention))
+    return _same_shape(np.degrees(a) if degrees else a, given)
 
 
 def from_euler(angles, convention, degrees=False, order="wxyz"):
     """Rotations of angle triads in a convention ("euler:ZYX", "fixed:XYZ", scipy's "ZYX" / "xyz")."""
-    a = np.asarray(angles, dtype=float)
+    a = _vectors(angles, "angles")
     r = _core.from_euler_angles(np.radians(a) if degrees else a, _convention(convention))
     return _out(_same_shape(r, a), order)
 
 
 def scipy_sequence(convention):
-    """scipy's name of a convention: "euler:XYZ" (intrinsic) -> "XYZ", "fixed:XYZ" (extrinsic) -> "xyz"."""
-    return _core.scipy_sequence(convention)
+    """scipy's name of a convention: "euler:XYZ" (intrinsic) -> "XYZ", "fixed:XYZ" (extrinsic) -> "xyz";
+    a scipy sequence is returned as it is, once checked."""
+    return _core.scipy_sequence(_convention(convention))
 
 
 def from_scipy_sequence(seq):
-    """quatviz's name of a scipy sequence: "XYZ" -> "euler:XYZ", "xyz" -> "fixed:XYZ"."""
-    return _core.from_scipy_sequence(seq)
+    """quatviz's name of a scipy sequence: "XYZ" -> "euler:XYZ", "xyz" -> "fixed:XYZ"; a quatviz
+    name is returned as it is, once checked."""
+    return _convention(seq)
 
 
 def from_scipy(rotation, order="wxyz"):
@@ -182,20 +295,26 @@ def to_scipy(q, order="wxyz"):
 def sample(method, q0, q1, steps, long_path=False, order="wxyz"):
     """steps + 1 samples of a two-key method at t = i / steps, e.g.
     sample("slerp", "quat:1,0,0,0", "axis-angle:0,0,1,90", 4). Keys are ROT texts or quaternions."""
-    t, q = _core.sample(method, _key(q0, order), _key(q1, order), int(steps), long_path)
+    t, q = _core.sample(method, _key(q0, order, "q0"), _key(q1, order, "q1"), _count(steps, "steps", 100_000_000), long_path)
     return Samples(t, _out(q, order))
+
+
+def _keys(keys, order):
+    if isinstance(keys, str) or not hasattr(keys, "__len__"):
+        raise InvalidInput("keys must be a list of ROTs or quaternions (or an (N, 4) array)")
+    return [_key(k, order, f"keys[{i}]") for i, k in enumerate(keys)]
 
 
 def sample_keys(method, keys, steps, times=None, long_path=False, order="wxyz"):
     """steps + 1 samples over K keys (two-key methods segment by segment, curves through all keys);
     times default to evenly spread over [0, 1]."""
-    t, q = _core.sample_keys(method, [_key(k, order) for k in keys], int(steps), None if times is None else list(times), long_path)
+    t, q = _core.sample_keys(method, _keys(keys, order), _count(steps, "steps", 1_000_000), None if times is None else list(times), long_path)
     return Samples(t, _out(q, order))
 
 
 def sample_at(method, keys, t, times=None, long_path=False, order="wxyz"):
     """The method through the keys at the times t (clamped to the key range)."""
-    ts, q = _core.sample_keys_at(method, [_key(k, order) for k in keys], np.asarray(t, dtype=float), None if times is None else list(times), long_path)
+    ts, q = _core.sample_keys_at(method, _keys(keys, order), np.atleast_1d(np.asarray(t, dtype=float)), None if times is None else list(times), long_path)
     return Samples(ts, _out(q, order))
 
 
@@ -207,13 +326,15 @@ def metrics(q, t=None, order="wxyz"):
 def project(q, projection="stereographic", pole=None, axis=None, order="wxyz"):
     """Points (N, 3) of S^3 in 3D and flags (1: clamped near the pole, 2: a new piece starts):
     "stereographic", "log-ball", "hemisphere" or "hopf"."""
-    return _core.project(_in(q, order), projection, None if pole is None else _key(pole, order),
-                         None if axis is None else np.asarray(axis, dtype=float))
+    a = _in(q, order)
+    points, flags = _core.project(a, projection, None if pole is None else _key(pole, order, "pole"), None if axis is None else _vectors(axis, "axis"))
+    return (points[0], flags[0]) if a.ndim == 1 else (points, flags)
 
 
 def unproject(points, projection="stereographic", pole=None, order="wxyz"):
     """The quaternions the points of a projection show (not for the Hopf map, which forgets a fibre)."""
-    return _out(_core.unproject(np.asarray(points, dtype=float).reshape(-1, 3), projection, None if pole is None else _key(pole, order)), order)
+    p = _vectors(points, "points")
+    return _out(_same_shape(_core.unproject(np.atleast_2d(p), projection, None if pole is None else _key(pole, order, "pole")), p), order)
 
 
 def arc_length(points, method="gauss", tolerance=1e-12, samples=1000):
@@ -228,7 +349,9 @@ def reparameterize(points, steps, ease="linear", k1=0.25, k2=0.75):
 
 def ease(name, t, k1=0.25, k2=0.75):
     """Distance along the path at times t for an easing: linear, smoothstep, smootherstep, sine, parabolic."""
-    return _core.ease(name, np.asarray(t, dtype=float).reshape(-1), k1, k2)
+    a = np.asarray(t, dtype=float)
+    s = _core.ease(name, a.reshape(-1), k1, k2)
+    return float(s[0]) if a.ndim == 0 else s.reshape(a.shape)
 
 
 def incremental(axis=(0, 0, 1), degrees_per_frame=1.0, frames=3600, precision="float"):
@@ -240,18 +363,21 @@ def incremental(axis=(0, 0, 1), degrees_per_frame=1.0, frames=3600, precision="f
 
 
 def geodesic_distance(a, b, order="wxyz"):
-    """The angle (radians) of the rotation from a to b, row by row."""
-    return _same_shape(_core.geodesic_distance(np.atleast_2d(_in(a, order)), np.atleast_2d(_in(b, order))), a)
+    """The angle (radians) of the rotation from a to b, row by row (a single row broadcasts)."""
+    x, y, single = _pair(a, b, order)
+    return _one(_core.geodesic_distance(x, y), single)
 
 
 def chordal_distance(a, b, order="wxyz"):
-    """||R(a) - R(b)||_F = 2 sqrt(2) sin(angle / 2), row by row."""
-    return _same_shape(_core.chordal_distance(np.atleast_2d(_in(a, order)), np.atleast_2d(_in(b, order))), a)
+    """||R(a) - R(b)||_F = 2 sqrt(2) sin(angle / 2), row by row (a single row broadcasts)."""
+    x, y, single = _pair(a, b, order)
+    return _one(_core.chordal_distance(x, y), single)
 
 
 def quaternion_distance(a, b, order="wxyz"):
-    """min(|a - b|, |a + b|), row by row."""
-    return _same_shape(_core.quaternion_distance(np.atleast_2d(_in(a, order)), np.atleast_2d(_in(b, order))), a)
+    """min(|a - b|, |a + b|) of the normalized quaternions, row by row (a single row broadcasts)."""
+    x, y, single = _pair(a, b, order)
+    return _one(_core.quaternion_distance(x, y), single)
 
 
 def chordal_mean(q, weights=None, order="wxyz"):
@@ -267,7 +393,8 @@ def geodesic_mean(q, weights=None, tolerance=1e-14, max_iterations=200, order="w
 
 def random_rotations(count, seed, order="wxyz"):
     """count rotations uniform on SO(3), the same for the same seed on every machine."""
-    return _out(_core.random_rotations(int(count), int(seed)), order)
+    seed = _count(seed, "seed", 2**64 - 1)
+    return _out(_core.random_rotations(_count(count, "count", 100_000_000), seed), order)
 
 
 def angular_velocity(q, t, frame="world", order="wxyz"):
@@ -287,15 +414,16 @@ def slerp_angular_velocity(q0, q1, frame="world", long_path=False, order="wxyz")
 
 def sign_continuous(q, order="wxyz"):
     """The same rotations with q_i negated wherever it jumps to the other side of S^3 from q_{i-1}."""
-    fixed, _ = _core.sign_continuous(_in(q, order))
-    return _out(fixed, order)
+    a = _in(q, order)
+    fixed, _ = _core.sign_continuous(a)
+    return _out(_same_shape(fixed, a), order)
 
 
 def unwrap_euler(angles, convention, degrees=False):
     """Euler or fixed triads made continuous (Blender's discontinuity filter): whole turns and the
     other solution of each rotation, whichever is nearest the triad before."""
-    a = np.asarray(angles, dtype=float)
-    r = _core.unwrap_euler(np.radians(a) if degrees else a, _convention(convention))
+    a = _vectors(angles, "angles")
+    r = _same_shape(_core.unwrap_euler(np.radians(a) if degrees else a, _convention(convention)), a)
     return np.degrees(r) if degrees else r
 
 
@@ -404,17 +532,38 @@ def render(scene, path, view=None, size=(1200, 900), scale=1.0, theme=None, time
     SVG and PDF need no display; PNG needs an X display (under xvfb-run -a when there is none)."""
     _require_figures()
     s = _scene_of(scene)
-    width, height = size
-    return _core._render(s._scene, os.fspath(path), view or s.views[0], int(width), int(height), float(scale), theme, time, highlight)
+    width, height = _size(size)
+    if not (isinstance(scale, (int, float)) and 0 < scale <= 16):
+        raise InvalidInput(f"scale must be a number in (0, 16], got {scale!r}")
+    if max(width, height) * scale > 16384:
+        raise InvalidInput(f"size times scale must be at most 16384 pixels a side, got {width}x{height} at {scale}")
+    if time is not None and not (isinstance(time, (int, float)) and np.isfinite(time)):
+        raise InvalidInput(f"time must be a finite number, got {time!r}")
+    return _core._render(s._scene, os.fspath(path), view or s.views[0], width, height, float(scale), theme, time, highlight)
+
+
+def _size(size):
+    try:
+        width, height = size
+    except (TypeError, ValueError):
+        raise InvalidInput(f"size must be (width, height), got {size!r}") from None
+    for side in (width, height):
+        if isinstance(side, bool) or not isinstance(side, (int, np.integer)) or not 64 <= side <= 16384:
+            raise InvalidInput(f"size must be two whole numbers in [64, 16384], got {size!r}")
+    return int(width), int(height)
 
 
 def animate(scene, path, view=None, frames=60, size=(800, 600), theme=None):
-    """frames images of a view over the keys' time: PNG files FRAME-0000.png ... into the folder
-    path, or an Ogg Theora video when path ends in .ogv. Needs an X display, as PNG does."""
+    """frames images of a view over the keys' time: PNG files frame-0000.png ... into the folder
+    path (made if missing, in a folder that exists), or an Ogg Theora video when path ends in .ogv.
+    Needs an X display, as PNG does."""
     _require_figures()
     s = _scene_of(scene)
-    width, height = size
-    return _core._animate(s._scene, os.fspath(path), view or s.views[0], int(frames), int(width), int(height), theme)
+    width, height = _size(size)
+    parent = os.path.dirname(os.path.abspath(os.fspath(path)))
+    if not os.path.isdir(parent):
+        raise InvalidInput(f"{os.fspath(path)}: no directory {parent}")
+    return _core._animate(s._scene, os.fspath(path), view or s.views[0], _count(frames, "frames", 10000), width, height, theme)
 
 
 class Figure:

@@ -50,7 +50,7 @@ std::vector<Quaternion<double>> quaternions(const Array& a, const char* what) {
 }
 
 Quaternion<double> oneQuaternion(const Array& a, const char* what) {
-  if (a.ndim() != 1 || a.shape(0) != 4) throw InvalidInput(std::string(what) + " must be one quaternion (w, x, y, z)");
+  if (a.ndim() != 1 || a.shape(0) != 4) throw InvalidInput(std::string(what) + " must be one quaternion (4 numbers)");
   return quaternions(a, what)[0];
 }
 
@@ -184,7 +184,7 @@ py::tuple sampleTwo(const std::string& methodText, const py::handle& from, const
   if (steps < 1 || steps > 100'000'000) throw InvalidInput("steps must be in [1, 100000000], got " + std::to_string(steps));
   const Arc arc = longPath ? Arc::Longest : Arc::Shortest;
   if (method.kind == MethodKind::Slerp || method.kind == MethodKind::Nlerp) {
-    const Quaternion<double> q0 = keyOf(from, "from").quaternion(), q1 = keyOf(to, "to").quaternion();
+    const Quaternion<double> q0 = keyOf(from, "q0").quaternion(), q1 = keyOf(to, "q1").quaternion();
     const std::size_t n = std::size_t(steps) + 1;
     Array t = Array(static_cast<py::ssize_t>(n));
     Array q({py::ssize_t(n), py::ssize_t(4)});
@@ -209,9 +209,16 @@ py::tuple sampleTwo(const std::string& methodText, const py::handle& from, const
 
 /// The convention and order of "euler:ORDER" or "fixed:ORDER".
 std::pair<AngleConvention, AxisOrder> anglesOf(const std::string& convention) {
-  const Method parsed = Method::parse(convention);
+  Method parsed;
+  try {
+    parsed = Method::parse(convention);
+  } catch (const InvalidInput&) {
+    parsed = Method{};
+  }
   if (parsed.kind != MethodKind::Euler && parsed.kind != MethodKind::Fixed) {
-    throw InvalidInput(quatviz::quoted(convention) + ": expected euler:ORDER or fixed:ORDER");
+    // The order's own problem, if that is what is wrong.
+    if (const auto colon = convention.find(':'); colon != std::string::npos) (void)AxisOrder::parse(convention.substr(colon + 1));
+    throw InvalidInput("convention " + quatviz::quoted(convention) + ": expected euler:ORDER or fixed:ORDER");
   }
   return {parsed.kind == MethodKind::Euler ? AngleConvention::Euler : AngleConvention::Fixed, parsed.order};
 }

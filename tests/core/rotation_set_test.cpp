@@ -96,25 +96,49 @@ TEST(RotationSet, SlerpsAngularVelocityIsConstantAndItsClosedForm) {
   EXPECT_LT((slerpAngularVelocity(a, b, AngularFrame::World) - rotate(a, slerpAngularVelocity(a, b, AngularFrame::Body))).norm(), 1e-14);
 }
 
-TEST(RotationSet, AngularVelocityIsSecondOrderInsideAndAtTheEnds) {
-  // q(t) = exp(t^2 w / 2): angular velocity t w, acceleration w, about a fixed axis.
+TEST(RotationSet, AngularVelocityAndAccelerationAreExactForAQuadraticTurnOnUnevenTimes) {
+  // q(t) = exp(t^2 w / 4): a turn by t^2 |w| / 2 about a fixed axis, angular velocity t w and
+  // acceleration w. Second-order differences get both exactly, on steps of h/2 and 3h/2 too.
   const Vector3<double> w(0.3, -0.5, 0.8);
-  auto error = [&](int n) {
-    std::vector<Quaternion<double>> q;
-    std::vector<double> t;
-    for (int i = 0; i <= n; ++i) {
-      t.push_back(double(i) / n);
-      q.push_back(exp(Quaternion<double>::pure(w * (t.back() * t.back() / 2) / 2)));
+  std::vector<Quaternion<double>> q;
+  std::vector<double> t{0};
+  for (int i = 1; i <= 40; ++i) t.push_back(t.back() + (i % 2 ? 0.0125 : 0.0375));
+  for (double x : t) q.push_back(exp(Quaternion<double>::pure(w * (x * x / 4))));
+  for (AngularFrame frame : {AngularFrame::World, AngularFrame::Body}) {
+    const auto v = angularVelocities(q, t, frame);
+    const auto a = angularAccelerations(q, t, frame);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      EXPECT_LT((v[i] - w * t[i]).norm(), 1e-12) << i;
+      EXPECT_LT((a[i] - w).norm(), 1e-9) << i;
     }
-    double worst = 0;
-    const auto v = angularVelocities(q, t);
-    for (std::size_t i = 0; i < t.size(); ++i) worst = std::max(worst, (v[i] - w * t[i]).norm());
-    return worst;
-  };
-  // Exact for a quadratic angle about one axis, up to rounding.
-  EXPECT_LT(error(10), 1e-13);
+  }
   EXPECT_THROW(angularVelocities({Quaternion<double>()}, {0}), InvalidInput);
   EXPECT_THROW(angularVelocities({Quaternion<double>(), Quaternion<double>()}, {0, 0}), InvalidInput);
+}
+
+TEST(RotationSet, AngularVelocityConvergesAtSecondOrderOnAGeneralPath) {
+  // A turn about a moving axis: the error falls fourfold when the step halves, on uneven steps.
+  auto path = [](double x) {
+    return exp(Quaternion<double>::pure(Vector3<double>(std::sin(x), 0.5 * x, std::cos(2 * x)) * 0.5)) * exp(Quaternion<double>::pure(Vector3<double>(0, 0, x)));
+  };
+  auto error = [&](int n) {
+    std::vector<Quaternion<double>> q;
+    std::vector<double> t{0};
+    for (int i = 1; i <= n; ++i) t.push_back(t.back() + (i % 2 ? 0.5 : 1.5) / n);
+    for (double x : t) q.push_back(path(x));
+    const auto v = angularVelocities(q, t, AngularFrame::Body);
+    double worst = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      // The exact body angular velocity from a centred difference at a tiny step.
+      const double h = 1e-6;
+      const Vector3<double> exact = log(path(t[i] - h).conjugate() * path(t[i] + h)).v() * 2.0 / (2 * h);
+      worst = std::max(worst, (v[i] - exact).norm());
+    }
+    return worst;
+  };
+  const double coarse = error(100), fine = error(200);
+  EXPECT_GT(coarse / fine, 3.5);
+  EXPECT_LT(fine, 1e-3);
 }
 
 TEST(RotationSet, SignContinuityFlipsOnlyTheJumps) {
@@ -139,7 +163,9 @@ TEST(RotationSet, UnwrappingEulerAnglesKeepsEveryRotationAndRemovesTheJumps) {
   }
   unwrapEuler(angles, order);
   for (std::size_t i = 0; i < angles.size(); ++i) {
-    if (i > 0) EXPECT_LT((angles[i] - angles[i - 1]).cwiseAbs().maxCoeff(), 0.2);
+    if (i > 0) {
+      EXPECT_LT((angles[i] - angles[i - 1]).cwiseAbs().maxCoeff(), 0.2);
+    }
     EulerAngles<double> e;
     e.convention = AngleConvention::Euler;
     e.order = order;

@@ -8,6 +8,8 @@
 
 #include <variant>
 
+#include <cstdio>
+
 #include "quatviz/conversions.hpp"
 
 namespace quatviz {
@@ -43,8 +45,10 @@ class KeyRotation {
     if (!m.allFinite()) throw InvalidInput("matrix has a NaN or infinite entry");
     const S orth = orthogonalityError(m), det = m.determinant();
     if (orth > tolerance || std::abs(det - S(1)) > tolerance) {
-      throw InvalidInput("matrix is not a rotation (||R^T R - I|| = " + std::to_string(double(orth)) +
-                         ", det = " + std::to_string(double(det)) + ")");
+      // Three significant figures: 1.2e-06 says how far off, where %f would print 0.000001.
+      char text[96];
+      std::snprintf(text, sizeof text, "matrix is not a rotation (||R^T R - I|| = %.3g, det = %.7g)", double(orth), double(det));
+      throw InvalidInput(text);
     }
     return KeyRotation(quaternionFromMatrix(nearestRotation(m)), m);
   }

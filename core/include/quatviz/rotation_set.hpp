@@ -65,10 +65,10 @@ enum class AngularFrame { World, Body };
 Vector3<double> slerpAngularVelocity(const Quaternion<double>& q0, const Quaternion<double>& q1, AngularFrame frame = AngularFrame::World,
                                      Arc arc = Arc::Shortest);
 
-/// The angular velocity at each sample of a sampled path: from the rotations between neighbours,
-/// 2 log(q_{i+1} q_{i-1}^-1) / (t_{i+1} - t_{i-1}) inside (exact for a path of constant angular
-/// velocity, second order otherwise) and one-sided through three samples at the ends (second order
-/// too). Throws InvalidInput for fewer
+/// The angular velocity at each sample of a sampled path, from the rotation vectors to its
+/// neighbours (2 log(q_{i+1} q_i^-1) forward in the world frame, 2 log(q_i^-1 q_{i+1}) in the body
+/// frame) weighted by the uneven times so that the error is second order everywhere, the ends
+/// included (one-sided through three samples); exact for a path of constant angular velocity. Throws InvalidInput for fewer
 /// than 2 samples, times that do not increase, or zero or non-finite quaternions.
 std::vector<Vector3<double>> angularVelocities(const std::vector<Quaternion<double>>& samples, const std::vector<double>& times,
                                                AngularFrame frame = AngularFrame::World);

@@ -53,6 +53,7 @@ endif()
 # Another project can find_package(quatviz) and link quatviz::core from an installed tree.
 add_test(NAME package.consumer COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${PROJECT_BINARY_DIR}
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package -DGENERATOR=${CMAKE_GENERATOR}
+         -DPYTHON=${Python3_EXECUTABLE} -DPYTHON_SITE=${QUATVIZ_PYTHON_INSTALL_DIR}
          -P ${CMAKE_CURRENT_SOURCE_DIR}/package/check_package.cmake)
 set_tests_properties(package.consumer PROPERTIES LABELS package TIMEOUT 300)
 

@@ -41,6 +41,16 @@ const NameTable<CurveShape>& curveShapeNames() {
   return table;
 }
 
+const NameTable<Interpolation>& interpolationNames() {
+  static const NameTable<Interpolation> table("interpolation", {{Interpolation::Step, "step"}, {Interpolation::Linear, "linear"}, {Interpolation::Cubic, "cubic"}});
+  return table;
+}
+
+const NameTable<ColourSpace>& colourSpaceNames() {
+  static const NameTable<ColourSpace> table("colour space", {{ColourSpace::Oklab, "oklab"}, {ColourSpace::LinearRgb, "linear-rgb"}});
+  return table;
+}
+
 const NameTable<Arc>& arcNames() {
   static const NameTable<Arc> table("arc", {{Arc::Shortest, "shortest"}, {Arc::Longest, "longest"}});
   return table;

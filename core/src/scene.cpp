@@ -217,10 +217,8 @@ class SceneReader {
   }
 
   Interpolation interpolation(const json& track, const std::string& path) const {
-    static const NameTable<Interpolation> names("interpolation",
-                                                {{Interpolation::Step, "step"}, {Interpolation::Linear, "linear"}, {Interpolation::Cubic, "cubic"}});
     if (!track.contains("interpolation")) return Interpolation::Linear;
-    return named(names, track["interpolation"], path + ".interpolation");
+    return named(interpolationNames(), track["interpolation"], path + ".interpolation");
   }
 
   void readTracks(const json& tracks, Scene& scene) const {
@@ -241,8 +239,7 @@ class SceneReader {
           if (c.minCoeff() < 0 || c.maxCoeff() > 1) fail(p, "sRGB components must be in [0, 1]");
           return c;
         });
-        static const NameTable<ColourSpace> spaces("colour space", {{ColourSpace::Oklab, "oklab"}, {ColourSpace::LinearRgb, "linear-rgb"}});
-        const ColourSpace space = t.contains("space") ? named(spaces, t["space"], "tracks.colour.space") : ColourSpace::LinearRgb;
+        const ColourSpace space = t.contains("space") ? named(colourSpaceNames(), t["space"], "tracks.colour.space") : ColourSpace::LinearRgb;
         scene.colourTrack.emplace(times, values, space);
         scene.colourTrack->timing().setInterpolation(interpolation(t, "tracks.colour"));
       }

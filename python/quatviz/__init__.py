@@ -39,7 +39,7 @@ __all__ = [
     "multiply", "conjugate", "inverse", "normalize", "exp", "log", "rotate",
     "as_matrix", "from_matrix", "as_rotvec", "from_rotvec", "magnitude", "identity", "as_euler", "from_euler", "scipy_sequence", "from_scipy_sequence",
     "from_scipy", "to_scipy", "metrics", "project", "unproject", "arc_length", "reparameterize",
-    "ease", "easings", "incremental", "geodesic_distance", "chordal_distance", "quaternion_distance",
+    "ease", "easings", "track", "incremental", "geodesic_distance", "chordal_distance", "quaternion_distance",
     "chordal_mean", "geodesic_mean", "random_rotations", "angular_velocity", "angular_acceleration",
     "slerp_angular_velocity", "sign_continuous", "unwrap_euler", "load_scene", "parse_scene",
     "lesson", "lessons", "render", "figure", "animate",
@@ -352,6 +352,17 @@ def ease(name, t, k1=0.25, k2=0.75):
     a = np.asarray(t, dtype=float)
     s = _core.ease(name, a.reshape(-1), k1, k2)
     return float(s[0]) if a.ndim == 0 else s.reshape(a.shape)
+
+
+def track(times, values, t, interpolation="linear", ease="linear", kind="values"):
+    """A keyframed track at the times t: values (K,) or (K, D) at the key times, held ("step"),
+    "linear" or "cubic" (Catmull-Rom) from key to key, each segment eased. kind "zoom" (positive,
+    in log space), "intensity" (never below 0), "colour-linear-rgb" or "colour-oklab" (sRGB keys
+    in [0, 1], mixed in that space) as the scenes' tracks are; "values" for any numbers."""
+    v = np.asarray(values, dtype=float)
+    out = _core.track(np.asarray(times, dtype=float), v, np.atleast_1d(np.asarray(t, dtype=float)), interpolation, ease, kind)
+    out = out[:, 0] if v.ndim == 1 else out
+    return out[0] if np.ndim(t) == 0 else out
 
 
 def incremental(axis=(0, 0, 1), degrees_per_frame=1.0, frames=3600, precision="float"):

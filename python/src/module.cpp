@@ -69,7 +69,7 @@ std::vector<Vector3<double>> vectors(const Array& a, const char* what) {
   return out;
 }
 
-std::vector<double> values(const Array& a, const char* what) {
+std::vector<double> numbers(const Array& a, const char* what) {
   if (a.ndim() != 1) throw InvalidInput(std::string(what) + " must be a 1-D array");
   std::vector<double> out(a.data(), a.data() + a.shape(0));
   for (std::size_t i = 0; i < out.size(); ++i) {
@@ -429,11 +429,11 @@ PYBIND11_MODULE(_core, m) {
   }, py::arg("method"), py::arg("keys"), py::arg("steps"), py::arg("times") = std::nullopt, py::arg("long_path") = false);
   m.def("sample_keys_at", [](const std::string& method, const py::sequence& keys, const Array& at, const std::optional<std::vector<double>>& times, bool longPath) {
     const Scene scene = keyScene(method, keys, times, 1, longPath);
-    return samplesOf(sampleSceneAt(scene, scene.methods[0], values(at, "t")));
+    return samplesOf(sampleSceneAt(scene, scene.methods[0], numbers(at, "t")));
   }, py::arg("method"), py::arg("keys"), py::arg("t"), py::arg("times") = std::nullopt, py::arg("long_path") = false);
   m.def("measure_path", [](const Array& q, const std::optional<Array>& t) {
     const auto samples = quaternions(q, "q");
-    return metricsDict(t ? measurePath(samples, values(*t, "t")) : measurePath(samples));
+    return metricsDict(t ? measurePath(samples, numbers(*t, "t")) : measurePath(samples));
   }, py::arg("q"), py::arg("t") = std::nullopt);
   m.def("_bench_slerp_batch", [](int samples, int repeats) {
     // The C++ batch call the module's sample() is measured against: the same SlerpFrame into a vector.
@@ -475,10 +475,10 @@ PYBIND11_MODULE(_core, m) {
     return toArray(d);
   }, py::arg("a"), py::arg("b"));
   m.def("chordal_mean", [](const Array& q, const std::optional<Array>& w) {
-    return toArray(chordalMean(quaternions(q, "q"), w ? values(*w, "weights") : std::vector<double>{}));
+    return toArray(chordalMean(quaternions(q, "q"), w ? numbers(*w, "weights") : std::vector<double>{}));
   }, py::arg("q"), py::arg("weights") = std::nullopt);
   m.def("geodesic_mean", [](const Array& q, const std::optional<Array>& w, double tolerance, int maxIterations) {
-    const GeodesicMean g = geodesicMean(quaternions(q, "q"), w ? values(*w, "weights") : std::vector<double>{}, tolerance, maxIterations);
+    const GeodesicMean g = geodesicMean(quaternions(q, "q"), w ? numbers(*w, "weights") : std::vector<double>{}, tolerance, maxIterations);
     return py::make_tuple(toArray(g.mean), g.iterations);
   }, py::arg("q"), py::arg("weights") = std::nullopt, py::arg("tolerance") = 1e-14, py::arg("max_iterations") = 200);
   m.def("random_rotations", [](std::size_t count, std::uint64_t seed) { return toArray(randomRotations(count, seed)); }, py::arg("count"), py::arg("seed"));
@@ -486,10 +486,10 @@ PYBIND11_MODULE(_core, m) {
     return toArray(slerpAngularVelocity(keyOf(q0, "q0").quaternion(), keyOf(q1, "q1").quaternion(), frameOf(frame), longPath ? Arc::Longest : Arc::Shortest));
   }, py::arg("q0"), py::arg("q1"), py::arg("frame") = "world", py::arg("long_path") = false);
   m.def("angular_velocity", [](const Array& q, const Array& t, const std::string& frame) {
-    return toArray(angularVelocities(quaternions(q, "q"), values(t, "t"), frameOf(frame)));
+    return toArray(angularVelocities(quaternions(q, "q"), numbers(t, "t"), frameOf(frame)));
   }, py::arg("q"), py::arg("t"), py::arg("frame") = "world");
   m.def("angular_acceleration", [](const Array& q, const Array& t, const std::string& frame) {
-    return toArray(angularAccelerations(quaternions(q, "q"), values(t, "t"), frameOf(frame)));
+    return toArray(angularAccelerations(quaternions(q, "q"), numbers(t, "t"), frameOf(frame)));
   }, py::arg("q"), py::arg("t"), py::arg("frame") = "world");
   m.def("sign_continuous", [](const Array& q) {
     auto all = quaternions(q, "q");
@@ -550,10 +550,54 @@ PYBIND11_MODULE(_core, m) {
   m.def("ease", [](const std::string& name, const Array& t, double k1, double k2) {
     const Easing<double> easing = name.find(':') == std::string::npos ? makeEasing(easeKindNames().parse(name), k1, k2) : parseEasing(name);
     std::vector<double> out;
-    for (double x : values(t, "t")) out.push_back(easing.position(x));
+    for (double x : numbers(t, "t")) out.push_back(easing.position(x));
     return toArray(out);
   }, py::arg("name"), py::arg("t"), py::arg("k1") = 0.25, py::arg("k2") = 0.75);
   m.def("easings", &easingPresets);
+  m.def("track", [](const Array& times, const Array& values, const Array& at, const std::string& interpolation, const std::string& ease, const std::string& kind) {
+    const std::vector<double> keyTimes = numbers(times, "times"), t = numbers(at, "t");
+    if (values.ndim() != 1 && values.ndim() != 2) throw InvalidInput("values must be an array of shape (K,) or (K, D)");
+    const py::ssize_t keys = values.shape(0), width = values.ndim() == 2 ? values.shape(1) : 1;
+    if (width < 1 || width > 1024) throw InvalidInput("values must have 1 to 1024 numbers a key");
+    const Interpolation mode = interpolationNames().parse(interpolation);
+    const Easing<double> easing = ease.find(':') == std::string::npos ? makeEasing(easeKindNames().parse(ease)) : parseEasing(ease);
+    std::vector<Eigen::VectorXd> v;
+    for (py::ssize_t k = 0; k < keys; ++k) {
+      v.emplace_back(Eigen::Map<const Eigen::VectorXd>(values.data() + k * width, width));
+      if (!v.back().allFinite()) throw InvalidInput("values[" + std::to_string(k) + "] is not finite");
+    }
+    Array out({py::ssize_t(t.size()), width});
+    double* o = out.mutable_data();
+    auto write = [&](std::size_t i, const Eigen::VectorXd& x) { std::copy(x.data(), x.data() + width, o + i * std::size_t(width)); };
+    if (kind == "values") {
+      KeyTrack<Eigen::VectorXd> track(keyTimes, v, "track");
+      track.timing().setInterpolation(mode), track.timing().setEasing(easing);
+      for (std::size_t i = 0; i < t.size(); ++i) write(i, track.value(t[i]));
+    } else if (kind == "zoom" || kind == "intensity") {
+      if (width != 1) throw InvalidInput(kind + " tracks take one number a key");
+      std::vector<double> scalars;
+      for (const auto& x : v) scalars.push_back(x[0]);
+      auto fill = [&](auto track) {
+        track.timing().setInterpolation(mode), track.timing().setEasing(easing);
+        for (std::size_t i = 0; i < t.size(); ++i) o[i] = track.value(t[i]);
+      };
+      if (kind == "zoom") fill(ZoomTrack<double>(keyTimes, scalars));
+      else fill(IntensityTrack<double>(keyTimes, scalars));
+    } else if (kind == "colour-linear-rgb" || kind == "colour-oklab") {
+      if (width != 3) throw InvalidInput("colour tracks take three sRGB numbers in [0, 1] a key");
+      std::vector<Vector3<double>> colours;
+      for (std::size_t k = 0; k < v.size(); ++k) {
+        if (v[k].minCoeff() < 0 || v[k].maxCoeff() > 1) throw InvalidInput("values[" + std::to_string(k) + "]: sRGB components must be in [0, 1]");
+        colours.emplace_back(v[k][0], v[k][1], v[k][2]);
+      }
+      ColourTrack<double> track(keyTimes, colours, colourSpaceNames().parse(kind.substr(7)));
+      track.timing().setInterpolation(mode), track.timing().setEasing(easing);
+      for (std::size_t i = 0; i < t.size(); ++i) write(i, track.value(t[i]));
+    } else {
+      throw InvalidInput("track kind " + quatviz::quoted(kind) + ": expected values, zoom, intensity, colour-linear-rgb or colour-oklab");
+    }
+    return out;
+  }, py::arg("times"), py::arg("values"), py::arg("t"), py::arg("interpolation") = "linear", py::arg("ease") = "linear", py::arg("kind") = "values");
   m.def("incremental", [](const Array& axis, double degrees, int frames, const std::string& precision) {
     const auto a = vectors(axis, "axis");
     if (a.size() != 1) throw InvalidInput("axis must be one vector (x, y, z)");

@@ -17,3 +17,13 @@ execute_process(COMMAND ${WORK}/consumer/consumer RESULT_VARIABLE rc OUTPUT_VARI
 if(rc OR NOT out MATCHES "slerp ok")
   message(FATAL_ERROR "the consumer did not run: ${rc} ${out}")
 endif()
+
+# The Python module imports from the installed tree too (when it is built).
+if(PYTHON AND PYTHON_SITE)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${WORK}/prefix/${PYTHON_SITE}
+                          ${PYTHON} -c "import quatviz; print(quatviz.convert('axis-angle:0,0,1,90', 'quat'))"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err WORKING_DIRECTORY ${WORK})
+  if(rc OR NOT out MATCHES "quat:0.707")
+    message(FATAL_ERROR "the installed Python module did not import: ${rc} ${out} ${err}")
+  endif()
+endif()

@@ -169,3 +169,22 @@ def test_nlerp_through_zero_is_refused_as_the_cli_refuses_it(cli):
         qv.sample("nlerp", *args, 4, long_path=True)
     shell = cli("sample", "--method", "nlerp", "--from", args[0], "--to", args[1], "--steps", "4", "--long-path")
     assert shell.returncode == 2 and str(python.value) in shell.stderr
+
+
+@pytest.mark.parametrize("kind, values, halfway", [
+    ("zoom", [1, 4], 2.0),                                   # log space: the geometric mean
+    ("colour-oklab", [[0, 0, 0], [1, 1, 1]], 0.389),          # sRGB of the middle grey in OKLab
+    ("colour-linear-rgb", [[0, 0, 0], [1, 1, 1]], 0.735),     # and in linear light
+    ("values", [0, 10], 5.0),
+])
+def test_tracks_mix_as_the_scenes_tracks_do(kind, values, halfway):
+    assert np.allclose(qv.track([0, 2], values, 1.0, kind=kind), halfway, atol=1e-3)
+
+
+def test_a_step_track_holds_and_a_cubic_one_passes_through_its_keys():
+    assert qv.track([0, 1, 2], [0, 1, 5], 0.99, interpolation="step") == 0
+    assert np.allclose(qv.track([0, 1, 2], [0, 1, 5], [0, 1, 2], interpolation="cubic"), [0, 1, 5])
+    with pytest.raises(qv.InvalidInput, match="zoom"):
+        qv.track([0, 1], [1, -1], 0.5, kind="zoom")
+    with pytest.raises(qv.InvalidInput, match="interpolation"):
+        qv.track([0, 1], [1, 2], 0.5, interpolation="spline")

@@ -42,6 +42,10 @@ struct SceneKey {
 enum class CurveShape { Linear, CatmullRom, Centripetal };
 /// linear, catmull-rom, centripetal.
 const NameTable<CurveShape>& curveShapeNames();
+/// step, linear, cubic: how a track goes from key to key.
+const NameTable<Interpolation>& interpolationNames();
+/// linear-rgb, oklab: where a colour track mixes.
+const NameTable<ColourSpace>& colourSpaceNames();
 /// shortest, longest (the arcs a scene may ask for).
 const NameTable<Arc>& arcNames();
 

@@ -38,5 +38,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       QUATVIZ_FUZZ_REQUIRE(m.kind == MethodKind::Nlerp);
     }
   }
+  // An RBF edit that was accepted moves every handle finitely, and where the system is well
+  // conditioned, to where it was moved.
+  if (scene.rbf) {
+    const auto& edit = *scene.rbf;
+    QUATVIZ_FUZZ_REQUIRE(edit.deformations.size() == edit.kernels.size());
+    for (const auto& deformation : edit.deformations) {
+      for (std::size_t h = 0; h < edit.at.size(); ++h) {
+        const Vector3<double> landed = deformation.apply(edit.at[h]);
+        QUATVIZ_FUZZ_REQUIRE(landed.allFinite());
+        if (deformation.condition() < 1e8) QUATVIZ_FUZZ_REQUIRE((landed - edit.to[h]).norm() <= 1e-6 * (1 + edit.to[h].norm() + edit.at[h].norm()));
+      }
+    }
+  }
   return 0;
 }

@@ -96,3 +96,13 @@ def test_unwrapping_also_picks_the_other_solution_of_a_rotation():
     assert np.allclose(fixed[1], [0.1, 0.21, 0.3], atol=1e-12)
     assert same_rotation(qv.from_euler(fixed, "euler:XYZ"), q, 1e-12)
     assert np.abs(np.diff(unwrapped, axis=0)).max() < 0.1
+
+
+def test_the_two_means_part_as_the_rotations_spread_as_the_readme_says():
+    # The notebook's numbers: 0.002, 0.4 and 7.7 degrees apart for spreads of 0.1, 0.5 and 1 rad.
+    rng = np.random.default_rng(1)
+    gaps = []
+    for spread in [0.1, 0.5, 1.0]:
+        q = qv.from_euler(rng.normal(scale=spread, size=(200, 3)), "xyz")
+        gaps.append(np.degrees(qv.geodesic_distance(qv.chordal_mean(q), qv.geodesic_mean(q))))
+    assert np.allclose(gaps, [0.0023, 0.404, 7.72], rtol=0.05)

@@ -482,16 +482,6 @@ PositionCurve<double> parseBezier(const std::string& text) {
   return PositionCurve<double>::bezier(points);
 }
 
-/// An upper bound of the length (the control polygon), the scale of relative tolerances.
-double polygonLength(const PositionCurve<double>& c) {
-  double total = 0;
-  for (std::size_t i = 0; i < c.segmentCount(); ++i) {
-    const auto& p = c.segment(i);
-    for (int k = 0; k < 3; ++k) total += (p[k + 1] - p[k]).norm();
-  }
-  return total;
-}
-
 int arclength(const Options& o, std::istream&, std::ostream& out, std::ostream&) {
   if (!o.positional().empty()) throw InvalidInput("unexpected argument '" + o.positional()[0] + "'");
   const PositionCurve<double> curve = parseBezier(o.require("bezier"));
@@ -501,7 +491,7 @@ int arclength(const Options& o, std::istream&, std::ostream& out, std::ostream&)
     if (o.has("samples")) throw InvalidInput("--samples goes with --method table");
     const double tolerance = parseNumber(o.get("tolerance").value_or("1e-12"), "--tolerance");
     if (!(tolerance > 0) || tolerance >= 1) throw InvalidInput("--tolerance must be in (0, 1) (relative to the length)");
-    const double scale = std::max(polygonLength(curve), std::numeric_limits<double>::min());
+    const double scale = controlPolygonLength(curve);
     estimate = adaptiveGaussLength(curve, 0.0, 1.0, tolerance * scale);
   } else if (method == "table") {
     if (o.has("tolerance")) throw InvalidInput("--tolerance goes with --method gauss");
@@ -534,7 +524,7 @@ int reparam(const Options& o, std::istream&, std::ostream& out, std::ostream&) {
   const PositionCurve<double> curve = parseBezier(o.require("bezier"));
   const int steps = parseSteps(o.require("steps"));
   const Easing<double> ease = parseEase(o);
-  const double scale = std::max(polygonLength(curve), std::numeric_limits<double>::min());
+  const double scale = controlPolygonLength(curve);
   const ArcLengthParametrization<double> arc(curve, 1e-13 * scale);
   const double total = arc.totalLength();
   std::ostringstream text;

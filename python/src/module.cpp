@@ -207,6 +207,15 @@ py::tuple sampleTwo(const std::string& methodText, const py::handle& from, const
   return samplesOf(sampleScene(scene, scene.methods[0]));
 }
 
+/// f(a_i, b_i) for the rows of two quaternion arrays of one length.
+Array rowByRow(const Array& a, const Array& b, double (*f)(const Quaternion<double>&, const Quaternion<double>&)) {
+  const auto x = quaternions(a, "a"), y = quaternions(b, "b");
+  if (x.size() != y.size()) throw InvalidInput("a and b must have the same number of rows");
+  std::vector<double> d;
+  for (std::size_t i = 0; i < x.size(); ++i) d.push_back(f(x[i], y[i]));
+  return toArray(d);
+}
+
 /// The convention and order of "euler:ORDER" or "fixed:ORDER".
 std::pair<AngleConvention, AxisOrder> anglesOf(const std::string& convention) {
   Method parsed;
@@ -278,14 +287,6 @@ PositionCurve<double> bezierOf(const Array& points) {
     throw InvalidInput("a Bezier curve needs 3n + 1 control points (4 for one cubic), got " + std::to_string(p.size()));
   }
   return PositionCurve<double>::bezier(p);
-}
-
-double polygonLength(const PositionCurve<double>& c) {
-  double total = 0;
-  for (std::size_t i = 0; i < c.segmentCount(); ++i) {
-    for (int k = 0; k < 3; ++k) total += (c.segment(i)[k + 1] - c.segment(i)[k]).norm();
-  }
-  return total;
 }
 
 }  // namespace
@@ -453,27 +454,9 @@ PYBIND11_MODULE(_core, m) {
   }, py::arg("samples"), py::arg("repeats"));
 
   // -- Rotation sets and sequences ------------------------------------------------------------
-  m.def("geodesic_distance", [](const Array& a, const Array& b) {
-    const auto x = quaternions(a, "a"), y = quaternions(b, "b");
-    if (x.size() != y.size()) throw InvalidInput("a and b must have the same number of rows");
-    std::vector<double> d;
-    for (std::size_t i = 0; i < x.size(); ++i) d.push_back(geodesicDistance(x[i], y[i]));
-    return toArray(d);
-  }, py::arg("a"), py::arg("b"));
-  m.def("chordal_distance", [](const Array& a, const Array& b) {
-    const auto x = quaternions(a, "a"), y = quaternions(b, "b");
-    if (x.size() != y.size()) throw InvalidInput("a and b must have the same number of rows");
-    std::vector<double> d;
-    for (std::size_t i = 0; i < x.size(); ++i) d.push_back(chordalDistance(x[i], y[i]));
-    return toArray(d);
-  }, py::arg("a"), py::arg("b"));
-  m.def("quaternion_distance", [](const Array& a, const Array& b) {
-    const auto x = quaternions(a, "a"), y = quaternions(b, "b");
-    if (x.size() != y.size()) throw InvalidInput("a and b must have the same number of rows");
-    std::vector<double> d;
-    for (std::size_t i = 0; i < x.size(); ++i) d.push_back(quaternionDistance(x[i], y[i]));
-    return toArray(d);
-  }, py::arg("a"), py::arg("b"));
+  m.def("geodesic_distance", [](const Array& a, const Array& b) { return rowByRow(a, b, geodesicDistance); }, py::arg("a"), py::arg("b"));
+  m.def("chordal_distance", [](const Array& a, const Array& b) { return rowByRow(a, b, chordalDistance); }, py::arg("a"), py::arg("b"));
+  m.def("quaternion_distance", [](const Array& a, const Array& b) { return rowByRow(a, b, quaternionDistance); }, py::arg("a"), py::arg("b"));
   m.def("chordal_mean", [](const Array& q, const std::optional<Array>& w) {
     return toArray(chordalMean(quaternions(q, "q"), w ? numbers(*w, "weights") : std::vector<double>{}));
   }, py::arg("q"), py::arg("weights") = std::nullopt);
@@ -521,7 +504,7 @@ PYBIND11_MODULE(_core, m) {
     const PositionCurve<double> curve = bezierOf(points);
     if (method == "gauss") {
       if (!(tolerance > 0) || tolerance >= 1) throw InvalidInput("tolerance must be in (0, 1) (relative to the length)");
-      const auto e = adaptiveGaussLength(curve, 0.0, 1.0, tolerance * std::max(polygonLength(curve), std::numeric_limits<double>::min()));
+      const auto e = adaptiveGaussLength(curve, 0.0, 1.0, tolerance * controlPolygonLength(curve));
       return py::make_tuple(e.length, e.evaluations);
     }
     if (method == "table") {
@@ -534,7 +517,7 @@ PYBIND11_MODULE(_core, m) {
     const PositionCurve<double> curve = bezierOf(points);
     if (steps < 1 || steps > 1'000'000) throw InvalidInput("steps must be in [1, 1000000]");
     const Easing<double> easing = makeEasing(easeKindNames().parse(ease), k1, k2);
-    const ArcLengthParametrization<double> arc(curve, 1e-13 * std::max(polygonLength(curve), std::numeric_limits<double>::min()));
+    const ArcLengthParametrization<double> arc(curve, 1e-13 * controlPolygonLength(curve));
     std::vector<double> t, u, s;
     std::vector<Vector3<double>> p;
     for (int i = 0; i <= steps; ++i) {

@@ -5,6 +5,8 @@
 /// -- their inverses (bisection on the table, safeguarded Newton-bisection on the quadrature),
 /// and the arc-length reparametrization P(G^-1(s)).
 
+#include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "quatviz/position_curve.hpp"
@@ -28,6 +30,17 @@ S safeNorm(const Vector3<S>& v) {
   return v.stableNorm();
 }
 }  // namespace detail
+
+/// The length of the curve's control polygon, an upper bound of its arc length, and never 0: the
+/// scale that relative length tolerances are taken of.
+template <typename S>
+S controlPolygonLength(const PositionCurve<S>& c) {
+  S total = 0;
+  for (std::size_t i = 0; i < c.segmentCount(); ++i) {
+    for (int k = 0; k < 3; ++k) total += detail::safeNorm(Vector3<S>(c.segment(i)[k + 1] - c.segment(i)[k]));
+  }
+  return std::max(total, std::numeric_limits<S>::min());
+}
 
 /// Gauss-Legendre nodes and weights on [-1, 1] (Golub-Welsch: eigen-decomposition of the Jacobi
 /// matrix with Eigen, in solvers.cpp), cached per order.

@@ -32,20 +32,26 @@ namespace {
 
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-/// Rows of 4 from an (N, 4) or (4,) array, each a quaternion (w, x, y, z).
-std::vector<Quaternion<double>> quaternions(const Array& a, const char* what) {
-  if (!((a.ndim() == 2 && a.shape(1) == 4) || (a.ndim() == 1 && a.shape(0) == 4))) {
-    throw InvalidInput(std::string(what) + " must be an array of shape (N, 4) or (4,)");
+/// The rows of an (N, W) or (W,) array as Eigen vectors of W numbers, each finite.
+template <int W>
+std::vector<Eigen::Matrix<double, W, 1>> rows(const Array& a, const char* what) {
+  if (!((a.ndim() == 2 && a.shape(1) == W) || (a.ndim() == 1 && a.shape(0) == W))) {
+    throw InvalidInput(std::string(what) + " must be an array of shape (N, " + std::to_string(W) + ") or (" + std::to_string(W) + ",)");
   }
   const py::ssize_t n = a.ndim() == 2 ? a.shape(0) : 1;
-  const double* d = a.data();
-  std::vector<Quaternion<double>> out;
+  std::vector<Eigen::Matrix<double, W, 1>> out;
   out.reserve(std::size_t(n));
   for (py::ssize_t i = 0; i < n; ++i) {
-    const Quaternion<double> q(d[4 * i], d[4 * i + 1], d[4 * i + 2], d[4 * i + 3]);
-    if (!q.coeffs().allFinite()) throw InvalidInput(std::string(what) + " row " + std::to_string(i) + " is not finite");
-    out.push_back(q);
+    out.emplace_back(Eigen::Map<const Eigen::Matrix<double, W, 1>>(a.data() + W * i));
+    if (!out.back().allFinite()) throw InvalidInput(std::string(what) + " row " + std::to_string(i) + " is not finite");
   }
+  return out;
+}
+
+/// Rows of an (N, 4) or (4,) array, each a quaternion (w, x, y, z).
+std::vector<Quaternion<double>> quaternions(const Array& a, const char* what) {
+  std::vector<Quaternion<double>> out;
+  for (const auto& c : rows<4>(a, what)) out.push_back(Quaternion<double>::fromCoeffs(c));
   return out;
 }
 
@@ -54,20 +60,7 @@ Quaternion<double> oneQuaternion(const Array& a, const char* what) {
   return quaternions(a, what)[0];
 }
 
-std::vector<Vector3<double>> vectors(const Array& a, const char* what) {
-  if (!((a.ndim() == 2 && a.shape(1) == 3) || (a.ndim() == 1 && a.shape(0) == 3))) {
-    throw InvalidInput(std::string(what) + " must be an array of shape (N, 3) or (3,)");
-  }
-  const py::ssize_t n = a.ndim() == 2 ? a.shape(0) : 1;
-  const double* d = a.data();
-  std::vector<Vector3<double>> out;
-  for (py::ssize_t i = 0; i < n; ++i) {
-    const Vector3<double> v(d[3 * i], d[3 * i + 1], d[3 * i + 2]);
-    if (!v.allFinite()) throw InvalidInput(std::string(what) + " row " + std::to_string(i) + " is not finite");
-    out.push_back(v);
-  }
-  return out;
-}
+std::vector<Vector3<double>> vectors(const Array& a, const char* what) { return rows<3>(a, what); }
 
 std::vector<double> numbers(const Array& a, const char* what) {
   if (a.ndim() != 1) throw InvalidInput(std::string(what) + " must be a 1-D array");

@@ -274,8 +274,8 @@ class SceneReader {
     SceneCurve curve;
     if (!c.contains("points")) fail("curve.points", "missing");
     const json& points = c["points"];
-    if (!points.is_array() || points.size() < 2 || points.size() > kMaxKeys) {
-      fail("curve.points", "expected an array of at least 2 points [x, y, z]");
+    if (!points.is_array() || points.size() < 2 || points.size() > kMaxCurvePoints) {
+      fail("curve.points", "expected an array of 2 to " + std::to_string(kMaxCurvePoints) + " points [x, y, z]");
     }
     for (std::size_t i = 0; i < points.size(); ++i) {
       curve.points.push_back(vector3(points[i], "curve.points[" + std::to_string(i) + "]"));
@@ -285,8 +285,8 @@ class SceneReader {
       curve.easingName = string(c["easing"], "curve.easing");
       curve.easing = easing(curve.easingName, "curve.easing");
     }
-    if (c.contains("samples")) curve.samples = integer(c["samples"], "curve.samples", 2, 1000);
-    if (c.contains("table_intervals")) curve.tableIntervals = integer(c["table_intervals"], "curve.table_intervals", 1, 100000);
+    if (c.contains("samples")) curve.samples = integer(c["samples"], "curve.samples", 2, kMaxCurveSamples);
+    if (c.contains("table_intervals")) curve.tableIntervals = integer(c["table_intervals"], "curve.table_intervals", 1, kMaxCurveTableIntervals);
     try {
       (void)curve.build();
     } catch (const InvalidInput& e) {
@@ -399,9 +399,8 @@ class SceneReader {
       if (!(edit.scale >= 1e-3 && edit.scale <= 1e3)) fail("rbf.scale", "must be within [0.001, 1000], got " + formatNumber(edit.scale));
     }
     if (r.contains("affine")) edit.affine = boolean(r["affine"], "rbf.affine");
-    constexpr std::size_t kMaxHandles = 64;
-    if (!r.contains("handles") || !r["handles"].is_array() || r["handles"].empty() || r["handles"].size() > kMaxHandles) {
-      fail("rbf.handles", "expected an array of 1 to " + std::to_string(kMaxHandles) + " handles {\"at\": [x, y, z], \"to\": [x, y, z]}");
+    if (!r.contains("handles") || !r["handles"].is_array() || r["handles"].empty() || r["handles"].size() > kMaxRbfHandles) {
+      fail("rbf.handles", "expected an array of 1 to " + std::to_string(kMaxRbfHandles) + " handles {\"at\": [x, y, z], \"to\": [x, y, z]}");
     }
     for (std::size_t i = 0; i < r["handles"].size(); ++i) {
       const json& h = r["handles"][i];
@@ -433,7 +432,9 @@ class SceneReader {
   void readShape(const json& s, Scene& scene) const {
     if (!s.is_object()) fail("shape", "expected an object, got " + typeName(s));
     onlyKeys(s, "shape", {"keys", "interpolation"});
-    if (!s.contains("keys") || !s["keys"].is_array() || s["keys"].size() < 2) fail("shape.keys", "expected an array of at least 2 shape keys");
+    if (!s.contains("keys") || !s["keys"].is_array() || s["keys"].size() < 2 || s["keys"].size() > kMaxShapeKeys) {
+      fail("shape.keys", "expected an array of 2 to " + std::to_string(kMaxShapeKeys) + " shape keys");
+    }
     std::vector<double> times;
     std::vector<AircraftShape> shapes;
     std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> vertices;

@@ -92,9 +92,7 @@ long long parseInteger(const std::string& text, const std::string& what) {
 
 int parseSteps(const std::string& text) {
   const long long steps = parseInteger(text, "--steps");
-  if (steps < 1 || steps > kMaxSteps) {
-    throw InvalidInput("--steps " + text + " is out of range [1, " + std::to_string(kMaxSteps) + "]");
-  }
+  checkSteps(steps, "--steps");
   return static_cast<int>(steps);
 }
 
@@ -496,7 +494,9 @@ int arclength(const Options& o, std::istream&, std::ostream& out, std::ostream&)
   } else if (method == "table") {
     if (o.has("tolerance")) throw InvalidInput("--tolerance goes with --method gauss");
     const long long samples = parseInteger(o.get("samples").value_or("1000"), "--samples");
-    if (samples < 1 || samples > 100'000'000) throw InvalidInput("--samples must be in [1, 100000000]");
+    if (samples < 1 || samples > kMaxArcLengthTable) {
+      throw InvalidInput("--samples must be in [1, " + std::to_string(kMaxArcLengthTable) + "], got " + std::to_string(samples));
+    }
     const ArcLengthTable<double> table(curve, int(samples));
     estimate = {table.totalLength(), table.evaluations()};
   } else {

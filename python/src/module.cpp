@@ -127,12 +127,13 @@ std::string keyText(const py::handle& h, const char* what) {
 }
 
 /// A scene of `keys` (ROT texts or quaternions) and one method, as the CLI's sample builds it.
-Scene keyScene(const std::string& method, const py::sequence& keys, const std::optional<std::vector<double>>& times, int steps, bool longPath) {
+Scene keyScene(const std::string& method, const py::sequence& keys, const std::optional<std::vector<double>>& times, long long steps, bool longPath) {
   if (keys.size() < 2) throw InvalidInput("sampling needs at least two keys");
+  if (keys.size() > kMaxKeys) throw InvalidInput("keys: at most " + std::to_string(kMaxKeys) + " keys, got " + std::to_string(keys.size()));
   if (times && times->size() != keys.size()) {
     throw InvalidInput("times: " + std::to_string(times->size()) + " times for " + std::to_string(keys.size()) + " keys");
   }
-  if (steps < 1 || steps > 1'000'000) throw InvalidInput("steps must be in [1, 1000000], got " + std::to_string(steps));
+  checkSteps(steps, "steps");
   Scene scene;
   scene.name = "python";
   scene.methods = {Method::parse(method)};
@@ -172,9 +173,9 @@ py::tuple samplesOf(const std::vector<SceneSample>& samples) {
 
 /// steps + 1 samples of a two-key method at t = i / steps. Slerp and nlerp are written by the batch
 /// samplers straight into the array, the others through the track, point by point.
-py::tuple sampleTwo(const std::string& methodText, const py::handle& from, const py::handle& to, int steps, bool longPath) {
+py::tuple sampleTwo(const std::string& methodText, const py::handle& from, const py::handle& to, long long steps, bool longPath) {
   const Method method = Method::parse(methodText);
-  if (steps < 1 || steps > 100'000'000) throw InvalidInput("steps must be in [1, 100000000], got " + std::to_string(steps));
+  checkSteps(steps, "steps");
   const Arc arc = longPath ? Arc::Longest : Arc::Shortest;
   if (method.kind == MethodKind::Slerp || method.kind == MethodKind::Nlerp) {
     const Quaternion<double> q0 = keyOf(from, "q0").quaternion(), q1 = keyOf(to, "q1").quaternion();
@@ -235,13 +236,10 @@ PyScene readScene(const std::string& text, const std::string& source) { return {
 
 PyScene loadSceneFile(const std::filesystem::path& path) {
   if (path == "default") return {defaultSceneJson(), "default", defaultScene()};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InvalidInput(path.string() + ": cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  // loadScene's checks (a regular file, a size limit) and messages.
-  Scene scene = loadScene(path);
-  return {text.str(), path.string(), std::move(scene)};
+  // Core's reader: its size limit and messages, the CLI's exactly.
+  std::string text = readSceneFile(path);
+  Scene scene = parseScene(text, path.string());
+  return {std::move(text), path.string(), std::move(scene)};
 }
 
 py::dict metricsDict(const PathMetrics<double>& m) {
@@ -417,7 +415,7 @@ PYBIND11_MODULE(_core, m) {
     return names;
   });
   m.def("sample", &sampleTwo, py::arg("method"), py::arg("q0"), py::arg("q1"), py::arg("steps"), py::arg("long_path") = false);
-  m.def("sample_keys", [](const std::string& method, const py::sequence& keys, int steps, const std::optional<std::vector<double>>& times, bool longPath) {
+  m.def("sample_keys", [](const std::string& method, const py::sequence& keys, long long steps, const std::optional<std::vector<double>>& times, bool longPath) {
     const Scene scene = keyScene(method, keys, times, steps, longPath);
     return samplesOf(sampleScene(scene, scene.methods[0]));
   }, py::arg("method"), py::arg("keys"), py::arg("steps"), py::arg("times") = std::nullopt, py::arg("long_path") = false);
@@ -506,9 +504,9 @@ PYBIND11_MODULE(_core, m) {
     }
     throw InvalidInput("method " + quatviz::quoted(method) + ": expected gauss or table");
   }, py::arg("points"), py::arg("method") = "gauss", py::arg("tolerance") = 1e-12, py::arg("samples") = 1000);
-  m.def("reparameterize", [](const Array& points, int steps, const std::string& ease, double k1, double k2) {
+  m.def("reparameterize", [](const Array& points, long long steps, const std::string& ease, double k1, double k2) {
     const PositionCurve<double> curve = bezierOf(points);
-    if (steps < 1 || steps > 1'000'000) throw InvalidInput("steps must be in [1, 1000000]");
+    checkSteps(steps, "steps");
     const Easing<double> easing = makeEasing(easeKindNames().parse(ease), k1, k2);
     const ArcLengthParametrization<double> arc(curve, 1e-13 * controlPolygonLength(curve));
     std::vector<double> t, u, s;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "quatviz/conversions.hpp"
+#include "quatviz/limits.hpp"
 
 namespace quatviz {
 
@@ -26,9 +27,6 @@ struct IncrementalRun {
   /// E after the last frame.
   Matrix3<S> final = Matrix3<S>::Identity();
 };
-
-/// The largest number of frames simulateIncremental accepts.
-inline constexpr int kMaxIncrementalFrames = 10'000'000;
 
 /// Turns an object about `axis` by `delta` per frame for `frames` frames with `strategy`.
 template <typename S>

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "quatviz/constants.hpp"
+#include "quatviz/limits.hpp"
 #include "quatviz/number_text.hpp"
 
 namespace quatviz {
@@ -25,6 +26,9 @@ template <typename S>
 std::optional<KeyTimeProblem> findKeyTimeProblem(const std::vector<S>& times) {
   for (std::size_t i = 0; i < times.size(); ++i) {
     if (!std::isfinite(times[i])) return KeyTimeProblem{i, "must be finite"};
+    if (!(std::abs(times[i]) <= S(kMaxKeyTime))) {
+      return KeyTimeProblem{i, "must be within [-1e9, 1e9], got " + formatNumber(double(times[i]))};
+    }
     if (i > 0 && !(times[i] > times[i - 1])) {
       return KeyTimeProblem{i, "must be greater than the time of the key before it (" + formatNumber(double(times[i - 1])) + ")"};
     }

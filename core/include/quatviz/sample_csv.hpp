@@ -7,6 +7,7 @@
 #include <ostream>
 #include <vector>
 
+#include "quatviz/limits.hpp"
 #include "quatviz/quaternion.hpp"
 #include "quatviz/sampled_scene.hpp"
 
@@ -16,11 +17,6 @@ struct TimedSample {
   double t = 0;
   Quaternion<double> q;
 };
-
-/// Largest number of rows read from one CSV.
-inline constexpr std::size_t kMaxCsvRows = 10'000'000;
-/// Longest line read from one CSV (a row of sample prints is under 200 characters).
-inline constexpr std::size_t kMaxCsvLine = 65'536;
 
 /// Reads a header line starting with t,w,x,y,z and then one row per sample (blank lines
 /// ignored). Throws InvalidInput naming the line and column of the first problem (a line longer

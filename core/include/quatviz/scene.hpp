@@ -12,6 +12,7 @@
 #include "quatviz/easing.hpp"
 #include "quatviz/interpolation.hpp"
 #include "quatviz/key_times.hpp"
+#include "quatviz/limits.hpp"
 #include "quatviz/position_curve.hpp"
 #include "quatviz/presentation.hpp"
 #include "quatviz/projection.hpp"
@@ -21,16 +22,6 @@
 #include "quatviz/track.hpp"
 
 namespace quatviz {
-
-/// Largest number of steps a path may be sampled with (steps + 1 samples).
-inline constexpr int kMaxSteps = 1'000'000;
-/// The most steps a figure draws of each path: past a few thousand points a path looks the same
-/// at any output size, while memory and file size grow with every step.
-inline constexpr int kFigureSteps = 4096;
-/// Largest number of keys in a scene or on the command line.
-inline constexpr std::size_t kMaxKeys = 100'000;
-/// Largest scene file read (a scene of kMaxKeys keys takes a few MiB).
-inline constexpr std::size_t kMaxSceneBytes = 64u << 20;
 
 struct SceneKey {
   KeyRotation<double> rotation;

@@ -36,6 +36,10 @@ quatviz_exit_test(cli.exit.default_scene 0 metrics --scene ${PROJECT_SOURCE_DIR}
 # A scene path that is a directory, or a device without end, is refused (not read whole).
 quatviz_exit_test(cli.exit.scene_directory 2 metrics --scene ${PROJECT_SOURCE_DIR}/data/scenes)
 quatviz_exit_test(cli.exit.scene_without_end 2 metrics --scene /dev/zero)
+# Standard output on a full disk: exit 3, not a truncated file and 0.
+add_test(NAME cli.exit.full_disk COMMAND sh -c "\"$1\" sample --method slerp --from quat:1,0,0,0 --to axis-angle:0,0,1,90 --steps 100000 >/dev/full; test $? -eq 3"
+         sh $<TARGET_FILE:quatviz>)
+set_tests_properties(cli.exit.full_disk PROPERTIES LABELS gui)
 # metrics takes the options sample takes, by the same rules: none is ignored.
 quatviz_exit_test(cli.exit.metrics_steps_alone 2 metrics --steps 5)
 quatviz_exit_test(cli.exit.metrics_scene_and_method 2 metrics --scene default --method slerp)

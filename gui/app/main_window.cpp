@@ -46,6 +46,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "quatviz/app/new_key.hpp"
 #include "quatviz/atomic_file.hpp"
 #include "quatviz/conversions.hpp"
 #include "quatviz/easing_text.hpp"
@@ -500,8 +501,14 @@ void MainWindow::buildKeyEditor() {
   };
   auto row = [this] { return std::max(0, keyTable_->currentRow()); };
   button("Add", [this] {
+    // One more key, turned on from the last as the path was turning, one key interval later.
     const auto& keys = document_.scene().keys;
-    document_.insertKey(static_cast<int>(keys.size()), "quat:1,0,0,0", keys.back().time + 1);
+    std::vector<Quaternion<double>> rotations;
+    for (const auto& k : keys) rotations.push_back(k.rotation.quaternion());
+    const Quaternion<double> next = app::nextKeyRotation(rotations);
+    const double interval = keys.size() >= 2 ? keys.back().time - keys[keys.size() - 2].time : 1.0;
+    document_.insertKey(static_cast<int>(keys.size()), formatRotation(KeyRotation<double>::fromQuaternion(next), "quat"),
+                        keys.back().time + interval);
   });
   button("Duplicate", [this, row] { document_.duplicateKey(row()); });
   button("Delete", [this, row] { document_.removeKey(row()); });

@@ -344,8 +344,7 @@ int metrics(const Options& o, std::istream&, std::ostream& out, std::ostream& er
   // The default scene when nothing names one; otherwise the same rules as sample's.
   const bool named = o.has("scene") || o.has("method") || o.has("from") || o.has("to") || o.has("steps") ||
                      o.has("long-path") || o.has("keys") || o.has("times");
-  const SampledScene sampled(named ? sceneFromOptions(o, warnings) : defaultScene());
-  const Scene& scene = sampled.scene();
+  const Scene scene = named ? sceneFromOptions(o, warnings) : defaultScene();
   if (warnings.empty()) warnings = scene.warnings;
   std::ostringstream text;
   text << "scene: " << (scene.name.empty() ? "(unnamed)" : scene.name) << "  keys: " << scene.keys.size()
@@ -354,7 +353,12 @@ int metrics(const Options& o, std::istream&, std::ostream& out, std::ostream& er
   text << std::left << std::setw(16) << "method" << std::right << std::setw(12) << "total_deg" << std::setw(12)
        << "min_step" << std::setw(12) << "max_step" << std::setw(10) << "max/min" << std::setw(10) << "cv"
        << std::setw(12) << "norm_err" << std::setw(12) << "orth_err" << '\n';
-  for (const MethodPath& path : sampled.paths()) {
+  // One method sampled at a time: memory for one path, however many methods (as sample streams).
+  for (const Method& method : scene.methods) {
+    Scene one = scene;
+    one.methods = {method};
+    const SampledScene sampled(std::move(one));
+    const MethodPath& path = sampled.paths().front();
     const Method& m = path.method;
     double orth = 0;
     for (const auto& s : path.samples) orth = std::max(orth, s.orthogonalityError.value_or(0.0));
@@ -667,8 +671,21 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
   };
   // Every output can be written, and every figure is built, before the first file is written: a
   // view that fails leaves nothing half done.
+  std::map<std::filesystem::path, std::string> written;  // each output file, and the scene that writes it
   for (const auto& j : jobs) {
-    for (ViewKind view : j.views) checkWritable(fileFor(j.stem, view));
+    for (ViewKind view : j.views) {
+      const std::filesystem::path file = fileFor(j.stem, view);
+      // Two scenes of one name (a/x.json, b/x.json) would write the same file: the first figure lost.
+      std::error_code ec;
+      std::filesystem::path same = std::filesystem::weakly_canonical(file, ec);
+      if (ec) same = file.lexically_normal();
+      const auto [at, fresh] = written.emplace(same, j.source);
+      if (!fresh) {
+        throw InvalidInput(at->second + " and " + j.source + " would both be written to " + file.string() +
+                           ": render them one at a time or into different folders");
+      }
+      checkWritable(file);
+    }
   }
   for (const auto& j : jobs) {
     for (ViewKind view : j.views) {
@@ -848,7 +865,10 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
         out << usage();
         return kExitOk;
       }
-      return c.run(Options(args, 1, c.valued, c.flags), in, out, err);
+      const int status = c.run(Options(args, 1, c.valued, c.flags), in, out, err);
+      // A full disk or a closed pipe shows only here: the output is incomplete, so say so.
+      if (!out.flush()) throw IoError("writing the standard output failed (disk full or closed?): the output is incomplete");
+      return status;
     } catch (const InvalidInput& e) {
       err << "quatviz " << c.name << ": " << line(e.what()) << '\n';
       return kExitBadInput;

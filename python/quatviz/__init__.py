@@ -34,7 +34,7 @@ from . import _core
 from ._core import InvalidInput, __version__, easings, formats, methods
 
 __all__ = [
-    "InvalidInput", "Samples", "Scene", "Figure",
+    "InvalidInput", "LIMITS", "Samples", "Scene", "Figure",
     "rotation", "convert", "formats", "methods", "sample", "sample_keys", "sample_at",
     "multiply", "conjugate", "inverse", "normalize", "exp", "log", "rotate",
     "as_matrix", "from_matrix", "as_rotvec", "from_rotvec", "magnitude", "identity", "as_euler", "from_euler", "scipy_sequence", "from_scipy_sequence",
@@ -81,12 +81,17 @@ def _vectors(v, name, width=3):
     return a
 
 
-def _count(n, name, largest):
-    """A whole number in [0, largest] (or [1, largest] for steps), or InvalidInput naming it."""
+#: Core's limits (steps, keys, key times, scene file size, ...): the CLI's, exactly.
+LIMITS = dict(_core.limits)
+
+
+def _count(n, name, largest, smallest=None):
+    """A whole number in [smallest, largest] (smallest: 1 for steps, else 0), or InvalidInput naming it."""
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) and not (isinstance(n, float) and n.is_integer()):
         raise InvalidInput(f"{name} must be a whole number, got {n!r}")
     n = int(n)
-    smallest = 1 if name == "steps" else 0
+    if smallest is None:
+        smallest = 1 if name == "steps" else 0
     if not smallest <= n <= largest:
         raise InvalidInput(f"{name} must be in [{smallest}, {largest}], got {n}")
     return n
@@ -295,7 +300,7 @@ def to_scipy(q, order="wxyz"):
 def sample(method, q0, q1, steps, long_path=False, order="wxyz"):
     """steps + 1 samples of a two-key method at t = i / steps, e.g.
     sample("slerp", "quat:1,0,0,0", "axis-angle:0,0,1,90", 4). Keys are ROT texts or quaternions."""
-    t, q = _core.sample(method, _key(q0, order, "q0"), _key(q1, order, "q1"), _count(steps, "steps", 100_000_000), long_path)
+    t, q = _core.sample(method, _key(q0, order, "q0"), _key(q1, order, "q1"), _count(steps, "steps", LIMITS["steps"]), long_path)
     return Samples(t, _out(q, order))
 
 
@@ -308,7 +313,7 @@ def _keys(keys, order):
 def sample_keys(method, keys, steps, times=None, long_path=False, order="wxyz"):
     """steps + 1 samples over K keys (two-key methods segment by segment, curves through all keys);
     times default to evenly spread over [0, 1]."""
-    t, q = _core.sample_keys(method, _keys(keys, order), _count(steps, "steps", 1_000_000), None if times is None else list(times), long_path)
+    t, q = _core.sample_keys(method, _keys(keys, order), _count(steps, "steps", LIMITS["steps"]), None if times is None else list(times), long_path)
     return Samples(t, _out(q, order))
 
 
@@ -339,12 +344,12 @@ def unproject(points, projection="stereographic", pole=None, order="wxyz"):
 
 def arc_length(points, method="gauss", tolerance=1e-12, samples=1000):
     """(length, evaluations) of a cubic Bezier curve (3n + 1 control points)."""
-    return _core.arc_length(np.asarray(points, dtype=float), method, tolerance, samples)
+    return _core.arc_length(np.asarray(points, dtype=float), method, tolerance, _count(samples, "samples", LIMITS["arc_length_table"], 1))
 
 
 def reparameterize(points, steps, ease="linear", k1=0.25, k2=0.75):
     """steps + 1 points equally spaced in (eased) arc length: a dict of t, u, s and points."""
-    return _core.reparameterize(np.asarray(points, dtype=float), int(steps), ease, k1, k2)
+    return _core.reparameterize(np.asarray(points, dtype=float), _count(steps, "steps", LIMITS["steps"]), ease, k1, k2)
 
 
 def ease(name, t, k1=0.25, k2=0.75):
@@ -367,7 +372,7 @@ def track(times, values, t, interpolation="linear", ease="linear", kind="values"
 
 def incremental(axis=(0, 0, 1), degrees_per_frame=1.0, frames=3600, precision="float"):
     """The drift of the three incremental-rotation strategies, per frame."""
-    return _core.incremental(np.asarray(axis, dtype=float), degrees_per_frame, int(frames), precision)
+    return _core.incremental(np.asarray(axis, dtype=float), degrees_per_frame, _count(frames, "frames", LIMITS["incremental_frames"], 1), precision)
 
 
 # -- Sets and sequences ----------------------------------------------------------------------
@@ -398,7 +403,7 @@ def chordal_mean(q, weights=None, order="wxyz"):
 
 def geodesic_mean(q, weights=None, tolerance=1e-14, max_iterations=200, order="wxyz"):
     """The geodesic (Karcher) mean (minimizes the sum of squared rotation angles to the R_i)."""
-    mean, _ = _core.geodesic_mean(np.atleast_2d(_in(q, order)), None if weights is None else np.asarray(weights, dtype=float), tolerance, max_iterations)
+    mean, _ = _core.geodesic_mean(np.atleast_2d(_in(q, order)), None if weights is None else np.asarray(weights, dtype=float), tolerance, _count(max_iterations, "max_iterations", 1_000_000, 1))
     return _out(mean, order)
 
 

@@ -451,8 +451,9 @@ PYBIND11_MODULE(_core, m) {
   m.def("chordal_mean", [](const Array& q, const std::optional<Array>& w) {
     return toArray(chordalMean(quaternions(q, "q"), w ? numbers(*w, "weights") : std::vector<double>{}));
   }, py::arg("q"), py::arg("weights") = std::nullopt);
-  m.def("geodesic_mean", [](const Array& q, const std::optional<Array>& w, double tolerance, int maxIterations) {
-    const GeodesicMean g = geodesicMean(quaternions(q, "q"), w ? numbers(*w, "weights") : std::vector<double>{}, tolerance, maxIterations);
+  m.def("geodesic_mean", [](const Array& q, const std::optional<Array>& w, double tolerance, long long maxIterations) {
+    if (maxIterations < 1 || maxIterations > 1'000'000) throw InvalidInput("max_iterations must be in [1, 1000000], got " + std::to_string(maxIterations));
+    const GeodesicMean g = geodesicMean(quaternions(q, "q"), w ? numbers(*w, "weights") : std::vector<double>{}, tolerance, static_cast<int>(maxIterations));
     return py::make_tuple(toArray(g.mean), g.iterations);
   }, py::arg("q"), py::arg("weights") = std::nullopt, py::arg("tolerance") = 1e-14, py::arg("max_iterations") = 200);
   m.def("random_rotations", [](std::size_t count, std::uint64_t seed) { return toArray(randomRotations(count, seed)); }, py::arg("count"), py::arg("seed"));
@@ -491,7 +492,7 @@ PYBIND11_MODULE(_core, m) {
     for (const auto& x : vectors(points, "points")) out.push_back(inverseProject(x, p));
     return toArray(out);
   }, py::arg("points"), py::arg("projection") = "stereographic", py::arg("pole") = std::nullopt);
-  m.def("arc_length", [](const Array& points, const std::string& method, double tolerance, int samples) {
+  m.def("arc_length", [](const Array& points, const std::string& method, double tolerance, long long samples) {
     const PositionCurve<double> curve = bezierOf(points);
     if (method == "gauss") {
       if (!(tolerance > 0) || tolerance >= 1) throw InvalidInput("tolerance must be in (0, 1) (relative to the length)");
@@ -499,7 +500,10 @@ PYBIND11_MODULE(_core, m) {
       return py::make_tuple(e.length, e.evaluations);
     }
     if (method == "table") {
-      const ArcLengthTable<double> table(curve, samples);
+      if (samples < 1 || samples > kMaxArcLengthTable) {
+        throw InvalidInput("samples must be in [1, " + std::to_string(kMaxArcLengthTable) + "], got " + std::to_string(samples));
+      }
+      const ArcLengthTable<double> table(curve, static_cast<int>(samples));
       return py::make_tuple(table.totalLength(), table.evaluations());
     }
     throw InvalidInput("method " + quatviz::quoted(method) + ": expected gauss or table");
@@ -572,7 +576,10 @@ PYBIND11_MODULE(_core, m) {
     }
     return out;
   }, py::arg("times"), py::arg("values"), py::arg("t"), py::arg("interpolation") = "linear", py::arg("ease") = "linear", py::arg("kind") = "values");
-  m.def("incremental", [](const Array& axis, double degrees, int frames, const std::string& precision) {
+  m.def("incremental", [](const Array& axis, double degrees, long long frames, const std::string& precision) {
+    if (frames < 1 || frames > kMaxIncrementalFrames) {
+      throw InvalidInput("frames must be in [1, " + std::to_string(kMaxIncrementalFrames) + "], got " + std::to_string(frames));
+    }
     const auto a = vectors(axis, "axis");
     if (a.size() != 1) throw InvalidInput("axis must be one vector (x, y, z)");
     if (precision != "float" && precision != "double") throw InvalidInput("precision " + quatviz::quoted(precision) + ": expected float or double");
@@ -581,11 +588,11 @@ PYBIND11_MODULE(_core, m) {
                                   std::pair{IncrementalStrategy::RebuildMatrix, "rebuild-matrix"}}) {
       py::dict run;
       if (precision == "float") {
-        const auto r = simulateIncremental<float>(strategy, a[0].cast<float>(), Angle<float>::degrees(float(degrees)), frames);
+        const auto r = simulateIncremental<float>(strategy, a[0].cast<float>(), Angle<float>::degrees(float(degrees)), static_cast<int>(frames));
         run["error_to_exact"] = toArray(std::vector<double>(r.errorToExact.begin(), r.errorToExact.end()));
         run["orthogonality_error"] = toArray(std::vector<double>(r.orthogonalityError.begin(), r.orthogonalityError.end()));
       } else {
-        const auto r = simulateIncremental<double>(strategy, a[0], Angle<double>::degrees(degrees), frames);
+        const auto r = simulateIncremental<double>(strategy, a[0], Angle<double>::degrees(degrees), static_cast<int>(frames));
         run["error_to_exact"] = toArray(r.errorToExact);
         run["orthogonality_error"] = toArray(r.orthogonalityError);
       }
@@ -633,6 +640,16 @@ PYBIND11_MODULE(_core, m) {
   m.attr("_scene_dirs") = py::make_tuple(QUATVIZ_SOURCE_SCENES, QUATVIZ_INSTALLED_SCENES);
 
   // -- Figures ----------------------------------------------------------------------------------
+  // Core's limits, so that the module refuses exactly what the CLI refuses.
+  py::dict limits;
+  limits["steps"] = kMaxSteps;
+  limits["keys"] = kMaxKeys;
+  limits["key_time"] = kMaxKeyTime;
+  limits["scene_bytes"] = kMaxSceneBytes;
+  limits["incremental_frames"] = kMaxIncrementalFrames;
+  limits["arc_length_table"] = kMaxArcLengthTable;
+  limits["figure_steps"] = kFigureSteps;
+  m.attr("limits") = limits;
 #ifdef QUATVIZ_HAVE_VIZ
   m.attr("_has_figures") = true;
   auto request = [](const std::string& view, int width, int height, double scale, const std::optional<std::string>& theme,

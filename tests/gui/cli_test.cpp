@@ -45,6 +45,37 @@ std::vector<double> numbers(const std::string& csvRow) {
   return v;
 }
 
+/// A stream that takes `room` characters and then fails, as stdout does on a full disk.
+class FullDisk : public std::streambuf {
+ public:
+  explicit FullDisk(std::size_t room) : room_(room) {}
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (room_ == 0) return traits_type::eof();
+    --room_;
+    return c;
+  }
+
+ private:
+  std::size_t room_;
+};
+
+TEST(Cli, AnOutputThatCannotBeWrittenWhollyExitsThreeForEveryCommand) {
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"sample", "--method", "slerp", "--from", "quat:1,0,0,0", "--to", "axis-angle:0,0,1,90", "--steps", "1000"},
+           {"convert", "axis-angle:0,0,1,90"},
+           {"metrics"},
+           {"incremental", "--frames", "100"}}) {
+    FullDisk full(64);
+    std::ostream out(&full);
+    std::istringstream in;
+    std::ostringstream err;
+    EXPECT_EQ(cli::run(args, in, out, err), cli::kExitIoError) << args[0];
+    EXPECT_THAT(err.str(), HasSubstr("the output is incomplete")) << args[0];
+  }
+}
+
 TEST(Cli, ConvertPrintsEveryFormatAsAReadableRot) {
   const Result r = run({"convert", "axis-angle:0,0,1,90"});
   ASSERT_EQ(r.code, 0) << r.err;

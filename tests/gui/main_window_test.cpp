@@ -18,6 +18,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolButton>
 #include <QWindow>
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
@@ -34,6 +35,7 @@
 #include "app/application.hpp"
 #include "app/main_window.hpp"
 #include "quatviz/metrics.hpp"
+#include "quatviz/rotation_set.hpp"
 #include "quatviz/viz/plots.hpp"
 #include "quatviz/viz/render.hpp"
 
@@ -689,6 +691,77 @@ class MainWindowTest : public QObject {
     for (int k = 0; k < 2; ++k) window_->view(kinds[k])->renderWindow()->RemoveObserver(counters[k]);
     for (int k = 0; k < 2; ++k) {
       QVERIFY2(frames[k] <= 1, qPrintable(QString("view %1 drew %2 frames in 2 s of rest").arg(k).arg(frames[k])));
+    }
+  }
+
+  void addMakesADistinctKeyAndEqualKeysLeaveTheWindowAnswering() {
+    QVERIFY(window_->openScene(lesson("lerp-vs-slerp")));
+    QToolButton* add = nullptr;
+    QToolButton* remove = nullptr;
+    for (auto* b : window_->findChildren<QToolButton*>()) {
+      if (b->text() == "Add") add = b;
+      if (b->text() == "Delete") remove = b;
+    }
+    QVERIFY(add && remove);
+    // Add: a key turned on from the last, never the last again.
+    QTest::mouseClick(add, Qt::LeftButton);
+    const auto& keys = window_->document().scene().keys;
+    QCOMPARE(keys.size(), std::size_t(3));
+    const double apart = geodesicDistance(keys[2].rotation.quaternion(), keys[1].rotation.quaternion());
+    QVERIFY2(apart > 0.5, qPrintable(QString::number(apart)));
+    QVERIFY(keys[2].time > keys[1].time);
+    // The three clicks that froze the window: Add, select q1, Delete. Then the student types q0's
+    // rotation into the last key: two equal keys.
+    window_->keyTable()->setCurrentCell(1, 0);
+    QTest::mouseClick(remove, Qt::LeftButton);
+    QCOMPARE(window_->document().scene().keys.size(), std::size_t(2));
+    QVERIFY2(window_->editKeyCell(1, 1, QString::fromStdString(window_->document().scene().keys[0].text)), qPrintable(window_->lastError()));
+    for (ViewKind kind : window_->document().scene().views) {
+      window_->findChild<QDockWidget*>(QString::fromStdString("view-" + viewName(kind)))->raise();
+      QApplication::processEvents();
+    }
+    for (double t : {0.0, 0.3, 0.7, 1.0}) {
+      window_->setTime(t);
+      QApplication::processEvents();
+      QCOMPARE(window_->time(), t);
+    }
+    // The window goes on: the next edit works, and a key time past the limit is refused by name.
+    QVERIFY(window_->editKeyCell(1, 3, "0,1,0,45"));
+    QVERIFY(!window_->editKeyCell(1, 0, "1e308"));
+    QVERIFY2(window_->lastError().contains("1e9"), qPrintable(window_->lastError()));
+  }
+
+  void degenerateKeysOpenDrawAndStepTheTimeline() {
+    QTemporaryDir dir;
+    const std::vector<std::vector<const char*>> keySets = {
+        {"quat:1,0,0,0", "quat:1,0,0,0"},                  {"axis-angle:1,2,3,70", "axis-angle:1,2,3,70"},
+        {"quat:1,0,0,0", "quat:1,0,0,0", "quat:1,0,0,0"},  {"quat:1,0,0,0", "axis-angle:0,0,1,180"},
+        {"quat:0.5,0.5,0.5,0.5", "quat:-0.5,-0.5,-0.5,-0.5"}, {"axis-angle:0,0,1,30", "axis-angle:0,0,1,30.000000001"}};
+    for (const char* name : {"default", "lerp-vs-slerp", "gimbal-lock", "projections"}) {
+      for (std::size_t k = 0; k < keySets.size(); ++k) {
+        nlohmann::json scene = nlohmann::json::parse(readFile(lesson(name)));
+        scene["keys"] = nlohmann::json::array();
+        for (std::size_t i = 0; i < keySets[k].size(); ++i) scene["keys"].push_back({{"rotation", keySets[k][i]}, {"time", double(i)}});
+        scene.erase("time");
+        const QString path = dir.filePath(QString("%1-%2.json").arg(name).arg(k));
+        std::ofstream(path.toStdString()) << scene.dump();
+        // Opened, or refused with a reason: never a hang.
+        if (!window_->openScene(path)) {
+          QVERIFY2(!window_->lastError().isEmpty(), qPrintable(path));
+          continue;
+        }
+        for (ViewKind kind : window_->document().scene().views) {
+          if (kind == window_->mainView()) continue;
+          window_->findChild<QDockWidget*>(QString::fromStdString("view-" + viewName(kind)))->raise();
+          QApplication::processEvents();
+        }
+        const double end = window_->document().scene().keys.back().time;
+        for (double t : {0.0, 0.25 * end, 0.5 * end, end}) {
+          window_->setTime(t);
+          QApplication::processEvents();
+          QCOMPARE(window_->time(), t);
+        }
+      }
     }
   }
 

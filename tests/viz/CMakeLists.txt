@@ -112,6 +112,9 @@ quatviz_render_refuses(curve_view "needs a" --view curve -o ${QUATVIZ_RENDER_OUT
 quatviz_render_refuses(time "--t" --t nan -o ${QUATVIZ_RENDER_OUT}/x.svg)
 quatviz_render_refuses(missing_scene "cannot open" ${QUATVIZ_RENDER_OUT}/none.json -o ${QUATVIZ_RENDER_OUT}/x.svg)
 quatviz_render_refuses(unwritable "cannot write" -o /nonexistent-dir/x.svg)
+# Two scenes of one name into one folder: refused before either is written, not one overwriting the other.
+quatviz_render_refuses(same_name "would both be written" ${PROJECT_SOURCE_DIR}/data/scenes/default.json
+                       ${PROJECT_SOURCE_DIR}/data/scenes/../scenes/default.json -o ${QUATVIZ_RENDER_OUT}/same-name/ --format svg)
 
 # A PNG larger than the virtual screen (1280x1024): offscreen framebuffer, exact size.
 quatviz_xvfb_command(xvfb)
@@ -143,3 +146,23 @@ quatviz_render_refuses(empty_view "option --view needs a value" --view= -o ${QUA
 file(MAKE_DIRECTORY ${QUATVIZ_RENDER_OUT})
 file(CREATE_LINK /dev/null ${QUATVIZ_RENDER_OUT}/device.svg SYMBOLIC)
 quatviz_render_refuses(device_output "it is a character device" --view s3 -o ${QUATVIZ_RENDER_OUT}/device.svg)
+
+# Bounded time: every lesson, and every degenerate key set (equal keys, identity keys, q and -q, a
+# half turn, a tiny step), in every view, projection, page size and theme, as PNG, SVG and PDF;
+# each figure under a watchdog, each test under a time limit: a test that fails on a hang.
+add_executable(bounded_figures bounded_figures.cpp)
+target_link_libraries(bounded_figures PRIVATE quatviz::viz nlohmann_json::nlohmann_json)
+target_compile_definitions(bounded_figures PRIVATE QUATVIZ_LESSON_DIR="${PROJECT_SOURCE_DIR}/data/scenes")
+quatviz_target_options(bounded_figures)
+vtk_module_autoinit(TARGETS bounded_figures MODULES ${QUATVIZ_VIZ_VTK})
+foreach(scene_file ${lesson_scenes})
+  get_filename_component(stem ${scene_file} NAME_WE)
+  quatviz_xvfb_command(xvfb)
+  add_test(NAME bounded.lesson.${stem} COMMAND ${xvfb} $<TARGET_FILE:bounded_figures> lesson ${scene_file} ${QUATVIZ_RENDER_OUT}/bounded-${stem})
+  set_tests_properties(bounded.lesson.${stem} PROPERTIES LABELS bounded TIMEOUT 300)
+endforeach()
+foreach(keys identity-twice one-key-twice identity-three-times half-turn q-and-minus-q tiny-step half-turn-and-back)
+  quatviz_xvfb_command(xvfb)
+  add_test(NAME bounded.keys.${keys} COMMAND ${xvfb} $<TARGET_FILE:bounded_figures> degenerate ${keys} ${QUATVIZ_RENDER_OUT}/bounded-${keys})
+  set_tests_properties(bounded.keys.${keys} PROPERTIES LABELS bounded TIMEOUT 600)
+endforeach()

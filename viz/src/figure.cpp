@@ -133,8 +133,11 @@ CameraSpec frameCamera(const std::vector<Point>& points, const Framing& framing,
   Point centre = Point::Zero();
   for (const Point& p : points) centre += p / double(points.size());
   camera.focalPoint = centre + right * ((loR + hiR) / 2 - centre.dot(right)) + up * ((loU + hiU) / 2 - centre.dot(up));
-  const double halfWidth = std::max((hiR - loR) / 2, 1e-6), halfHeight = std::max((hiU - loU) / 2, 1e-6);
-  camera.halfHeight = std::max(halfHeight, halfWidth / aspect) * (1 + framing.margin) / std::max(framing.zoom, 1e-6);
+  // Never narrower than a millionth of the scene's own scale: a fit of coinciding points shows
+  // a neighbourhood of them, not their rounding.
+  const double floor = std::max({framing.minimumHalfHeight, 1e-6 * (1 + camera.focalPoint.norm()), 1e-6});
+  const double halfWidth = (hiR - loR) / 2, halfHeight = (hiU - loU) / 2;
+  camera.halfHeight = std::max({halfHeight, halfWidth / aspect, floor}) * (1 + framing.margin) / std::max(framing.zoom, 1e-6);
   return camera;
 }
 

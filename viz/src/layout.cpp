@@ -13,6 +13,8 @@ namespace {
 /// height: readable from the back of a lecture hall at any canvas size.
 constexpr double kTitleSize = 36, kBodySize = 22, kLegendSize = 21, kTickSize = 17.5;
 constexpr double kMinTextShare = 0.018;
+/// The largest share of the page height the notes under the title take.
+constexpr double kMaxNotesShare = 0.25;
 
 /// The layout's running state: the page, its unit and the text placed so far.
 struct Page {
@@ -329,9 +331,14 @@ class Occupancy {
     for (int r = std::max(r0, 0); r <= std::min(r1, rows_ - 1); ++r)
       for (int c = std::max(c0, 0); c <= std::min(c1, columns_ - 1); ++c) cells_[static_cast<std::size_t>(r * columns_ + c)] = 1;
   }
+  /// Marks the part of the segment inside the area: the work is bounded by the area's cells,
+  /// however far off the page (or how far apart) the ends are projected.
   void segment(double x0, double y0, double x1, double y1) {
-    const int steps = std::max(1, static_cast<int>(std::hypot(x1 - x0, y1 - y0) / (cell_ * 0.5)));
-    for (int i = 0; i <= steps; ++i) mark(x0 + (x1 - x0) * i / steps, y0 + (y1 - y0) * i / steps);
+    const auto clipped = clip(x0, y0, x1, y1);
+    if (!clipped) return;
+    const auto [a, b] = *clipped;
+    const int steps = std::max(1, static_cast<int>(std::hypot(b.first - a.first, b.second - a.second) / (cell_ * 0.5)));
+    for (int i = 0; i <= steps; ++i) mark(a.first + (b.first - a.first) * i / steps, a.second + (b.second - a.second) * i / steps);
   }
   int covered(const Rect& r) const {
     int n = 0;
@@ -341,12 +348,76 @@ class Occupancy {
   }
 
  private:
-  int col(double x) const { return static_cast<int>(std::floor((x - area_.x) / cell_)); }
-  int row(double y) const { return static_cast<int>(std::floor((y - area_.y) / cell_)); }
+  using XY = std::pair<double, double>;
+  /// Liang-Barsky: the segment's part inside the area, if any (non-finite ends: none).
+  std::optional<std::pair<XY, XY>> clip(double x0, double y0, double x1, double y1) const {
+    if (!std::isfinite(x0) || !std::isfinite(y0) || !std::isfinite(x1) || !std::isfinite(y1)) return std::nullopt;
+    const double dx = x1 - x0, dy = y1 - y0;
+    double t0 = 0, t1 = 1;
+    for (auto [p, q] : {XY{-dx, x0 - area_.x}, XY{dx, area_.right() - x0}, XY{-dy, y0 - area_.y}, XY{dy, area_.bottom() - y0}}) {
+      if (p == 0) {
+        if (q < 0) return std::nullopt;
+        continue;
+      }
+      const double t = q / p;
+      if (p < 0) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+      if (t0 > t1) return std::nullopt;
+    }
+    return std::pair{XY{x0 + t0 * dx, y0 + t0 * dy}, XY{x0 + t1 * dx, y0 + t1 * dy}};
+  }
+  // Clamped before the conversion: a point projected far off the page stays a valid index.
+  static int index(double k, int count) { return std::isnan(k) ? -1 : static_cast<int>(std::clamp(k, -1.0, double(count))); }
+  int col(double x) const { return index(std::floor((x - area_.x) / cell_), columns_); }
+  int row(double y) const { return index(std::floor((y - area_.y) / cell_), rows_); }
   Rect area_;
   double cell_;
   int columns_ = 1, rows_ = 1;
   std::vector<unsigned char> cells_;
+};
+
+/// The boxes already taken on the page, indexed by a grid of buckets: asking whether a box is free
+/// looks only at its neighbours, so placing n labels among m glyphs is not n x m work.
+class TakenBoxes {
+ public:
+  TakenBoxes(const Rect& area, double bucket) : area_(area), bucket_(bucket) {
+    columns_ = std::clamp(static_cast<int>(std::ceil(area.width / bucket)), 1, 4096);
+    rows_ = std::clamp(static_cast<int>(std::ceil(area.height / bucket)), 1, 4096);
+    buckets_.resize(static_cast<std::size_t>(columns_ * rows_));
+  }
+  void add(const Rect& r) {
+    boxes_.push_back(r);
+    const Range k = range(r, 0);
+    for (int row = k.r0; row <= k.r1; ++row)
+      for (int c = k.c0; c <= k.c1; ++c) buckets_[static_cast<std::size_t>(row * columns_ + c)].push_back(boxes_.size() - 1);
+  }
+  bool overlaps(const Rect& r, double gap) const {
+    const Range k = range(r, gap);
+    for (int row = k.r0; row <= k.r1; ++row)
+      for (int c = k.c0; c <= k.c1; ++c)
+        for (std::size_t i : buckets_[static_cast<std::size_t>(row * columns_ + c)])
+          if (boxes_[i].overlaps(r, gap)) return true;
+    return false;
+  }
+
+ private:
+  struct Range {
+    int c0, c1, r0, r1;
+  };
+  /// The buckets a box (grown by `gap`) touches; boxes off the page fall into the border buckets.
+  Range range(const Rect& r, double gap) const {
+    auto index = [](double v, double origin, double size, int count) {
+      const double k = std::floor((v - origin) / size);
+      return std::isnan(k) ? 0 : static_cast<int>(std::clamp(k, 0.0, double(count - 1)));
+    };
+    return {index(r.x - gap, area_.x, bucket_, columns_), index(r.right() + gap, area_.x, bucket_, columns_),
+            index(r.y - gap, area_.y, bucket_, rows_), index(r.bottom() + gap, area_.y, bucket_, rows_)};
+  }
+  Rect area_;
+  double bucket_;
+  int columns_ = 1, rows_ = 1;
+  std::vector<Rect> boxes_;
+  std::vector<std::vector<std::size_t>> buckets_;
 };
 
 void layout3D(Page& page, const Figure& f, const LayoutOptions& options) {
@@ -400,7 +471,7 @@ void layout3D(Page& page, const Figure& f, const LayoutOptions& options) {
     }
   }
   // Glyphs: drawn over everything, and kept clear of labels.
-  std::vector<Rect> taken;
+  TakenBoxes taken(plot, 48 * u);
   for (const auto& g : f.glyphs) {
     const auto p = project(g.position);
     const double size = g.size * u;
@@ -408,7 +479,7 @@ void layout3D(Page& page, const Figure& f, const LayoutOptions& options) {
     if (p.x - size / 2 < plot.x || p.x + size / 2 > plot.right() || p.y - size / 2 < plot.y || p.y + size / 2 > plot.bottom()) continue;
     extend(p.x, p.y);
     out.glyphs.push_back({p.x, p.y, g.shape, g.fill, g.outline, size, 1.6 * u, g.method, g.key, g.position, g.handle});
-    taken.push_back({p.x - size / 2, p.y - size / 2, size, size});
+    taken.add({p.x - size / 2, p.y - size / 2, size, size});
   }
   if (lo[0] <= hi[0]) {
     const double x0 = std::max(lo[0], plot.x), y0 = std::max(lo[1], plot.y);
@@ -420,7 +491,7 @@ void layout3D(Page& page, const Figure& f, const LayoutOptions& options) {
   std::vector<std::size_t> order(f.labels.size());
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return f.labels[a].priority > f.labels[b].priority; });
-  for (const auto& t : out.texts) taken.push_back(t.box);
+  for (const auto& t : out.texts) taken.add(t.box);
   const Rect inner{plot.x + 2 * u, plot.y + 2 * u, plot.width - 4 * u, plot.height - 4 * u};
   for (std::size_t index : order) {
     const Label& label = f.labels[index];
@@ -440,7 +511,7 @@ void layout3D(Page& page, const Figure& f, const LayoutOptions& options) {
       const auto [cx, cy] = centres[k];
       const PageText t = page.text(cx, cy + 0.345 * size, label.text, size, label.colour, false, Anchor::Centre, true);
       if (!t.box.inside(inner)) continue;
-      if (std::any_of(taken.begin(), taken.end(), [&](const Rect& r) { return r.overlaps(t.box, 2 * u); })) continue;
+      if (taken.overlaps(t.box, 2 * u)) continue;
       // Nearer places first; a place over the drawing only when the nearer ones are taken.
       const double ring = label.centred ? double(k + 7) / 8 : double(k / 8);
       const double cost = occupied.covered(t.box) * 1.0 + 12 * ring + 0.5 * double(k % 8);
@@ -451,7 +522,7 @@ void layout3D(Page& page, const Figure& f, const LayoutOptions& options) {
       if (anchor.x >= plot.x && anchor.x <= plot.right() && anchor.y >= plot.y && anchor.y <= plot.bottom()) out.dropped.push_back(label.text);
       continue;
     }
-    taken.push_back(best->box);
+    taken.add(best->box);
     out.texts.push_back(*best);
     // Labels belong to the drawing they name.
     Rect& d = out.dataBox;
@@ -497,9 +568,23 @@ FigureLayout layoutFigure(const Figure& f, int width, int height, const LayoutOp
     }
     top += 0.35 * size;
   }
-  for (const auto& note : f.notes) {
+  {
+    // The notes take at most a quarter of the page: past that the drawing would have no room.
+    // What does not fit is cut with an ellipsis and counted as dropped.
     const double size = page.size(kBodySize);
-    for (const auto& line : wrap(note, size, W - 2 * margin)) {
+    const auto budget = static_cast<std::size_t>(std::max(1.0, std::floor(kMaxNotesShare * H / (size * 1.3))));
+    std::vector<std::string> lines;
+    for (const auto& note : f.notes) {
+      for (auto& line : wrap(note, size, W - 2 * margin)) lines.push_back(std::move(line));
+    }
+    if (lines.size() > budget) {
+      for (std::size_t i = budget; i < lines.size(); ++i) page.out.dropped.push_back(lines[i]);
+      lines.resize(budget);
+      std::string& last = lines.back();
+      while (!last.empty() && textWidth(last + " …", size) > W - 2 * margin) last.erase(last.find_last_of(' ') == std::string::npos ? 0 : last.find_last_of(' '));
+      last += " …";
+    }
+    for (const auto& line : lines) {
       top += size * 1.3;
       page.add(page.text(margin, top, line, size, muted));
     }
@@ -522,7 +607,8 @@ FigureLayout layoutFigure(const Figure& f, int width, int height, const LayoutOp
   double right = W - margin;
   if (!f.legend.empty() || f.colourBar) {
     const LegendBlock column = legendColumn(page, f, 0, 0, false);
-    const bool besides = f.charts.empty() && !f.legendBelow && column.width <= 0.3 * W;
+    // Beside the plot only when the column fits the plot's height too (36 methods do not).
+    const bool besides = f.charts.empty() && !f.legendBelow && column.width <= 0.3 * W && column.height <= bottom - top;
     if (besides || f.colourBar) {
       double columnWidth = besides ? column.width : 0;
       const double x0 = W - margin - std::max(columnWidth, f.colourBar ? 190 * u : 0.0);

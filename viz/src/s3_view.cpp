@@ -1,8 +1,10 @@
 // The S^3 view: every method's path through the keys, projected to 3D, with ticks at equal steps
 // of t, the keys, the landmarks 1, +-i, +-j, +-k and the great circle the keys lie on.
 #include <algorithm>
+#include <optional>
 #include <tuple>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 
 #include "view_support.hpp"
@@ -10,6 +12,9 @@
 namespace quatviz::viz {
 
 namespace {
+
+/// The most keys named on S³; more would cover the paths with labels.
+constexpr std::size_t kMaxNamedKeys = 48;
 
 using detail::circle;
 
@@ -66,6 +71,8 @@ void addAntipodalKeys(Figure& f, const SampledScene& sampled, const Projection& 
       if ((p.flags[0] & kClamped) || p.points[0].norm() > reach) continue;
       const Point at = place(p.points[0]);
       if (std::any_of(marked.begin(), marked.end(), [&](const Point& x) { return (x - at).norm() < 1e-9; })) continue;
+      // As many as can be named on a page.
+      if (marked.size() >= kMaxNamedKeys) return;
       marked.push_back(at);
       f.glyphs.push_back({at, MarkerShape::Circle, f.theme.background, f.theme.foreground, 15});
       f.labels.push_back({at, "−q" + detail::subscript(int(i)), f.theme.foreground, 22, 3});
@@ -185,6 +192,9 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   if (f.framing.fit.empty()) f.framing.fit = corners({Point::Constant(-r), Point::Constant(r)}), lo = -Point::Constant(r), hi = Point::Constant(r);
   f.framing.margin = 0.25;
   const std::pair<Point, Point> frame{lo, hi};
+  // Equal keys, or keys a rounding apart: the neighbourhood of the point on S³, landmarks in sight,
+  // rather than the rounding magnified.
+  if ((frame.second - frame.first).maxCoeff() < 0.05 * r) f.framing.minimumHalfHeight = 0.5 * r;
   const double extent = std::max((frame.second - frame.first).maxCoeff(), 0.05 * r);
   addLandmarks(f, projection, std::max(3 * r, 2 * reach));
 
@@ -220,13 +230,27 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     };
     std::string list;
     for (std::size_t k = 0; k < group.size(); ++k) list += (k == 0 ? "" : k + 1 == group.size() ? " and " : ", ") + methods[group[k]].name();
+    // Methods on the same points, as classes: "a, b and c fall on the same points".
     std::string same;
+    std::vector<bool> placed(group.size(), false);
     for (std::size_t a = 0; a < group.size(); ++a) {
+      if (placed[a]) continue;
+      std::vector<std::string> names{methods[group[a]].name()};
       for (std::size_t b = a + 1; b < group.size(); ++b) {
-        if (samePoints(group[a], group[b])) same += "; " + methods[group[a]].name() + " and " + methods[group[b]].name() + " fall on the same points";
+        if (!placed[b] && samePoints(group[a], group[b])) placed[b] = true, names.push_back(methods[group[b]].name());
       }
+      if (names.size() < 2) continue;
+      std::string list2;
+      for (std::size_t k = 0; k < names.size(); ++k) list2 += (k == 0 ? "" : k + 1 == names.size() ? " and " : ", ") + names[k];
+      // The whole group on the same points: that alone is the note.
+      if (names.size() == group.size()) {
+        same = list2 + " fall on the same points";
+        break;
+      }
+      same += "; " + list2 + " fall on the same points";
     }
-    coincidenceNotes.push_back(list + " share one path; the ticks show each one's pace" + same + ".");
+    coincidenceNotes.push_back(same.starts_with("; ") || same.empty() ? list + " share one path; the ticks show each one's pace" + same
+                                                                      : same);
   }
   const double tickLength = 0.014 * extent;
   for (const auto& group : groups) {
@@ -284,7 +308,34 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     }
     f.colourBar = ColourBar{"step angle (° per step)", 0, maxStep};
   }
-  for (auto& note : coincidenceNotes) f.notes.push_back(note);
+  // Keys that are all one rotation (q and −q included) leave nothing to interpolate: said once,
+  // instead of every method's coincidence with every other.
+  bool standstill = !drawn.empty();
+  std::optional<Point> first;
+  for (const auto& path : drawn)
+    for (const auto& piece : path)
+      for (const auto& p : piece) {
+        if (!first) first = p;
+        standstill = standstill && (p - *first).norm() <= 1e-9 * r;
+      }
+  if (standstill) {
+    // How far apart the keys are, as turns (q and -q are one turn): 0, or too little to draw.
+    double most = 0;
+    for (const auto& key : scene.keys) {
+      const Quaternion<double> a = key.rotation.quaternion(), b = scene.keys.front().rotation.quaternion();
+      const double chord = std::min((a - b).norm(), (a + b).norm());
+      most = std::max(most, 4 * std::asin(std::min(chord / 2, 1.0)) * 180 / M_PI);
+    }
+    char apart[96];
+    std::snprintf(apart, sizeof apart, "The keys are at most %.2g° apart", most);
+    f.notes.push_back((most == 0 ? std::string("The keys are one rotation") : std::string(apart)) +
+                      ": every path is a single point, the methods stand still.");
+  } else {
+    // One paragraph, however many groups.
+    std::string joined;
+    for (const auto& note : coincidenceNotes) joined += (joined.empty() ? "" : "; ") + note;
+    if (!joined.empty()) f.notes.push_back(joined + ".");
+  }
   // Jumps (a step of more than 30 degrees) are no motion: a faint dotted line across, named.
   for (std::size_t m = 0; m < paths.size(); ++m) {
     const auto steps = stepsOf(paths[m]);
@@ -319,14 +370,17 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
 
   // Keys: q_i where the paths use them, named -q_i where that is the antipode of the key given,
   // with the key as given marked too.
+  // Past a few dozen keys every key is marked but only evenly spread ones (and the last) are named.
+  const std::size_t labelStride = std::max<std::size_t>(1, (keys.points.size() + kMaxNamedKeys - 1) / kMaxNamedKeys);
   for (std::size_t i = 0; i < keys.points.size(); ++i) {
     const Quaternion<double> given = scene.keys[i].rotation.quaternion();
     const bool flipped = sampled.chainedKeys()[i].dot(given) < 0;
+    const bool named = i % labelStride == 0 || i + 1 == keys.points.size();
     if (!(keys.flags[i] & kClamped)) {
       f.glyphs.push_back({keys.points[i], MarkerShape::Circle, f.theme.background, f.theme.foreground, 17, -1, int(i)});
-      f.labels.push_back({keys.points[i], (flipped ? "−q" : "q") + detail::subscript(int(i)), f.theme.foreground, 23, 3});
+      if (named) f.labels.push_back({keys.points[i], (flipped ? "−q" : "q") + detail::subscript(int(i)), f.theme.foreground, 23, 3});
     }
-    if (flipped) {
+    if (flipped && named) {
       const ProjectedPath<double> p = project(std::vector<Quaternion<double>>{given}, projection);
       if (!(p.flags[0] & kClamped) && p.points[0].norm() < 3 * r) {
         f.glyphs.push_back({p.points[0], MarkerShape::Circle, f.theme.background, f.theme.foreground, 17, -1, int(i)});

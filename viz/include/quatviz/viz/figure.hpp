@@ -151,6 +151,9 @@ struct Framing {
   std::vector<Point> fit;  ///< default: everything drawn
   double zoom = 1;
   double margin = 0.04;
+  /// The least half-height shown, in scene units: what a fit of one point (equal keys, a tiny
+  /// step) frames around it, instead of magnifying rounding.
+  double minimumHalfHeight = 0;
 };
 
 struct Figure {

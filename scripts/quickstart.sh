@@ -37,7 +37,11 @@ if ((${#missing[@]})); then
 fi
 
 jobs="$(nproc)"
-cmake --preset release >/dev/null
+# The test run builds with warnings as errors (viz, the window and the module included), so no
+# warning lands; a user's build only shows them.
+werror=OFF
+if [ "$mode" = test ]; then werror=ON; fi
+cmake --preset release -DQUATVIZ_WARNINGS_AS_ERRORS="$werror" >/dev/null
 cmake --build --preset release -j "$jobs"
 
 if [ "$mode" = run ]; then

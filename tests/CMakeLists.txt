@@ -40,6 +40,17 @@ quatviz_exit_test(cli.exit.scene_without_end 2 metrics --scene /dev/zero)
 add_test(NAME cli.exit.full_disk COMMAND sh -c "\"$1\" sample --method slerp --from quat:1,0,0,0 --to axis-angle:0,0,1,90 --steps 100000 >/dev/full; test $? -eq 3"
          sh $<TARGET_FILE:quatviz>)
 set_tests_properties(cli.exit.full_disk PROPERTIES LABELS gui)
+# metrics holds one method's samples at a time: 13 methods at 10^6 steps in well under 2 GiB of
+# address space (it held 3.4 GB when it sampled them all at once). Not under ASan, which reserves
+# terabytes of address space for its shadow.
+if(NOT QUATVIZ_SANITIZE)
+  add_test(NAME cli.bounded.metrics_memory COMMAND sh -c "ulimit -v 2097152 && \"$1\" metrics --scene \"$2\" >/dev/null"
+           sh $<TARGET_FILE:quatviz> ${PROJECT_SOURCE_DIR}/tests/data/million-steps.json)
+  set_tests_properties(cli.bounded.metrics_memory PROPERTIES LABELS gui TIMEOUT 300)
+endif()
+# A directory on standard input: said as such, not as an empty CSV.
+add_test(NAME cli.exit.project_directory COMMAND sh -c "\"$1\" project < /; test $? -eq 2" sh $<TARGET_FILE:quatviz>)
+set_tests_properties(cli.exit.project_directory PROPERTIES LABELS gui)
 # metrics takes the options sample takes, by the same rules: none is ignored.
 quatviz_exit_test(cli.exit.metrics_steps_alone 2 metrics --steps 5)
 quatviz_exit_test(cli.exit.metrics_scene_and_method 2 metrics --scene default --method slerp)

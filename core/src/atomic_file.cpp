@@ -9,7 +9,9 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
+#include <functional>
 #include <fstream>
 #include <mutex>
 
@@ -56,8 +58,9 @@ std::filesystem::path followLinks(const std::filesystem::path& path) {
   return p;
 }
 
-// Temporary files being written, removed if the process is told to stop (SIGTERM, SIGINT,
-// SIGHUP) before it renames them. Fixed storage: the signal handler may only unlink.
+// Temporary files being written, removed if the process is stopped by a signal whose default is
+// to end it (SIGTERM, SIGINT, SIGHUP, SIGQUIT, a file-size limit, an alarm, ...) before it renames
+// them. Fixed storage: the signal handler may only unlink.
 constexpr std::size_t kSlots = 8;
 std::array<std::array<char, 4096>, kSlots> pendingTemps{};
 std::array<std::atomic<bool>, kSlots> pendingUsed{};
@@ -72,7 +75,7 @@ extern "C" void removeTempsAndStop(int signal) {
 }
 
 void installHandlers() {
-  for (int s : {SIGTERM, SIGINT, SIGHUP}) {
+  for (int s : {SIGTERM, SIGINT, SIGHUP, SIGQUIT, SIGXFSZ, SIGXCPU, SIGALRM, SIGUSR1, SIGUSR2, SIGPIPE}) {
     struct sigaction old {};
     // A handler someone else installed stays theirs.
     if (::sigaction(s, nullptr, &old) == 0 && old.sa_handler == SIG_DFL) std::signal(s, removeTempsAndStop);
@@ -117,6 +120,19 @@ void removeStaleTemps(const std::filesystem::path& directory, const std::string&
   }
 }
 
+/// The start of the names of `path`'s temporary files: ".NAME.tmp." and six random characters.
+/// A name too long for that (a file name may have 255 bytes) is cut and told apart by its hash.
+std::string tempPrefix(const std::filesystem::path& path) {
+  constexpr std::size_t kNameMax = 255, kAdded = 1 + 5 + 6;  // ".", ".tmp.", XXXXXX
+  std::string name = path.filename().string();
+  if (name.size() + kAdded > kNameMax) {
+    char hash[24];
+    std::snprintf(hash, sizeof hash, "~%016zx", std::hash<std::string>{}(name));
+    name = name.substr(0, kNameMax - kAdded - std::strlen(hash)) + hash;
+  }
+  return "." + name + ".tmp.";
+}
+
 /// Where a write to `requested` goes, refusing what may not be written (see writeFileAtomically).
 std::filesystem::path writeTarget(const std::filesystem::path& requested) {
   if (requested.empty()) throw InvalidInput("cannot write: the output path is empty");
@@ -136,10 +152,7 @@ void checkWritable(const std::filesystem::path& requested) {
   const std::filesystem::path path = writeTarget(requested);
   const std::filesystem::path directory = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   // The one way to know a file can be made there is to make one.
-  std::string name = ".";
-  name += path.filename().string();
-  name += ".tmp.XXXXXX";
-  std::string probe = (directory / name).string();
+  std::string probe = (directory / (tempPrefix(path) + "XXXXXX")).string();
   const int fd = ::mkstemp(probe.data());
   if (fd < 0) failSystem(requested, errno);
   ::close(fd);
@@ -154,9 +167,7 @@ void writeFileAtomically(const std::filesystem::path& requested, const std::func
   // gets the permissions of the umask.
   struct stat existing {};
   const bool replacing = ::stat(path.c_str(), &existing) == 0;
-  std::string prefix = ".";
-  prefix += path.filename().string();
-  prefix += ".tmp.";
+  const std::string prefix = tempPrefix(path);
   removeStaleTemps(directory, prefix);
   std::string temp = (directory / (prefix + "XXXXXX")).string();
   const int fd = ::mkstemp(temp.data());

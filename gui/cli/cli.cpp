@@ -1,9 +1,13 @@
 #include "cli.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <iomanip>
+#include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -88,6 +92,26 @@ long long parseInteger(const std::string& text, const std::string& what) {
   if (value != std::floor(value)) throw InvalidInput(what + " " + quatviz::quoted(text) + " is not an integer");
   if (std::abs(value) > 9e15) throw InvalidInput(what + " " + quatviz::quoted(text) + " is absurdly large");
   return static_cast<long long>(value);
+}
+
+/// A direction typed as x,y,z, unit length; messages quote what was typed under its option's name.
+Vector3<double> parseAxis(const std::string& text, const std::string& option) {
+  std::vector<std::string> parts;
+  std::string part;
+  for (char c : text + ",") {
+    if (c == ',') parts.push_back(part), part.clear();
+    else part += c;
+  }
+  if (parts.size() != 3) {
+    throw InvalidInput(option + " " + quatviz::quoted(text) + ": expected three numbers x,y,z, got " + std::to_string(parts.size()));
+  }
+  Vector3<double> v;
+  for (int i = 0; i < 3; ++i) v[i] = parseNumber(parts[static_cast<std::size_t>(i)], option);
+  const double largest = v.cwiseAbs().maxCoeff();
+  if (!std::isfinite(largest)) throw InvalidInput(option + " " + quatviz::quoted(text) + " is not finite");
+  if (largest == 0) throw InvalidInput(option + " " + quatviz::quoted(text) + " has no direction");
+  // Scaled first: a tiny or huge axis is still a direction.
+  return (v / largest).normalized();
 }
 
 int parseSteps(const std::string& text) {
@@ -387,10 +411,7 @@ int metrics(const Options& o, std::istream&, std::ostream& out, std::ostream& er
 
 template <typename S>
 void incrementalRows(const Options& o, std::ostringstream& text) {
-  const std::string axisText = o.get("axis").value_or("0,0,1");
-  const auto axisKey = parseRotation("axis-angle:" + axisText + ",0");
-  const AxisAngle<double> axis = axisKey.key.axisAngle();
-  if (axis.axis.squaredNorm() == 0) throw InvalidInput("--axis '" + axisText + "' has no direction");
+  const Vector3<double> axis = parseAxis(o.get("axis").value_or("0,0,1"), "--axis");
   const double delta = parseNumber(o.get("delta").value_or("1"), "--delta");
   const long long frames = parseInteger(o.get("frames").value_or("3600"), "--frames");
   if (frames < 1 || frames > kMaxIncrementalFrames) {
@@ -401,7 +422,7 @@ void incrementalRows(const Options& o, std::ostringstream& text) {
   for (auto [strategy, name] : {std::pair{IncrementalStrategy::RotateObject, "rotate-object"},
                                 std::pair{IncrementalStrategy::AccumulateMatrix, "accumulate-matrix"},
                                 std::pair{IncrementalStrategy::RebuildMatrix, "rebuild-matrix"}}) {
-    const auto run = simulateIncremental<S>(strategy, axis.axis.cast<S>(), Angle<S>::degrees(S(delta)), int(frames));
+    const auto run = simulateIncremental<S>(strategy, axis.cast<S>(), Angle<S>::degrees(S(delta)), int(frames));
     char line[160];
     std::snprintf(line, sizeof line, "%-18s %-7s %10lld %14.6e %14.6e\n", name, type, frames,
                   double(run.errorToExact.back()), double(run.orthogonalityError.back()));
@@ -423,6 +444,11 @@ int incremental(const Options& o, std::istream&, std::ostream& out, std::ostream
 
 int projectCommand(const Options& o, std::istream& in, std::ostream& out, std::ostream& err) {
   if (!o.positional().empty()) throw InvalidInput("unexpected argument '" + o.positional()[0] + "'");
+  // A directory reads as nothing at all: said as what it is, not as an empty CSV.
+  struct stat input {};
+  if (&in == &std::cin && ::fstat(STDIN_FILENO, &input) == 0 && S_ISDIR(input.st_mode)) {
+    throw InvalidInput("the standard input is a directory, not samples CSV");
+  }
   Projection projection;
   try {
     projection.kind = projectionNames().parse(o.get("projection").value_or("stereographic"));
@@ -443,9 +469,7 @@ int projectCommand(const Options& o, std::istream& in, std::ostream& out, std::o
   }
   if (const auto axis = o.get("axis")) {
     if (projection.kind != ProjectionKind::Hopf) throw InvalidInput("--axis goes with --projection hopf");
-    const auto parsed = parseRotation("axis-angle:" + *axis + ",0").key.axisAngle();
-    if (parsed.axis.squaredNorm() == 0) throw InvalidInput("--axis '" + *axis + "' has no direction");
-    projection.referenceAxis = parsed.axis;
+    projection.referenceAxis = parseAxis(*axis, "--axis");
   }
   const std::vector<TimedSample> samples = readSampleCsv(in);
   std::vector<Quaternion<double>> qs;
@@ -642,9 +666,11 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
   for (const auto& j : jobs) figures += j.views.size();
   // Several figures go into a directory, or beside a file name as NAME-VIEW.EXT (NAME-SCENE-VIEW.EXT
   // for several scenes).
-  const bool namedFile = figures > 1 && !output.string().ends_with('/') && !std::filesystem::is_directory(output) &&
+  std::error_code statError;  // a symlink loop or a path of no permission: not a directory, and written to (and refused) as a file
+  const bool isDirectory = std::filesystem::is_directory(output, statError);
+  const bool namedFile = figures > 1 && !output.string().ends_with('/') && !isDirectory &&
                          !output.extension().empty();
-  const bool toDirectory = !namedFile && (figures > 1 || output.string().ends_with('/') || std::filesystem::is_directory(output));
+  const bool toDirectory = !namedFile && (figures > 1 || output.string().ends_with('/') || isDirectory);
   std::string extension;
   if (toDirectory) {
     const std::string format = o.get("format").value_or("png");
@@ -661,7 +687,7 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
   if (toDirectory) {
     std::error_code ec;
     std::filesystem::create_directories(output, ec);
-    if (ec || !std::filesystem::is_directory(output)) throw InvalidInput(output.string() + ": cannot create the output directory");
+    if (ec || !std::filesystem::is_directory(output, ec)) throw InvalidInput(output.string() + ": cannot create the output directory");
   }
   auto fileFor = [&](const std::string& stem, ViewKind view) -> std::filesystem::path {
     if (toDirectory) return output / (stem + "-" + viewName(view) + extension);
@@ -866,8 +892,8 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
         return kExitOk;
       }
       const int status = c.run(Options(args, 1, c.valued, c.flags), in, out, err);
-      // A full disk or a closed pipe shows only here: the output is incomplete, so say so.
-      if (!out.flush()) throw IoError("writing the standard output failed (disk full or closed?): the output is incomplete");
+      // A full disk shows only here: the output is incomplete, so say so.
+      if (!out.flush()) throw IoError("writing the standard output failed (is the disk full?): the output is incomplete");
       return status;
     } catch (const InvalidInput& e) {
       err << "quatviz " << c.name << ": " << line(e.what()) << '\n';

@@ -148,6 +148,8 @@ TEST_F(AtomicFile, StaleTemporariesOfAnEarlierRunAreRemoved) {
 }
 
 TEST_F(AtomicFile, AProcessStoppedMidWriteLeavesNoTemporary) {
+  // Every signal whose default is to end the process (SIGXFSZ: a file-size limit reached).
+  for (int signal : {SIGTERM, SIGINT, SIGHUP, SIGQUIT, SIGXFSZ, SIGALRM, SIGUSR1, SIGUSR2}) {
   int ready[2];
   ASSERT_EQ(::pipe(ready), 0);
   const pid_t child = ::fork();
@@ -164,13 +166,27 @@ TEST_F(AtomicFile, AProcessStoppedMidWriteLeavesNoTemporary) {
   char c = 0;
   ASSERT_EQ(::read(ready[0], &c, 1), 1);
   EXPECT_EQ(entries(), 1u) << "the temporary is there while the write goes on";
-  ::kill(child, SIGTERM);
+  ::kill(child, signal);
   int status = 0;
   ::waitpid(child, &status, 0);
-  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
-  EXPECT_EQ(entries(), 0u) << "stopped: no temporary, and no file";
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal) << strsignal(signal);
+  EXPECT_EQ(entries(), 0u) << "stopped by " << strsignal(signal) << ": no temporary, and no file";
   ::close(ready[0]);
   ::close(ready[1]);
+  }
+}
+
+TEST_F(AtomicFile, NamesOfEveryAllowedLengthAreWritten) {
+  // The temporary beside the file adds 12 bytes: a name of 244 to 255 bytes still gets one.
+  for (std::size_t length : {243u, 244u, 250u, 255u}) {
+    const fs::path file = dir_ / std::string(length, 'n');
+    writeFileAtomically(file, std::string("x"));
+    EXPECT_TRUE(fs::exists(file)) << length;
+    checkWritable(file);
+    fs::remove(file);
+  }
+  EXPECT_EQ(entries(), 0u);
+  EXPECT_THROW(writeFileAtomically(dir_ / std::string(256, 'n'), std::string("x")), InvalidInput);
 }
 
 }  // namespace

@@ -76,6 +76,15 @@ TEST(Cli, AnOutputThatCannotBeWrittenWhollyExitsThreeForEveryCommand) {
   }
 }
 
+TEST(Cli, AnAxisIsQuotedAsTyped) {
+  const Result two = run({"incremental", "--axis", "1,0"});
+  EXPECT_EQ(two.code, 2);
+  EXPECT_THAT(two.err, HasSubstr("--axis '1,0': expected three numbers x,y,z, got 2"));
+  EXPECT_THAT(two.err, ::testing::Not(HasSubstr("axis-angle")));
+  EXPECT_THAT(run({"incremental", "--axis", "0,0,0"}).err, HasSubstr("--axis '0,0,0' has no direction"));
+  EXPECT_EQ(run({"incremental", "--axis", "5e-324,5e-324,0", "--frames", "10"}).code, 0);
+}
+
 TEST(Cli, ConvertPrintsEveryFormatAsAReadableRot) {
   const Result r = run({"convert", "axis-angle:0,0,1,90"});
   ASSERT_EQ(r.code, 0) << r.err;

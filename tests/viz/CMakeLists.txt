@@ -112,6 +112,11 @@ quatviz_render_refuses(curve_view "needs a" --view curve -o ${QUATVIZ_RENDER_OUT
 quatviz_render_refuses(time "--t" --t nan -o ${QUATVIZ_RENDER_OUT}/x.svg)
 quatviz_render_refuses(missing_scene "cannot open" ${QUATVIZ_RENDER_OUT}/none.json -o ${QUATVIZ_RENDER_OUT}/x.svg)
 quatviz_render_refuses(unwritable "cannot write" -o /nonexistent-dir/x.svg)
+# An output that is a symlink loop: refused naming it (once an internal error).
+file(MAKE_DIRECTORY ${QUATVIZ_RENDER_OUT})
+file(CREATE_LINK loop-b.svg ${QUATVIZ_RENDER_OUT}/loop-a.svg SYMBOLIC)
+file(CREATE_LINK loop-a.svg ${QUATVIZ_RENDER_OUT}/loop-b.svg SYMBOLIC)
+quatviz_render_refuses(symlink_loop "symbolic links" -o ${QUATVIZ_RENDER_OUT}/loop-a.svg)
 # Two scenes of one name into one folder: refused before either is written, not one overwriting the other.
 quatviz_render_refuses(same_name "would both be written" ${PROJECT_SOURCE_DIR}/data/scenes/default.json
                        ${PROJECT_SOURCE_DIR}/data/scenes/../scenes/default.json -o ${QUATVIZ_RENDER_OUT}/same-name/ --format svg)
@@ -161,6 +166,9 @@ foreach(scene_file ${lesson_scenes})
   add_test(NAME bounded.lesson.${stem} COMMAND ${xvfb} $<TARGET_FILE:bounded_figures> lesson ${scene_file} ${QUATVIZ_RENDER_OUT}/bounded-${stem})
   set_tests_properties(bounded.lesson.${stem} PROPERTIES LABELS bounded TIMEOUT 300)
 endforeach()
+quatviz_xvfb_command(xvfb)
+add_test(NAME bounded.stress COMMAND ${xvfb} $<TARGET_FILE:bounded_figures> stress ${QUATVIZ_RENDER_OUT}/bounded-stress)
+set_tests_properties(bounded.stress PROPERTIES LABELS bounded TIMEOUT 600)
 foreach(keys identity-twice one-key-twice identity-three-times half-turn q-and-minus-q tiny-step half-turn-and-back)
   quatviz_xvfb_command(xvfb)
   add_test(NAME bounded.keys.${keys} COMMAND ${xvfb} $<TARGET_FILE:bounded_figures> degenerate ${keys} ${QUATVIZ_RENDER_OUT}/bounded-${keys})

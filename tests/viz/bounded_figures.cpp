@@ -7,6 +7,7 @@
 //   bounded_figures degenerate NAME OUTDIR          the default scene's methods on the key set NAME
 //                                                  (every view), and every lesson with those keys
 //                                                  (its own views)
+//   bounded_figures stress OUTDIR                   100000 keys; every method at once
 //   bounded_figures list                            the names of the degenerate key sets
 //
 // Prints one line per figure with its time and its ratio to the same figure drawn with the scene's
@@ -30,6 +31,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "quatviz/method.hpp"
 #include "quatviz/names.hpp"
 #include "quatviz/scene.hpp"
 #include "quatviz/viz/render.hpp"
@@ -117,7 +119,8 @@ class Harness {
       auto sample = [&](json s) -> std::unique_ptr<SampledScene> {
         s["projection"] = projection;
         try {
-          return std::make_unique<SampledScene>(parseScene(s.dump(), label));
+          // As every front-end draws a scene: at most kFigureSteps steps of each path.
+          return std::make_unique<SampledScene>(forFigures(parseScene(s.dump(), label)));
         } catch (const InvalidInput& e) {
           std::cout << label << ": refused: " << e.what() << '\n';
           return nullptr;
@@ -210,8 +213,32 @@ int main(int argc, char** argv) {
     for (const auto& s : degenerateKeySets()) std::cout << s.name << '\n';
     return 0;
   }
+  if (mode == "stress" && argc == 3) {
+    // Scenes at the limits of what a figure shows: every key named would cover the paths, every
+    // method's note the page. Each view of each, under the watchdog.
+    Harness harness(argv[2]);
+    harness.measureYardstick();
+    json base = json::parse(defaultSceneJson());
+    json many = base;
+    many["keys"] = json::array();
+    for (std::size_t i = 0; i < kMaxKeys; ++i) {
+      many["keys"].push_back({{"rotation", "axis-angle:1,2,3," + std::to_string((i * 37) % 360)}, {"time", double(i)}});
+    }
+    many["steps"] = 100000;
+    many.erase("time");
+    harness.drawAll(many, "100000-keys", {ViewKind::S3, ViewKind::Plots, ViewKind::Body, ViewKind::Gimbal}, std::nullopt, {2});
+    json every = base;
+    every["methods"] = json::array();
+    for (const Method& m : Method::all()) every["methods"].push_back(m.name());
+    every["keys"] = {{{"rotation", "quat:1,0,0,0"}, {"time", 0}}, {{"rotation", "axis-angle:1,2,3,150"}, {"time", 1}},
+                     {{"rotation", "axis-angle:0,1,0,60"}, {"time", 2}}};
+    every.erase("time");
+    harness.drawAll(every, "every-method", viewNames().values());
+    std::printf("%d figures; the slowest took %.3f s\n", harness.figures(), harness.slowest());
+    return 0;
+  }
   if (argc != 4 || (mode != "lesson" && mode != "degenerate")) {
-    std::cerr << "usage: bounded_figures lesson SCENE.json OUTDIR | degenerate NAME OUTDIR | list\n";
+    std::cerr << "usage: bounded_figures lesson SCENE.json OUTDIR | degenerate NAME OUTDIR | stress OUTDIR | list\n";
     return 2;
   }
   try {

@@ -129,7 +129,7 @@ Figure buildCircleFigure(const SampledScene& sampled, const ViewOptions& options
       const Point p = plane.at(track.value(ta + (tb - ta) * i / steps));
       f.lines.push_back({{p * 0.93, p * 0.99}, colour, 3});
     }
-    f.legend.push_back({other == Arc::Longest ? "slerp the long way (ticks inside)" : "slerp the short way (ticks inside)", colour});
+    f.legend.push_back({.text = other == Arc::Longest ? "slerp the long way (ticks inside)" : "slerp the short way (ticks inside)", .colour = colour});
   }
 
   // The keys, and -q_b opposite q_b.

@@ -63,7 +63,7 @@ Figure buildCurveFigure(const SampledScene& sampled, const ViewOptions& options)
     f.labels.push_back({offset + Point(0.5 * (lo.x() + hi.x()), hi.y() + 0.12 * size, 0), rows[r].name, colour, 21, 2, true});
     if (r + 1 == rows.size()) {
       f.glyphs.push_back({offset + at(nowParameter), MarkerShape::Circle, okabe_ito::vermillion, f.theme.foreground, 18});
-      f.legend.push_back({"eased position now", okabe_ito::vermillion, Dash::Solid, MarkerShape::Circle});
+      f.legend.push_back({.text = "eased position now", .colour = okabe_ito::vermillion, .dash = Dash::Solid, .shape = MarkerShape::Circle});
     }
   }
   f.notes.push_back(detail::formatNow(scene, now) + "; " + std::to_string(n) + " samples a row, each a tick across the curve; length " +

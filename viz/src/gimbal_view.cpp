@@ -141,7 +141,7 @@ Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options
   }
   f.legendBelow = f.meshes.size() > 5;
   for (int k = 0; k < 3; ++k) {
-    f.legend.push_back({std::string(k == 0 ? "outer" : k == 1 ? "middle" : "inner") + " ring and its pivot", kRingColours[k], kRingDashes[k]});
+    f.legend.push_back({.text = std::string(k == 0 ? "outer" : k == 1 ? "middle" : "inner") + " ring and its pivot", .colour = kRingColours[k], .dash = kRingDashes[k]});
   }
   if (anyLocked) {
     f.notes.push_back("Gimbal lock: the outer and inner pivots line up (drawn heavy), so turning either ring turns the body about "

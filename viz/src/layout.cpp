@@ -247,9 +247,9 @@ void layoutCharts(Page& page, const Figure& f) {
         const double half = std::max(std::abs(yHi) * 0.1, 1e-6);
         yLo -= half, yHi += half;
       }
-      const double pad = 0.05 * (yHi - yLo);
-      yLo -= yLo >= 0 && yLo - pad < 0 ? yLo : pad;  // a range of positive values stops at 0
-      yHi += pad;
+      const double headroom = 0.05 * (yHi - yLo);
+      yLo -= yLo >= 0 && yLo - headroom < 0 ? yLo : headroom;  // a range of positive values stops at 0
+      yHi += headroom;
       const double step = niceStep(yLo, yHi, 5);
       yLo = std::floor(yLo / step + 1e-9) * step, yHi = std::ceil(yHi / step - 1e-9) * step;
       for (double v = yLo; v <= yHi + step * 1e-6; v += step) yTicks.push_back({v, tickText(v, step)});

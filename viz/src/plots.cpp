@@ -52,7 +52,7 @@ std::vector<std::string> coincidences(std::vector<Series>& series, const std::st
 }
 
 Chart angularSpeedChart(const SampledScene& sampled, const std::vector<MethodStyle>& styles, double now) {
-  Chart c{"Angular speed: how fast each method turns", "t", "degrees per unit of t", {}, false, now, keyMarks(sampled.scene()), {}, {}, {}};
+  Chart c{.title = "Angular speed: how fast each method turns", .xLabel = "t", .yLabel = "degrees per unit of t", .logY = false, .cursor = now, .marks = keyMarks(sampled.scene())};
   const auto& paths = sampled.paths();
   for (std::size_t m = 0; m < paths.size(); ++m) {
     const MethodPath& p = paths[m];
@@ -94,7 +94,7 @@ std::vector<Rgb> freeColours(const std::vector<MethodStyle>& styles, const Theme
 std::optional<Chart> matrixChart(const SampledScene& sampled, const std::vector<MethodStyle>& styles, const Theme& theme, double now) {
   for (const MethodPath& p : sampled.paths()) {
     if (p.method.kind != MethodKind::Matrix) continue;
-    Chart c{"The interpolated matrix leaves the rotations", "t", "det M(t) and ‖MᵀM − I‖", {}, false, now, keyMarks(sampled.scene()), {}, {}, {}};
+    Chart c{.title = "The interpolated matrix leaves the rotations", .xLabel = "t", .yLabel = "det M(t) and ‖MᵀM − I‖", .logY = false, .cursor = now, .marks = keyMarks(sampled.scene())};
     const auto colours = freeColours(styles, theme);
     Series det{"det M(t) (1 for a rotation)", {}, {}, colours[0], Dash::Solid};
     Series ortho{"‖M(t)ᵀM(t) − I‖ (0 for a rotation)", {}, {}, colours[1], Dash::Dashed};
@@ -117,8 +117,7 @@ std::optional<Chart> matrixChart(const SampledScene& sampled, const std::vector<
 std::optional<Chart> accelerationChart(const SampledScene& sampled, const std::vector<MethodStyle>& styles, double now) {
   const auto& paths = sampled.paths();
   if (std::none_of(paths.begin(), paths.end(), [](const MethodPath& p) { return p.method.kind == MethodKind::SpaceTime; })) return std::nullopt;
-  Chart c{"Angular acceleration: the optimum keeps its square least", "t", "radians per unit of t²", {}, false, now, keyMarks(sampled.scene()),
-          {}, {}, {}};
+  Chart c{.title = "Angular acceleration: the optimum keeps its square least", .xLabel = "t", .yLabel = "radians per unit of t²", .logY = false, .cursor = now, .marks = keyMarks(sampled.scene())};
   const KeyTimes<double>& keys = sampled.keyTimes();
   std::vector<double> keyTimes;
   for (std::size_t k = 0; k < keys.size(); ++k) keyTimes.push_back(keys[k]);
@@ -161,7 +160,7 @@ std::optional<Chart> slerpFormsChart(const SampledScene& sampled, const std::vec
     if (p.method.kind == MethodKind::SlerpPower) power = &p;
   }
   if (!sine || !power || sine->quaternions.size() != power->quaternions.size()) return std::nullopt;
-  Chart c{"The two slerp formulas agree to rounding", "t", "angle between them (degrees, log scale)", {}, true, {}, keyMarks(sampled.scene()), {}, {}, {}};
+  Chart c{.title = "The two slerp formulas agree to rounding", .xLabel = "t", .yLabel = "angle between them (degrees, log scale)", .logY = true, .marks = keyMarks(sampled.scene())};
   Series s{"angle between the sine and the power form", {}, {}, freeColours(styles, theme)[0], Dash::Solid};
   for (std::size_t i = 0; i < sine->quaternions.size(); ++i) {
     const double angle = sphereAngle(sine->quaternions[i].normalized(), power->quaternions[i].normalized()).degrees();
@@ -178,13 +177,13 @@ std::optional<Chart> slerpFormsChart(const SampledScene& sampled, const std::vec
 std::vector<Chart> curveCharts(const SampledScene& sampled, double fraction) {
   const CurveSampling& cs = sampled.curveSampling();
   const SceneCurve& curve = *sampled.scene().curve;
-  Chart g{"Arc length G(u) along the curve", "curve parameter u", "arc length", {}, false, {}, {}, {}, {}, {}};
+  Chart g{.title = "Arc length G(u) along the curve", .xLabel = "curve parameter u", .yLabel = "arc length", .logY = false};
   g.series = {Series{"Gauss quadrature", cs.u, cs.lengthByQuadrature, okabe_ito::blue, Dash::Solid},
               Series{"table of " + std::to_string(curve.tableIntervals) + " chords", cs.u, cs.lengthByTable, okabe_ito::vermillion, Dash::Dashed}};
   g.xRange = {{0.0, 1.0}};
 
   const bool eased = cs.easing.kind() != EaseKind::Linear;
-  Chart motion{eased ? "Ease in, ease out: distance s(t) and speed v(t)" : "No easing: distance s(t) and speed v(t)", "t (fraction of the motion)", "s(t) and v(t)", {}, false, fraction, {}, {}, {}, {}};
+  Chart motion{.title = eased ? "Ease in, ease out: distance s(t) and speed v(t)" : "No easing: distance s(t) and speed v(t)", .xLabel = "t (fraction of the motion)", .yLabel = "s(t) and v(t)", .logY = false, .cursor = fraction};
   const auto [k1, k2] = cs.easing.phases();
   if (cs.easing.kind() == EaseKind::Sine || cs.easing.kind() == EaseKind::Parabolic) {
     motion.marks = {{k1, "k₁ = " + detail::formatFixed(k1, 2)}, {k2, "k₂ = " + detail::formatFixed(k2, 2)}};
@@ -209,8 +208,8 @@ std::vector<Chart> curveCharts(const SampledScene& sampled, double fraction) {
 std::vector<Chart> incrementalCharts(const SampledScene& sampled) {
   const SceneIncremental& inc = *sampled.scene().incremental;
   const std::string precision = inc.singlePrecision ? "float" : "double";
-  Chart error{"Drift from the exact rotation (" + precision + ")", "frame k", "‖Eₖ − R(k·d)‖ (log scale)", {}, true, {}, {}, {}, {}, {}};
-  Chart shear{"Loss of orthogonality (" + precision + ")", "frame k", "‖EₖᵀEₖ − I‖ (log scale)", {}, true, {}, {}, {}, {}, {}};
+  Chart error{.title = "Drift from the exact rotation (" + precision + ")", .xLabel = "frame k", .yLabel = "‖Eₖ − R(k·d)‖ (log scale)", .logY = true};
+  Chart shear{.title = "Loss of orthogonality (" + precision + ")", .xLabel = "frame k", .yLabel = "‖EₖᵀEₖ − I‖ (log scale)", .logY = true};
   struct Look {
     const char* name;
     Rgb colour;

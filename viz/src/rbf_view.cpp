@@ -133,9 +133,9 @@ Figure buildRbfFigure(const SampledScene& sampled, const ViewOptions& options) {
   if (!formulas.empty()) formulas += " with s\u00a0=\u00a0" + detail::formatFixed(edit.scale, 3);
   if (thinPlate) formulas += (formulas.empty() ? "φ: " : "; ") + std::string("biharmonic (3D thin-plate) r");
   f.notes.push_back(formulas);
-  f.legend.push_back({"the sphere's outline before", outline, Dash::Dashed});
-  f.legend.push_back({"handle moved from ○ to ●", moved, Dash::Solid, MarkerShape::Circle});
-  if (pins) f.legend.push_back({"pinned handle (□ behind)", fg, Dash::Solid, MarkerShape::Square});
+  f.legend.push_back({.text = "the sphere's outline before", .colour = outline, .dash = Dash::Dashed});
+  f.legend.push_back({.text = "handle moved from ○ to ●", .colour = moved, .dash = Dash::Solid, .shape = MarkerShape::Circle});
+  if (pins) f.legend.push_back({.text = "pinned handle (□ behind)", .colour = fg, .dash = Dash::Solid, .shape = MarkerShape::Square});
   return f;
 }
 

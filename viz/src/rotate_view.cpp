@@ -97,11 +97,11 @@ Figure buildRotateFigure(const SampledScene& sampled, const ViewOptions& options
     const Quaternion<double> p01 = q0 * q1, p10 = q1 * q0;
     f.notes.push_back(n0 + n1 + " = " + formatQuaternion(p01) + ": " + formatTurn(p01) + ";  " + n1 + n0 + " = " + formatQuaternion(p10) + ": " +
                       formatTurn(p10));
-    f.legend.push_back({n0 + " first (solid), then " + n1 + " (dashed): the product " + n1 + n0, first, Dash::Solid});
-    f.legend.push_back({n1 + " first (solid), then " + n0 + " (dashed): the product " + n0 + n1, second, Dash::Solid});
+    f.legend.push_back({.text = n0 + " first (solid), then " + n1 + " (dashed): the product " + n1 + n0, .colour = first, .dash = Dash::Solid});
+    f.legend.push_back({.text = n1 + " first (solid), then " + n0 + " (dashed): the product " + n0 + n1, .colour = second, .dash = Dash::Solid});
   } else {
-    f.legend.push_back({"turned by " + n0, first, Dash::Solid});
-    f.legend.push_back({"turned by " + n1, second, Dash::Solid});
+    f.legend.push_back({.text = "turned by " + n0, .colour = first, .dash = Dash::Solid});
+    f.legend.push_back({.text = "turned by " + n1, .colour = second, .dash = Dash::Solid});
   }
 
   // Each method carries v over the motion: R(t) v, and where it is now.

@@ -15,6 +15,8 @@ namespace {
 
 /// The most keys named on S³; more would cover the paths with labels.
 constexpr std::size_t kMaxNamedKeys = 48;
+/// The most keys marked on S³: past this the marks are one smear and cost the vector export dearly.
+constexpr std::size_t kMaxMarkedKeys = 2048;
 
 using detail::circle;
 
@@ -37,15 +39,25 @@ std::string projectionNote(const Projection& projection) {
 
 /// Pieces of a projected path: split where the projection jumps, and where the motion itself
 /// jumps (a step of more than 30 degrees: matrix interpolation through its collapse), clamped
-/// points dropped.
+/// points dropped. A path of more samples than a figure draws (every key is a sample, so 10^5 keys
+/// make 10^5 samples) keeps every k-th one, at most 2 kFigureSteps points; a jump or a clamped
+/// point among those left out still breaks the line there.
 std::vector<std::vector<Point>> pieces(const ProjectedPath<double>& path, const std::vector<double>& stepAngles = {}) {
+  const std::size_t n = path.points.size();
+  const std::size_t most = 2 * kFigureSteps;
+  const std::size_t stride = std::max<std::size_t>(1, (n + most - 1) / most);
   std::vector<std::vector<Point>> out(1);
-  for (std::size_t i = 0; i < path.points.size(); ++i) {
+  bool broken = false;  // since the last point kept
+  for (std::size_t i = 0; i < n; ++i) {
     const bool clamped = path.flags[i] & kClamped;
     const bool jump = i > 0 && i - 1 < stepAngles.size() && stepAngles[i - 1] > M_PI / 6;
-    if ((path.flags[i] & kBreakBefore) || clamped || jump) {
-      if (!out.back().empty()) out.emplace_back();
-      if (clamped) continue;
+    broken = broken || (path.flags[i] & kBreakBefore) || clamped || jump;
+    if (i % stride != 0 && i + 1 != n) continue;
+    if (broken && !out.back().empty()) out.emplace_back();
+    broken = false;
+    if (clamped) {
+      broken = true;
+      continue;
     }
     out.back().push_back(path.points[i]);
   }
@@ -343,8 +355,11 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     std::vector<double> at;
     for (std::size_t i = 0; i < steps.size() && i + 1 < projected.points.size(); ++i) {
       if (steps[i] <= M_PI / 6 || (projected.flags[i] & kClamped) || (projected.flags[i + 1] & kClamped)) continue;
-      f.lines.push_back({{projected.points[i], projected.points[i + 1]}, fade(styles[m].colour, f.theme, 0.3), 2, 1, Dash::Dotted, int(m)});
       at.push_back((paths[m].times[i] + paths[m].times[i + 1]) / 2);
+      // A path sampled more coarsely than its keys jumps at every step: a few dozen crossings
+      // show it; thousands would only bury the figure (and the vector file).
+      if (at.size() > kMaxNamedKeys) continue;
+      f.lines.push_back({{projected.points[i], projected.points[i + 1]}, fade(styles[m].colour, f.theme, 0.3), 2, 1, Dash::Dotted, int(m)});
     }
     if (!at.empty()) {
       std::string times;
@@ -358,24 +373,31 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     const Arc other = scene.arc == Arc::Longest ? Arc::Shortest : Arc::Longest;
     const Rgb colour = fade(methodColour(Method{MethodKind::Slerp}, f.theme), f.theme, 0.4);
     for (auto& piece : pieces(sampled.projectedOtherArc(projection))) f.lines.push_back({std::move(piece), colour, 3, 1, Dash::Dashed});
-    f.legend.push_back({other == Arc::Longest ? "slerp the long way" : "slerp the short way", colour, Dash::Dashed});
+    f.legend.push_back({.text = other == Arc::Longest ? "slerp the long way" : "slerp the short way", .colour = colour, .dash = Dash::Dashed});
   }
   if (scene.showAntipodes) {
     for (std::size_t m = 0; m < paths.size(); ++m) {
       const Rgb colour = fade(styles[m].colour, f.theme, 0.5);
       for (auto& piece : pieces(sampled.projected(m, projection, true))) f.lines.push_back({std::move(piece), colour, 2, 1, Dash::Dashed});
     }
-    f.legend.push_back({"−q: the same rotations (antipodal copy)", fade(f.theme.foreground, f.theme, 0.5), Dash::Dashed});
+    f.legend.push_back({.text = "−q: the same rotations (antipodal copy)", .colour = fade(f.theme.foreground, f.theme, 0.5), .dash = Dash::Dashed});
   }
 
   // Keys: q_i where the paths use them, named -q_i where that is the antipode of the key given,
   // with the key as given marked too.
-  // Past a few dozen keys every key is marked but only evenly spread ones (and the last) are named.
-  const std::size_t labelStride = std::max<std::size_t>(1, (keys.points.size() + kMaxNamedKeys - 1) / kMaxNamedKeys);
+  // Past a few dozen keys only evenly spread ones (and the last) are named; past a few thousand,
+  // only evenly spread ones are marked, and the notes say so.
+  const std::size_t markStride = std::max<std::size_t>(1, (keys.points.size() + kMaxMarkedKeys - 1) / kMaxMarkedKeys);
+  // A multiple of the marking stride: every key named is marked.
+  const std::size_t namedEvery = std::max<std::size_t>(1, (keys.points.size() + kMaxNamedKeys - 1) / kMaxNamedKeys);
+  const std::size_t labelStride = (namedEvery + markStride - 1) / markStride * markStride;
+  if (markStride > 1) f.notes.push_back(std::to_string(keys.points.size()) + " keys: every " + std::to_string(markStride) + "th marked.");
   for (std::size_t i = 0; i < keys.points.size(); ++i) {
+    const bool last = i + 1 == keys.points.size();
+    if (i % markStride != 0 && !last) continue;
     const Quaternion<double> given = scene.keys[i].rotation.quaternion();
     const bool flipped = sampled.chainedKeys()[i].dot(given) < 0;
-    const bool named = i % labelStride == 0 || i + 1 == keys.points.size();
+    const bool named = i % labelStride == 0 || last;
     if (!(keys.flags[i] & kClamped)) {
       f.glyphs.push_back({keys.points[i], MarkerShape::Circle, f.theme.background, f.theme.foreground, 17, -1, int(i)});
       if (named) f.labels.push_back({keys.points[i], (flipped ? "−q" : "q") + detail::subscript(int(i)), f.theme.foreground, 23, 3});

@@ -67,8 +67,8 @@ Figure buildShapeFigure(const SampledScene& sampled, const ViewOptions& options)
   f.notes.push_back(detail::formatNow(scene, now) + "; top: the shape keys as given; below: the shape " +
                     interpolationName(shape.track.timing().interpolation(0)) + ", vertex by vertex, turned by " + method.name());
   f.notes.push_back(given);
-  f.legend.push_back({"shape keys", keyHull, Dash::Solid});
-  f.legend.push_back({"blended shape, turned by " + method.name(), hull, Dash::Solid});
+  f.legend.push_back({.text = "shape keys", .colour = keyHull, .dash = Dash::Solid});
+  f.legend.push_back({.text = "blended shape, turned by " + method.name(), .colour = hull, .dash = Dash::Solid});
   f.legendBelow = true;
   return f;
 }

@@ -80,10 +80,10 @@ struct Label {
 };
 
 struct LegendEntry {
-  std::string text;
-  Rgb colour;
+  std::string text{};
+  Rgb colour{};
   Dash dash = Dash::Solid;
-  std::optional<MarkerShape> shape;
+  std::optional<MarkerShape> shape{};
   double opacity = 1;
   /// The method the entry names (an index into the figure's methods), or -1.
   int method = -1;
@@ -119,18 +119,19 @@ struct ChartMark {
 };
 
 struct Chart {
-  std::string title, xLabel, yLabel;
-  std::vector<Series> series;
+  // Every member initialized: a chart is built with designated initializers naming only some.
+  std::string title{}, xLabel{}, yLabel{};
+  std::vector<Series> series{};
   bool logY = false;
   /// Where the cursor (the current time) is on the x axis, if the chart has one.
-  std::optional<double> cursor;
-  std::vector<ChartMark> marks;
+  std::optional<double> cursor{};
+  std::vector<ChartMark> marks{};
   /// Ranges the axes must show (else fitted to the data).
-  std::optional<std::pair<double, double>> xRange, yRange;
+  std::optional<std::pair<double, double>> xRange{}, yRange{};
   /// Notes drawn in the chart's corner: which series coincide.
-  std::vector<std::string> notes;
+  std::vector<std::string> notes{};
   /// When the x axis is time (or a fraction of it): t = first + second * x, so a click picks a time.
-  std::optional<std::pair<double, double>> time;
+  std::optional<std::pair<double, double>> time{};
 };
 
 struct CameraSpec {

@@ -84,9 +84,10 @@ TEST(Scene, RefusesBadFilesNamingTheJsonPath) {
   // Bytes after a NUL are not ignored.
   EXPECT_THAT(errorOf(std::string(kTwoKeys) + std::string(1, '\0') + "tail"), HasSubstr("a NUL byte at byte"));
   EXPECT_THAT(errorOf("{" + base + R"(, "steps": 18446744073709551615})"), HasSubstr("got 18446744073709551615"));
-  // Key times whose span overflows are refused where they are read, naming the key.
+  // Key times past the limits table's bound (whose span would overflow) are refused where they
+  // are read, naming the key.
   EXPECT_THAT(errorOf(R"({"keys": [{"rotation": "quat:1,0,0,0", "time": -1e308}, {"rotation": "quat:0,1,0,0", "time": 1e308}]})"),
-              HasSubstr("keys[1].time: is too far from the first key's time"));
+              HasSubstr("keys[0].time: must be within [-1e9, 1e9], got -1e+308"));
   EXPECT_EQ(errorOf("{" + base + R"(, "hopf_axis": [1e-320, 0, 0]})"), "(accepted)");
   EXPECT_THAT(errorOf("{" + base + R"(, "incremental": {"degrees_per_frame": 1e300}})"),
               HasSubstr("incremental.degrees_per_frame: must be within ±360"));

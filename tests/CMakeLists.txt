@@ -1,14 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# quatviz_gtest(NAME SOURCES... LIBS...): one GoogleTest binary, its tests discovered into ctest.
+# quatviz_gtest(NAME SOURCES... LIBS... [TIMEOUT SECONDS]): one GoogleTest binary, its tests
+# discovered into ctest, each with the TIMEOUT when one is given.
 function(quatviz_gtest name)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE QUATVIZ_SCENE_DIR="${PROJECT_SOURCE_DIR}/data/scenes")
   quatviz_target_options(${name})
-  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+  set(timeout)
+  if(ARG_TIMEOUT)
+    set(timeout TIMEOUT ${ARG_TIMEOUT})
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} ${timeout} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 quatviz_gtest(core_tests LABEL core
@@ -18,6 +23,8 @@ quatviz_gtest(core_tests LABEL core
           core/curves_speed_test.cpp core/track_test.cpp core/atomic_file_test.cpp
           core/bad_input_test.cpp core/arcball_test.cpp core/sampled_scene_test.cpp core/spacetime_test.cpp core/rbf_test.cpp core/shape_test.cpp core/rotation_set_test.cpp
   LIBS quatviz::core)
+# Inputs at the size limits: a run far longer than the second or so each takes is a failure.
+quatviz_gtest(core_bounded_tests LABEL core TIMEOUT 30 SOURCES core/bounded_work_test.cpp LIBS quatviz::core)
 
 quatviz_gtest(cli_tests LABEL gui SOURCES gui/cli_test.cpp LIBS quatviz_cli)
 target_compile_definitions(cli_tests PRIVATE QUATVIZ_BINARY="$<TARGET_FILE:quatviz>")

@@ -220,7 +220,7 @@ const CurveSampling& SampledScene::curveSampling() const {
 }
 
 std::unique_ptr<CurveSampling> SampledScene::sampleCurve(const SceneCurve& sc) {
-  auto c = std::make_unique<CurveSampling>(CurveSampling{sc.build(), sc.easing, nullptr, nullptr, 0, {}, 0, {}, {}, {}});
+  auto c = std::make_unique<CurveSampling>(CurveSampling{sc.build(), sc.easing, nullptr, nullptr, 0, {}, 0, {}, {}, {}, 0});
   c->table = std::make_unique<ArcLengthTable<double>>(c->curve, sc.tableIntervals);
   c->gauss = std::make_unique<ArcLengthParametrization<double>>(c->curve);
   c->length = c->gauss->totalLength();
@@ -237,9 +237,11 @@ std::unique_ptr<CurveSampling> SampledScene::sampleCurve(const SceneCurve& sc) {
     c->rows[2].parameters.push_back(c->gauss->parameterAt(u * c->length));
     c->rows[3].parameters.push_back(c->gauss->parameterAt(sc.easing.position(u) * c->length));
   }
+  // Lengths from the quadrature's table of G: each integrates over a piece or two, not the whole
+  // curve, so a curve of many points costs its points once, not once per sample.
   for (auto& row : c->rows) {
     for (std::size_t i = 0; i + 1 < row.parameters.size(); ++i) {
-      row.stepLengths.push_back(adaptiveGaussLength(c->curve, row.parameters[i], row.parameters[i + 1], 1e-12).length);
+      row.stepLengths.push_back(c->gauss->length(row.parameters[i], row.parameters[i + 1]));
       c->maxStepLength = std::max(c->maxStepLength, row.stepLengths.back());
     }
   }
@@ -247,9 +249,10 @@ std::unique_ptr<CurveSampling> SampledScene::sampleCurve(const SceneCurve& sc) {
   for (int i = 0; i <= points; ++i) {
     const double u = double(i) / points;
     c->u.push_back(u);
-    c->lengthByQuadrature.push_back(adaptiveGaussLength(c->curve, 0.0, u, 1e-12).length);
+    c->lengthByQuadrature.push_back(c->gauss->lengthTo(u));
     c->lengthByTable.push_back(c->table->lengthTo(u));
   }
+  c->evaluations = c->table->evaluations() + c->gauss->evaluations();
   return c;
 }
 

@@ -151,6 +151,59 @@ TEST(ArcLength, ReparametrizationGivesEqualArcLengthSteps) {
   }
 }
 
+/// A wavy helix through `count` points.
+PositionCurve<double> wavyCurve(int count) {
+  std::vector<Vector3<double>> points;
+  for (int i = 0; i < count; ++i) {
+    const double t = i;
+    points.push_back({std::cos(0.05 * t) * (1 + 0.2 * std::sin(0.7 * t)), std::sin(0.05 * t), 0.01 * t});
+  }
+  return PositionCurve<double>::catmullRom(points);
+}
+
+/// The same Bezier segments in long double: the reference lengths are measured on.
+PositionCurve<long double> inLongDouble(const PositionCurve<double>& c) {
+  std::vector<Vector3<long double>> control{c.segment(0)[0].cast<long double>()};
+  for (std::size_t i = 0; i < c.segmentCount(); ++i) {
+    for (int k = 1; k < 4; ++k) control.push_back(c.segment(i)[k].cast<long double>());
+  }
+  return PositionCurve<long double>::bezier(control);
+}
+
+TEST(ArcLength, APieceOfALongCurveIsMeasuredToRoundingInFewEvaluations) {
+  // Near u = 1 a double resolves only ~1e-16 in u, 1e-13 of a segment of a curve of a thousand:
+  // measured in the segment's own parameter, a tolerance below rounding stops at rounding.
+  const auto curve = wavyCurve(1000);
+  const auto piece = adaptiveGaussLength(curve, 0.9371, 0.9376, 1e-18);
+  EXPECT_LT(piece.evaluations, 1000);
+  const auto reference = adaptiveGaussLength(inLongDouble(curve), (long double)0.9371, (long double)0.9376, 1e-20L);
+  EXPECT_NEAR(piece.length / double(reference.length), 1.0, 1e-14);
+}
+
+TEST(ArcLength, TheParametrizationsLengthsAgreeWithQuadratureOverTheirWholeSpan) {
+  const auto curve = wavyCurve(1000);
+  const auto reference = inLongDouble(curve);
+  const ArcLengthParametrization<double> arc(curve);
+  for (int k = 0; k <= 200; ++k) {
+    const double u = 0.999 * k / 200 + 1e-4 * std::sin(k), v = u + 0.0007 * (k % 3);
+    const double g = double(adaptiveGaussLength(reference, 0.0L, (long double)u, 1e-15L).length);
+    EXPECT_NEAR(arc.lengthTo(u), g, 1e-12 * g) << u;
+    if (v > u) {
+      const double step = double(adaptiveGaussLength(reference, (long double)u, (long double)v, 1e-15L).length);
+      EXPECT_NEAR(arc.length(u, v), step, 1e-12 * step) << u;
+      EXPECT_EQ(arc.length(v, u), -arc.length(u, v));
+    }
+  }
+  EXPECT_EQ(arc.lengthTo(0), 0.0);
+  EXPECT_EQ(arc.lengthTo(1), arc.totalLength());
+  EXPECT_EQ(arc.lengthTo(2), arc.totalLength());
+  EXPECT_NEAR(arc.totalLength() / double(adaptiveGaussLength(reference, 0.0L, 1.0L, 1e-18L).length), 1.0, 1e-12);
+  // The table is at the segment boundaries: one piece of quadrature per query, whatever u.
+  const long long built = arc.evaluations();
+  for (int k = 0; k <= 200; ++k) (void)arc.lengthTo(k / 200.0);
+  EXPECT_LT(arc.evaluations() - built, 201 * 200);
+}
+
 class EasingTest : public ::testing::TestWithParam<int> {};
 
 std::vector<Easing<double>> allEasings() {

@@ -60,54 +60,92 @@ LengthEstimate<S> gaussLength(const ParametricCurve<S>& curve, S u1, S u2, int o
   return {sum * half, order};
 }
 
-/// Adaptive Gauss-Legendre: a 5-point rule on each piece, split in two until the two halves agree
-/// with the whole to `tolerance` (absolute, shared out over the pieces), or to what rounding
-/// allows for a piece that long (64 ulps of it), whichever is larger. Pieces start at the curve's
-/// segment boundaries for a PositionCurve, where the speed is only piecewise smooth. The work is
-/// bounded: past `maxEvaluations` curve evaluations no piece is split again (best effort, the
-/// pieces so far summed). Throws InvalidInput when the length overflows.
+namespace detail {
+/// Segment i of a PositionCurve as a curve of its own parameter v in [0, 1].
 template <typename S>
-LengthEstimate<S> adaptiveGaussLength(const ParametricCurve<S>& curve, S u1, S u2, S tolerance, int maxDepth = 40,
-                                      long long maxEvaluations = 4'000'000) {
-  if (!(tolerance > S(0))) throw InvalidInput("arc length tolerance must be positive");
-  LengthEstimate<S> total;
-  if (u2 == u1) return total;
-  const S sign = u2 > u1 ? S(1) : S(-1);
-  const S lo = std::min(u1, u2), hi = std::max(u1, u2);
-  std::vector<S> breaks{lo};
-  if (const auto* pc = dynamic_cast<const PositionCurve<S>*>(&curve)) {
-    const std::size_t n = pc->segmentCount();
-    for (std::size_t i = 1; i < n; ++i) {
-      const S b = S(i) / S(n);
-      if (b > lo && b < hi) breaks.push_back(b);
-    }
-  }
-  breaks.push_back(hi);
+class SegmentOf final : public ParametricCurve<S> {
+ public:
+  SegmentOf(const PositionCurve<S>& curve, std::size_t index) : curve_(curve), index_(index) {}
+  Vector3<S> position(S v) const override { return curve_.segmentPosition(index_, v); }
+  Vector3<S> derivative(S v) const override { return curve_.segmentDerivative(index_, v); }
+
+ private:
+  const PositionCurve<S>& curve_;
+  std::size_t index_;
+};
+
+/// The adaptive rule on [a, b], where the speed is smooth, added to `total` (see
+/// adaptiveGaussLength).
+template <typename S>
+void adaptivePiece(const ParametricCurve<S>& curve, S a, S b, S tolerance, int maxDepth, long long maxEvaluations,
+                   LengthEstimate<S>& total) {
   struct Piece {
     S a, b, whole, tol;
     int depth;
   };
-  for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
-    const S share = tolerance * (breaks[i + 1] - breaks[i]) / (hi - lo);
-    const auto first = gaussLength(curve, breaks[i], breaks[i + 1]);
-    total.evaluations += first.evaluations;
-    std::vector<Piece> stack{{breaks[i], breaks[i + 1], first.length, share, 0}};
-    while (!stack.empty()) {
-      const Piece p = stack.back();
-      stack.pop_back();
-      const S m = (p.a + p.b) / S(2);
-      const auto left = gaussLength(curve, p.a, m), right = gaussLength(curve, m, p.b);
-      total.evaluations += left.evaluations + right.evaluations;
-      const S refined = left.length + right.length;
-      if (!std::isfinite(refined)) throw InvalidInput("too large to measure: the length overflows");
-      const S roundingFloor = S(64) * Constants<S>::epsilon * std::abs(refined);
-      if (std::abs(refined - p.whole) <= std::max(p.tol, roundingFloor) || p.depth >= maxDepth || total.evaluations >= maxEvaluations) {
-        total.length += refined;
-      } else {
-        stack.push_back({p.a, m, left.length, p.tol / S(2), p.depth + 1});
-        stack.push_back({m, p.b, right.length, p.tol / S(2), p.depth + 1});
-      }
+  const auto first = gaussLength(curve, a, b);
+  total.evaluations += first.evaluations;
+  std::vector<Piece> stack{{a, b, first.length, tolerance, 0}};
+  while (!stack.empty()) {
+    const Piece p = stack.back();
+    stack.pop_back();
+    const S m = (p.a + p.b) / S(2);
+    const auto left = gaussLength(curve, p.a, m), right = gaussLength(curve, m, p.b);
+    total.evaluations += left.evaluations + right.evaluations;
+    const S refined = left.length + right.length;
+    if (!std::isfinite(refined)) throw InvalidInput("too large to measure: the length overflows");
+    const S roundingFloor = S(64) * Constants<S>::epsilon * std::abs(refined);
+    if (std::abs(refined - p.whole) <= std::max(p.tol, roundingFloor) || p.depth >= maxDepth || total.evaluations >= maxEvaluations) {
+      total.length += refined;
+    } else {
+      stack.push_back({p.a, m, left.length, p.tol / S(2), p.depth + 1});
+      stack.push_back({m, p.b, right.length, p.tol / S(2), p.depth + 1});
     }
+  }
+}
+}  // namespace detail
+
+/// Adaptive Gauss-Legendre: a 5-point rule on each piece, split in two until the two halves agree
+/// with the whole to `tolerance` (absolute, shared out over the pieces), or to what rounding
+/// allows for a piece that long (64 ulps of it), whichever is larger. For a PositionCurve the
+/// pieces start at its segment boundaries, where the speed is only piecewise smooth, and each is
+/// integrated in its segment's own parameter, so that a short piece keeps its digits however many
+/// segments there are; only the segments within [u1, u2] cost anything. The work is bounded: past
+/// `maxEvaluations` curve evaluations no piece is split again (best effort, the pieces so far
+/// summed). Throws InvalidInput when the length overflows.
+template <typename S>
+LengthEstimate<S> adaptiveGaussLength(const ParametricCurve<S>& curve, S u1, S u2, S tolerance, int maxDepth = 40,
+                                      long long maxEvaluations = 4'000'000) {
+  if (!(tolerance > S(0))) throw InvalidInput("arc length tolerance must be positive");
+  if (!std::isfinite(u1) || !std::isfinite(u2)) throw InvalidInput("arc length: the curve parameters must be finite");
+  LengthEstimate<S> total;
+  if (u2 == u1) return total;
+  const S sign = u2 > u1 ? S(1) : S(-1);
+  const S lo = std::min(u1, u2), hi = std::max(u1, u2);
+  const auto* pc = dynamic_cast<const PositionCurve<S>*>(&curve);
+  if (!pc) {
+    detail::adaptivePiece(curve, lo, hi, tolerance, maxDepth, maxEvaluations, total);
+    total.length *= sign;
+    return total;
+  }
+  const std::size_t n = pc->segmentCount();
+  const S count = S(n);
+  // v of u in segment i: u n - i rounded once (fma), and exactly 0 and 1 at the boundaries as
+  // spelt here (i / n), so that pieces meeting at a boundary neither overlap nor leave a gap.
+  auto local = [&](S u, std::size_t i) {
+    if (u == S(i) / count) return S(0);
+    if (u == S(i + 1) / count) return S(1);
+    return std::clamp(std::fma(u, count, -S(i)), S(0), S(1));
+  };
+  for (std::size_t i = pc->locate(lo).first; i < n; ++i) {
+    const S start = S(i) / count, end = S(i + 1) / count;
+    const S a = std::max(lo, start), b = std::min(hi, end);
+    const S va = local(a, i), vb = local(b, i);
+    if (va < vb) {
+      const S share = tolerance * (b - a) / (hi - lo);
+      detail::adaptivePiece<S>(detail::SegmentOf<S>(*pc, i), va, vb, share, maxDepth, maxEvaluations, total);
+    }
+    if (!(end < hi)) break;
   }
   total.length *= sign;
   return total;
@@ -164,18 +202,28 @@ class ArcLengthTable {
 };
 
 /// @brief P(G^-1(s)) by quadrature: positions at given arc lengths, to `tolerance` in length.
+/// G is tabulated once at piece boundaries (each piece within one segment of a PositionCurve), so
+/// G(u), LENGTH(u1, u2) and G^-1(s) each integrate over one or two pieces, not the whole curve.
 template <typename S>
 class ArcLengthParametrization {
  public:
   ArcLengthParametrization(const ParametricCurve<S>& curve, S tolerance = S(1e-12))
       : curve_(curve), tolerance_(tolerance) {
-    // A coarse table of G at segment-sized steps brackets every inverse.
-    const int pieces = 64;
+    // At least 64 pieces; for a PositionCurve a multiple of its segment count, so that no piece
+    // straddles a boundary where the speed is only piecewise smooth.
+    std::size_t pieces = 64;
+    if (const auto* pc = dynamic_cast<const PositionCurve<S>*>(&curve)) {
+      const std::size_t n = pc->segmentCount();
+      pieces = n * ((64 + n - 1) / n);
+    }
+    pieceTolerance_ = tolerance_ / S(pieces);
+    grid_.reserve(pieces + 1);
+    knots_.reserve(pieces + 1);
     grid_.push_back(S(0));
     knots_.push_back(S(0));
-    for (int k = 1; k <= pieces; ++k) {
-      const S a = S(k - 1) / S(pieces), b = k == pieces ? S(1) : S(k) / S(pieces);
-      const auto piece = adaptiveGaussLength(curve_, a, b, tolerance_ / S(pieces));
+    for (std::size_t k = 1; k <= pieces; ++k) {
+      const S a = knots_.back(), b = k == pieces ? S(1) : S(k) / S(pieces);
+      const auto piece = adaptiveGaussLength(curve_, a, b, pieceTolerance_);
       evaluations_ += piece.evaluations;
       knots_.push_back(b);
       grid_.push_back(grid_.back() + piece.length);
@@ -192,7 +240,7 @@ class ArcLengthParametrization {
     S base = grid_[k];  // G(lo)
     S u = lo + (hi - lo) * (s - grid_[k]) / (grid_[k + 1] - grid_[k]);
     for (int iteration = 0; iteration < 100; ++iteration) {
-      const auto piece = adaptiveGaussLength(curve_, lo, u, tolerance_ / S(64));
+      const auto piece = adaptiveGaussLength(curve_, lo, u, pieceTolerance_);
       evaluations_ += piece.evaluations;
       const S f = base + piece.length - s;
       // Not finer than rounding allows at this length.
@@ -213,12 +261,39 @@ class ArcLengthParametrization {
     return u;
   }
   Vector3<S> positionAtLength(S s) const { return curve_.position(parameterAt(s)); }
+  /// G(u) = LENGTH(0, u), u clamped to [0, 1]: the table up to u's piece, quadrature within it.
+  S lengthTo(S u) const {
+    if (!(u > S(0))) return S(0);
+    if (!(u < S(1))) return totalLength();
+    const std::size_t k = detail::bracketOf(knots_, u);
+    return grid_[k] + lengthWithin(knots_[k], u);
+  }
+  /// LENGTH(u1, u2) (negative when u2 < u1), ends clamped to [0, 1]. Ends in one piece are
+  /// integrated between them directly, so a short step keeps its digits.
+  S length(S u1, S u2) const {
+    if (u2 < u1) return -length(u2, u1);
+    const S a = std::clamp(u1, S(0), S(1)), b = std::clamp(u2, S(0), S(1));
+    if (!(a < b)) return S(0);
+    const std::size_t ka = detail::bracketOf(knots_, a), kb = b < S(1) ? detail::bracketOf(knots_, b) : knots_.size() - 2;
+    if (ka == kb) return lengthWithin(a, b);
+    return lengthWithin(a, knots_[ka + 1]) + (grid_[kb] - grid_[ka + 1]) + lengthWithin(knots_[kb], b);
+  }
   /// Curve evaluations spent so far (building and inverting).
   long long evaluations() const { return evaluations_; }
 
  private:
+  /// LENGTH(a, b) for a <= b within one piece.
+  S lengthWithin(S a, S b) const {
+    const auto piece = adaptiveGaussLength(curve_, a, b, pieceTolerance_);
+    evaluations_ += piece.evaluations;
+    return piece.length;
+  }
+
   const ParametricCurve<S>& curve_;
   S tolerance_;
+  /// The share of the tolerance of one piece.
+  S pieceTolerance_;
+  /// G at the piece boundaries knots_ (knots_[0] = 0, knots_.back() = 1).
   std::vector<S> grid_, knots_;
   mutable long long evaluations_ = 0;
 };

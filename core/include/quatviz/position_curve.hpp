@@ -127,18 +127,27 @@ class PositionCurve : public ParametricCurve<S> {
 
   Vector3<S> position(S u) const override {
     const auto [i, v] = locate(u);
-    const auto& p = segments_[i];
-    const S w = S(1) - v;
-    return p[0] * (w * w * w) + p[1] * (S(3) * w * w * v) + p[2] * (S(3) * w * v * v) + p[3] * (v * v * v);
+    return segmentPosition(i, v);
   }
 
   /// dP/du (u over the whole curve, so n times the segment's own derivative).
   Vector3<S> derivative(S u) const override {
     const auto [i, v] = locate(u);
+    return segmentDerivative(i, v) * S(segments_.size());
+  }
+
+  /// Segment i at its own parameter v in [0, 1]. Near u = 1 a double resolves only steps of
+  /// about 1e-16 in u, a whole segment on a curve of 1e5; in v it resolves 1e-16 of one segment.
+  Vector3<S> segmentPosition(std::size_t i, S v) const {
     const auto& p = segments_[i];
     const S w = S(1) - v;
-    const Vector3<S> d = (p[1] - p[0]) * (S(3) * w * w) + (p[2] - p[1]) * (S(6) * w * v) + (p[3] - p[2]) * (S(3) * v * v);
-    return d * S(segments_.size());
+    return p[0] * (w * w * w) + p[1] * (S(3) * w * w * v) + p[2] * (S(3) * w * v * v) + p[3] * (v * v * v);
+  }
+  /// dP/dv of segment i at its own parameter v.
+  Vector3<S> segmentDerivative(std::size_t i, S v) const {
+    const auto& p = segments_[i];
+    const S w = S(1) - v;
+    return (p[1] - p[0]) * (S(3) * w * w) + (p[2] - p[1]) * (S(6) * w * v) + (p[3] - p[2]) * (S(3) * v * v);
   }
 
  private:

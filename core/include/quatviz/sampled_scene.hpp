@@ -70,6 +70,8 @@ struct CurveSampling {
   double maxStepLength = 0;
   /// G(u) at evenly spaced u by adaptive quadrature and by the table.
   std::vector<double> u, lengthByQuadrature, lengthByTable;
+  /// Curve evaluations (positions and derivatives) spent on all of the above.
+  long long evaluations = 0;
   /// The curve parameter of the eased position at a fraction of the motion.
   double easedParameter(double fraction) const;
 };

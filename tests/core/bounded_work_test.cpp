@@ -1,0 +1,40 @@
+// Inputs at the size limits take work in proportion to their size: counted where the library
+// counts it, and each test runs under a ctest TIMEOUT (tests/CMakeLists.txt) in case it does not.
+#include <gmock/gmock.h>
+
+#include <cmath>
+
+#include "quatviz/sampled_scene.hpp"
+
+namespace quatviz {
+namespace {
+
+/// A scene of two keys with a curve through `points` points, sampled `samples` times.
+std::string curveScene(std::size_t points, int samples) {
+  std::string text = R"({"keys": [{"rotation": "quat:1,0,0,0"}, {"rotation": "quat:0,1,0,0"}], "curve": {"samples": )" +
+                     std::to_string(samples) + R"(, "points": [)";
+  for (std::size_t i = 0; i < points; ++i) {
+    // A wavy helix: the speed changes within every segment.
+    const double t = double(i);
+    text += (i ? ",[" : "[") + std::to_string(std::cos(0.01 * t) * (1 + 0.1 * std::sin(0.37 * t))) + "," +
+            std::to_string(std::sin(0.01 * t)) + "," + std::to_string(0.001 * t) + "]";
+  }
+  return text + "]}}";
+}
+
+TEST(BoundedWork, CurveOfTheMostPointsSamplesInWorkLinearInItsPoints) {
+  const SampledScene sampled(parseScene(curveScene(kMaxCurvePoints, kMaxCurveSamples), "long-curve.json"));
+  const CurveSampling& curve = sampled.curveSampling();
+  ASSERT_EQ(curve.rows.size(), 4u);
+  for (const auto& row : curve.rows) EXPECT_EQ(row.parameters.size(), std::size_t(kMaxCurveSamples));
+  // The quadrature's table of G costs each segment under a hundred evaluations; every sample,
+  // step length and point of G(u) then integrates over a piece or two. Integrating from the start
+  // of the curve for each of them would cost ~1e7 evaluations each.
+  const long long perSegment = 200, perQuery = 500;
+  const long long queries = 6LL * kMaxCurveSamples + 201;
+  EXPECT_LT(curve.evaluations, perSegment * static_cast<long long>(kMaxCurvePoints) + perQuery * queries + kMaxCurveTableIntervals);
+  EXPECT_NEAR(curve.lengthByQuadrature.back(), curve.length, 1e-12 * curve.length);
+}
+
+}  // namespace
+}  // namespace quatviz

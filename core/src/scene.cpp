@@ -465,6 +465,45 @@ class SceneReader {
   std::string source_;
 };
 
+/// The first key given twice in one object of valid JSON `text`, in one pass over the text.
+/// (nlohmann's parser with a callback would do it too, but looks over the whole enclosing array
+/// at every object's end: quadratic in the objects of one array.)
+std::optional<std::string> firstDuplicateKey(const std::string& text) {
+  class Finder final : public nlohmann::json_sax<json> {
+   public:
+    std::optional<std::string> duplicate;
+    bool null() override { return true; }
+    bool boolean(bool) override { return true; }
+    bool number_integer(number_integer_t) override { return true; }
+    bool number_unsigned(number_unsigned_t) override { return true; }
+    bool number_float(number_float_t, const string_t&) override { return true; }
+    bool string(string_t&) override { return true; }
+    bool binary(binary_t&) override { return true; }
+    bool start_object(std::size_t) override {
+      keys_.emplace_back();
+      return true;
+    }
+    bool key(string_t& k) override {
+      if (!keys_.back().insert(k).second) duplicate = k;
+      return !duplicate;  // the first one found is the one reported
+    }
+    bool end_object() override {
+      keys_.pop_back();
+      return true;
+    }
+    bool start_array(std::size_t) override { return true; }
+    bool end_array() override { return true; }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+
+   private:
+    /// The keys of every object open at this point, innermost last.
+    std::vector<std::set<std::string>> keys_;
+  };
+  Finder finder;
+  (void)json::sax_parse(text, &finder);
+  return finder.duplicate;
+}
+
 }  // namespace
 
 PositionCurve<double> SceneCurve::build() const {
@@ -495,19 +534,8 @@ Scene parseScene(const std::string& text, const std::string& source) {
     throw InvalidInput(source + ": not valid JSON (a NUL byte at byte " + std::to_string(nul + 1) + ")");
   }
   json root;
-  // A key given twice in one object would silently drop the first: refused, naming the key.
-  std::vector<std::set<std::string>> seen;
-  std::optional<std::string> duplicate;
-  const json::parser_callback_t noDuplicates = [&](int, json::parse_event_t event, json& parsed) {
-    if (event == json::parse_event_t::object_start) seen.emplace_back();
-    else if (event == json::parse_event_t::object_end && !seen.empty()) seen.pop_back();
-    else if (event == json::parse_event_t::key && !seen.empty() && !seen.back().insert(parsed.get<std::string>()).second && !duplicate) {
-      duplicate = parsed.get<std::string>();
-    }
-    return true;
-  };
   try {
-    root = json::parse(text, noDuplicates);
+    root = json::parse(text);
   } catch (const json::parse_error& e) {
     // e.byte locates the problem; nlohmann's own message repeats the library's prefix.
     throw InvalidInput(source + ": not valid JSON (at byte " + std::to_string(e.byte) + ")");
@@ -516,7 +544,10 @@ Scene parseScene(const std::string& text, const std::string& source) {
   } catch (const json::exception&) {
     throw InvalidInput(source + ": not valid JSON");
   }
-  if (duplicate) throw InvalidInput(source + ": not valid JSON (the key " + quatviz::quoted(*duplicate) + " appears twice in one object)");
+  // A key given twice in one object would silently drop the first: refused, naming the key.
+  if (const auto duplicate = firstDuplicateKey(text)) {
+    throw InvalidInput(source + ": not valid JSON (the key " + quatviz::quoted(*duplicate) + " appears twice in one object)");
+  }
   try {
     return SceneReader(source).read(root);
   } catch (const json::exception& e) {

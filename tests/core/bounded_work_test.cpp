@@ -1,5 +1,6 @@
-// Inputs at the size limits take work in proportion to their size: counted where the library
-// counts it, and each test runs under a ctest TIMEOUT (tests/CMakeLists.txt) in case it does not.
+// Inputs at and past the size limits take work in proportion to their size: counted where the
+// library counts it, and each test runs under a ctest TIMEOUT (tests/CMakeLists.txt), which a
+// run quadratic in the size would exceed many times over.
 #include <gmock/gmock.h>
 
 #include <cmath>
@@ -34,6 +35,20 @@ TEST(BoundedWork, CurveOfTheMostPointsSamplesInWorkLinearInItsPoints) {
   const long long queries = 6LL * kMaxCurveSamples + 201;
   EXPECT_LT(curve.evaluations, perSegment * static_cast<long long>(kMaxCurvePoints) + perQuery * queries + kMaxCurveTableIntervals);
   EXPECT_NEAR(curve.lengthByQuadrature.back(), curve.length, 1e-12 * curve.length);
+}
+
+TEST(BoundedWork, AnArrayOfHalfAMillionObjectsIsRefusedInOnePass) {
+  // Each object is parsed once, whatever the array around it holds (a parser that looked at the
+  // whole array at every object's end took 39 s here).
+  std::string text = R"({"keys": [)";
+  for (int i = 0; i < 500'000; ++i) text += i ? ",{}" : "{}";
+  text += "]}";
+  EXPECT_THAT([&] { parseScene(text, "many.json"); },
+              ::testing::ThrowsMessage<InvalidInput>(::testing::HasSubstr("many.json: keys: at most 100000 keys, got 500000")));
+  // A key twice in one of them is still found.
+  text.insert(text.size() - 2, R"(,{"time": 1, "time": 2})");
+  EXPECT_THAT([&] { parseScene(text, "many.json"); },
+              ::testing::ThrowsMessage<InvalidInput>(::testing::HasSubstr("the key 'time' appears twice in one object")));
 }
 
 }  // namespace

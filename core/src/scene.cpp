@@ -557,8 +557,14 @@ Scene parseScene(const std::string& text, const std::string& source) {
 }
 
 std::string readSceneFile(const std::filesystem::path& path) {
+  // Symlinks followed. Only a regular file has an end that comes: a FIFO without a writer would
+  // block the open, a device would be read to the size limit.
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InvalidInput(path.string() + ": is a directory, not a scene file");
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(status)) throw InvalidInput(path.string() + ": is a directory, not a scene file");
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    throw InvalidInput(path.string() + ": not a regular file (a device, FIFO or socket)");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InvalidInput(path.string() + ": cannot open the scene file");
   // Read at most one byte past the limit: a device or pipe without end is refused, not read whole.

@@ -3,7 +3,11 @@
 // run quadratic in the size would exceed many times over.
 #include <gmock/gmock.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 
 #include "quatviz/sampled_scene.hpp"
 
@@ -49,6 +53,21 @@ TEST(BoundedWork, AnArrayOfHalfAMillionObjectsIsRefusedInOnePass) {
   text.insert(text.size() - 2, R"(,{"time": 1, "time": 2})");
   EXPECT_THAT([&] { parseScene(text, "many.json"); },
               ::testing::ThrowsMessage<InvalidInput>(::testing::HasSubstr("the key 'time' appears twice in one object")));
+}
+
+TEST(BoundedWork, AFifoWithoutAWriterIsRefusedNotWaitedOn) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("quatviz-fifo-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path fifo = dir / "scene.json", link = dir / "link.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::filesystem::create_symlink(fifo, link);
+  for (const auto& path : {fifo, link}) {
+    EXPECT_THAT([&] { (void)readSceneFile(path); },
+                ::testing::ThrowsMessage<InvalidInput>(
+                    ::testing::StrEq(path.string() + ": not a regular file (a device, FIFO or socket)")));
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <gmock/gmock.h>
 
+#include <unistd.h>
+
 #include <fstream>
 
 #include "test_support.hpp"
@@ -218,11 +220,26 @@ TEST(Scene, SamplingAtGivenTimesMatchesTheUniformGrid) {
   EXPECT_NEAR((matrixFromEuler(*euler[0].euler) - matrixFromQuaternion(euler[0].q)).norm(), 0, 1e-14);
 }
 
-TEST(Scene, ADirectoryOrAFileWithoutEndIsRefusedNotReadWhole) {
+TEST(Scene, OnlyARegularFileOfAtMostTheLimitIsRead) {
   EXPECT_THAT([] { (void)readSceneFile(QUATVIZ_SCENE_DIR); },
               ::testing::ThrowsMessage<InvalidInput>(HasSubstr("is a directory, not a scene file")));
-  EXPECT_THAT([] { (void)readSceneFile("/dev/zero"); }, ::testing::ThrowsMessage<InvalidInput>(HasSubstr("too large for a scene file")));
+  // A device is refused before a byte is read (/dev/zero gave 64 MiB first). A FIFO is tried in
+  // bounded_work_test.cpp, under a timeout, as opening one without a writer would block.
+  EXPECT_THAT([] { (void)readSceneFile("/dev/zero"); },
+              ::testing::ThrowsMessage<InvalidInput>(::testing::StrEq("/dev/zero: not a regular file (a device, FIFO or socket)")));
   EXPECT_THROW((void)readSceneFile(std::string(QUATVIZ_SCENE_DIR) + "/missing.json"), InvalidInput);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("quatviz-scene-files-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  // A symlink to a scene is followed.
+  std::filesystem::create_symlink(std::string(QUATVIZ_SCENE_DIR) + "/default.json", dir / "link.json");
+  EXPECT_EQ(loadScene(dir / "link.json").name, loadScene(std::string(QUATVIZ_SCENE_DIR) + "/default.json").name);
+  // A regular file one byte past the limit (sparse: nothing is written) is read to the limit only.
+  { std::ofstream(dir / "large.json").put('{'); }
+  std::filesystem::resize_file(dir / "large.json", kMaxSceneBytes + 1);
+  EXPECT_THAT([&] { (void)readSceneFile(dir / "large.json"); },
+              ::testing::ThrowsMessage<InvalidInput>(HasSubstr("too large for a scene file")));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

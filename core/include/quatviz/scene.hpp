@@ -122,8 +122,9 @@ struct Scene {
 /// "SOURCE: keys[2].rotation: expected ...". Throws InvalidInput.
 Scene parseScene(const std::string& json, const std::string& source);
 
-/// The text of a scene file. Throws InvalidInput for a missing or unreadable file, a directory
-/// or one larger than kMaxSceneBytes, IoError for a read that fails part-way.
+/// The text of a scene file. Throws InvalidInput for a missing or unreadable file, a directory,
+/// anything else that is not a regular file (a device, FIFO or socket; symlinks are followed) or
+/// a file larger than kMaxSceneBytes, IoError for a read that fails part-way.
 std::string readSceneFile(const std::filesystem::path& path);
 
 /// Reads and parses a scene file. Throws InvalidInput (also for a missing or unreadable file).

@@ -161,7 +161,7 @@ ParsedRotation parseRotation(std::string_view rot) {
   } else if (kind == "axis-angle") {
     const auto v = parseList(rot, body, 4, "x,y,z,DEG");
     const Vector3<double> axis(v[0], v[1], v[2]);
-    if (axis.stableNorm() == 0 && v[3] != 0) {
+    if ((axis.array() == 0.0).all() && v[3] != 0) {
       throw InvalidInput(shown + ": a zero axis cannot turn by " + formatNumber(v[3]) + " deg");
     }
     result.key = KeyRotation<double>::fromAxisAngle(axis, Angle<double>::degrees(v[3]));

@@ -1,6 +1,7 @@
 // Every representation round-trips, Euler and fixed triads are each other in reverse, and gimbal
 // lock gives a canonical triad in every order.
 #include "quatviz/conversions.hpp"
+#include "quatviz/key_rotation.hpp"
 
 #include "test_support.hpp"
 
@@ -176,6 +177,25 @@ TEST(ConversionsDouble, NearLockStaysAccurate) {
     const auto back = eulerFromMatrix(r, AngleConvention::Euler, order);
     EXPECT_LT((matrixFromEuler(back) - r).cwiseAbs().maxCoeff(), 1e-14) << order.name();
   }
+}
+
+TEST(ConversionsDouble, AxisOfAnyFiniteLengthGivesAUnitQuaternion) {
+  // The norm of a subnormal axis is rounded to a few bits (|(5e-324, 5e-324, 0)| comes out as
+  // 5e-324): the axis is scaled before it is normalized.
+  const double half = std::sqrt(0.5);
+  for (const auto& [axis, direction] : std::vector<std::pair<Vector3<double>, Vector3<double>>>{
+           {{5e-324, 5e-324, 0}, {half, half, 0}},
+           {{1e-310, 0, -1e-310}, {half, 0, -half}},
+           {{1e-300, 2e-300, 2e-300}, {1.0 / 3, 2.0 / 3, 2.0 / 3}},
+           {{1e308, 1e308, 1e308}, Vector3<double>::Constant(1 / std::sqrt(3.0))},
+           {{-1.7e308, 0, 1.7e308}, {-half, 0, half}}}) {
+    const Quaternion<double> q = quaternionFromAxisAngle<double>(axis, Angle<double>::degrees(90));
+    EXPECT_NEAR(q.norm(), 1.0, 1e-15) << axis.transpose();
+    EXPECT_LT((q.v() / std::sin(Constants<double>::pi / 4) - direction).norm(), 1e-15) << axis.transpose();
+    const auto key = KeyRotation<double>::fromAxisAngle(axis, Angle<double>::degrees(90));
+    EXPECT_NEAR(key.axisAngle().axis.norm(), 1.0, 1e-15) << axis.transpose();
+  }
+  EXPECT_EQ(unitDirection<double>(Vector3<double>::Zero()), Vector3<double>::Zero());
 }
 
 TEST(AxisOrderTest, ParsesAndRefusesRepeats) {

@@ -100,6 +100,17 @@ TEST(RotationText, NumbersAtTheEdgesOfDoubleAndOddInputInMessages) {
   EXPECT_THAT(quatviz::quoted(std::string(59, 'x') + "éé" + std::string(10, 'x')), HasSubstr("xé…' (73 bytes)"));
 }
 
+TEST(RotationText, AnAxisOfAnyFiniteLengthGivesAUnitKey) {
+  for (const char* rot : {"axis-angle:5e-324,5e-324,0,90", "axis-angle:1e-320,0,1e-320,45", "axis-angle:1e-300,1e-300,0,90",
+                          "axis-angle:1e308,1e308,1e308,120", "axis-angle:-1.7e308,1.7e308,0,30"}) {
+    const KeyRotation<double> key = parseRotation(rot).key;
+    EXPECT_NEAR(key.quaternion().norm(), 1.0, 1e-15) << rot;
+    EXPECT_NEAR(key.axisAngle().axis.norm(), 1.0, 1e-15) << rot;
+  }
+  EXPECT_TRUE(test::sameRotation(parseRotation("axis-angle:5e-324,5e-324,0,90").key.quaternion(),
+                                 parseRotation("axis-angle:1,1,0,90").key.quaternion(), 1e-15));
+}
+
 TEST(RotationText, EveryFormatReadsBackAsTheSameRotation) {
   for (int n = 0; n < 100; ++n) {
     const auto key = KeyRotation<double>::fromQuaternion(test::randomUnit<double>());

@@ -41,17 +41,27 @@ Vector3<S> unitAxis(Axis a) {
 // ---------------------------------------------------------------------------------------------
 // Axis-angle <-> quaternion
 
+/// v / |v| for a finite v, however tiny (subnormal) or huge: v is scaled by its largest component
+/// first, so neither the squares nor the quotient lose digits (the norm of a subnormal vector
+/// is itself rounded to a few bits). A zero v gives zero.
+template <typename S>
+Vector3<S> unitDirection(const Vector3Arg<S>& v) {
+  const S largest = v.cwiseAbs().maxCoeff();
+  if (!(largest > S(0))) return Vector3<S>::Zero();
+  const Vector3<S> scaled = v / largest;
+  return scaled / scaled.norm();
+}
+
 /// q = [cos(theta/2), sin(theta/2) a/|a|]. A zero axis is refused unless the angle is 0.
 template <typename S>
 Quaternion<S> quaternionFromAxisAngle(const Vector3Arg<S>& axis, Angle<S> angle) {
   const S half = angle.radians() / S(2);
   if (!axis.allFinite() || !std::isfinite(half)) throw InvalidInput("axis-angle has a non-finite value");
-  const S length = axis.stableNorm();  // no underflow for tiny axes, no overflow for huge ones
-  if (length == S(0)) {
+  if ((axis.array() == S(0)).all()) {
     if (angle.radians() != S(0)) throw InvalidInput("axis-angle: a zero axis has no direction to turn about");
     return Quaternion<S>::identity();
   }
-  return Quaternion<S>(std::cos(half), (axis / length) * std::sin(half));
+  return Quaternion<S>(std::cos(half), unitDirection<S>(axis) * std::sin(half));
 }
 
 template <typename S>

@@ -30,9 +30,7 @@ class KeyRotation {
   /// From an axis (normalized here; zero only with angle 0) and an angle.
   static KeyRotation fromAxisAngle(const Vector3<S>& axis, Angle<S> angle) {
     const Quaternion<S> q = quaternionFromAxisAngle(axis, angle);
-    const S length = axis.stableNorm();
-    AxisAngle<S> given{length > S(0) ? Vector3<S>(axis / length) : Vector3<S>::Zero(), angle};
-    return KeyRotation(q, given);
+    return KeyRotation(q, AxisAngle<S>{unitDirection<S>(axis), angle});
   }
   static KeyRotation fromEuler(const EulerAngles<S>& e) {
     for (const auto& a : e.angles) {

@@ -8,6 +8,7 @@
 
 #include "quatviz/interpolation.hpp"
 #include "quatviz/key_times.hpp"
+#include "quatviz/limits.hpp"
 
 namespace quatviz {
 
@@ -88,8 +89,9 @@ std::vector<double> spaceTimeGrid(const std::vector<double>& keyTimes, int steps
   if (keyTimes.size() < 2) throw InvalidInput("space-time optimization needs at least 2 keys");
   if (const auto problem = findKeyTimeProblem(keyTimes)) throw InvalidInput("key time " + std::to_string(problem->key) + " " + problem->message);
   const std::size_t segments = keyTimes.size() - 1;
-  if (steps < int(segments) || steps > 100000) {
-    throw InvalidInput("space-time optimization needs " + std::to_string(segments) + " to 100000 steps, got " + std::to_string(steps));
+  if (steps < int(segments) || steps > kMaxSpaceTimeSteps) {
+    throw InvalidInput("space-time optimization needs " + std::to_string(segments) + " to " + std::to_string(kMaxSpaceTimeSteps) +
+                       " steps, got " + std::to_string(steps));
   }
   const double total = keyTimes.back() - keyTimes.front();
   std::vector<int> counts(segments);
@@ -178,8 +180,15 @@ SpaceTimePath optimizeSpaceTime(const std::vector<Quaternion<double>>& keys, con
   SpaceTimePath out;
   out.times = spaceTimeGrid(keyTimes, steps);
   const std::size_t N = out.times.size() - 1;
-  Problem p{out.times, {}, ends};
-  for (std::size_t i = 0; i < N; ++i) p.h.push_back(out.times[i + 1] - out.times[i]);
+  // Optimized over a unit span: the optimum does not depend on the time scale, while steps of
+  // 1e-150 would overflow in the 1/h^2 of the accelerations. Energies are scaled back at the end.
+  const double start = out.times.front(), span = out.times.back() - start;
+  std::vector<double> unitTimes;
+  unitTimes.reserve(N + 1);
+  for (double t : out.times) unitTimes.push_back((t - start) / span);
+  unitTimes.back() = 1;
+  Problem p{unitTimes, {}, ends};
+  for (std::size_t i = 0; i < N; ++i) p.h.push_back(unitTimes[i + 1] - unitTimes[i]);
 
   // Start from slerp between consecutive keys; the keys are fixed, the rest are the unknowns.
   std::vector<int> unknown(N + 1, -1);
@@ -203,7 +212,10 @@ SpaceTimePath optimizeSpaceTime(const std::vector<Quaternion<double>>& keys, con
   double energy = energyOf(r);
   double damping = 0;
   const int blocks = int(r.size());
-  for (int iteration = 0; iteration < 200 && F > 0 && energy > 0; ++iteration) {
+  out.freeSamples = std::size_t(F);
+  // Nothing to move, or a path without acceleration already: the optimum as it stands.
+  out.converged = F == 0 || energy == 0;
+  for (int iteration = 0; iteration < kSpaceTimeIterations && !out.converged; ++iteration) {
     out.iterations = iteration + 1;
     // The Jacobian of the residual blocks in the free samples' tangent spaces (q_i exp(d_i)).
     std::vector<Eigen::Triplet<double>> entries;
@@ -260,16 +272,18 @@ SpaceTimePath optimizeSpaceTime(const std::vector<Quaternion<double>>& keys, con
         energy = trialEnergy;
         damping /= 4;
         accepted = true;
-        if (out.lastStep < 1e-12) iteration = 1 << 20;
+        if (out.lastStep < 1e-12) out.converged = true;
       } else {
         damping = std::max(damping * 4, 1e-9 * normal.diagonal().maxCoeff());
       }
     }
     if (!accepted) break;
   }
-  const AccelerationMeasure measure = measureAcceleration(q, out.times, ends);
-  out.energy = measure.energy;
-  out.maxAcceleration = measure.maxAcceleration;
+  // E = sum c |a|^2 with c in time and a in 1/time^2: E / span^3, |a| / span^2 (each division
+  // alone, so that a span of 1e-100 overflows to infinity rather than its cube to 0 first).
+  const AccelerationMeasure measure = measureAcceleration(q, unitTimes, ends);
+  out.energy = measure.energy / span / span / span;
+  out.maxAcceleration = measure.maxAcceleration / span / span;
   for (std::size_t k = 0; k < keyTimes.size(); ++k) {
     const std::size_t i = std::size_t(std::find(out.times.begin(), out.times.end(), keyTimes[k]) - out.times.begin());
     out.keyResidual = std::max(out.keyResidual, rotationDistance(q[i], keys[k].normalized()).radians());

@@ -62,6 +62,46 @@ TEST(SpaceTime, NeverMoreEnergyThanSquadOrTheBezierThroughTheSameKeys) {
   }
 }
 
+TEST(SpaceTime, TheOptimumDoesNotDependOnTheUnitOfTime) {
+  const std::vector<Quaternion<double>> keys{axisAngle(0, 0, 1, 0), axisAngle(1, 0, 0, 90), axisAngle(0, 1, 1, 160),
+                                             axisAngle(1, -1, 0.5, 60)};
+  const std::vector<double> unit{0, 0.7, 1.5, 2.0};
+  for (EndCondition ends : {EndCondition::Free, EndCondition::Rest}) {
+    const SpaceTimePath reference = optimizeSpaceTime(keys, unit, 256, ends);
+    EXPECT_TRUE(reference.converged);
+    EXPECT_EQ(reference.freeSamples, 256u - 3);
+    // Seconds or microseconds, and key times 1e-150 apart, where 1/h^2 of the raw grid overflows.
+    for (double scale : {1e-6, 1e6, 1e-150}) {
+      std::vector<double> times;
+      for (double t : unit) times.push_back(t * scale);
+      const SpaceTimePath path = optimizeSpaceTime(keys, times, 256, ends);
+      ASSERT_EQ(path.samples.size(), reference.samples.size());
+      EXPECT_TRUE(path.converged) << scale;
+      for (std::size_t i = 0; i < path.samples.size(); ++i) {
+        EXPECT_LT((path.samples[i].coeffs() - reference.samples[i].coeffs()).norm(), 1e-9) << scale << " " << i;
+        EXPECT_NEAR(path.times[i], reference.times[i] * scale, 1e-15 * scale);
+      }
+      EXPECT_LE(path.keyResidual, 1e-12);
+      if (scale > 1e-100) {
+        // rad^2 / time^3 and rad / time^2.
+        EXPECT_NEAR(path.energy * scale * scale * scale / reference.energy, 1.0, 1e-9) << scale;
+        EXPECT_NEAR(path.maxAcceleration * scale * scale / reference.maxAcceleration, 1.0, 1e-9) << scale;
+      } else {
+        EXPECT_EQ(path.energy, std::numeric_limits<double>::infinity()) << "too large for a double, not NaN";
+      }
+    }
+  }
+}
+
+TEST(SpaceTime, SaysWhenNoSampleIsFreeToMove) {
+  const std::vector<Quaternion<double>> keys{axisAngle(0, 0, 1, 0), axisAngle(1, 0, 0, 90), axisAngle(0, 1, 1, 160)};
+  // One step a segment: every sample is a key, the path the keys joined by slerp.
+  const SpaceTimePath path = optimizeSpaceTime(keys, {0.0, 1.0, 2.0}, 2, EndCondition::Free);
+  EXPECT_EQ(path.freeSamples, 0u);
+  EXPECT_TRUE(path.converged);
+  EXPECT_EQ(path.iterations, 0);
+}
+
 TEST(SpaceTime, BadInputIsRefused) {
   const auto a = axisAngle(0, 0, 1, 0), b = axisAngle(1, 0, 0, 90);
   EXPECT_THROW(optimizeSpaceTime({a}, {0.0}, 10, EndCondition::Free), InvalidInput);

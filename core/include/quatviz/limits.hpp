@@ -32,6 +32,11 @@ inline constexpr int kMaxCurveSamples = 1000;
 inline constexpr int kMaxCurveTableIntervals = 100'000;
 /// Largest forward-differencing table on the command line and in Python (no figure is drawn).
 inline constexpr int kMaxArcLengthTable = 100'000'000;
+/// Largest grid of a space-time optimization (one sparse Gauss-Newton unknown per step).
+inline constexpr int kMaxSpaceTimeSteps = 100'000;
+/// The most Gauss-Newton iterations of a space-time optimization (SpaceTimePath::converged says
+/// whether they were enough).
+inline constexpr int kSpaceTimeIterations = 200;
 /// The largest number of frames an incremental rotation runs.
 inline constexpr int kMaxIncrementalFrames = 10'000'000;
 /// Largest number of rows read from one samples CSV.

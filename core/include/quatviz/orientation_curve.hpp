@@ -169,6 +169,8 @@ class OrientationCurve {
       }
       case MethodKind::SpaceTime: {
         // The optimum on a grid of 64 steps a segment (2048 at most), the keys' signs as arranged.
+        // Past 2048 segments each has one step and nothing is free to move: the keys joined by
+        // slerp (SpaceTimePath::freeSamples is 0).
         std::vector<Quaternion<double>> keys;
         std::vector<double> times;
         for (std::size_t i = 0; i < k; ++i) keys.push_back(keys_[i].template cast<double>()), times.push_back(double(times_[i]));

@@ -22,11 +22,17 @@ enum class EndCondition { Free, Rest };
 struct SpaceTimePath {
   std::vector<double> times;
   std::vector<Quaternion<double>> samples;
-  /// sum c_i |a_i|^2, in rad^2 / time^3.
+  /// sum c_i |a_i|^2, in rad^2 / time^3 (infinite when that overflows a double: keys 1e-100 apart).
   double energy = 0;
-  /// The largest |a_i|, in rad / time^2.
+  /// The largest |a_i|, in rad / time^2 (infinite likewise).
   double maxAcceleration = 0;
   int iterations = 0;
+  /// Whether Gauss-Newton reached its optimum (a step under 1e-12 rad) within
+  /// kSpaceTimeIterations; false when it stopped at the cap or no step lowered the energy.
+  bool converged = false;
+  /// The samples between keys that were optimized. 0 when the grid has one step per segment:
+  /// every sample is a key, and the path is the keys joined by slerp.
+  std::size_t freeSamples = 0;
   /// The largest angle between the path and a key at the key's time (rad).
   double keyResidual = 0;
   /// The size of the last Gauss-Newton step (rad): under 1e-12 when converged.
@@ -47,7 +53,7 @@ AccelerationMeasure measureAcceleration(const std::vector<Quaternion<double>>& s
 std::vector<double> angularAccelerations(const std::vector<Quaternion<double>>& samples, const std::vector<double>& times);
 
 /// The optimal path through unit `keys` at strictly increasing `keyTimes` with `steps` steps
-/// (one per segment to 100000). Each key is put on the side of the one before (the short way)
+/// (one per segment to kMaxSpaceTimeSteps); the same path, whatever the unit of time. Each key is put on the side of the one before (the short way)
 /// unless `chainKeys` is false (the keys' signs already arranged). Throws InvalidInput for bad
 /// keys, times or step counts.
 SpaceTimePath optimizeSpaceTime(const std::vector<Quaternion<double>>& keys, const std::vector<double>& keyTimes, int steps,

@@ -6,6 +6,7 @@
 #include <random>
 #include <string>
 
+#include "quatviz/key_times.hpp"
 #include "quatviz/number_text.hpp"
 
 namespace quatviz {
@@ -45,6 +46,30 @@ void checkTimes(std::size_t samples, const std::vector<double>& times) {
     if (!std::isfinite(times[i])) throw InvalidInput("time " + std::to_string(i) + " is not finite");
     if (i > 0 && !(times[i] > times[i - 1])) throw InvalidInput("times must increase strictly (time " + std::to_string(i) + ")");
   }
+  // The key times' bound of the limits table: their spans stay numbers.
+  if (const auto problem = findKeyTimeProblem(times)) throw InvalidInput("time " + std::to_string(problem->key) + " " + problem->message);
+}
+
+/// The times mapped to [0, 1]: differences that are subnormal (or squares of them that would be)
+/// become ordinary numbers, and the results are scaled back by the span.
+std::vector<double> unitSpan(const std::vector<double>& times) {
+  const double start = times.front(), span = times.back() - start;
+  std::vector<double> u;
+  u.reserve(times.size());
+  for (double t : times) u.push_back((t - start) / span);
+  u.back() = 1;
+  return u;
+}
+
+/// `values` divided by `span` `power` times, or InvalidInput when a quotient overflows.
+std::vector<Vector3<double>> perTime(std::vector<Vector3<double>> values, double span, int power, const char* what) {
+  for (auto& v : values) {
+    for (int k = 0; k < power; ++k) v /= span;
+    if (!v.allFinite()) {
+      throw InvalidInput(std::string("times are too close together: the ") + what + " (per unit of the times) overflows a double");
+    }
+  }
+  return values;
 }
 
 /// The time derivative of a sequence of vectors, second order on uneven times (as numpy's gradient with edge_order 2).
@@ -141,8 +166,9 @@ Vector3<double> slerpAngularVelocity(const Quaternion<double>& q0, const Quatern
   return (frame == AngularFrame::World ? log(b * a.conjugate()) : log(a.conjugate() * b)).v() * 2.0;
 }
 
-std::vector<Vector3<double>> angularVelocities(const std::vector<Quaternion<double>>& samples, const std::vector<double>& times, AngularFrame frame) {
-  checkTimes(samples.size(), times);
+namespace {
+/// The angular velocities per unit of the time `times` give (see angularVelocities).
+std::vector<Vector3<double>> velocitiesAt(const std::vector<Quaternion<double>>& samples, const std::vector<double>& times, AngularFrame frame) {
   std::vector<Quaternion<double>> q;
   q.reserve(samples.size());
   for (std::size_t i = 0; i < samples.size(); ++i) q.push_back(unit(samples[i], "sample " + std::to_string(i)));
@@ -173,9 +199,17 @@ std::vector<Vector3<double>> angularVelocities(const std::vector<Quaternion<doub
   w[n - 1] = edge(n - 1, n - 2, n - 3);
   return w;
 }
+}  // namespace
+
+std::vector<Vector3<double>> angularVelocities(const std::vector<Quaternion<double>>& samples, const std::vector<double>& times, AngularFrame frame) {
+  checkTimes(samples.size(), times);
+  return perTime(velocitiesAt(samples, unitSpan(times), frame), times.back() - times.front(), 1, "angular velocity");
+}
 
 std::vector<Vector3<double>> angularAccelerations(const std::vector<Quaternion<double>>& samples, const std::vector<double>& times, AngularFrame frame) {
-  return derivative(angularVelocities(samples, times, frame), times);
+  checkTimes(samples.size(), times);
+  const std::vector<double> u = unitSpan(times);
+  return perTime(derivative(velocitiesAt(samples, u, frame), u), times.back() - times.front(), 2, "angular acceleration");
 }
 
 std::size_t makeSignContinuous(std::vector<Quaternion<double>>& rotations) {

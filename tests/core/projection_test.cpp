@@ -212,5 +212,33 @@ TEST(Projection, LiftHopfReachesThePointAndKeepsThePlaceOnTheFibre) {
   EXPECT_THROW(liftHopf(Vector3<double>(Vector3<double>::Zero()), q, hopf), InvalidInput);
 }
 
+TEST(Projection, InverseProjectOfHugeOrTinyFinitePointsIsAUnitQuaternion) {
+  for (ProjectionKind kind : {ProjectionKind::Stereographic, ProjectionKind::LogBall, ProjectionKind::Hemisphere}) {
+    Projection projection;
+    projection.kind = kind;
+    for (const Vector3<double>& x : {Vector3<double>(1e308, 1e308, 1e308), Vector3<double>(-1e200, 0, 1e200),
+                                     Vector3<double>(1e-320, 0, 0), Vector3<double>(3e-310, -3e-310, 0)}) {
+      const Quaternion<double> q = inverseProject(x, projection);
+      ASSERT_TRUE(q.isFinite()) << int(kind) << " " << x.transpose();
+      EXPECT_NEAR(q.norm(), 1.0, 1e-15) << int(kind) << " " << x.transpose();
+    }
+  }
+  // The right points: the rotation vector (1e308, 1e308, 1e308) pulled back to a half turn about
+  // (1, 1, 1); far out on the stereographic picture is near the pole; the hemisphere's rim.
+  Projection logBall;
+  logBall.kind = ProjectionKind::LogBall;
+  EXPECT_TRUE(test::sameRotation(inverseProject(Vector3<double>(1e308, 1e308, 1e308), logBall),
+                                 quaternionFromAxisAngle<double>(Vector3<double>(1, 1, 1), Angle<double>::degrees(180)), 1e-15));
+  Projection stereographic;
+  EXPECT_LT((inverseProject(Vector3<double>(1e308, 1e308, 1e308), stereographic).coeffs() - stereographic.pole.coeffs()).norm(), 1e-15);
+  Projection hemisphere;
+  hemisphere.kind = ProjectionKind::Hemisphere;
+  EXPECT_LT((inverseProject(Vector3<double>(-1e200, 0, 1e200), hemisphere).coeffs() - Vector4<double>(0, -std::sqrt(0.5), 0, std::sqrt(0.5))).norm(), 1e-15);
+  Projection hopf;
+  hopf.kind = ProjectionKind::Hopf;
+  const Quaternion<double> lifted = liftHopf(Vector3<double>(1e308, 0, 0), Quaternion<double>(), hopf);
+  EXPECT_LT((rotate(lifted, hopf.referenceAxis) - Vector3<double>(1, 0, 0)).norm(), 1e-15);
+}
+
 }  // namespace
 }  // namespace quatviz

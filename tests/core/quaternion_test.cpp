@@ -134,5 +134,15 @@ TYPED_TEST(QuaternionTest, DistancesAreAccurateForTinyAngles) {
   EXPECT_EQ(rotationDistance(Quaternion<S>(1, 0, 0, 0), Quaternion<S>(1, 0, 0, 0)).radians(), S(0));
 }
 
+TEST(QuaternionDouble, ExpOfAHugeFiniteVectorPartIsAUnitQuaternionNotNaN) {
+  // |v| = 1.7e308 overflows when squared; the angle is still a number, and cos and sin of it.
+  const Quaternion<double> q = exp(Quaternion<double>(0, 1e308, 1e308, 1e308));
+  ASSERT_TRUE(q.isFinite());
+  EXPECT_NEAR(q.norm(), 1.0, 1e-15);
+  const double angle = Vector3<double>(1e308, 1e308, 1e308).stableNorm();
+  EXPECT_EQ(q.w(), std::cos(angle));
+  EXPECT_NEAR(q.x(), std::sin(angle) / std::sqrt(3.0), 1e-15);
+}
+
 }  // namespace
 }  // namespace quatviz

@@ -116,6 +116,39 @@ TEST(RotationSet, AngularVelocityAndAccelerationAreExactForAQuadraticTurnOnUneve
   EXPECT_THROW(angularVelocities({Quaternion<double>(), Quaternion<double>()}, {0, 0}), InvalidInput);
 }
 
+TEST(RotationSet, AngularVelocityAtTheEdgesOfTheTimesIsRightOrRefusedNeverNaN) {
+  // The quadratic turn above, sample i at t = i: angular velocity i w, acceleration w.
+  const Vector3<double> w(0.03, -0.05, 0.08);
+  std::vector<Quaternion<double>> q;
+  for (int i = 0; i < 5; ++i) q.push_back(exp(Quaternion<double>::pure(w * (i * i / 4.0))));
+  // Times a millionth apart or in the billions: the same path at another speed.
+  for (const auto& [first, step] : {std::pair{0.0, 1e-6}, std::pair{1e9 - 10, 2.0}, std::pair{-1e9, 1e3}}) {
+    std::vector<double> t;
+    for (int i = 0; i < 5; ++i) t.push_back(first + i * step);
+    const auto v = angularVelocities(q, t), a = angularAccelerations(q, t, AngularFrame::World);
+    for (int i = 0; i < 5; ++i) {
+      EXPECT_LT((v[std::size_t(i)] * step - w * i).norm(), 1e-9 * w.norm()) << first << " " << i;
+      EXPECT_LT((a[std::size_t(i)] * step * step - w).norm(), 1e-9 * w.norm()) << first << " " << i;
+    }
+  }
+  auto message = [&](const std::vector<double>& t, bool acceleration) {
+    try {
+      (void)(acceleration ? angularAccelerations(q, t, AngularFrame::World) : angularVelocities(q, t));
+    } catch (const InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  // Subnormal steps: the velocities are beyond a double -- refused, naming the times.
+  for (bool acceleration : {false, true}) {
+    EXPECT_THAT(message({0, 5e-324, 1e-323, 1.5e-323, 2e-323}, acceleration), ::testing::HasSubstr("times are too close together"));
+    EXPECT_THAT(message({-1e308, -1e307, 0, 1e307, 1e308}, acceleration), ::testing::HasSubstr("time 0 must be within [-1e9, 1e9]"));
+  }
+  // Subnormal times of a path that does not turn: no velocity at all, not NaN.
+  const std::vector<Quaternion<double>> still(3, Quaternion<double>());
+  for (const auto& v : angularVelocities(still, {0, 5e-324, 1e-323})) EXPECT_EQ(v, Vector3<double>::Zero());
+}
+
 TEST(RotationSet, AngularVelocityConvergesAtSecondOrderOnAGeneralPath) {
   // A turn about a moving axis: the error falls fourfold when the step halves, on uneven steps.
   auto path = [](double x) {

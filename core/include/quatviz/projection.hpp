@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "quatviz/conversions.hpp"
 #include "quatviz/names.hpp"
 #include "quatviz/quaternion.hpp"
 
@@ -65,8 +66,14 @@ Vector3<S> stereographic(const Quaternion<S>& q, const Quaternion<S>& pole, bool
 /// The inverse of stereographic(): x -> q with p = ((1 - |x|^2), 2x) / (1 + |x|^2), q = -pole p.
 template <typename S>
 Quaternion<S> inverseStereographic(const Vector3<S>& x, const Quaternion<S>& pole) {
-  const S r2 = x.squaredNorm();
-  const Quaternion<S> p = Quaternion<S>(S(1) - r2, S(2) * x) / (S(1) + r2);
+  const S r = x.stableNorm();
+  if (!(r > S(1))) {
+    const S r2 = x.squaredNorm();
+    return -(pole * (Quaternion<S>(S(1) - r2, S(2) * x) / (S(1) + r2)));
+  }
+  // Outside the unit ball in 1/r, where r^2 would overflow: ((1/r^2 - 1), 2 x/r^2) / (1/r^2 + 1).
+  const S inverse = S(1) / r, inverse2 = inverse * inverse;
+  const Quaternion<S> p = Quaternion<S>(inverse2 - S(1), S(2) * (x * inverse) * inverse) / (inverse2 + S(1));
   return -(pole * p);
 }
 
@@ -135,14 +142,16 @@ Quaternion<S> inverseProject(const Vector3<S>& x, const Projection& projection) 
   if (!x.allFinite()) throw InvalidInput("the point to map back to S3 is not finite");
   switch (projection.kind) {
     case ProjectionKind::Stereographic: return inverseStereographic(x, projection.pole.cast<S>());
+    // Lengths and directions scaled: a point past 1e154 has a length, and one of 1e-320 a direction.
     case ProjectionKind::LogBall: {
-      const S angle = std::min(x.norm(), Constants<S>::pi);
+      const S angle = std::min(x.stableNorm(), Constants<S>::pi);
       if (!(angle > S(0))) return Quaternion<S>(S(1), S(0), S(0), S(0));
-      return Quaternion<S>(std::cos(angle / S(2)), x.normalized() * std::sin(angle / S(2)));
+      return Quaternion<S>(std::cos(angle / S(2)), unitDirection<S>(x) * std::sin(angle / S(2)));
     }
     case ProjectionKind::Hemisphere: {
-      const Vector3<S> v = x.norm() > S(1) ? Vector3<S>(x.normalized()) : x;
-      return Quaternion<S>(std::sqrt(std::max(S(0), S(1) - v.squaredNorm())), v);
+      // Pulled back to the rim, w is 0 exactly (not the square root of a rounding error).
+      if (x.stableNorm() > S(1)) return Quaternion<S>(S(0), unitDirection<S>(x));
+      return Quaternion<S>(std::sqrt(std::max(S(0), S(1) - x.squaredNorm())), x);
     }
     case ProjectionKind::Hopf: break;
   }
@@ -154,8 +163,8 @@ Quaternion<S> inverseProject(const Vector3<S>& x, const Projection& projection) 
 /// square to its image and x, so the turn about the image itself (the place on the fibre) is kept.
 template <typename S>
 Quaternion<S> liftHopf(const Vector3<S>& x, const Quaternion<S>& current, const Projection& projection) {
-  if (!x.allFinite() || !(x.norm() > S(0))) throw InvalidInput("the point to map back to S3 is not finite or is the centre");
-  const Vector3<S> from = rotate(current, projection.referenceAxis.cast<S>().normalized()), to = x.normalized();
+  if (!x.allFinite() || (x.array() == S(0)).all()) throw InvalidInput("the point to map back to S3 is not finite or is the centre");
+  const Vector3<S> from = rotate(current, unitDirection<S>(projection.referenceAxis.cast<S>())), to = unitDirection<S>(x);
   const Vector3<S> across = from.cross(to);
   const S angle = std::atan2(across.norm(), from.dot(to));
   Vector3<S> axis = across;

@@ -128,7 +128,9 @@ Vector3<S> rotate(const Quaternion<S>& q, const Vector3Arg<S>& v) {
 /// exp[s, v] = e^s [cos|v|, v/|v| sin|v|], with the series of sin|v|/|v| near |v| = 0.
 template <typename S>
 Quaternion<S> exp(const Quaternion<S>& q) {
-  const S angle = q.v().norm();
+  S angle = q.v().norm();
+  // Past about 1e154 the squares overflow: the scaled norm, and cos and sin of the huge angle.
+  if (std::isinf(angle)) angle = q.v().stableNorm();
   const S sinc = angle < Constants<S>::smallAngle ? S(1) - angle * angle / S(6) : std::sin(angle) / angle;
   return std::exp(q.s()) * Quaternion<S>(std::cos(angle), sinc * q.v());
 }

@@ -4,6 +4,8 @@
 
 #include <gmock/gmock.h>
 
+#include <unistd.h>
+
 #include <fstream>
 
 #include "test_support.hpp"
@@ -84,9 +86,10 @@ TEST(Scene, RefusesBadFilesNamingTheJsonPath) {
   // Bytes after a NUL are not ignored.
   EXPECT_THAT(errorOf(std::string(kTwoKeys) + std::string(1, '\0') + "tail"), HasSubstr("a NUL byte at byte"));
   EXPECT_THAT(errorOf("{" + base + R"(, "steps": 18446744073709551615})"), HasSubstr("got 18446744073709551615"));
-  // Key times whose span overflows are refused where they are read, naming the key.
+  // Key times past the limits table's bound (whose span would overflow) are refused where they
+  // are read, naming the key.
   EXPECT_THAT(errorOf(R"({"keys": [{"rotation": "quat:1,0,0,0", "time": -1e308}, {"rotation": "quat:0,1,0,0", "time": 1e308}]})"),
-              HasSubstr("keys[1].time: is too far from the first key's time"));
+              HasSubstr("keys[0].time: must be within [-1e9, 1e9], got -1e+308"));
   EXPECT_EQ(errorOf("{" + base + R"(, "hopf_axis": [1e-320, 0, 0]})"), "(accepted)");
   EXPECT_THAT(errorOf("{" + base + R"(, "incremental": {"degrees_per_frame": 1e300}})"),
               HasSubstr("incremental.degrees_per_frame: must be within ±360"));
@@ -217,11 +220,26 @@ TEST(Scene, SamplingAtGivenTimesMatchesTheUniformGrid) {
   EXPECT_NEAR((matrixFromEuler(*euler[0].euler) - matrixFromQuaternion(euler[0].q)).norm(), 0, 1e-14);
 }
 
-TEST(Scene, ADirectoryOrAFileWithoutEndIsRefusedNotReadWhole) {
+TEST(Scene, OnlyARegularFileOfAtMostTheLimitIsRead) {
   EXPECT_THAT([] { (void)readSceneFile(QUATVIZ_SCENE_DIR); },
               ::testing::ThrowsMessage<InvalidInput>(HasSubstr("is a directory, not a scene file")));
-  EXPECT_THAT([] { (void)readSceneFile("/dev/zero"); }, ::testing::ThrowsMessage<InvalidInput>(HasSubstr("too large for a scene file")));
+  // A device is refused before a byte is read (/dev/zero gave 64 MiB first). A FIFO is tried in
+  // bounded_work_test.cpp, under a timeout, as opening one without a writer would block.
+  EXPECT_THAT([] { (void)readSceneFile("/dev/zero"); },
+              ::testing::ThrowsMessage<InvalidInput>(::testing::StrEq("/dev/zero: not a regular file (a device, FIFO or socket)")));
   EXPECT_THROW((void)readSceneFile(std::string(QUATVIZ_SCENE_DIR) + "/missing.json"), InvalidInput);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("quatviz-scene-files-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  // A symlink to a scene is followed.
+  std::filesystem::create_symlink(std::string(QUATVIZ_SCENE_DIR) + "/default.json", dir / "link.json");
+  EXPECT_EQ(loadScene(dir / "link.json").name, loadScene(std::string(QUATVIZ_SCENE_DIR) + "/default.json").name);
+  // A regular file one byte past the limit (sparse: nothing is written) is read to the limit only.
+  { std::ofstream(dir / "large.json").put('{'); }
+  std::filesystem::resize_file(dir / "large.json", kMaxSceneBytes + 1);
+  EXPECT_THAT([&] { (void)readSceneFile(dir / "large.json"); },
+              ::testing::ThrowsMessage<InvalidInput>(HasSubstr("too large for a scene file")));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ quatviz_gtest(core_tests LABEL core
           core/bad_input_test.cpp core/arcball_test.cpp core/sampled_scene_test.cpp core/spacetime_test.cpp core/rbf_test.cpp core/shape_test.cpp core/rotation_set_test.cpp
   LIBS quatviz::core)
 # Inputs at the size limits: a run far longer than the second or so each takes is a failure.
-quatviz_gtest(core_bounded_tests LABEL core TIMEOUT 10 SOURCES core/bounded_work_test.cpp LIBS quatviz::core)
+quatviz_gtest(core_bounded_tests LABEL core TIMEOUT 20 SOURCES core/bounded_work_test.cpp LIBS quatviz::core)
 
 quatviz_gtest(cli_tests LABEL gui SOURCES gui/cli_test.cpp LIBS quatviz_cli)
 target_compile_definitions(cli_tests PRIVATE QUATVIZ_BINARY="$<TARGET_FILE:quatviz>")

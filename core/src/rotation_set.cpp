@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -36,7 +37,11 @@ std::vector<double> checkedWeights(const std::vector<Quaternion<double>>& rotati
     total += weights[i];
   }
   if (!(total > 0)) throw InvalidInput("the weights of a mean must not all be zero");
-  return weights;
+  // Only the weights' ratios matter: scaled by the largest, sums of 1e308-sized weights stay finite.
+  const double largest = *std::max_element(weights.begin(), weights.end());
+  std::vector<double> scaled(weights.size());
+  for (std::size_t i = 0; i < weights.size(); ++i) scaled[i] = weights[i] / largest;
+  return scaled;
 }
 
 void checkTimes(std::size_t samples, const std::vector<double>& times) {

@@ -39,6 +39,10 @@ TEST(RotationSet, BothMeansOfTwoRotationsAreTheSlerpMidpoint) {
   EXPECT_LT(sameRotation(geodesicMean({a, b}, {3, 1}).mean, Quaternion<double>::fromCoeffs(SlerpFrame<double>(a, b).at(0.25))), 1e-12);
   // Signs do not matter.
   EXPECT_LT(sameRotation(chordalMean({a, -b}), Quaternion<double>::fromCoeffs(middle)), 1e-12);
+  // Only the weights' ratios matter, at any size of double (1e308 once read as "no unique mean").
+  EXPECT_LT(sameRotation(chordalMean({a, b}, {1e308, 1e308}), Quaternion<double>::fromCoeffs(middle)), 1e-12);
+  EXPECT_LT(sameRotation(geodesicMean({a, b}, {3e307, 1e307}).mean, Quaternion<double>::fromCoeffs(SlerpFrame<double>(a, b).at(0.25))), 1e-12);
+  EXPECT_LT(sameRotation(chordalMean({a, b}, {5e-324, 5e-324}), Quaternion<double>::fromCoeffs(middle)), 1e-12);
 }
 
 TEST(RotationSet, TheGeodesicMeanIsWhereTheLogarithmsAverageToZero) {

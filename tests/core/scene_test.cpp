@@ -90,6 +90,9 @@ TEST(Scene, RefusesBadFilesNamingTheJsonPath) {
   // are read, naming the key.
   EXPECT_THAT(errorOf(R"({"keys": [{"rotation": "quat:1,0,0,0", "time": -1e308}, {"rotation": "quat:0,1,0,0", "time": 1e308}]})"),
               HasSubstr("keys[0].time: must be within [-1e9, 1e9], got -1e+308"));
+  EXPECT_THAT(errorOf(R"({"keys": [{"rotation": "quat:1,0,0,0", "time": 0}, {"rotation": "quat:0,1,0,0", "time": 1.000000001e9}]})"),
+              HasSubstr("keys[1].time: must be within [-1e9, 1e9]"));
+  EXPECT_EQ(errorOf(R"({"keys": [{"rotation": "quat:1,0,0,0", "time": -1e9}, {"rotation": "quat:0,1,0,0", "time": 1e9}]})"), "(accepted)");
   EXPECT_EQ(errorOf("{" + base + R"(, "hopf_axis": [1e-320, 0, 0]})"), "(accepted)");
   EXPECT_THAT(errorOf("{" + base + R"(, "incremental": {"degrees_per_frame": 1e300}})"),
               HasSubstr("incremental.degrees_per_frame: must be within ±360"));

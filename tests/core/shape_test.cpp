@@ -51,6 +51,11 @@ TEST(Shape, BadShapeKeysAreRefusedNamingTheField) {
   EXPECT_THAT(errorOf(R"({"keys": [{"time": 0}, {"time": 1, "span": 9}]})"), HasSubstr("shape.keys[1]: aircraft shape: span 9 is outside [0.2, 3]"));
   EXPECT_THAT(errorOf(R"({"keys": [{"time": 0}, {"time": 0}]})"), HasSubstr("shape.keys[1].time: must be greater"));
   EXPECT_THAT(errorOf(R"({"keys": [{"time": 0}]})"), HasSubstr("shape.keys: expected an array of 2 to 1000 shape keys"));
+  // Each shape key is a whole aircraft: their number is limited (300000 once ran out of memory).
+  std::string many = R"({"keys": [)";
+  for (int i = 0; i <= 1000; ++i) many += (i ? "," : "") + std::string(R"({"time": )") + std::to_string(i) + "}";
+  EXPECT_THAT(errorOf(many + "]}"), HasSubstr("shape keys"));
+  EXPECT_THAT(errorOf(many + "]}"), HasSubstr("1000"));
   EXPECT_THAT(errorOf(R"({"keys": [{"time": 0}, {"time": 1, "wings": 2}]})"), HasSubstr("shape.keys[1].wings: unknown key"));
   EXPECT_THAT(errorOf(R"({"keys": [{"time": 0}, {"time": 1}], "interpolation": "spline"})"), HasSubstr("shape.interpolation"));
 }

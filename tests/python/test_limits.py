@@ -16,9 +16,9 @@ def test_the_limits_are_cores():
 
 
 @pytest.mark.parametrize("steps", [0, 1, 999_999, 1_000_000, 1_000_001, 2_000_000, 10**12])
-def test_steps_accepted_and_refused_alike(cli, steps):
+def test_steps_accepted_and_refused_alike(cli, tmp_path, steps):
     accepted_by_cli = cli("sample", "--method", "nlerp", "--from", "quat:1,0,0,0", "--to", "axis-angle:0,0,1,90",
-                          "--steps", str(steps), "--output", os.devnull).returncode == 0
+                          "--steps", str(steps), "--output", str(tmp_path / "samples.csv")).returncode == 0
     try:
         qv.sample("nlerp", "quat:1,0,0,0", "axis-angle:0,0,1,90", steps)
         accepted_by_module = True

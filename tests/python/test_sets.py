@@ -106,3 +106,12 @@ def test_the_two_means_part_as_the_rotations_spread_as_the_readme_says():
         q = qv.from_euler(rng.normal(scale=spread, size=(200, 3)), "xyz")
         gaps.append(np.degrees(qv.geodesic_distance(qv.chordal_mean(q), qv.geodesic_mean(q))))
     assert np.allclose(gaps, [0.0023, 0.404, 7.72], rtol=0.05)
+
+
+def test_weights_of_any_size_give_the_same_mean():
+    q = qv.from_rotvec([[0.1, 0.2, 0.3], [-0.4, 0.1, 0.2]])
+    plain = qv.chordal_mean(q)
+    assert same_rotation(qv.chordal_mean(q, weights=[1e308, 1e308]), plain)
+    assert same_rotation(qv.geodesic_mean(q, weights=[1e308, 1e308]), qv.geodesic_mean(q))
+    with pytest.raises(qv.InvalidInput, match="max_iterations"):
+        qv.geodesic_mean(q, max_iterations=-1)

@@ -146,6 +146,10 @@ class SceneReader {
 
   int integer(const json& j, const std::string& path, long long lo, long long hi) const {
     if (!j.is_number_integer()) fail(path, "expected an integer, got " + typeName(j));
+    // Past the largest long long (2^64 - 1 would read as -1): reported as written.
+    if (j.is_number_unsigned() && j.get<unsigned long long>() > static_cast<unsigned long long>(hi)) {
+      fail(path, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + j.dump());
+    }
     const auto value = j.get<long long>();
     if (value < lo || value > hi) {
       fail(path, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(value));

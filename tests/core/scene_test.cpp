@@ -91,6 +91,11 @@ TEST(Scene, RefusesBadFilesNamingTheJsonPath) {
   EXPECT_THAT(errorOf(R"({"keys": [{"rotation": "quat:1,0,0,0", "time": -1e308}, {"rotation": "quat:0,1,0,0", "time": 1e308}]})"),
               HasSubstr("keys[0].time: must be within [-1e9, 1e9], got -1e+308"));
   EXPECT_EQ(errorOf("{" + base + R"(, "hopf_axis": [1e-320, 0, 0]})"), "(accepted)");
+  // An integer past the largest long long is reported as written (2^64 - 1 read as -1 before).
+  EXPECT_THAT(errorOf("{" + base + R"(, "curve": {"points": [[0,0,0],[1,0,0]], "samples": 18446744073709551615}})"),
+              HasSubstr("curve.samples: must be in [2, 1000], got 18446744073709551615"));
+  EXPECT_THAT(errorOf("{" + base + R"(, "incremental": {"frames": 18446744073709551615}})"),
+              HasSubstr("incremental.frames: must be in [1, 1000000], got 18446744073709551615"));
   EXPECT_THAT(errorOf("{" + base + R"(, "incremental": {"degrees_per_frame": 1e300}})"),
               HasSubstr("incremental.degrees_per_frame: must be within ±360"));
 }

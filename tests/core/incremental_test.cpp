@@ -55,9 +55,13 @@ TEST(IncrementalDrift, BadArgumentsAreRefused) {
   EXPECT_THROW(simulateIncremental<double>(IncrementalStrategy::RebuildMatrix, Vector3<double>::UnitX(),
                                            Angle<double>::degrees(1), 0),
                InvalidInput);
-  EXPECT_THROW(simulateIncremental<double>(IncrementalStrategy::RebuildMatrix, Vector3<double>::UnitX(),
-                                           Angle<double>::radians(std::numeric_limits<double>::infinity()), 10),
-               InvalidInput);
+  try {
+    (void)simulateIncremental<double>(IncrementalStrategy::RebuildMatrix, Vector3<double>::UnitX(),
+                                      Angle<double>::radians(std::numeric_limits<double>::infinity()), 10);
+    ADD_FAILURE() << "an infinite angle was accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_STREQ(e.what(), "incremental rotation: the axis must be finite and non-zero, and the angle must be finite");
+  }
 }
 
 }  // namespace

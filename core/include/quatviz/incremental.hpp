@@ -37,7 +37,7 @@ IncrementalRun<S> simulateIncremental(IncrementalStrategy strategy, const Vector
                        "], got " + std::to_string(frames));
   }
   if (!axis.allFinite() || axis.norm() == S(0) || !std::isfinite(delta.radians())) {
-    throw InvalidInput("incremental rotation: the axis must be finite and non-zero, the angle finite");
+    throw InvalidInput("incremental rotation: the axis must be finite and non-zero, and the angle must be finite");
   }
   const Vector3<S> unit = axis.normalized();
   const Matrix3<S> step = Eigen::AngleAxis<S>(delta.radians(), unit).toRotationMatrix();

@@ -168,6 +168,13 @@ class SceneReader {
     return {finite(j[0], path + "[0]"), finite(j[1], path + "[1]"), finite(j[2], path + "[2]")};
   }
 
+  /// The unit vector along a non-zero [x, y, z] of any length, however small or large.
+  Vector3<double> direction(const json& j, const std::string& path) const {
+    const Vector3<double> v = vector3(j, path);
+    if ((v.array() == 0.0).all()) fail(path, "must not be zero");
+    return unitDirection<double>(v);
+  }
+
   /// A name from `table`, or a message naming the path and listing the names.
   template <typename T>
   T named(const NameTable<T>& table, const json& j, const std::string& path) const {
@@ -303,8 +310,7 @@ class SceneReader {
     if (!c.is_object()) fail("incremental", "expected an object, got " + typeName(c));
     onlyKeys(c, "incremental", {"axis", "degrees_per_frame", "frames", "precision"});
     SceneIncremental inc;
-    if (c.contains("axis")) inc.axis = vector3(c["axis"], "incremental.axis");
-    if (!(inc.axis.cwiseAbs().maxCoeff() > 0)) fail("incremental.axis", "must not be zero");
+    if (c.contains("axis")) inc.axis = direction(c["axis"], "incremental.axis");
     if (c.contains("degrees_per_frame")) inc.degreesPerFrame = finite(c["degrees_per_frame"], "incremental.degrees_per_frame");
     // A frame's turn is applied in single precision too: at most one whole turn.
     if (std::abs(inc.degreesPerFrame) > 360) fail("incremental.degrees_per_frame", "must be within ±360 (one turn a frame), got " + formatNumber(inc.degreesPerFrame));
@@ -329,13 +335,7 @@ class SceneReader {
     }
     if (root.contains("projection")) scene.projection.kind = named(projectionNames(), root["projection"], "projection");
     if (root.contains("pole")) scene.projection.pole = unitQuaternion(root["pole"], "pole").normalized();
-    if (root.contains("hopf_axis")) {
-      const Vector3<double> a = vector3(root["hopf_axis"], "hopf_axis");
-      // Any non-zero length, however small or large: scaled before it is normalized.
-      const double largest = a.cwiseAbs().maxCoeff();
-      if (!(largest > 0)) fail("hopf_axis", "must not be zero");
-      scene.projection.referenceAxis = (a / largest).normalized();
-    }
+    if (root.contains("hopf_axis")) scene.projection.referenceAxis = direction(root["hopf_axis"], "hopf_axis");
     if (root.contains("theme")) scene.theme = named(themeNames(), root["theme"], "theme");
     if (root.contains("camera")) {
       const json& c = root["camera"];
@@ -355,10 +355,7 @@ class SceneReader {
     if (root.contains("antipodes")) scene.showAntipodes = boolean(root["antipodes"], "antipodes");
     if (root.contains("long_way")) scene.showLongWay = boolean(root["long_way"], "long_way");
     if (root.contains("step_colours")) scene.showStepColours = boolean(root["step_colours"], "step_colours");
-    if (root.contains("vector")) {
-      scene.vector = vector3(root["vector"], "vector");
-      if (!(scene.vector.norm() > 1e-12)) fail("vector", "must not be zero");
-    }
+    if (root.contains("vector")) scene.vector = direction(root["vector"], "vector");
     if (root.contains("products")) scene.showProducts = boolean(root["products"], "products");
     if (root.contains("gimbal")) {
       Method m;

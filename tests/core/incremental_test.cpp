@@ -62,6 +62,10 @@ TEST(IncrementalDrift, BadArgumentsAreRefused) {
   } catch (const InvalidInput& e) {
     EXPECT_STREQ(e.what(), "incremental rotation: the axis must be finite and non-zero, and the angle must be finite");
   }
+  // A subnormal axis has a direction too.
+  const auto run = simulateIncremental<double>(IncrementalStrategy::RebuildMatrix, Vector3<double>(0, 0, 1e-320),
+                                               Angle<double>::degrees(90), 1);
+  EXPECT_LT((run.final - axisRotation(Axis::Z, Angle<double>::degrees(90))).norm(), 1e-15);
 }
 
 }  // namespace

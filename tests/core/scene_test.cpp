@@ -90,7 +90,18 @@ TEST(Scene, RefusesBadFilesNamingTheJsonPath) {
   // are read, naming the key.
   EXPECT_THAT(errorOf(R"({"keys": [{"rotation": "quat:1,0,0,0", "time": -1e308}, {"rotation": "quat:0,1,0,0", "time": 1e308}]})"),
               HasSubstr("keys[0].time: must be within [-1e9, 1e9], got -1e+308"));
-  EXPECT_EQ(errorOf("{" + base + R"(, "hopf_axis": [1e-320, 0, 0]})"), "(accepted)");
+  // One rule for every direction: any non-zero length, however small or large.
+  for (const char* field : {"hopf_axis", "vector"}) {
+    const std::string name = std::string("\"") + field + "\": ";
+    EXPECT_EQ(errorOf("{" + base + ", " + name + "[1e-320, 0, 0]}"), "(accepted)") << field;
+    EXPECT_EQ(errorOf("{" + base + ", " + name + "[1e308, -1e308, 1e308]}"), "(accepted)") << field;
+    EXPECT_THAT(errorOf("{" + base + ", " + name + "[0, 0, 0]}"), HasSubstr(std::string(field) + ": must not be zero"));
+  }
+  EXPECT_EQ(errorOf("{" + base + R"(, "incremental": {"axis": [1e-320, 0, 0]}})"), "(accepted)");
+  const Scene tiny = parseScene("{" + base + R"(, "vector": [1e-320, 0, 0], "hopf_axis": [0, 5e-324, 5e-324], "incremental": {"axis": [0, 0, -1e-320]}})", "x");
+  EXPECT_EQ(tiny.vector, Vector3<double>(1, 0, 0));
+  EXPECT_NEAR(tiny.projection.referenceAxis.norm(), 1.0, 1e-15);
+  EXPECT_EQ(tiny.incremental->axis, Vector3<double>(0, 0, -1));
   // An integer past the largest long long is reported as written (2^64 - 1 read as -1 before).
   EXPECT_THAT(errorOf("{" + base + R"(, "curve": {"points": [[0,0,0],[1,0,0]], "samples": 18446744073709551615}})"),
               HasSubstr("curve.samples: must be in [2, 1000], got 18446744073709551615"));

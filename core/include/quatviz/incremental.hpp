@@ -36,10 +36,10 @@ IncrementalRun<S> simulateIncremental(IncrementalStrategy strategy, const Vector
     throw InvalidInput("incremental rotation: frames must be in [1, " + std::to_string(kMaxIncrementalFrames) +
                        "], got " + std::to_string(frames));
   }
-  if (!axis.allFinite() || axis.norm() == S(0) || !std::isfinite(delta.radians())) {
+  if (!axis.allFinite() || (axis.array() == S(0)).all() || !std::isfinite(delta.radians())) {
     throw InvalidInput("incremental rotation: the axis must be finite and non-zero, and the angle must be finite");
   }
-  const Vector3<S> unit = axis.normalized();
+  const Vector3<S> unit = unitDirection<S>(axis);
   const Matrix3<S> step = Eigen::AngleAxis<S>(delta.radians(), unit).toRotationMatrix();
   const Eigen::Matrix<long double, 3, 1> exactAxis = unit.template cast<long double>().normalized();
   const long double exactDelta = static_cast<long double>(delta.radians());

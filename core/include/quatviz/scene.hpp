@@ -80,7 +80,7 @@ struct Scene {
   bool showAntipodes = false, showLongWay = false;
   /// The S^3 view also colours each sample by its step angle, with a colour bar.
   bool showStepColours = false;
-  /// The vector the rotate view turns by the keys (q v q⁻¹); not zero.
+  /// The direction of the vector the rotate view turns by the keys (q v q⁻¹): a unit vector.
   Vector3<double> vector = Vector3<double>(0.3, -0.9, 0.45);
   /// The rotate view also composes the first two keys both ways (q₀q₁ and q₁q₀), and the S^3
   /// view marks the two products.

@@ -36,7 +36,18 @@ std::vector<double> parseList(std::string_view rot, std::string_view body, std::
   return values;
 }
 
-EulerAngles<double> parseTriad(std::string_view rot, std::string_view rest, AngleConvention convention) {
+/// An angle in degrees less whole double turns (720 deg, after which a quaternion repeats, sign
+/// and all), exactly: fmod is exact in IEEE arithmetic, while deg * pi / 180 of a huge angle is
+/// rounded by more than a turn before sin and cos ever see it.
+Angle<double> sameTurn(double degrees) { return Angle<double>::degrees(std::fmod(degrees, 720.0)); }
+
+/// The triad with each angle less whole double turns (see sameTurn).
+EulerAngles<double> sameTurns(EulerAngles<double> e, const std::vector<double>& degrees) {
+  for (int i = 0; i < 3; ++i) e.angles[i] = sameTurn(degrees[std::size_t(i)]);
+  return e;
+}
+
+EulerAngles<double> parseTriad(std::string_view rot, std::string_view rest, AngleConvention convention, std::vector<double>& degrees) {
   const std::size_t colon = rest.find(':');
   if (colon == std::string_view::npos) {
     throw InvalidInput(quoted(rot) + ": expected ORDER:a,b,c (e.g. XYZ:10,20,30)");
@@ -48,8 +59,8 @@ EulerAngles<double> parseTriad(std::string_view rot, std::string_view rest, Angl
   } catch (const InvalidInput& err) {
     throw InvalidInput(quoted(rot) + ": " + err.what());
   }
-  const auto v = parseList(rot, rest.substr(colon + 1), 3, "a,b,c in degrees");
-  for (int i = 0; i < 3; ++i) e.angles[i] = Angle<double>::degrees(v[i]);
+  degrees = parseList(rot, rest.substr(colon + 1), 3, "a,b,c in degrees");
+  for (int i = 0; i < 3; ++i) e.angles[i] = Angle<double>::degrees(degrees[std::size_t(i)]);
   return e;
 }
 
@@ -164,10 +175,12 @@ ParsedRotation parseRotation(std::string_view rot) {
     if ((axis.array() == 0.0).all() && v[3] != 0) {
       throw InvalidInput(shown + ": a zero axis cannot turn by " + formatNumber(v[3]) + " deg");
     }
-    result.key = KeyRotation<double>::fromAxisAngle(axis, Angle<double>::degrees(v[3]));
+    result.key = KeyRotation<double>::fromAxisAngle(axis, Angle<double>::degrees(v[3]), sameTurn(v[3]));
   } else if (kind == "euler" || kind == "fixed") {
     const auto convention = kind == "euler" ? AngleConvention::Euler : AngleConvention::Fixed;
-    result.key = KeyRotation<double>::fromEuler(parseTriad(rot, body, convention));
+    std::vector<double> degrees;
+    const EulerAngles<double> e = parseTriad(rot, body, convention, degrees);
+    result.key = KeyRotation<double>::fromEuler(e, sameTurns(e, degrees));
   } else if (kind == "scipy") {
     const std::size_t sequenceEnd = body.find(':');
     if (sequenceEnd == std::string_view::npos) throw InvalidInput(shown + ": expected scipy:SEQ:a,b,c (e.g. scipy:xyz:10,20,30)");
@@ -182,7 +195,7 @@ ParsedRotation parseRotation(std::string_view rot) {
     e.order = convention.second;
     const auto v = parseList(rot, body.substr(sequenceEnd + 1), 3, "a,b,c in degrees");
     for (int i = 0; i < 3; ++i) e.angles[i] = Angle<double>::degrees(v[i]);
-    result.key = KeyRotation<double>::fromEuler(e);
+    result.key = KeyRotation<double>::fromEuler(e, sameTurns(e, v));
   } else if (kind == "matrix") {
     const auto v = parseList(rot, body, 9, "r00,r01,r02,r10,r11,r12,r20,r21,r22");
     Matrix3<double> m;

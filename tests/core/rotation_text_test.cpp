@@ -111,6 +111,23 @@ TEST(RotationText, AnAxisOfAnyFiniteLengthGivesAUnitKey) {
                                  parseRotation("axis-angle:1,1,0,90").key.quaternion(), 1e-15));
 }
 
+TEST(RotationText, HugeAnglesAreReducedExactly) {
+  // 1e16 deg is 640 deg past a whole number of double turns (1e16 = 720 * 13888888888888 + 640),
+  // 1e300 deg is fmod(1e300, 720) past one: the same quaternion, sign and all.
+  const double far = std::fmod(1e300, 720.0);
+  for (const auto& [huge, reduced] : std::vector<std::pair<std::string, std::string>>{
+           {"axis-angle:0,0,1,1e16", "axis-angle:0,0,1,640"},
+           {"axis-angle:1,2,3,-1e16", "axis-angle:1,2,3,-640"},
+           {"axis-angle:0,1,0,1e300", "axis-angle:0,1,0," + formatNumber(far)},
+           {"euler:ZYX:1e16,30,-1e16", "euler:ZYX:640,30,-640"},
+           {"scipy:xyz:10,1e16,20", "scipy:xyz:10,640,20"}}) {
+    const Quaternion<double> q = parseRotation(huge).key.quaternion(), r = parseRotation(reduced).key.quaternion();
+    EXPECT_LT((q.coeffs() - r.coeffs()).norm(), 1e-15) << huge;
+  }
+  // The angle as given is kept (axis-angle interpolation turns by it).
+  EXPECT_EQ(parseRotation("axis-angle:0,0,1,1080").key.axisAngle().angle, Angle<double>::degrees(1080));
+}
+
 TEST(RotationText, EveryFormatReadsBackAsTheSameRotation) {
   for (int n = 0; n < 100; ++n) {
     const auto key = KeyRotation<double>::fromQuaternion(test::randomUnit<double>());

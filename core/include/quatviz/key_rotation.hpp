@@ -28,15 +28,21 @@ class KeyRotation {
     return KeyRotation(q.normalized(), std::monostate{});
   }
   /// From an axis (normalized here; zero only with angle 0) and an angle.
-  static KeyRotation fromAxisAngle(const Vector3<S>& axis, Angle<S> angle) {
-    const Quaternion<S> q = quaternionFromAxisAngle(axis, angle);
+  static KeyRotation fromAxisAngle(const Vector3<S>& axis, Angle<S> angle) { return fromAxisAngle(axis, angle, angle); }
+  /// The same, the quaternion from `sameTurn`: the angle less whole double turns, reduced
+  /// exactly where the caller has it in degrees (see parseRotation); `angle` is kept as given.
+  static KeyRotation fromAxisAngle(const Vector3<S>& axis, Angle<S> angle, Angle<S> sameTurn) {
+    if (!std::isfinite(angle.radians())) throw InvalidInput("axis-angle has a non-finite value");
+    const Quaternion<S> q = quaternionFromAxisAngle(axis, sameTurn);
     return KeyRotation(q, AxisAngle<S>{unitDirection<S>(axis), angle});
   }
-  static KeyRotation fromEuler(const EulerAngles<S>& e) {
+  static KeyRotation fromEuler(const EulerAngles<S>& e) { return fromEuler(e, e); }
+  /// The same, the quaternion from `sameTurns`: the angles less whole double turns (as above).
+  static KeyRotation fromEuler(const EulerAngles<S>& e, const EulerAngles<S>& sameTurns) {
     for (const auto& a : e.angles) {
       if (!std::isfinite(a.radians())) throw InvalidInput("Euler angles have a non-finite value");
     }
-    return KeyRotation(quaternionFromEuler(e), e);
+    return KeyRotation(quaternionFromEuler(sameTurns), e);
   }
   /// From a rotation matrix; refused unless orthogonal with determinant +1 within `tolerance`.
   static KeyRotation fromMatrix(const Matrix3<S>& m, S tolerance) {

@@ -333,7 +333,8 @@ int optimize(const Options& o, std::istream&, std::ostream& out, std::ostream& e
       for (std::size_t i = 0; i < path.samples.size(); ++i) text << formatNumber(path.times[i]) << ',' << quatCsv(path.samples[i]) << '\n';
     } else {
       nlohmann::ordered_json root{{"ends", endsText}, {"energy", path.energy}, {"max_acceleration", path.maxAcceleration},
-                                  {"iterations", path.iterations}, {"key_residual", path.keyResidual}, {"last_step", path.lastStep}};
+                                  {"iterations", path.iterations}, {"converged", path.converged}, {"key_residual", path.keyResidual},
+                                  {"last_step", path.lastStep}};
       root["samples"] = nlohmann::ordered_json::array();
       for (std::size_t i = 0; i < path.samples.size(); ++i) {
         root["samples"].push_back(sampleJson(SceneSample{path.times[i], path.samples[i], {}, {}, {}, {}}));
@@ -351,6 +352,9 @@ int optimize(const Options& o, std::istream&, std::ostream& out, std::ostream& e
   err << "energy=" << formatNumber(path.energy) << " (integral of |angular acceleration|^2, rad^2/time^3)\n"
       << "max_acceleration=" << formatNumber(path.maxAcceleration) << " rad/time^2\n"
       << "iterations=" << path.iterations << " key_residual=" << formatNumber(path.keyResidual) << " rad\n";
+  // Stopped at the iteration cap, or no step lowered the energy: the path is the best found, said so.
+  if (!path.converged) err << "warning: the optimization stopped after " << path.iterations << " iterations without converging\n";
+  if (path.freeSamples == 0) err << "warning: one step per key interval leaves nothing free to move: the path is piecewise slerp\n";
   return kExitOk;
 }
 

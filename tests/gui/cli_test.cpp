@@ -401,6 +401,12 @@ TEST(Cli, OptimizePrintsTheSpaceTimePathAndItsEnergy) {
   const Result json = run({"optimize", "--keys", "quat:1,0,0,0;axis-angle:1,0,0,90;axis-angle:0,1,0,90", "--steps", "30", "--format", "json"});
   ASSERT_EQ(json.code, 0) << json.err;
   EXPECT_THAT(json.out, HasSubstr("\"energy\""));
+  EXPECT_THAT(json.out, HasSubstr("\"converged\": true"));
+  EXPECT_THAT(json.err, ::testing::Not(HasSubstr("warning")));
+  // One step per key interval: nothing left to optimize, and it says so.
+  const Result tight = run({"optimize", "--keys", "quat:1,0,0,0;axis-angle:1,0,0,90;axis-angle:0,1,0,90", "--steps", "2"});
+  ASSERT_EQ(tight.code, 0) << tight.err;
+  EXPECT_THAT(tight.err, HasSubstr("piecewise slerp"));
   EXPECT_EQ(run({"optimize", "--keys", "quat:1,0,0,0;quat:0,1,0,0", "--steps", "10", "--ends", "still"}).code, 2);
   EXPECT_EQ(run({"optimize", "--steps", "10"}).code, 2);
 }

@@ -107,11 +107,9 @@ Vector3<double> parseAxis(const std::string& text, const std::string& option) {
   }
   Vector3<double> v;
   for (int i = 0; i < 3; ++i) v[i] = parseNumber(parts[static_cast<std::size_t>(i)], option);
-  const double largest = v.cwiseAbs().maxCoeff();
-  if (!std::isfinite(largest)) throw InvalidInput(option + " " + quatviz::quoted(text) + " is not finite");
-  if (largest == 0) throw InvalidInput(option + " " + quatviz::quoted(text) + " has no direction");
-  // Scaled first: a tiny or huge axis is still a direction.
-  return (v / largest).normalized();
+  if (!v.allFinite()) throw InvalidInput(option + " " + quatviz::quoted(text) + " is not finite");
+  if (v.isZero(0)) throw InvalidInput(option + " " + quatviz::quoted(text) + " has no direction");
+  return unitDirection<double>(v);
 }
 
 int parseSteps(const std::string& text) {

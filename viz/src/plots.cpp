@@ -44,9 +44,7 @@ std::vector<std::string> coincidences(std::vector<Series>& series, const std::st
     for (std::size_t j = i + 1; j < series.size(); ++j) {
       if (grouped[j] && series[j].width == 3 && later > 0) series[j].width = 3 + 3.5 * double(--later);
     }
-    std::string list = names[0];
-    for (std::size_t k = 1; k < names.size(); ++k) list += (k + 1 == names.size() ? " and " : ", ") + names[k];
-    notes.push_back(list + ": the same " + what + " (drawn over each other)");
+    notes.push_back(detail::joinedNames(names) + ": the same " + what + " (drawn over each other)");
   }
   return notes;
 }

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "quatviz/rotation_set.hpp"
 #include "view_support.hpp"
 
 namespace quatviz::viz {
@@ -240,8 +241,9 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
       }
       return true;
     };
-    std::string list;
-    for (std::size_t k = 0; k < group.size(); ++k) list += (k == 0 ? "" : k + 1 == group.size() ? " and " : ", ") + methods[group[k]].name();
+    std::vector<std::string> groupNames;
+    for (std::size_t m : group) groupNames.push_back(methods[m].name());
+    const std::string list = detail::joinedNames(groupNames);
     // Methods on the same points, as classes: "a, b and c fall on the same points".
     std::string same;
     std::vector<bool> placed(group.size(), false);
@@ -252,14 +254,12 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
         if (!placed[b] && samePoints(group[a], group[b])) placed[b] = true, names.push_back(methods[group[b]].name());
       }
       if (names.size() < 2) continue;
-      std::string list2;
-      for (std::size_t k = 0; k < names.size(); ++k) list2 += (k == 0 ? "" : k + 1 == names.size() ? " and " : ", ") + names[k];
       // The whole group on the same points: that alone is the note.
       if (names.size() == group.size()) {
-        same = list2 + " fall on the same points";
+        same = detail::joinedNames(names) + " fall on the same points";
         break;
       }
-      same += "; " + list2 + " fall on the same points";
+      same += "; " + detail::joinedNames(names) + " fall on the same points";
     }
     coincidenceNotes.push_back(same.starts_with("; ") || same.empty() ? list + " share one path; the ticks show each one's pace" + same
                                                                       : same);
@@ -334,9 +334,7 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     // How far apart the keys are, as turns (q and -q are one turn): 0, or too little to draw.
     double most = 0;
     for (const auto& key : scene.keys) {
-      const Quaternion<double> a = key.rotation.quaternion(), b = scene.keys.front().rotation.quaternion();
-      const double chord = std::min((a - b).norm(), (a + b).norm());
-      most = std::max(most, 4 * std::asin(std::min(chord / 2, 1.0)) * 180 / M_PI);
+      most = std::max(most, geodesicDistance(key.rotation.quaternion(), scene.keys.front().rotation.quaternion()) * 180 / M_PI);
     }
     char apart[96];
     std::snprintf(apart, sizeof apart, "The keys are at most %.2g° apart", most);

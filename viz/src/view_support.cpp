@@ -40,6 +40,12 @@ std::string subscript(int n) {
   return s;
 }
 
+std::string joinedNames(const std::vector<std::string>& names) {
+  std::string list;
+  for (std::size_t k = 0; k < names.size(); ++k) list += (k == 0 ? "" : k + 1 == names.size() ? " and " : ", ") + names[k];
+  return list;
+}
+
 namespace {
 
 /// Whether the points of `a` lie within `tolerance` of a piece of `b`: 48 points spread along

@@ -13,6 +13,9 @@ std::vector<Point> circle(const Point& centre, const Point& a, const Point& b, d
 /// Subscript digits: 12 -> "₁₂".
 std::string subscript(int n);
 
+/// Names as a sentence lists them: "a", "a and b", "a, b and c".
+std::string joinedNames(const std::vector<std::string>& names);
+
 /// Groups of paths (each a list of pieces) that lie on one another as sets of points, within
 /// `tolerance`: each group lists path indices in order; a path apart from all others is a group
 /// of its own.

@@ -1,6 +1,9 @@
 # viz tests: the figures' geometry against core's numbers and the vector output (no display
 # needed), and the regression images of every lesson scene in each of its views (under Xvfb).
-quatviz_gtest(viz_tests LABEL viz SOURCES figure_test.cpp layout_test.cpp vector_test.cpp LIBS quatviz::viz)
+quatviz_gtest(viz_tests LABEL viz
+  SOURCES figure_test.cpp layout_test.cpp vector_test.cpp body_view_test.cpp lesson_charts_test.cpp s3_view_test.cpp
+          output_test.cpp figure_truth_test.cpp
+  LIBS quatviz::viz)
 vtk_module_autoinit(TARGETS viz_tests MODULES ${QUATVIZ_VIZ_VTK})
 
 add_executable(render_check render_check.cpp)

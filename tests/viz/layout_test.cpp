@@ -133,7 +133,7 @@ TEST(Styles, TheLessonsTwoKeyMethodsStayApartForColourBlindViewers) {
     }
     for (int axis = 0; axis < 3; ++axis) {
       for (const auto& s : styles) {
-        EXPECT_GT(deltaE(simulateDeficiency(axisColour(axis), deficiency), simulateDeficiency(s.colour, deficiency)), 8) << axis << " " << deficiency;
+        EXPECT_GT(deltaE(simulateDeficiency(axisColour(axis, Theme::light()), deficiency), simulateDeficiency(s.colour, deficiency)), 8) << axis << " " << deficiency;
       }
     }
   }

@@ -39,7 +39,7 @@ void addAircraft(Figure& f, const Matrix3<double>& m, const Point& at, const Rgb
 
 void addTriad(Figure& f, const Matrix3<double>& m, const Point& at, double length, double width, double opacity) {
   for (int a = 0; a < 3; ++a) {
-    f.lines.push_back({{at, at + m.col(a) * length}, axisColour(a), width, opacity});
+    f.lines.push_back({{at, at + m.col(a) * length}, axisColour(a, f.theme), width, opacity});
   }
 }
 
@@ -113,12 +113,12 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     }
     const auto& trace = sampled.uniformSamples(index, kTraceSteps);
     for (int a = 0; a < 3; ++a) {
-      Polyline tips{{}, axisColour(a), 2.5, 1};
+      Polyline tips{{}, axisColour(a, f.theme), 2.5, 1};
       for (const auto& s : trace) tips.points.push_back(centre + detail::bodyTransform(s).col(a));
       f.lines.push_back(std::move(tips));
     }
     Markers tipsNow{{}, {}, 11};
-    for (int a = 0; a < 3; ++a) tipsNow.centres.push_back(centre + m.col(a)), tipsNow.colours.push_back(axisColour(a));
+    for (int a = 0; a < 3; ++a) tipsNow.centres.push_back(centre + m.col(a)), tipsNow.colours.push_back(axisColour(a, f.theme));
     f.markers.push_back(std::move(tipsNow));
     // The row's bodies are the method's: a highlight of another method fades them.
     for (std::size_t i = firstMesh; i < f.meshes.size(); ++i) f.meshes[i].method = int(index);

@@ -83,12 +83,16 @@ std::vector<MethodStyle> methodStyles(const std::vector<Method>& methods, const 
   return styles;
 }
 
-Rgb axisColour(int axis) {
-  // Paul Tol's wine, green and indigo: darker than every method colour.
-  static constexpr std::array<Rgb, 3> colours = {{{0x88 / 255.0, 0x22 / 255.0, 0x55 / 255.0},
-                                                  {0x11 / 255.0, 0x77 / 255.0, 0x33 / 255.0},
-                                                  {0x33 / 255.0, 0x22 / 255.0, 0x88 / 255.0}}};
-  return colours.at(static_cast<std::size_t>(axis));
+Rgb axisColour(int axis, const Theme& theme) {
+  // Paul Tol's wine, green and indigo: darker than every method colour. On a dark background
+  // the same hues lightened, still apart from the method colours.
+  static constexpr std::array<Rgb, 3> light = {{{0x88 / 255.0, 0x22 / 255.0, 0x55 / 255.0},
+                                                {0x11 / 255.0, 0x77 / 255.0, 0x33 / 255.0},
+                                                {0x33 / 255.0, 0x22 / 255.0, 0x88 / 255.0}}};
+  static constexpr std::array<Rgb, 3> dark = {{{0xee / 255.0, 0x77 / 255.0, 0xaa / 255.0},
+                                               {0x88 / 255.0, 0xdd / 255.0, 0x77 / 255.0},
+                                               {0x99 / 255.0, 0x99 / 255.0, 0xff / 255.0}}};
+  return (theme.kind == ThemeKind::Dark ? dark : light).at(static_cast<std::size_t>(axis));
 }
 
 namespace {

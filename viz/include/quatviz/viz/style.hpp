@@ -60,9 +60,10 @@ Rgb methodColour(const Method& method, const Theme& theme);
 /// one gets the next free colour and pattern, so no two methods of a figure share a style.
 std::vector<MethodStyle> methodStyles(const std::vector<Method>& methods, const Theme& theme);
 
-/// Colours of the body axes x, y, z: apart from every method colour (darker, and named on the
-/// figure as well).
-Rgb axisColour(int axis);
+/// Colours of the body axes x, y, z, which are also the colours of i, j and k on S³ and of the
+/// gimbal rings about x, y and z: apart from every method colour (darker in the light theme,
+/// lighter in the dark one) and named on the figure as well.
+Rgb axisColour(int axis, const Theme& theme);
 
 /// A colour as seen with a colour-vision deficiency (Machado, Oliveira & Fernandes 2009, severity
 /// 1): 0 protanopia, 1 deuteranopia, 2 tritanopia.

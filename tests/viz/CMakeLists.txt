@@ -177,3 +177,14 @@ foreach(keys identity-twice one-key-twice identity-three-times half-turn q-and-m
   add_test(NAME bounded.keys.${keys} COMMAND ${xvfb} $<TARGET_FILE:bounded_figures> degenerate ${keys} ${QUATVIZ_RENDER_OUT}/bounded-${keys})
   set_tests_properties(bounded.keys.${keys} PROPERTIES LABELS bounded TIMEOUT 600)
 endforeach()
+
+# PNG text where the layout measured it: every lesson in each of its views at 600x450, 640x480
+# and 1024x768, the pixels its texts change inside the texts' boxes (viz_tests' PngText, under Xvfb).
+foreach(scene_file ${lesson_scenes})
+  get_filename_component(stem ${scene_file} NAME_WE)
+  string(REPLACE "-" "_" case ${stem})
+  quatviz_xvfb_command(xvfb)
+  add_test(NAME output.png_text.${stem} COMMAND ${xvfb} -s "-screen 0 1280x1024x24" $<TARGET_FILE:viz_tests>
+           --gtest_filter=Lessons/PngText.PixelsInsideTheLayoutsBoxes/${case})
+  set_tests_properties(output.png_text.${stem} PROPERTIES LABELS render TIMEOUT 300)
+endforeach()

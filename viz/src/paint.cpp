@@ -8,6 +8,17 @@ namespace quatviz::viz {
 
 namespace {
 
+/// Unhinted outlines at unhinted (linearly scaled) advances, on every surface: the image of a PNG
+/// places its glyphs where the layout measured them, as a PDF or SVG does, at any size.
+void useLayoutFontOptions(cairo_t* cr) {
+  std::unique_ptr<cairo_font_options_t, decltype(&cairo_font_options_destroy)> options(cairo_font_options_create(),
+                                                                                      cairo_font_options_destroy);
+  cairo_font_options_set_hint_metrics(options.get(), CAIRO_HINT_METRICS_OFF);
+  cairo_font_options_set_hint_style(options.get(), CAIRO_HINT_STYLE_NONE);
+  cairo_font_options_set_antialias(options.get(), CAIRO_ANTIALIAS_GRAY);
+  cairo_set_font_options(cr, options.get());
+}
+
 void selectFont(cairo_t* cr, double size, bool bold) {
   cairo_select_font_face(cr, detail::kFontFamily, CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);
@@ -17,7 +28,11 @@ void selectFont(cairo_t* cr, double size, bool bold) {
 cairo_t* measuringContext() {
   static std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1),
                                                                                     cairo_surface_destroy);
-  static std::unique_ptr<cairo_t, decltype(&cairo_destroy)> context(cairo_create(surface.get()), cairo_destroy);
+  static std::unique_ptr<cairo_t, decltype(&cairo_destroy)> context = [] {
+    std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()), cairo_destroy);
+    useLayoutFontOptions(cr.get());
+    return cr;
+  }();
   return context.get();
 }
 
@@ -25,7 +40,8 @@ cairo_t* measuringContext() {
 
 double textWidth(const std::string& text, double size, bool bold) {
   cairo_t* cr = measuringContext();
-  // Measured at 100 px and scaled: the advance of hinted small sizes would differ between sizes.
+  // Measured at 100 px and scaled: unhinted advances grow linearly with the size, so this is the
+  // width drawn at any size.
   selectFont(cr, 100, bold);
   cairo_text_extents_t extents;
   cairo_text_extents(cr, text.c_str(), &extents);
@@ -95,6 +111,7 @@ std::string escape(const std::string& s) {
 }  // namespace
 
 void paintPage(cairo_t* cr, const FigureLayout& layout, const Theme& theme, bool withText) {
+  useLayoutFontOptions(cr);
   for (const auto& r : layout.rects) {
     if (r.gradient) {
       // The step-angle map, minimum at the bottom.

@@ -50,7 +50,7 @@ ViewOptions optionsFor(const Scene& scene, const RenderRequest& request) {
 
 /// The renderers of any view, plots included, for an image of width x height pixels.
 FigureRenderers renderersFor(const SampledScene& scene, const RenderRequest& request, int width, int height) {
-  return buildRenderers(buildFigure(scene, request.view, optionsFor(scene.scene(), request)), width, height);
+  return buildRenderers(buildFigure(scene, request.view, optionsFor(scene.scene(), request)), width, height, request.text);
 }
 
 /// One offscreen window for the whole process: every window holds an X connection and a GL

@@ -56,13 +56,13 @@ void fillLines(vtkPolyData* data, const std::vector<std::vector<Point>>& pieces)
 }
 
 /// Paints the page's 2D layer into `image` (RGBA, straight alpha, rows from the bottom).
-void paintLayer(vtkImageData* image, const FigureLayout& layout, const Theme& theme) {
+void paintLayer(vtkImageData* image, const FigureLayout& layout, const Theme& theme, bool text) {
   const int w = layout.width, h = layout.height;
   std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h),
                                                                             cairo_surface_destroy);
   {
     std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()), cairo_destroy);
-    detail::paintPage(cr.get(), layout, theme);
+    detail::paintPage(cr.get(), layout, theme, text);
   }
   cairo_surface_flush(surface.get());
   int* dims = image->GetDimensions();
@@ -318,7 +318,7 @@ void FigureView::update(const Figure& figure, int width, int height, const ViewL
     pools.page->SetMapper(mapper);
     overlayRenderer->AddActor2D(pools.page);
   }
-  paintLayer(pools.pageImage, layout, figure.theme);
+  paintLayer(pools.pageImage, layout, figure.theme, textShown_);
 }
 
 void applyCamera(vtkCamera* camera, const CameraSpec& spec, const Figure& figure) {
@@ -350,9 +350,10 @@ CameraSpec cameraSpecOf(vtkCamera* camera) {
   return spec;
 }
 
-FigureRenderers buildRenderers(const Figure& figure, int width, int height) {
+FigureRenderers buildRenderers(const Figure& figure, int width, int height, bool text) {
   // The renderers keep the view's actors alive after the view itself is gone.
   FigureView view;
+  view.setTextShown(text);
   view.update(figure, width, height);
   return view.renderers();
 }

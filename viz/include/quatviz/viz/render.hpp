@@ -30,6 +30,9 @@ struct RenderRequest {
   std::optional<double> time;
   /// A method of the scene drawn forward, the others faded; empty for none.
   std::string highlight;
+  /// Draw the figure's texts; false leaves them out of a PNG (a check of where the texts' pixels
+  /// fall compares the two).
+  bool text = true;
 };
 
 /// Largest image side in pixels (after scaling).

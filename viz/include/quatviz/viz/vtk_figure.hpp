@@ -47,16 +47,21 @@ class FigureView {
   const FigureRenderers& renderers() const { return renderers_; }
   /// The layout last shown.
   const FigureLayout& layout() const { return layout_; }
+  /// Draws the page's texts (the default) or leaves them out from the next update on (what a
+  /// check of where the texts' pixels fall compares with).
+  void setTextShown(bool shown) { textShown_ = shown; }
 
  private:
   struct Pools;
   FigureRenderers renderers_;
   FigureLayout layout_;
+  bool textShown_ = true;
   std::unique_ptr<Pools> pools_;
 };
 
 /// Builds the figure's renderers (not yet added to a window) for an image of width x height pixels.
-FigureRenderers buildRenderers(const Figure& figure, int width, int height);
+/// `text` false leaves the page's texts out.
+FigureRenderers buildRenderers(const Figure& figure, int width, int height, bool text = true);
 
 /// Adds the renderers to `window` (layer 0 and 1), replacing what it showed.
 /// Called again with the same renderers, it only brings the margins to the scene's background.

@@ -235,6 +235,23 @@ TEST(S3Figure, PathsAreCoresProjectedSamples) {
     for (std::size_t m = 0; m < scene.methods.size(); ++m) {
       const std::vector<Point> drawn = drawnPath(f, m);
       const std::vector<Point> expected = projectedSamples(scene, scene.methods[m]);
+      if (drawn.empty()) {
+        // A path several methods share is drawn once, as a band (no method, 8 wide): the
+        // method's samples lie on it.
+        for (const auto& p : expected) {
+          double best = 1e300;
+          for (const auto& line : f.lines) {
+            if (line.method >= 0 || line.width != 8) continue;
+            for (std::size_t i = 0; i + 1 < line.points.size(); ++i) {
+              const Point d = line.points[i + 1] - line.points[i];
+              const double s = d.squaredNorm() > 0 ? std::clamp((p - line.points[i]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+              best = std::min(best, (line.points[i] + d * s - p).norm());
+            }
+          }
+          EXPECT_LT(best, 1e-2) << name << " " << scene.methods[m].name();
+        }
+        continue;
+      }
       ASSERT_EQ(drawn.size(), expected.size()) << name << " " << scene.methods[m].name();
       // The figure draws the sampled scene (batch sampling where it applies); the reference is
       // core's point-by-point formula, which it matches to rounding.
@@ -251,7 +268,7 @@ TEST(S3Figure, KeysAndCurrentMarkersSitWhereCoreProjectsThem) {
   const Figure f = buildS3Figure(SampledScene(scene), at(scene, t));
   std::vector<const Glyph*> keys, current;
   for (const auto& g : f.glyphs) {
-    if (g.method >= 0) current.push_back(&g);
+    if (g.method >= 0 && g.size == 15) current.push_back(&g);
     else if (g.size == 17) keys.push_back(&g);
   }
   ASSERT_EQ(keys.size(), 2u);
@@ -288,7 +305,8 @@ TEST(S3Figure, LandmarksAreNamedWhereTheProjectionPutsThem) {
   EXPECT_FALSE(labelAt("j"));
   ASSERT_TRUE(labelAt("1"));
   EXPECT_NEAR((*labelAt("1") - stereographic(Quaternion<double>(1, 0, 0, 0), scene.projection.pole)).norm(), 0, 1e-15);
-  EXPECT_THAT(f.notes, testing::Contains(testing::HasSubstr("j is at infinity")));
+  // At infinity: named at an arrow pointing off the plot.
+  EXPECT_TRUE(labelAt("j (at ∞)"));
 }
 
 TEST(S3Figure, ReferenceSurfaceFollowsTheProjection) {
@@ -349,7 +367,7 @@ TEST(ProjectionsFigure, EachPanelIsCoresProjectionScaledToTheUnitBall) {
     if (line.method == 0) drawn.insert(drawn.end(), line.points.begin(), line.points.end());
   }
   for (const auto& p : expected.points) {
-    const Point at = right * 2.9 + p / M_PI;
+    const Point at = right * 2.08 + p / M_PI;
     const bool found = std::any_of(drawn.begin(), drawn.end(), [&](const Point& d) { return (d - at).norm() < 1e-14; });
     EXPECT_TRUE(found) << p.transpose();
   }
@@ -471,17 +489,21 @@ TEST(CurveFigure, QuadratureRowIsEvenInArcLength) {
   const Figure f = buildCurveFigure(SampledScene(scene), ViewOptions::of(scene, 4.0 / 3.0));
   const PositionCurve<double> curve = scene.curve->build();
   const ArcLengthParametrization<double> arc(curve);
-  const auto& gaussRow = f.markers[2];
-  ASSERT_EQ(gaussRow.centres.size(), std::size_t(scene.curve->samples));
-  const Point offset = gaussRow.centres[0] - curve.position(0);
-  for (std::size_t i = 0; i < gaussRow.centres.size(); ++i) {
-    const double s = arc.totalLength() * double(i) / double(gaussRow.centres.size() - 1);
-    EXPECT_NEAR((gaussRow.centres[i] - offset - curve.position(arc.parameterAt(s))).norm(), 0, 1e-12);
+  // The Gauss samples: the glyphs drawn as the legend's Gauss entry.
+  const auto entry = std::find_if(f.legend.begin(), f.legend.end(), [](const LegendEntry& e) { return e.text.find("samples by Gauss quadrature") != std::string::npos; });
+  ASSERT_NE(entry, f.legend.end());
+  std::vector<Point> gauss;
+  for (const Glyph& g : f.glyphs)
+    if (entry->shape && g.shape == *entry->shape && g.fill == entry->colour) gauss.push_back(g.position);
+  ASSERT_EQ(gauss.size(), std::size_t(scene.curve->samples));
+  for (std::size_t i = 0; i < gauss.size(); ++i) {
+    const double s = arc.totalLength() * double(i) / double(gauss.size() - 1);
+    EXPECT_NEAR((gauss[i] - curve.position(arc.parameterAt(s))).norm(), 0, 1e-12);
   }
 }
 
 TEST(Plots, ATimeStepMovesOnlyTheCursors) {
-  const SampledScene sampled(lesson("arc-length"));
+  const SampledScene sampled(lesson("ease-in-out"));
   const auto charts = buildCharts(sampled, at(sampled.scene(), 0.2));
   const auto later = buildCharts(sampled, at(sampled.scene(), 0.8));
   ASSERT_EQ(charts.size(), later.size());

@@ -1,6 +1,9 @@
-// The curve view: one position curve sampled four ways, one row each -- evenly in u, evenly in
-// arc length by the forward-differencing table, evenly in arc length by Gauss quadrature with
-// Newton-bisection, and with the scene's ease-in/ease-out on arc length.
+// The curve view: the scene's position curve drawn once, large, with the samples the lesson
+// compares on it. Without easing (the arc-length lesson): the forward-differencing table's chords,
+// the samples it places at "equal" arc length (squares), the ones Gauss quadrature with
+// Newton-bisection places (dots), and equal steps in u (ticks across the curve), with how far each
+// is from equal arc length. With easing: the eased samples at equal times (dots) against equal arc
+// length (ticks), which they crowd before and after.
 #include <algorithm>
 #include <cmath>
 
@@ -8,6 +11,20 @@
 #include "view_support.hpp"
 
 namespace quatviz::viz {
+
+namespace {
+
+/// 0.2213, or 3.1 × 10⁻¹⁵ for a number below 10⁻³.
+std::string smallNumber(double v) {
+  if (v == 0 || std::abs(v) >= 1e-3) return detail::formatFixed(v, 4);
+  const int exponent = static_cast<int>(std::floor(std::log10(std::abs(v))));
+  static const char* digits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+  std::string power = exponent < 0 ? "⁻" : "";
+  for (char ch : std::to_string(std::abs(exponent))) power += digits[ch - '0'];
+  return detail::formatFixed(v / std::pow(10.0, exponent), 1) + " × 10" + power;
+}
+
+}  // namespace
 
 Figure buildCurveFigure(const SampledScene& sampled, const ViewOptions& options) {
   const Scene& scene = sampled.scene();
@@ -24,6 +41,7 @@ Figure buildCurveFigure(const SampledScene& sampled, const ViewOptions& options)
   const int n = scene.curve->samples;
   const auto& rows = cs.rows;
   const double nowParameter = cs.easedParameter(fraction);
+  const bool eased = cs.easing.kind() != EaseKind::Linear;
 
   // A curve of any size is drawn at a size the renderers hold (they work in single precision):
   // centred and scaled to about 1 when it is far larger or smaller, which a note says.
@@ -35,39 +53,76 @@ Figure buildCurveFigure(const SampledScene& sampled, const ViewOptions& options)
   const double extent = std::max({hi.x() - lo.x(), hi.y() - lo.y(), hi.z() - lo.z()});
   const bool rescaled = extent > 0 && (extent > 1e4 || extent < 1e-4);
   const Point centre = (lo / 2 + hi / 2);
-  auto at = [&](double u) { return rescaled ? Point((curve.position(u) - centre) / extent) : curve.position(u); };
+  auto place = [&](const Point& p) { return rescaled ? Point((p - centre) / extent) : p; };
+  auto at = [&](double u) { return place(curve.position(u)); };
   if (rescaled) lo = (lo - centre) / extent, hi = (hi - centre) / extent;
   const double size = std::max((hi - lo).head<2>().maxCoeff(), 1e-9);
-  const double rowHeight = (hi.y() - lo.y()) + 0.35 * size;
-  // Each row its own colour, its samples as ticks across the curve: where they crowd, the
-  // samples are close in arc length.
-  const Rgb rowColours[] = {okabe_ito::vermillion, okabe_ito::orange, okabe_ito::blue, okabe_ito::bluishGreen, okabe_ito::reddishPurple};
-  const double tick = 0.035 * size;
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    const Point offset(0, -double(r) * rowHeight, 0);
-    const Rgb colour = rowColours[r % std::size(rowColours)];
-    Polyline line{{}, fade(f.theme.faint, f.theme, 0.2), 2.5};
-    for (int i = 0; i <= 300; ++i) line.points.push_back(offset + at(i / 300.0));
-    f.lines.push_back(std::move(line));
-    Markers dots{{}, {}, 9};
-    for (int i = 0; i < n; ++i) {
-      const double u = rows[r].parameters[static_cast<std::size_t>(i)];
-      const Point p = offset + at(u);
+
+  const Rgb ink = f.theme.foreground, tableColour = axisColour(0, f.theme), tickColour = axisColour(2, f.theme);
+  Polyline line{{}, fade(ink, f.theme, 0.45), 3};
+  for (int i = 0; i <= 600; ++i) line.points.push_back(at(i / 600.0));
+  f.lines.push_back(std::move(line));
+  f.legend.push_back({.text = "the curve, length " + detail::formatFixed(length, 4) + " by Gauss quadrature", .colour = fade(ink, f.theme, 0.45)});
+
+  // How far a row's samples are from equal steps of arc length, measured by quadrature.
+  auto offEven = [&](const CurveSampling::Row& row) {
+    double worst = 0;
+    for (std::size_t i = 0; i < row.parameters.size(); ++i) {
+      const double target = length * double(i) / double(row.parameters.size() - 1);
+      worst = std::max(worst, std::abs(cs.gauss->lengthTo(row.parameters[i]) - target));
+    }
+    return worst;
+  };
+  // Ticks across the curve at a row's samples.
+  const double tick = 0.03 * size;
+  auto ticks = [&](const CurveSampling::Row& row, const Rgb& colour) {
+    for (double u : row.parameters) {
+      const Point p = at(u);
       const Point tangent = at(std::min(u + 1e-4, 1.0)) - at(std::max(u - 1e-4, 0.0));
-      Point across(-tangent.y(), tangent.x(), 0);
-      if (across.norm() > 0) f.lines.push_back({{p - across.normalized() * tick, p + across.normalized() * tick}, colour, 3});
-      dots.centres.push_back(p);
-      dots.colours.push_back(colour);
+      const Point across(-tangent.y(), tangent.x(), 0);
+      if (across.norm() > 0) f.lines.push_back({{p - across.normalized() * tick, p + across.normalized() * tick}, colour, 3.5});
     }
-    f.markers.push_back(std::move(dots));
-    f.labels.push_back({offset + Point(0.5 * (lo.x() + hi.x()), hi.y() + 0.12 * size, 0), rows[r].name, colour, 21, 2, true});
-    if (r + 1 == rows.size()) {
-      f.glyphs.push_back({offset + at(nowParameter), MarkerShape::Circle, okabe_ito::vermillion, f.theme.foreground, 18});
-      f.legend.push_back({.text = "eased position now", .colour = okabe_ito::vermillion, .dash = Dash::Solid, .shape = MarkerShape::Circle});
-    }
+  };
+  auto glyphs = [&](const CurveSampling::Row& row, MarkerShape shape, const Rgb& fill, double diameter) {
+    for (double u : row.parameters) f.glyphs.push_back({at(u), shape, fill, ink, diameter});
+  };
+  const CurveSampling::Row& even = rows[0];
+  const CurveSampling::Row& table = rows[1];
+  const CurveSampling::Row& gauss = rows[2];
+  const CurveSampling::Row& easedRow = rows[3];
+  const double step = length / double(n - 1);
+  const std::string count = std::to_string(n) + " samples";
+  if (!eased) {
+    // The table's chords: the polygon whose length the table takes for the curve's.
+    const int chords = scene.curve->tableIntervals;
+    Polyline polygon{{}, tableColour, 2.5, 1, Dash::Dashed};
+    for (int k = 0; k <= chords; ++k) polygon.points.push_back(at(double(k) / chords));
+    f.lines.push_back(std::move(polygon));
+    f.legend.push_back({.text = "the table's " + std::to_string(chords) + " chords, length " + detail::formatFixed(cs.table->totalLength(), 4), .colour = tableColour, .dash = Dash::Dashed});
+    ticks(even, tickColour);
+    glyphs(table, MarkerShape::Square, tableColour, 19);
+    glyphs(gauss, MarkerShape::Circle, ink, 10);
+    const double tableOff = offEven(table), gaussOff = offEven(gauss), evenOff = offEven(even);
+    f.legend.push_back({.text = count + " evenly in u: off by up to " + smallNumber(evenOff), .colour = tickColour});
+    f.legend.push_back({.text = count + " by the table: off by up to " + smallNumber(tableOff), .colour = tableColour, .dash = Dash::Solid, .shape = MarkerShape::Square});
+    f.legend.push_back({.text = count + " by Gauss quadrature: off by up to " + smallNumber(gaussOff), .colour = ink, .dash = Dash::Solid, .shape = MarkerShape::Circle});
+    f.notes.push_back("Off = distance along the curve from equal steps of arc length (a step is " + detail::formatFixed(step, 4) + "): the table's samples miss by " +
+                      detail::formatFixed(100 * tableOff / step, 0) + " % of a step, Gauss's by " + smallNumber(gaussOff) + ".");
+  } else {
+    ticks(gauss, tickColour);
+    glyphs(easedRow, MarkerShape::Circle, ink, 12);
+    double shortest = HUGE_VAL, longest = 0;
+    for (double s : easedRow.stepLengths) shortest = std::min(shortest, s), longest = std::max(longest, s);
+    f.legend.push_back({.text = count + " at equal arc length (no easing)", .colour = tickColour});
+    f.legend.push_back({.text = count + " at equal times, eased (" + scene.curve->easingName + ")", .colour = ink, .dash = Dash::Solid, .shape = MarkerShape::Circle});
+    f.notes.push_back("Eased steps along the curve from " + smallNumber(shortest) + " (at the ends) to " + smallNumber(longest) + " (in the middle); equal arc length: " +
+                      detail::formatFixed(step, 4) + " each.");
   }
-  f.notes.push_back(detail::formatNow(scene, now) + "; " + std::to_string(n) + " samples a row, each a tick across the curve; length " +
-                    detail::formatFixed(length, 4) + " (table: " + detail::formatFixed(cs.table->totalLength(), 4) + ")");
+  const Rgb nowColour = axisColour(1, f.theme);
+  f.glyphs.push_back({at(nowParameter), MarkerShape::Diamond, nowColour, ink, 22});
+  f.legend.push_back({.text = "position now", .colour = nowColour, .dash = Dash::Solid, .shape = MarkerShape::Diamond});
+  f.legendBelow = true;
+  f.notes.insert(f.notes.begin(), detail::formatNow(scene, now));
   if (rescaled) f.notes.push_back("Drawn at 1 : " + detail::formatFixed(extent, 3) + " (the curve's extent), about its centre.");
   if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
   f.framing.direction = Point::UnitZ(), f.framing.viewUp = Point::UnitY(), f.framing.zoom = scene.camera.zoom;

@@ -230,7 +230,9 @@ void layoutCharts(Page& page, const Figure& f) {
       }
     }
     if (c.xRange) xLo = c.xRange->first, xHi = c.xRange->second;
-    if (c.yRange) yLo = std::min(yLo, c.yRange->first), yHi = std::max(yHi, c.yRange->second);
+    // A y range given is the range shown: a series beyond it is cut at the box (the chart's notes
+    // say how far it goes).
+    if (c.yRange && c.yRange->first < c.yRange->second) yLo = c.yRange->first, yHi = c.yRange->second;
     if (!(xLo < xHi)) xLo = (xLo < 1e299 ? xLo : 0) - 0.5, xHi = xLo + 1;
     std::vector<std::pair<double, std::string>> yTicks, xTicks;
     if (c.logY) {

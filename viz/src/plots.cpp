@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "quatviz/conversions.hpp"
+#include "quatviz/projection.hpp"
 #include "quatviz/spacetime.hpp"
 #include "view_support.hpp"
 
@@ -49,57 +51,303 @@ std::vector<std::string> coincidences(std::vector<Series>& series, const std::st
   return notes;
 }
 
-Chart angularSpeedChart(const SampledScene& sampled, const std::vector<MethodStyle>& styles, double now) {
+/// Each step's mean angular speed (degrees per unit of t) at the middle of its step.
+Series speedSeries(const std::vector<double>& times, const std::vector<double>& speeds, const std::string& name, const Rgb& colour, Dash dash, int method) {
+  Series s{.name = name, .x = {}, .y = {}, .colour = colour, .dash = dash, .method = method};
+  for (std::size_t i = 0; i < speeds.size(); ++i) s.x.push_back((times[i] + times[i + 1]) / 2), s.y.push_back(speeds[i] * kDegrees);
+  return s;
+}
+
+double largest(const std::vector<double>& v) {
+  double m = -HUGE_VAL;
+  for (double x : v)
+    if (std::isfinite(x)) m = std::max(m, x);
+  return m;
+}
+
+/// 0.0084, or 2.8 × 10⁻⁷ for a number below 10⁻³.
+std::string smallNumber(double v) {
+  if (v == 0 || std::abs(v) >= 1e-3) return detail::formatFixed(v, 4);
+  const int exponent = static_cast<int>(std::floor(std::log10(std::abs(v))));
+  static const char* digits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+  std::string power = exponent < 0 ? "⁻" : "";
+  for (char ch : std::to_string(std::abs(exponent))) power += digits[ch - '0'];
+  return detail::formatFixed(v / std::pow(10.0, exponent), 1) + " × 10" + power;
+}
+
+/// A number of degrees as the charts write it: whole degrees from 10 up.
+std::string degreesText(double v) { return detail::formatFixed(v, std::abs(v) >= 10 ? 0 : 1); }
+
+Chart angularSpeedChart(const SampledScene& sampled, const std::vector<MethodStyle>& styles, const Theme& theme, double now) {
   Chart c{.title = "Angular speed: how fast each method turns", .xLabel = "t", .yLabel = "degrees per unit of t", .logY = false, .cursor = now, .marks = keyMarks(sampled.scene())};
   const auto& paths = sampled.paths();
   for (std::size_t m = 0; m < paths.size(); ++m) {
     const MethodPath& p = paths[m];
     if (!p.metrics) continue;
-    const PathMetrics<double>& metrics = *p.metrics;
-    Series s{p.method.name(), {}, {}, styles[m].colour, styles[m].dash, int(m)};
-    for (std::size_t i = 0; i < metrics.angularSpeed.size(); ++i) {
-      // Each step's mean speed, at the middle of its step.
-      s.x.push_back((p.times[i] + p.times[i + 1]) / 2), s.y.push_back(metrics.angularSpeed[i] * kDegrees);
-    }
-    c.series.push_back(std::move(s));
+    c.series.push_back(speedSeries(p.times, p.metrics->angularSpeed, p.method.name(), styles[m].colour, styles[m].dash, int(m)));
   }
   c.notes = coincidences(c.series, "speed");
-  c.xRange = timeRange(sampled.scene());
+  // The long way round beside the short way it avoids: slerp of the same keys on the short arc.
+  const Scene& scene = sampled.scene();
+  if (scene.arc == Arc::Longest) {
+    const auto slerp = std::find_if(paths.begin(), paths.end(), [](const MethodPath& p) { return p.method.kind == MethodKind::Slerp; });
+    if (slerp != paths.end() && slerp->metrics) {
+      const OrientationTrack<double>& shortTrack = sampled.track(Method{MethodKind::Slerp}, Arc::Shortest);
+      std::vector<Quaternion<double>> q;
+      for (double t : slerp->times) q.push_back(shortTrack.value(t));
+      const PathMetrics<double> shortWay = measurePath(q, slerp->times);
+      Series s = speedSeries(slerp->times, shortWay.angularSpeed, "slerp the short way (for comparison)", theme.foreground, Dash::Dotted, -1);
+      double longAngle = 0, shortAngle = 0;
+      for (double a : slerp->metrics->stepAngles) longAngle += a;
+      for (double a : shortWay.stepAngles) shortAngle += a;
+      c.series.push_back(std::move(s));
+      const double duration = slerp->times.back() - slerp->times.front();
+      c.notes.push_back("slerp the long way turns " + degreesText(longAngle * kDegrees) + "° (" + degreesText(longAngle * kDegrees / duration) +
+                        "°/t), the short way " + degreesText(shortAngle * kDegrees) + "° (" + degreesText(shortAngle * kDegrees / duration) +
+                        "°/t): together 360°.");
+    }
+  }
+  c.xRange = timeRange(scene);
   c.time = std::pair{0.0, 1.0};
-  // Speeds that differ by a few per cent are shown from 0, so that they look it.
   double lo = 1e300, hi = 0;
   for (const auto& s : c.series)
-    for (double v : s.y) lo = std::min(lo, v), hi = std::max(hi, v);
+    for (double v : s.y)
+      if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  // A series far above all the others (matrix interpolation's flip) would flatten them: the axis
+  // stops at twice the others' top and the note says where it went and how high.
+  for (const auto& s : c.series) {
+    double others = 0;
+    for (const auto& o : c.series)
+      if (&o != &s) others = std::max(others, largest(o.y));
+    const double top = largest(s.y);
+    if (others > 0 && top > 2.5 * others) {
+      const double limit = 2 * others;
+      double from = HUGE_VAL, to = -HUGE_VAL;
+      for (std::size_t i = 0; i < s.y.size(); ++i) {
+        if (s.y[i] > limit) from = std::min(from, s.x[i]), to = std::max(to, s.x[i]);
+      }
+      c.yRange = {{0.0, limit}};
+      double elsewhere = 0;
+      for (std::size_t i = 0; i < s.y.size(); ++i)
+        if (s.x[i] < from || s.x[i] > to) elsewhere = std::max(elsewhere, s.y[i]);
+      c.marks.push_back({(from + to) / 2, s.name + " " + degreesText(top) + "°/t ↑"});
+      c.notes.push_back(s.name + " leaves the scale: " + degreesText(top) + "°/t " +
+                        (from == to ? "at t = " + detail::formatFixed(from, 3) : "from t = " + detail::formatFixed(from, 3) + " to " + detail::formatFixed(to, 3)) +
+                        " (the axis stops at " + degreesText(limit) + "°/t), " + degreesText(elsewhere) + "°/t elsewhere.");
+      return c;
+    }
+  }
+  // Speeds that differ by a few per cent are shown from 0, so that they look it.
   if (hi > 0 && hi - lo < 0.25 * hi) c.yRange = {{0.0, hi}};
   return c;
 }
 
-/// Palette colours no method of the figure is drawn in, for the series that are not methods.
-std::vector<Rgb> freeColours(const std::vector<MethodStyle>& styles, const Theme& theme) {
-  using namespace okabe_ito;
-  std::vector<Rgb> free;
-  for (const Rgb& c : {bluishGreen, reddishPurple, vermillion, blue, orange, skyBlue, theme.ink}) {
-    if (std::none_of(styles.begin(), styles.end(), [&](const MethodStyle& s) { return s.colour == c; })) free.push_back(c);
+/// The gimbal's middle angle: how close a triad is to the lock (|cos| of the middle angle for
+/// Tait-Bryan orders, |sin| for proper ones; 0 at the lock).
+double lockCloseness(const AxisOrder& order, Angle<double> middle) {
+  return order.isProper() ? std::abs(std::sin(middle.radians())) : std::abs(std::cos(middle.radians()));
+}
+
+/// The Euler or fixed method of the scene whose interpolated triad passes within 1° of the lock.
+std::optional<std::size_t> lockingPath(const SampledScene& sampled) {
+  const auto& paths = sampled.paths();
+  for (std::size_t m = 0; m < paths.size(); ++m) {
+    const MethodPath& p = paths[m];
+    if (p.method.kind != MethodKind::Euler && p.method.kind != MethodKind::Fixed) continue;
+    for (const SceneSample& s : p.samples) {
+      if (s.euler && lockCloseness(s.euler->order, s.euler->angles[1]) <= std::sin(M_PI / 180)) return m;
+    }
   }
-  // Every palette colour taken: greys no method uses.
-  for (const Rgb& grey : {Rgb{0.62, 0.62, 0.62}, Rgb{0.3, 0.3, 0.3}}) {
-    if (free.size() < 2) free.push_back(grey);
+  return std::nullopt;
+}
+
+std::string axisName(Axis a) { return std::string(1, "xyz"[static_cast<int>(a)]); }
+
+/// Gimbal lock: the triad's three angles over t (as interpolated, and as slerp's path decomposes
+/// into them), and how close each path comes to the lock, the lock marked.
+std::vector<Chart> gimbalCharts(const SampledScene& sampled, std::size_t locking, const std::vector<MethodStyle>& styles, const Theme& theme, double now) {
+  const auto& paths = sampled.paths();
+  const MethodPath& main = paths[locking];
+  const AngleConvention convention = main.method.kind == MethodKind::Fixed ? AngleConvention::Fixed : AngleConvention::Euler;
+  const AxisOrder order = main.method.order;
+  const std::string kind = convention == AngleConvention::Fixed ? "fixed" : "Euler";
+  const std::string middle = axisName(order[1]);
+
+  Chart angles{.title = "The three " + kind + " angles (" + main.method.name() + ") along the paths", .xLabel = "t", .yLabel = "angle (degrees)", .logY = false, .cursor = now, .marks = keyMarks(sampled.scene())};
+  const auto slerp = std::find_if(paths.begin(), paths.end(), [](const MethodPath& p) { return p.method.kind == MethodKind::Slerp; });
+  for (int k = 0; k < 3; ++k) {
+    Series s{.name = axisName(order[k]) + " angle, interpolated (" + main.method.name() + ")", .x = {}, .y = {}, .colour = axisColour(static_cast<int>(order[k]), theme), .dash = Dash::Solid};
+    for (const SceneSample& sample : main.samples) s.x.push_back(sample.t), s.y.push_back(sample.euler->angles[static_cast<std::size_t>(k)].degrees());
+    angles.series.push_back(std::move(s));
   }
-  return free;
+  if (slerp != paths.end()) {
+    for (int k = 0; k < 3; ++k) {
+      Series s{.name = axisName(order[k]) + " angle of slerp's path", .x = {}, .y = {}, .colour = axisColour(static_cast<int>(order[k]), theme), .dash = Dash::Dashed};
+      double previous = 0;
+      for (std::size_t i = 0; i < slerp->quaternions.size(); ++i) {
+        double a = eulerFromQuaternion(slerp->quaternions[i].normalized(), convention, order).angles[static_cast<std::size_t>(k)].degrees();
+        // Unwrapped, so that a turn through 180° reads as a turn, not a jump of 360°.
+        if (i > 0) a += 360 * std::round((previous - a) / 360);
+        previous = a;
+        s.x.push_back(slerp->times[i]), s.y.push_back(a);
+      }
+      angles.series.push_back(std::move(s));
+    }
+  }
+  angles.xRange = timeRange(sampled.scene());
+  angles.time = std::pair{0.0, 1.0};
+
+  Chart lock{.title = "How close each path comes to gimbal lock", .xLabel = "t",
+             .yLabel = std::string(order.isProper() ? "|sin " : "|cos ") + middle + "| (" + middle + " the middle angle; 0 = locked)", .logY = false, .cursor = now,
+             .marks = keyMarks(sampled.scene())};
+  for (std::size_t m = 0; m < paths.size(); ++m) {
+    const MethodPath& p = paths[m];
+    Series s{.name = p.method.name(), .x = {}, .y = {}, .colour = styles[m].colour, .dash = styles[m].dash, .method = int(m)};
+    for (std::size_t i = 0; i < p.quaternions.size(); ++i) {
+      const EulerAngles<double> e = p.samples[i].euler && p.method == main.method ? *p.samples[i].euler : eulerFromQuaternion(p.quaternions[i].normalized(), convention, order);
+      s.x.push_back(p.times[i]), s.y.push_back(lockCloseness(order, e.angles[1]));
+    }
+    lock.series.push_back(std::move(s));
+  }
+  lock.notes = coincidences(lock.series, "closeness");
+  // The lock: where the interpolated triad's middle angle is nearest its locked value.
+  const Series& own = lock.series[locking];
+  const std::size_t at = static_cast<std::size_t>(std::min_element(own.y.begin(), own.y.end()) - own.y.begin());
+  const double middleAngle = main.samples[at].euler->angles[1].degrees();
+  lock.marks.push_back({own.x[at], "lock: " + middle + " = " + detail::formatSigned(middleAngle, 1) + "°"});
+  lock.notes.push_back(main.method.name() + " reaches " + middle + " = " + detail::formatSigned(middleAngle, 1) + "° at t = " + detail::formatFixed(own.x[at], 3) +
+                       ": the outer and inner rings turn about one axis, one degree of freedom is lost.");
+  if (slerp != paths.end()) {
+    const Series& s = lock.series[static_cast<std::size_t>(slerp - paths.begin())];
+    lock.notes.push_back("slerp comes no closer than " + detail::formatFixed(*std::min_element(s.y.begin(), s.y.end()), 2) + ".");
+  }
+  lock.xRange = timeRange(sampled.scene());
+  lock.yRange = {{0.0, 1.0}};
+  lock.time = std::pair{0.0, 1.0};
+  return {angles, lock};
+}
+
+/// The projections lesson: how each map of S³ spaces slerp's steps. Slerp turns at a constant
+/// speed within a segment; a map that kept angles would draw each step as long as the next.
+std::optional<Chart> projectionSpacingChart(const SampledScene& sampled, const Theme& theme, double now) {
+  const auto& paths = sampled.paths();
+  const auto slerp = std::find_if(paths.begin(), paths.end(), [](const MethodPath& p) { return p.method.kind == MethodKind::Slerp; });
+  if (slerp == paths.end() || !slerp->metrics) return std::nullopt;
+  const std::size_t index = static_cast<std::size_t>(slerp - paths.begin());
+  Chart c{.title = "How each map stretches slerp's equal steps", .xLabel = "t", .yLabel = "3D step ÷ angle turned, over its mean along the path (1 = kept)", .logY = false,
+          .cursor = now, .marks = keyMarks(sampled.scene())};
+  struct Map {
+    ProjectionKind kind;
+    const char* name;
+    Rgb colour;
+    Dash dash;
+  };
+  const Map maps[] = {{ProjectionKind::Stereographic, "stereographic", axisColour(0, theme), Dash::Solid},
+                      {ProjectionKind::LogBall, "log ball", axisColour(1, theme), Dash::Dashed},
+                      {ProjectionKind::Hemisphere, "hemisphere", axisColour(2, theme), Dash::DashDot},
+                      {ProjectionKind::Hopf, "Hopf map", theme.foreground, Dash::Dotted}};
+  const auto& steps = slerp->metrics->stepAngles;
+  std::vector<std::string> spreads;
+  for (const Map& map : maps) {
+    Projection projection = sampled.scene().projection;
+    projection.kind = map.kind;
+    const ProjectedPath<double>& image = sampled.projected(index, projection);
+    Series s{.name = map.name, .x = {}, .y = {}, .colour = map.colour, .dash = map.dash};
+    double sum = 0;
+    int count = 0;
+    for (std::size_t i = 0; i + 1 < image.points.size(); ++i) {
+      double v = NAN;
+      // A jump across the ball's boundary (the same rotation) or a clamped point is no step.
+      const bool skip = (image.flags[i + 1] & kBreakBefore) || (image.flags[i] & kClamped) || (image.flags[i + 1] & kClamped) || !(steps[i] > 0);
+      if (!skip) v = (image.points[i + 1] - image.points[i]).norm() / steps[i], sum += v, ++count;
+      s.x.push_back((slerp->times[i] + slerp->times[i + 1]) / 2), s.y.push_back(v);
+    }
+    if (count == 0) continue;
+    double lo = HUGE_VAL, hi = 0;
+    for (double& v : s.y)
+      if (std::isfinite(v)) v /= sum / count, lo = std::min(lo, v), hi = std::max(hi, v);
+    spreads.push_back(std::string(map.name) + " " + detail::formatFixed(hi / lo, hi / lo < 10 ? 2 : 0) + "×");
+    c.series.push_back(std::move(s));
+  }
+  c.notes = {"Longest step over shortest: " + detail::joinedNames(spreads) + "."};
+  double top = 0;
+  for (const auto& s : c.series) top = std::max(top, largest(s.y));
+  c.xRange = timeRange(sampled.scene());
+  c.yRange = {{0.0, top}};
+  c.time = std::pair{0.0, 1.0};
+  return c;
+}
+
+/// Where the axis of turning jumps: the angle between the angular velocities of successive steps
+/// on a fine grid (64 steps a segment). A smooth curve turns its axis a little each step; a path
+/// with a corner at a key turns it all at once there.
+std::optional<Chart> directionChart(const SampledScene& sampled, const std::vector<MethodStyle>& styles, double now) {
+  const auto& paths = sampled.paths();
+  const KeyTimes<double>& keys = sampled.keyTimes();
+  const bool corners = std::any_of(paths.begin(), paths.end(), [](const MethodPath& p) { return p.method.kind == MethodKind::PiecewiseSlerp; });
+  const bool smooth = std::any_of(paths.begin(), paths.end(), [](const MethodPath& p) { return p.method.isCurve() && p.method.kind != MethodKind::PiecewiseSlerp; });
+  if (keys.size() < 3 || !corners || !smooth) return std::nullopt;
+  constexpr int perSegment = 64;
+  Chart c{.title = "Direction of angular velocity: a corner at a key is a jump", .xLabel = "t",
+          .yLabel = "turn of ω's direction in one step (degrees)", .logY = false, .cursor = now,
+          .marks = keyMarks(sampled.scene())};
+  std::vector<double> grid;
+  for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
+    for (int i = 0; i < perSegment; ++i) grid.push_back(keys[k] + (keys[k + 1] - keys[k]) * i / perSegment);
+  }
+  grid.push_back(keys[keys.size() - 1]);
+  std::vector<std::string> smoothest;
+  for (std::size_t m = 0; m < paths.size(); ++m) {
+    const MethodPath& p = paths[m];
+    std::vector<Quaternion<double>> q;
+    for (double t : grid) q.push_back(p.track.value(t).normalized());
+    Series s{.name = p.method.name(), .x = {}, .y = {}, .colour = styles[m].colour, .dash = styles[m].dash, .method = int(m)};
+    Vector3<double> previous = Vector3<double>::Zero();
+    for (std::size_t i = 0; i + 1 < q.size(); ++i) {
+      const Vector3<double> omega = rotationVector(Quaternion<double>(q[i + 1] * q[i].conjugate()));
+      if (i > 0) {
+        double angle = NAN;
+        if (omega.norm() > 1e-12 && previous.norm() > 1e-12) angle = std::atan2(previous.cross(omega).norm(), previous.dot(omega)) * kDegrees;
+        s.x.push_back(grid[i]), s.y.push_back(angle);
+      }
+      previous = omega;
+    }
+    const double top = largest(s.y);
+    if (p.method.kind == MethodKind::PiecewiseSlerp) {
+      std::string jumps;
+      for (std::size_t k = 1; k + 1 < keys.size(); ++k) {
+        const std::size_t i = k * perSegment - 1;  // s.x[i] == grid[k * perSegment], the key
+        if (i < s.y.size()) jumps += std::string(jumps.empty() ? "" : ", ") + degreesText(s.y[i]) + "° at q" + detail::subscript(int(k));
+      }
+      c.notes.push_back(p.method.name() + " turns its axis at once at the keys: " + jumps + ".");
+    } else {
+      smoothest.push_back(p.method.name() + " " + detail::formatFixed(top, 1) + "°");
+    }
+    c.series.push_back(std::move(s));
+  }
+  c.notes.push_back("The smooth curves turn it at most " + detail::joinedNames(smoothest) + " a step (steps of 1/" + std::to_string(perSegment) + " a segment).");
+  c.xRange = timeRange(sampled.scene());
+  c.time = std::pair{0.0, 1.0};
+  return c;
 }
 
 /// Matrix interpolation leaves SO(3): det M(t) and ||M^T M - I|| of the raw matrix.
-std::optional<Chart> matrixChart(const SampledScene& sampled, const std::vector<MethodStyle>& styles, const Theme& theme, double now) {
+std::optional<Chart> matrixChart(const SampledScene& sampled, const Theme& theme, double now) {
   for (const MethodPath& p : sampled.paths()) {
     if (p.method.kind != MethodKind::Matrix) continue;
     Chart c{.title = "The interpolated matrix leaves the rotations", .xLabel = "t", .yLabel = "det M(t) and ‖MᵀM − I‖", .logY = false, .cursor = now, .marks = keyMarks(sampled.scene())};
-    const auto colours = freeColours(styles, theme);
-    Series det{"det M(t) (1 for a rotation)", {}, {}, colours[0], Dash::Solid};
-    Series ortho{"‖M(t)ᵀM(t) − I‖ (0 for a rotation)", {}, {}, colours[1], Dash::Dashed};
+    Series det{.name = "det M(t) (1 for a rotation)", .x = {}, .y = {}, .colour = theme.foreground, .dash = Dash::Solid};
+    Series ortho{.name = "‖M(t)ᵀM(t) − I‖ (0 for a rotation)", .x = {}, .y = {}, .colour = axisColour(0, theme), .dash = Dash::Dashed};
     for (const SceneSample& s : p.samples) {
       if (!s.determinant || !s.orthogonalityError) continue;
       det.x.push_back(s.t), det.y.push_back(*s.determinant);
       ortho.x.push_back(s.t), ortho.y.push_back(*s.orthogonalityError);
+    }
+    const auto low = std::min_element(det.y.begin(), det.y.end());
+    const auto high = std::max_element(ortho.y.begin(), ortho.y.end());
+    if (low != det.y.end() && high != ortho.y.end()) {
+      c.notes.push_back("det M falls to " + detail::formatFixed(*low, 3) + " at t = " + detail::formatFixed(det.x[std::size_t(low - det.y.begin())], 3) +
+                        "; ‖MᵀM − I‖ rises to " + detail::formatFixed(*high, 3) + ".");
     }
     c.series = {det, ortho};
     c.xRange = timeRange(sampled.scene());
@@ -151,7 +399,7 @@ std::optional<Chart> accelerationChart(const SampledScene& sampled, const std::v
 }
 
 /// slerp's sine formula against its power form q1 (q1^-1 q2)^t: the angle between them.
-std::optional<Chart> slerpFormsChart(const SampledScene& sampled, const std::vector<MethodStyle>& styles, const Theme& theme) {
+std::optional<Chart> slerpFormsChart(const SampledScene& sampled, const Theme& theme) {
   const MethodPath *sine = nullptr, *power = nullptr;
   for (const MethodPath& p : sampled.paths()) {
     if (p.method.kind == MethodKind::Slerp) sine = &p;
@@ -159,7 +407,7 @@ std::optional<Chart> slerpFormsChart(const SampledScene& sampled, const std::vec
   }
   if (!sine || !power || sine->quaternions.size() != power->quaternions.size()) return std::nullopt;
   Chart c{.title = "The two slerp formulas agree to rounding", .xLabel = "t", .yLabel = "angle between them (degrees, log scale)", .logY = true, .marks = keyMarks(sampled.scene())};
-  Series s{"angle between the sine and the power form", {}, {}, freeColours(styles, theme)[0], Dash::Solid};
+  Series s{.name = "angle between the sine and the power form", .x = {}, .y = {}, .colour = theme.foreground, .dash = Dash::Solid};
   for (std::size_t i = 0; i < sine->quaternions.size(); ++i) {
     const double angle = sphereAngle(sine->quaternions[i].normalized(), power->quaternions[i].normalized()).degrees();
     // A log axis cannot show 0: agreement to the last bit sits at one rounding of a double.
@@ -172,61 +420,78 @@ std::optional<Chart> slerpFormsChart(const SampledScene& sampled, const std::vec
   return c;
 }
 
-std::vector<Chart> curveCharts(const SampledScene& sampled, double fraction) {
+/// The curve lessons: G(u) by the table against quadrature (arc length), or the easing's distance
+/// and speed over time (ease in, ease out) -- the one the scene is about.
+std::vector<Chart> curveCharts(const SampledScene& sampled, const Theme& theme, double fraction) {
   const CurveSampling& cs = sampled.curveSampling();
   const SceneCurve& curve = *sampled.scene().curve;
-  Chart g{.title = "Arc length G(u) along the curve", .xLabel = "curve parameter u", .yLabel = "arc length", .logY = false};
-  g.series = {Series{"Gauss quadrature", cs.u, cs.lengthByQuadrature, okabe_ito::blue, Dash::Solid},
-              Series{"table of " + std::to_string(curve.tableIntervals) + " chords", cs.u, cs.lengthByTable, okabe_ito::vermillion, Dash::Dashed}};
-  g.xRange = {{0.0, 1.0}};
-
   const bool eased = cs.easing.kind() != EaseKind::Linear;
-  Chart motion{.title = eased ? "Ease in, ease out: distance s(t) and speed v(t)" : "No easing: distance s(t) and speed v(t)", .xLabel = "t (fraction of the motion)", .yLabel = "s(t) and v(t)", .logY = false, .cursor = fraction};
+  if (!eased) {
+    Chart g{.title = "Arc length G(u): the table's chords against Gauss quadrature", .xLabel = "curve parameter u", .yLabel = "arc length from u = 0", .logY = false};
+    g.series = {Series{.name = "Gauss quadrature", .x = cs.u, .y = cs.lengthByQuadrature, .colour = theme.foreground, .dash = Dash::Solid},
+                Series{.name = "table of " + std::to_string(curve.tableIntervals) + " chords", .x = cs.u, .y = cs.lengthByTable, .colour = axisColour(0, theme), .dash = Dash::Dashed}};
+    const double gauss = cs.lengthByQuadrature.back(), table = cs.lengthByTable.back();
+    std::size_t worst = 0;
+    for (std::size_t i = 0; i < cs.u.size(); ++i) {
+      if (std::abs(cs.lengthByTable[i] - cs.lengthByQuadrature[i]) > std::abs(cs.lengthByTable[worst] - cs.lengthByQuadrature[worst])) worst = i;
+    }
+    g.notes = {"Whole length: Gauss " + detail::formatFixed(gauss, 4) + ", table " + detail::formatFixed(table, 4) + " (" +
+               detail::formatFixed(100 * (gauss - table) / gauss, 1) + " % short: chords cut the bends)."};
+    if (worst + 1 < cs.u.size()) {
+      g.notes.push_back("Largest gap " + detail::formatFixed(std::abs(cs.lengthByTable[worst] - cs.lengthByQuadrature[worst]), 4) + " at u = " + detail::formatFixed(cs.u[worst], 3) + ".");
+    }
+    g.xRange = {{0.0, 1.0}};
+    return {g};
+  }
+  Chart motion{.title = "Ease in, ease out: distance s(t) and speed v(t)", .xLabel = "t (fraction of the motion)", .yLabel = "s(t) (share of the length) and v(t) = ds/dt", .logY = false, .cursor = fraction};
   const auto [k1, k2] = cs.easing.phases();
   if (cs.easing.kind() == EaseKind::Sine || cs.easing.kind() == EaseKind::Parabolic) {
     motion.marks = {{k1, "k₁ = " + detail::formatFixed(k1, 2)}, {k2, "k₂ = " + detail::formatFixed(k2, 2)}};
   }
-  Series s{"distance s(t)", {}, {}, okabe_ito::bluishGreen, Dash::Solid};
-  Series v{"speed v(t)", {}, {}, okabe_ito::reddishPurple, Dash::Dashed};
+  Series s{.name = "distance s(t)", .x = {}, .y = {}, .colour = theme.foreground, .dash = Dash::Solid};
+  Series v{.name = "speed v(t)", .x = {}, .y = {}, .colour = axisColour(0, theme), .dash = Dash::Dashed};
   constexpr int n = 200;
   for (int i = 0; i <= n; ++i) {
     const double t = double(i) / n;
     s.x.push_back(t), s.y.push_back(cs.easing.position(t));
     v.x.push_back(t), v.y.push_back(cs.easing.velocity(t));
   }
+  motion.notes = {"Top speed " + detail::formatFixed(largest(v.y), 3) + " between k₁ and k₂, against 1 without easing."};
   motion.series = {s, v};
   motion.xRange = {{0.0, 1.0}};
   const auto [t0, t1] = timeRange(sampled.scene());
   motion.time = std::pair{t0, t1 - t0};
-  return {g, motion};
+  return {motion};
 }
 
 /// The drift of the three incremental strategies against frames: distance to the exact rotation,
-/// and how far the turned body has sheared or changed size.
-std::vector<Chart> incrementalCharts(const SampledScene& sampled) {
+/// and how far the turned body has sheared or changed size, on axes from 0.
+std::vector<Chart> incrementalCharts(const SampledScene& sampled, const Theme& theme) {
   const SceneIncremental& inc = *sampled.scene().incremental;
   const std::string precision = inc.singlePrecision ? "float" : "double";
-  Chart error{.title = "Drift from the exact rotation (" + precision + ")", .xLabel = "frame k", .yLabel = "‖Eₖ − R(k·d)‖ (log scale)", .logY = true};
-  Chart shear{.title = "Loss of orthogonality (" + precision + ")", .xLabel = "frame k", .yLabel = "‖EₖᵀEₖ − I‖ (log scale)", .logY = true};
+  Chart error{.title = "Drift from the exact rotation (" + precision + ")", .xLabel = "frame k", .yLabel = "‖Eₖ − R(k·d)‖", .logY = false};
+  Chart shear{.title = "Loss of orthogonality (" + precision + ")", .xLabel = "frame k", .yLabel = "‖EₖᵀEₖ − I‖", .logY = false};
   struct Look {
     const char* name;
     Rgb colour;
     Dash dash;
   };
-  auto look = [](IncrementalStrategy strategy) {
+  auto look = [&](IncrementalStrategy strategy) {
     switch (strategy) {
-      case IncrementalStrategy::RotateObject: return Look{"rotate the object", okabe_ito::vermillion, Dash::Solid};
-      case IncrementalStrategy::AccumulateMatrix: return Look{"accumulate the matrix", okabe_ito::orange, Dash::Dashed};
+      case IncrementalStrategy::RotateObject: return Look{"rotate the object", axisColour(0, theme), Dash::Solid};
+      case IncrementalStrategy::AccumulateMatrix: return Look{"accumulate the matrix", axisColour(1, theme), Dash::Dashed};
       case IncrementalStrategy::RebuildMatrix: break;
     }
-    return Look{"rebuild from the angle", okabe_ito::blue, Dash::DashDot};
+    return Look{"rebuild from the angle", theme.foreground, Dash::DashDot};
   };
   const auto& runs = sampled.incrementalDrift().runs;
   for (auto [chart, errorKind] : {std::pair{&error, 0}, {&shear, 1}}) {
+    std::vector<std::string> finals;
+    double top = 0;
     for (const auto& run : runs) {
       const Look l = look(run.strategy);
       const auto& values = errorKind == 0 ? run.errorToExact : run.orthogonalityError;
-      Series series{l.name, {}, {}, l.colour, l.dash};
+      Series series{.name = l.name, .x = {}, .y = {}, .colour = l.colour, .dash = l.dash};
       // The object and the matrix drift almost alike: the first drawn wide beneath the second.
       if (run.strategy == IncrementalStrategy::RotateObject) series.width = 7;
       // About 400 points a series: the largest value of every stride of frames.
@@ -234,15 +499,19 @@ std::vector<Chart> incrementalCharts(const SampledScene& sampled) {
       for (std::size_t i = 0; i < values.size(); i += stride) {
         double worst = 0;
         for (std::size_t j = i; j < std::min(values.size(), i + stride); ++j) worst = std::max(worst, values[j]);
-        // A log axis cannot show 0: exact frames sit at one rounding of the precision.
-        const double floor = inc.singlePrecision ? 1e-8 : 1e-17;
         series.x.push_back(double(i + 1));
-        series.y.push_back(std::max(worst, floor));
+        series.y.push_back(worst);
       }
+      if (!values.empty()) {
+        finals.push_back(std::string(l.name) + " " + smallNumber(values.back()));
+      }
+      top = std::max(top, largest(series.y));
       chart->series.push_back(std::move(series));
     }
-    chart->xRange = {{1.0, double(inc.frames)}};
+    chart->xRange = {{0.0, double(inc.frames)}};
+    chart->yRange = {{0.0, top}};
     chart->notes = coincidences(chart->series, "values");
+    chart->notes.push_back("At frame " + std::to_string(inc.frames) + ": " + detail::joinedNames(finals) + ".");
   }
   return {error, shear};
 }
@@ -253,19 +522,24 @@ std::vector<Chart> buildCharts(const SampledScene& sampled, const ViewOptions& o
   const Scene& scene = sampled.scene();
   const auto [t0, t1] = timeRange(scene);
   const double now = std::clamp(options.time, t0, t1);
-  // Each lesson plots what it is about: the drift, the curve, or the methods' pace.
-  if (scene.incremental) return incrementalCharts(sampled);
-  if (scene.curve) return curveCharts(sampled, (now - t0) / (t1 - t0));
+  // Each lesson plots what it is about: the drift, the curve, the lock, the maps, or the methods' pace.
+  if (scene.incremental) return incrementalCharts(sampled, options.theme);
+  if (scene.curve) return curveCharts(sampled, options.theme, (now - t0) / (t1 - t0));
   std::vector<MethodStyle> styles;
   {
     std::vector<Method> methods;
     for (const auto& p : sampled.paths()) methods.push_back(p.method);
     styles = methodStyles(methods, options.theme);
   }
-  std::vector<Chart> charts = {angularSpeedChart(sampled, styles, now)};
-  if (auto c = matrixChart(sampled, styles, options.theme, now)) charts.push_back(std::move(*c));
-  if (auto c = slerpFormsChart(sampled, styles, options.theme)) charts.push_back(std::move(*c));
+  if (auto locking = lockingPath(sampled)) return gimbalCharts(sampled, *locking, styles, options.theme, now);
+  if (std::find(scene.views.begin(), scene.views.end(), ViewKind::Projections) != scene.views.end()) {
+    if (auto c = projectionSpacingChart(sampled, options.theme, now)) return {std::move(*c)};
+  }
+  std::vector<Chart> charts = {angularSpeedChart(sampled, styles, options.theme, now)};
+  if (auto c = matrixChart(sampled, options.theme, now)) charts.push_back(std::move(*c));
+  if (auto c = slerpFormsChart(sampled, options.theme)) charts.push_back(std::move(*c));
   if (auto c = accelerationChart(sampled, styles, now)) charts.push_back(std::move(*c));
+  if (auto c = directionChart(sampled, styles, now)) charts.push_back(std::move(*c));
   return charts;
 }
 

@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <functional>
 
+#include "quatviz/conversions.hpp"
 #include "quatviz/rotation_set.hpp"
+#include "quatviz/viz/layout.hpp"
 #include "view_support.hpp"
 
 namespace quatviz::viz {
@@ -18,6 +20,12 @@ namespace {
 constexpr std::size_t kMaxNamedKeys = 48;
 /// The most keys marked on S³: past this the marks are one smear and cost the vector export dearly.
 constexpr std::size_t kMaxMarkedKeys = 2048;
+/// Widths of a method's own path, of a path several methods share (a neutral band the ticks
+/// stand on) and of the ticks.
+constexpr double kPathWidth = 3.5, kBandWidth = 8, kTickWidth = 2.2;
+/// The projections view: centre-to-centre distance of the unit balls, and how far from a ball's
+/// centre (in its radii) its projection is drawn.
+constexpr double kPanelSpacing = 2.08, kPanelReach = 1.03;
 
 using detail::circle;
 
@@ -25,17 +33,6 @@ using detail::circle;
 /// ball of rotation vectors (log ball), the unit ball (hemisphere) or S^2 (Hopf).
 double referenceRadius(const Projection& projection) {
   return projection.kind == ProjectionKind::LogBall ? M_PI : 1.0;
-}
-
-std::string projectionNote(const Projection& projection) {
-  switch (projection.kind) {
-    case ProjectionKind::Stereographic:
-      return "Stereographic projection of S³: great circles appear as circles or straight lines; the grey sphere is w = 0.";
-    case ProjectionKind::LogBall: return "Log ball: each rotation as its rotation vector (angle × axis); the sphere of radius π is the half turns.";
-    case ProjectionKind::Hemisphere: return "Hemisphere ball: the (x, y, z) of q with w ≥ 0; the unit sphere is w = 0.";
-    case ProjectionKind::Hopf: return "Hopf map: where each rotation takes the reference axis, on the unit sphere.";
-  }
-  return "";
 }
 
 /// Pieces of a projected path: split where the projection jumps, and where the motion itself
@@ -108,45 +105,175 @@ void addReferenceSurface(Figure& f, const Projection& projection, const Point& c
   }
 }
 
-/// The quaternions 1, -1, i, -i, j, -j, k, -k where the projection puts them, named; points that
-/// coincide share a name ("i, -i"), and a point at infinity is named in the notes instead.
-void addLandmarks(Figure& f, const Projection& projection, double reach) {
+/// A landmark where the projection puts it: the names of the quaternions that land there
+/// ("i, −i" when two coincide) in the colour of the first.
+struct PlacedLandmark {
+  Point point;
+  std::string name;
+  Rgb colour;
+};
+
+struct Landmarks {
+  std::vector<PlacedLandmark> placed;
+  /// The names of the landmarks at infinity (the stereographic pole).
+  std::vector<std::string> atInfinity;
+};
+
+/// The quaternions 1, −1, ±i, ±j, ±k where the projection puts them: 1 and −1 in the foreground
+/// colour, ±i, ±j, ±k in the colours of the body axes x, y, z; points that coincide share a name,
+/// and points farther than `reach` (or clamped at the pole) are at infinity.
+Landmarks findLandmarks(const Projection& projection, double reach, const Theme& theme) {
   struct Landmark {
     Quaternion<double> q;
     const char* name;
+    int axis;  // -1 for ±1
   };
-  const Landmark all[] = {{{1, 0, 0, 0}, "1"}, {{-1, 0, 0, 0}, "−1"}, {{0, 1, 0, 0}, "i"}, {{0, -1, 0, 0}, "−i"},
-                          {{0, 0, 1, 0}, "j"}, {{0, 0, -1, 0}, "−j"}, {{0, 0, 0, 1}, "k"}, {{0, 0, 0, -1}, "−k"}};
-  std::vector<std::pair<Point, std::string>> placed;
-  std::vector<std::string> atInfinity;
+  const Landmark all[] = {{{1, 0, 0, 0}, "1", -1},  {{-1, 0, 0, 0}, "−1", -1}, {{0, 1, 0, 0}, "i", 0}, {{0, -1, 0, 0}, "−i", 0},
+                          {{0, 0, 1, 0}, "j", 1},   {{0, 0, -1, 0}, "−j", 1},  {{0, 0, 0, 1}, "k", 2}, {{0, 0, 0, -1}, "−k", 2}};
+  Landmarks out;
   for (const auto& l : all) {
     const ProjectedPath<double> p = project(std::vector<Quaternion<double>>{l.q}, projection);
     if ((p.flags[0] & kClamped) || p.points[0].norm() > reach) {
-      atInfinity.push_back(l.name);
+      out.atInfinity.push_back(l.name);
       continue;
     }
-    auto same = std::find_if(placed.begin(), placed.end(), [&](const auto& e) { return (e.first - p.points[0]).norm() < 1e-9; });
-    if (same != placed.end()) same->second += std::string(", ") + l.name;
-    else placed.push_back({p.points[0], l.name});
+    auto same = std::find_if(out.placed.begin(), out.placed.end(), [&](const auto& e) { return (e.point - p.points[0]).norm() < 1e-9; });
+    if (same != out.placed.end()) same->name += std::string(", ") + l.name;
+    else out.placed.push_back({p.points[0], l.name, l.axis < 0 ? theme.foreground : axisColour(l.axis, theme)});
   }
-  const Rgb ink = fade(f.theme.foreground, f.theme, 0.35);
-  // The axes through opposite landmarks (1 to -1 is a line only when neither is at infinity).
+  return out;
+}
+
+/// The landmarks as coloured dots with coloured names, and the axes through opposite ones
+/// (i to −i ...), each placed by `place`; `scale` sizes the marks.
+void drawLandmarks(Figure& f, const Landmarks& landmarks, const std::function<Point(const Point&)>& place, double scale = 1) {
+  const auto& placed = landmarks.placed;
   for (std::size_t a = 0; a < placed.size(); ++a) {
     for (std::size_t b = a + 1; b < placed.size(); ++b) {
-      const std::string& na = placed[a].second;
-      const std::string& nb = placed[b].second;
-      if (nb == "−" + na && na != "1") f.lines.push_back({{placed[a].first, placed[b].first}, fade(f.theme.faint, f.theme, 0.1), 1.2});
+      const std::string& na = placed[a].name;
+      const std::string& nb = placed[b].name;
+      if (nb == "−" + na && na != "1") {
+        f.lines.push_back({{place(placed[a].point), place(placed[b].point)}, fade(placed[a].colour, f.theme, 0.7), 1.2});
+      }
     }
   }
-  for (const auto& [point, name] : placed) {
-    f.glyphs.push_back({point, MarkerShape::Circle, f.theme.background, ink, 8});
-    f.labels.push_back({point, name, ink, 19, 1});
+  for (const auto& l : placed) {
+    f.glyphs.push_back({place(l.point), MarkerShape::Circle, l.colour, f.theme.background, 11 * scale});
+    f.labels.push_back({place(l.point), l.name, l.colour, 21 * scale, 1});
   }
-  if (!atInfinity.empty() && projection.kind == ProjectionKind::Stereographic) {
-    std::string list = atInfinity[0];
-    for (std::size_t i = 1; i < atInfinity.size(); ++i) list += ", " + atInfinity[i];
-    f.notes.push_back(list + (atInfinity.size() == 1 ? " is" : " are") + " at infinity (the pole of the projection).");
+}
+
+/// The arrow at the edge of the plot that points off the page toward the stereographic pole,
+/// named "−1 (at ∞)": every ray from the image of the pole's antipode (the origin) runs there.
+/// The plot is the one `f` is laid out in at `aspect`; the arrow ends a little inside its edge,
+/// away from the corners, on the ray whose end is farthest from `avoid`.
+void addInfinityArrow(Figure& f, const std::string& names, const std::vector<Point>& avoid, double aspect) {
+  if (f.framing.fit.empty()) return;
+  const FigureLayout probe = layoutFigure(f, int(std::lround(900 * std::clamp(aspect, 0.2, 5.0))), 900);
+  const CameraSpec& camera = probe.camera;
+  const Point toViewer = camera.direction.normalized();
+  const Point right = camera.viewUp.cross(toViewer).normalized();
+  const Point up = toViewer.cross(right);
+  // The plot a little inside its edge, in scene units about the focal point.
+  const double hh = camera.halfHeight * 0.95, hw = camera.halfHeight * probe.plot.width / probe.plot.height - camera.halfHeight * 0.05;
+  const Point focal = camera.focalPoint;
+  auto screen = [&](const Point& p) { return std::pair{(p - focal).dot(right), (p - focal).dot(up)}; };
+  auto [ox, oy] = screen(Point::Zero());
+  if (std::abs(ox) > 0.8 * hw || std::abs(oy) > 0.8 * hh) ox = 0, oy = 0;
+  std::vector<std::pair<double, double>> away;
+  for (const auto& p : avoid) away.push_back(screen(p));
+  double bestScore = -1, bx = 0, by = 0, bdx = 1, bdy = 0;
+  for (int k = 0; k < 32; ++k) {
+    const double phi = 2 * M_PI * k / 32, dx = std::cos(phi), dy = std::sin(phi);
+    const double tx = std::abs(dx) > 1e-12 ? ((dx > 0 ? hw : -hw) - ox) / dx : 1e300;
+    const double ty = std::abs(dy) > 1e-12 ? ((dy > 0 ? hh : -hh) - oy) / dy : 1e300;
+    const double t = std::min(tx, ty);
+    const double ex = ox + dx * t, ey = oy + dy * t;
+    // Not into a corner, where the arrow would point at two edges at once.
+    if (std::abs(ex) > hw - 0.25 * hh && std::abs(ey) > 0.75 * hh) continue;
+    double score = 1e300;
+    for (const auto& [ax, ay] : away) score = std::min(score, std::hypot(ax - ex, ay - ey));
+    if (score > bestScore) bestScore = score, bx = ex, by = ey, bdx = dx, bdy = dy;
   }
+  const double length = 0.12 * hh;
+  auto world = [&](double x, double y) { return Point(focal + right * x + up * y); };
+  const double nx = -bdy, ny = bdx;
+  const Point tip = world(bx, by), tail = world(bx - bdx * length, by - bdy * length);
+  const Point barbA = world(bx - bdx * 0.4 * length + nx * 0.22 * length, by - bdy * 0.4 * length + ny * 0.22 * length);
+  const Point barbB = world(bx - bdx * 0.4 * length - nx * 0.22 * length, by - bdy * 0.4 * length - ny * 0.22 * length);
+  f.lines.push_back({{tail, tip}, f.theme.foreground, 2.5});
+  f.lines.push_back({{barbA, tip, barbB}, f.theme.foreground, 2.5});
+  f.labels.push_back({tail, names + " (at ∞)", f.theme.foreground, 21, 4});
+}
+
+/// What the reference sphere is and how the projection bends equal steps, as two legend entries.
+void addProjectionLegend(Figure& f, const Projection& projection) {
+  const Rgb globe = fade(f.theme.faint, f.theme, 0.1);
+  const Rgb none = f.theme.background;
+  switch (projection.kind) {
+    case ProjectionKind::Stereographic:
+      f.legend.push_back({.text = "sphere: w = 0", .colour = globe, .opacity = 1});
+      f.legend.push_back({.text = "stretched far from 1", .colour = none, .opacity = 0});
+      break;
+    case ProjectionKind::LogBall:
+      f.legend.push_back({.text = "sphere: half turns", .colour = globe, .opacity = 1});
+      f.legend.push_back({.text = "true only from 1", .colour = none, .opacity = 0});
+      break;
+    case ProjectionKind::Hemisphere:
+      f.legend.push_back({.text = "sphere: w = 0", .colour = globe, .opacity = 1});
+      f.legend.push_back({.text = "squeezed near w = 0", .colour = none, .opacity = 0});
+      break;
+    case ProjectionKind::Hopf:
+      f.legend.push_back({.text = "sphere: where z goes", .colour = globe, .opacity = 1});
+      f.legend.push_back({.text = "turns about z unseen", .colour = none, .opacity = 0});
+      break;
+  }
+}
+
+/// The distance from p to the nearest segment of `pieces`.
+double distanceTo(const Point& p, const std::vector<std::vector<Point>>& pieces) {
+  double best = 1e300;
+  for (const auto& piece : pieces) {
+    for (std::size_t i = 0; i + 1 < piece.size(); ++i) {
+      const Point d = piece[i + 1] - piece[i];
+      const double len2 = d.squaredNorm();
+      const double s = len2 > 0 ? std::clamp((p - piece[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
+      best = std::min(best, (piece[i] + d * s - p).norm());
+    }
+    if (piece.size() == 1) best = std::min(best, (piece[0] - p).norm());
+  }
+  return best;
+}
+
+/// The time where an Euler or fixed track's middle angle is nearest ±90° (Tait-Bryan) or 0/180°
+/// (proper), when it comes within half a degree: the gimbal lock.
+std::optional<std::pair<double, EulerAngles<double>>> gimbalLockOf(const SampledScene& sampled, std::size_t m, double t0, double t1) {
+  auto distance = [&](double t) {
+    const SceneSample s = sampled.at(m, t);
+    if (!s.euler) return std::pair{1e300, EulerAngles<double>{}};
+    const EulerAngles<double> e = asEulerConvention(*s.euler);
+    const double mid = e.angles[1].radians();
+    return std::pair{e.order.isProper() ? std::abs(std::sin(mid)) : std::abs(std::cos(mid)), *s.euler};
+  };
+  constexpr int probes = 400;
+  double best = 1e300, at = t0;
+  for (int i = 0; i <= probes; ++i) {
+    const double t = t0 + (t1 - t0) * i / probes;
+    const double d = distance(t).first;
+    if (d < best) best = d, at = t;
+  }
+  // Golden-section search about the best probe.
+  double a = std::max(t0, at - (t1 - t0) / probes), b = std::min(t1, at + (t1 - t0) / probes);
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  for (int k = 0; k < 60; ++k) {
+    const double c = b - g * (b - a), d = a + g * (b - a);
+    if (distance(c).first < distance(d).first) b = d;
+    else a = c;
+  }
+  const double t = (a + b) / 2;
+  const auto [d, triad] = distance(t);
+  if (!(std::min(d, best) <= std::sin(0.5 * M_PI / 180))) return std::nullopt;
+  return std::pair{d <= best ? t : at, d <= best ? triad : distance(at).second};
 }
 
 /// The whole great circle through the first two keys, on which two-key paths run.
@@ -169,15 +296,13 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   Figure f;
   f.theme = options.theme;
   detail::addSceneText(f, scene, "paths on S³");
+  f.notes.clear();  // the one line of notes is made at the end
   const Projection& projection = scene.projection;
   const auto [t0, t1] = timeRange(scene);
   const double now = std::clamp(options.time, t0, t1);
   const double r = referenceRadius(projection);
   f.framing = framingFrom(scene.camera.azimuth + 35, scene.camera.elevation + 22, scene.camera.zoom);
   const Point toViewer = f.framing.direction;
-
-  f.notes.push_back(detail::formatNow(scene, now) + ";  ticks across each path: equal steps in t (" + std::to_string(scene.steps) + " steps)");
-  f.notes.push_back(projectionNote(projection));
   addReferenceSurface(f, projection);
 
   const auto& paths = sampled.paths();
@@ -187,8 +312,7 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   std::vector<std::vector<std::vector<Point>>> drawn;
   for (std::size_t m = 0; m < paths.size(); ++m) drawn.push_back(pieces(sampled.projected(m, projection), stepsOf(paths[m])));
 
-  // Framing: the paths and the keys as they are seen -- never the far-flung antipodal copies --
-  // with room around them for labels.
+  // Framing: the paths and the keys as they are seen -- never the far-flung antipodal copies.
   const ProjectedPath<double>& keys = sampled.projectedKeys(projection);
   Point lo = Point::Constant(1e300), hi = Point::Constant(-1e300);
   double reach = 0;
@@ -203,92 +327,101 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     if (!(keys.flags[i] & kClamped)) include(keys.points[i]);
   }
   if (f.framing.fit.empty()) f.framing.fit = corners({Point::Constant(-r), Point::Constant(r)}), lo = -Point::Constant(r), hi = Point::Constant(r);
-  f.framing.margin = 0.25;
-  const std::pair<Point, Point> frame{lo, hi};
+  // Room for the labels beside the paths, no more: the paths take most of the plot.
+  f.framing.margin = 0.12;
   // Equal keys, or keys a rounding apart: the neighbourhood of the point on S³, landmarks in sight,
   // rather than the rounding magnified.
-  if ((frame.second - frame.first).maxCoeff() < 0.05 * r) f.framing.minimumHalfHeight = 0.5 * r;
-  const double extent = std::max((frame.second - frame.first).maxCoeff(), 0.05 * r);
-  addLandmarks(f, projection, std::max(3 * r, 2 * reach));
+  if ((hi - lo).maxCoeff() < 0.05 * r) f.framing.minimumHalfHeight = 0.5 * r;
+  const double extent = std::max((hi - lo).maxCoeff(), 0.05 * r);
+  const Landmarks landmarks = findLandmarks(projection, std::max(3 * r, 2 * reach), f.theme);
+  drawLandmarks(f, landmarks, [](const Point& p) { return p; });
 
-  // The great circle of the first two keys, faint: the short and the long way are its two arcs.
+  // Paths that lie on one another are drawn once, as a neutral band; each method's ticks stand on
+  // it, on its own side.
+  const auto groups = detail::coincidentGroups(drawn, extent * 2e-3);
+  std::vector<std::vector<Point>> shown;  // every path piece drawn, for trimming the great circle
+  for (const auto& group : groups)
+    for (const auto& piece : drawn[group.front()]) shown.push_back(piece);
+
+  // The great circle of the first two keys, faint and dotted where no path runs: the short and
+  // the long way are its two arcs.
   if (scene.keys.size() >= 2 && projection.kind != ProjectionKind::Hopf) {
     const auto circleQ = greatCircle(sampled.chainedKeys()[0], sampled.chainedKeys()[1]);
     if (!circleQ.empty()) {
       ProjectedPath<double> projected = project(circleQ, projection);
-      // Near the pole the circle runs off to infinity: only the part near the paths is drawn.
       for (std::size_t i = 0; i < projected.points.size(); ++i) {
-        if (projected.points[i].norm() > 2 * std::max(reach, r)) projected.flags[i] |= kClamped;
+        // Near the pole the circle runs off to infinity: only the part near the paths is drawn;
+        // where a path runs on it the path alone is drawn.
+        if (projected.points[i].norm() > 2 * std::max(reach, r) || distanceTo(projected.points[i], shown) < extent * 0.01) {
+          projected.flags[i] |= kClamped;
+        }
       }
       for (auto& piece : pieces(projected)) f.lines.push_back({std::move(piece), fade(f.theme.foreground, f.theme, 0.6), 1.5, 1, Dash::Dotted});
     }
   }
 
-  // Paths that lie on one another are drawn widest first, each later one narrower on top, and
-  // their ticks in lanes on alternate sides: every method stays in sight.
-  const auto groups = detail::coincidentGroups(drawn, extent * 2e-3);
-  std::vector<std::string> coincidenceNotes;
-  for (const auto& group : groups) {
-    if (group.size() < 2) continue;
-    // Within a group, methods whose samples project to the same points (lerp and nlerp: the same
-    // directions) are named as such.
-    auto samePoints = [&](std::size_t a, std::size_t b) {
-      const auto& pa = sampled.projected(a, projection).points;
-      const auto& pb = sampled.projected(b, projection).points;
-      if (pa.size() != pb.size()) return false;
-      for (std::size_t i = 0; i < pa.size(); ++i) {
-        if ((pa[i] - pb[i]).norm() > extent * 1e-9) return false;
-      }
-      return true;
-    };
-    std::vector<std::string> groupNames;
-    for (std::size_t m : group) groupNames.push_back(methods[m].name());
-    const std::string list = detail::joinedNames(groupNames);
-    // Methods on the same points, as classes: "a, b and c fall on the same points".
-    std::string same;
-    std::vector<bool> placed(group.size(), false);
-    for (std::size_t a = 0; a < group.size(); ++a) {
-      if (placed[a]) continue;
-      std::vector<std::string> names{methods[group[a]].name()};
-      for (std::size_t b = a + 1; b < group.size(); ++b) {
-        if (!placed[b] && samePoints(group[a], group[b])) placed[b] = true, names.push_back(methods[group[b]].name());
-      }
-      if (names.size() < 2) continue;
-      // The whole group on the same points: that alone is the note.
-      if (names.size() == group.size()) {
-        same = detail::joinedNames(names) + " fall on the same points";
-        break;
-      }
-      same += "; " + detail::joinedNames(names) + " fall on the same points";
+  // Same points (lerp and nlerp: the same directions): such methods take the two sides of one
+  // lane, mirrored.
+  auto samePoints = [&](std::size_t a, std::size_t b) {
+    const auto& pa = sampled.projected(a, projection).points;
+    const auto& pb = sampled.projected(b, projection).points;
+    if (pa.size() != pb.size()) return false;
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+      if ((pa[i] - pb[i]).norm() > extent * 1e-9) return false;
     }
-    coincidenceNotes.push_back(same.starts_with("; ") || same.empty() ? list + " share one path; the ticks show each one's pace" + same
-                                                                      : same);
-  }
-  const double tickLength = 0.014 * extent;
-  for (const auto& group : groups) {
+    return true;
+  };
+  const Rgb bandColour = fade(f.theme.foreground, f.theme, f.theme.kind == ThemeKind::Dark ? 0.55 : 0.62);
+  const double tickLength = 0.013 * extent;
+  std::vector<std::string> sameNotes;
+  bool anyBand = false;
+  for (const auto& unordered : groups) {
+    // Methods on the same points next to each other.
+    std::vector<std::size_t> group;
+    std::vector<bool> taken(unordered.size(), false);
+    for (std::size_t a = 0; a < unordered.size(); ++a) {
+      if (taken[a]) continue;
+      std::vector<std::string> names{methods[unordered[a]].name()};
+      group.push_back(unordered[a]);
+      for (std::size_t b = a + 1; b < unordered.size(); ++b) {
+        if (!taken[b] && samePoints(unordered[a], unordered[b])) taken[b] = true, group.push_back(unordered[b]), names.push_back(methods[unordered[b]].name());
+      }
+      if (names.size() >= 2) sameNotes.push_back(detail::joinedNames(names));
+    }
+    const bool shared = group.size() > 1;
+    if (shared) {
+      anyBand = true;
+      for (const auto& piece : drawn[group.front()]) f.lines.push_back({piece, bandColour, kBandWidth, 1, Dash::Solid, -1});
+    } else {
+      const std::size_t m = group.front();
+      for (const auto& piece : drawn[m]) f.lines.push_back({piece, styles[m].colour, kPathWidth, 1, styles[m].dash, int(m)});
+    }
     for (std::size_t j = 0; j < group.size(); ++j) {
       const std::size_t m = group[j];
-      const MethodStyle& style = styles[m];
-      const double width = 3.5 + 2.8 * double(group.size() - 1 - j);
-      for (const auto& piece : drawn[m]) f.lines.push_back({piece, style.colour, width, 1, style.dash, int(m)});
-      // Ticks across the path at every sample (at most about 40 of them).
+      const auto steps = stepsOf(paths[m]);
+      // Ticks at every sample (at most about 40 of them), across a path of its own, or from the
+      // middle of a shared band out to the method's side: lanes alternate sides, and the second
+      // pair reaches farther.
       const ProjectedPath<double>& projected = sampled.projected(m, projection);
       const std::size_t n = projected.points.size();
       const std::size_t stride = std::max<std::size_t>(1, n / 40);
-      // Lanes outside the widest line of the group, alternately on either side.
-      const double side = group.size() == 1 ? 0 : (j % 2 == 0 ? 1 : -1);
-      const double halfBand = 0.5 * (3.5 + 2.8 * double(group.size() - 1)) * extent / 620;
-      const double start = halfBand + double(j / 2) * tickLength * 1.3;
+      const double side = j % 2 == 0 ? 1 : -1;
+      const double length = tickLength * (shared ? 1.3 + 1.1 * double(j / 2) : 1.0);
+      auto jump = [&](std::size_t i) { return i < steps.size() && steps[i] > M_PI / 6; };
       for (std::size_t i = 0; i < n; i += stride) {
         if (projected.flags[i] & kClamped) continue;
         const Point& p = projected.points[i];
-        const Point tangent = projected.points[std::min(i + 1, n - 1)] - projected.points[i > 0 ? i - 1 : 0];
+        // The direction of motion from the neighbours, not across a jump.
+        Point tangent = Point::Zero();
+        if (i + 1 < n && !jump(i) && !(projected.flags[i + 1] & (kClamped | kBreakBefore))) tangent += projected.points[i + 1] - p;
+        if (i > 0 && !jump(i - 1) && !(projected.flags[i] & kBreakBefore) && !(projected.flags[i - 1] & kClamped)) tangent += p - projected.points[i - 1];
         Point across = tangent.cross(toViewer);
-        if (!(across.norm() > 1e-12)) continue;
+        if (!(across.norm() > 1e-9 * extent)) continue;
         across.normalize();
-        const Point a = side == 0 ? Point(p - across * tickLength) : Point(p + across * (side * start));
-        const Point b = side == 0 ? Point(p + across * tickLength) : Point(p + across * (side * (start + tickLength)));
-        f.lines.push_back({{a, b}, style.colour, 1.8, 1, Dash::Solid, int(m)});
+        const Point a = shared ? p : Point(p - across * length);
+        const Point b = p + across * (side * length);
+        f.lines.push_back({{a, b}, styles[m].colour, kTickWidth, 1, Dash::Solid, int(m)});
+        f.framing.fit.push_back(b);
       }
     }
   }
@@ -330,6 +463,7 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
         if (!first) first = p;
         standstill = standstill && (p - *first).norm() <= 1e-9 * r;
       }
+  std::string state;
   if (standstill) {
     // How far apart the keys are, as turns (q and -q are one turn): 0, or too little to draw.
     double most = 0;
@@ -337,34 +471,85 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
       most = std::max(most, geodesicDistance(key.rotation.quaternion(), scene.keys.front().rotation.quaternion()) * 180 / M_PI);
     }
     char apart[96];
-    std::snprintf(apart, sizeof apart, "The keys are at most %.2g° apart", most);
-    f.notes.push_back((most == 0 ? std::string("The keys are one rotation") : std::string(apart)) +
-                      ": every path is a single point, the methods stand still.");
+    std::snprintf(apart, sizeof apart, "the keys are at most %.2g° apart", most);
+    state = (most == 0 ? std::string("the keys are one rotation") : std::string(apart)) + ": every path is one point";
   } else {
-    // One paragraph, however many groups.
-    std::string joined;
-    for (const auto& note : coincidenceNotes) joined += (joined.empty() ? "" : "; ") + note;
-    if (!joined.empty()) f.notes.push_back(joined + ".");
+    state = "ticks at equal steps in t (" + std::to_string(scene.steps) + (scene.stepsWritten > 0 ? " of " + std::to_string(scene.stepsWritten) : std::string()) +
+            " steps)";
   }
-  // Jumps (a step of more than 30 degrees) are no motion: a faint dotted line across, named.
-  for (std::size_t m = 0; m < paths.size(); ++m) {
+  if (anyBand && !standstill) {
+    f.legend.push_back({.text = "shared path", .colour = bandColour, .dash = Dash::Solid});
+    for (const auto& same : sameNotes) {
+      const std::string text = same + " coincide";
+      if (textWidth(text, 21) < 260) f.legend.push_back({.text = text, .colour = f.theme.background, .opacity = 0});
+    }
+  }
+
+  // Jumps (a step of more than 30 degrees) are no motion: a faint dotted arc bowed off the paths,
+  // named; samples piled up at one point (the matrix at its collapse) are ringed and counted.
+  std::size_t namedEvents = 0;
+  for (std::size_t m = 0; m < paths.size() && !standstill; ++m) {
     const auto steps = stepsOf(paths[m]);
     const ProjectedPath<double>& projected = sampled.projected(m, projection);
-    std::vector<double> at;
-    for (std::size_t i = 0; i < steps.size() && i + 1 < projected.points.size(); ++i) {
+    const std::size_t n = projected.points.size();
+    std::size_t arcs = 0;
+    for (std::size_t i = 0; i < steps.size() && i + 1 < n; ++i) {
       if (steps[i] <= M_PI / 6 || (projected.flags[i] & kClamped) || (projected.flags[i + 1] & kClamped)) continue;
-      at.push_back((paths[m].times[i] + paths[m].times[i + 1]) / 2);
       // A path sampled more coarsely than its keys jumps at every step: a few dozen crossings
       // show it; thousands would only bury the figure (and the vector file).
-      if (at.size() > kMaxNamedKeys) continue;
-      f.lines.push_back({{projected.points[i], projected.points[i + 1]}, fade(styles[m].colour, f.theme, 0.3), 2, 1, Dash::Dotted, int(m)});
+      if (++arcs > kMaxNamedKeys) break;
+      const Point a = projected.points[i], b = projected.points[i + 1];
+      Point bow = (b - a).cross(toViewer);
+      std::vector<Point> arc;
+      for (int k = 0; k <= 16; ++k) {
+        const double s = k / 16.0;
+        arc.push_back(a + (b - a) * s + bow * (0.35 * s * (1 - s)));
+      }
+      const Point middle = arc[8];
+      f.framing.fit.push_back(middle);
+      f.lines.push_back({std::move(arc), fade(styles[m].colour, f.theme, 0.15), 2, 1, Dash::Dotted, int(m)});
+      if (arcs <= 2 && namedEvents < 6) {
+        ++namedEvents;
+        f.labels.push_back({middle, methods[m].name() + " jumps, t ≈ " + detail::formatFixed((paths[m].times[i] + paths[m].times[i + 1]) / 2, 2),
+                            styles[m].colour, 20, 2});
+      }
     }
-    if (!at.empty()) {
-      std::string times;
-      for (std::size_t k = 0; k < std::min<std::size_t>(at.size(), 3); ++k) times += (k == 0 ? "" : ", ") + detail::formatFixed(at[k], 3);
-      f.notes.push_back(methods[m].name() + " jumps (dotted) at t ≈ " + times + (at.size() > 3 ? ", …" : "") +
-                        ": its samples pile up on either side.");
+    // Runs of three or more samples at one point.
+    std::size_t piles = 0;
+    for (std::size_t i = 0; i < n;) {
+      std::size_t j = i + 1;
+      while (j < n && !(projected.flags[j] & kClamped) && (projected.points[j] - projected.points[i]).norm() <= extent * 1e-6) ++j;
+      if (j - i >= 3 && j - i < n && !(projected.flags[i] & kClamped) && ++piles <= kMaxNamedKeys) {
+        f.glyphs.push_back({projected.points[i], styles[m].shape, styles[m].colour, f.theme.foreground, 30, int(m)});
+        if (namedEvents < 6) {
+          ++namedEvents;
+          f.labels.push_back({projected.points[i],
+                              methods[m].name() + " ×" + std::to_string(j - i) + " (t " + detail::formatFixed(paths[m].times[i], 2) + "–" +
+                                  detail::formatFixed(paths[m].times[j - 1], 2) + ")",
+                              styles[m].colour, 20, 2});
+        }
+      }
+      i = j;
     }
+  }
+  // Gimbal lock: where an Euler or fixed method's middle angle passes ±90° (0°/180° for a proper
+  // order), marked on its path; methods on the same points share the mark.
+  std::vector<Point> locks;
+  for (std::size_t m = 0; m < paths.size() && !standstill; ++m) {
+    if (methods[m].kind != MethodKind::Euler && methods[m].kind != MethodKind::Fixed) continue;
+    const auto lock = gimbalLockOf(sampled, m, t0, t1);
+    if (!lock) continue;
+    const ProjectedPath<double> p = project(std::vector<Quaternion<double>>{sampled.at(m, lock->first).q.normalized()}, projection);
+    if (p.flags[0] & kClamped) continue;
+    if (std::any_of(locks.begin(), locks.end(), [&](const Point& x) { return (x - p.points[0]).norm() < extent * 1e-3; })) continue;
+    locks.push_back(p.points[0]);
+    const EulerAngles<double>& e = lock->second;
+    static const char* axes[] = {"x", "y", "z"};
+    const double degrees = e.angles[1].radians() * 180 / M_PI;
+    f.glyphs.push_back({p.points[0], MarkerShape::Diamond, okabe_ito::yellow, f.theme.foreground, 28});
+    f.labels.push_back({p.points[0], "gimbal lock: " + std::string(axes[e.order.index(1)]) + " = " + detail::formatSigned(std::round(degrees), 0) +
+                                         "°, t = " + detail::formatFixed(lock->first, 2),
+                        f.theme.foreground, 21, 4});
   }
 
   if (scene.showLongWay) {
@@ -378,7 +563,7 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
       const Rgb colour = fade(styles[m].colour, f.theme, 0.5);
       for (auto& piece : pieces(sampled.projected(m, projection, true))) f.lines.push_back({std::move(piece), colour, 2, 1, Dash::Dashed});
     }
-    f.legend.push_back({.text = "−q: the same rotations (antipodal copy)", .colour = fade(f.theme.foreground, f.theme, 0.5), .dash = Dash::Dashed});
+    f.legend.push_back({.text = "−q: the same rotations", .colour = fade(f.theme.foreground, f.theme, 0.5), .dash = Dash::Dashed});
   }
 
   // Keys: q_i where the paths use them, named -q_i where that is the antipode of the key given,
@@ -389,7 +574,7 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   // A multiple of the marking stride: every key named is marked.
   const std::size_t namedEvery = std::max<std::size_t>(1, (keys.points.size() + kMaxNamedKeys - 1) / kMaxNamedKeys);
   const std::size_t labelStride = (namedEvery + markStride - 1) / markStride * markStride;
-  if (markStride > 1) f.notes.push_back(std::to_string(keys.points.size()) + " keys: every " + std::to_string(markStride) + "th marked.");
+  if (markStride > 1) state += "; every " + std::to_string(markStride) + "th of " + std::to_string(keys.points.size()) + " keys marked";
   for (std::size_t i = 0; i < keys.points.size(); ++i) {
     const bool last = i + 1 == keys.points.size();
     if (i % markStride != 0 && !last) continue;
@@ -431,6 +616,17 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     if (x.flags[0] & kClamped) continue;
     f.glyphs.push_back({x.points[0], styles[m].shape, styles[m].colour, f.theme.foreground, 15, int(m)});
   }
+  addProjectionLegend(f, projection);
+  // The one line of notes (before the arrow, which is placed in the plot the notes leave).
+  f.notes.push_back(detail::formatNow(scene, now) + ";  " + state);
+  // The stereographic pole is at infinity: an arrow at the edge of the plot points to it.
+  if (projection.kind == ProjectionKind::Stereographic && !landmarks.atInfinity.empty()) {
+    std::vector<Point> avoid;
+    for (const auto& piece : shown)
+      for (std::size_t i = 0; i < piece.size(); i += std::max<std::size_t>(1, piece.size() / 64)) avoid.push_back(piece[i]);
+    for (std::size_t i = 0; i < keys.points.size(); i += std::max<std::size_t>(1, keys.points.size() / 64)) avoid.push_back(keys.points[i]);
+    addInfinityArrow(f, detail::joinedNames(landmarks.atInfinity), avoid, options.aspect);
+  }
   if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
   return f;
 }
@@ -440,9 +636,11 @@ Figure buildProjectionsFigure(const SampledScene& sampled, const ViewOptions& op
   Figure f;
   f.theme = options.theme;
   detail::addSceneText(f, scene, "one motion, four projections");
+  f.notes.clear();  // what the notes said is in the legend and the panels' names
   const auto [t0, t1] = timeRange(scene);
   const double now = std::clamp(options.time, t0, t1);
   f.framing = framingFrom(scene.camera.azimuth + 35, scene.camera.elevation + 22, scene.camera.zoom);
+  f.framing.margin = 0.015;
   const Point right = Point::UnitZ().cross(f.framing.direction).normalized();
   const Point up = f.framing.direction.cross(right).normalized();
 
@@ -454,22 +652,24 @@ Figure buildProjectionsFigure(const SampledScene& sampled, const ViewOptions& op
     ProjectionKind kind;
     const char* name;
   };
-  const Panel panels[] = {{ProjectionKind::Stereographic, "stereographic"}, {ProjectionKind::LogBall, "log ball (rotation vector)"},
-                          {ProjectionKind::Hemisphere, "hemisphere (w ≥ 0)"}, {ProjectionKind::Hopf, "Hopf map (where z goes)"}};
-  // Each panel at its own place, scaled to the unit ball; two panels a row.
+  const Panel panels[] = {{ProjectionKind::Stereographic, "stereographic"}, {ProjectionKind::LogBall, "log ball"},
+                          {ProjectionKind::Hemisphere, "hemisphere"}, {ProjectionKind::Hopf, "Hopf map"}};
+  // Each panel at its own place, scaled to the unit ball, in a 2 x 2 grid of balls nearly
+  // touching: each ball about half the plot's height. What a projection puts outside its ball
+  // (the stereographic image near the pole) is left out.
   for (std::size_t k = 0; k < 4; ++k) {
     Projection projection = scene.projection;
     projection.kind = panels[k].kind;
     const double scale = 1 / referenceRadius(projection);
-    const Point centre = right * (2.9 * double(k % 2)) - up * (3.0 * double(k / 2));
+    const Point centre = right * (kPanelSpacing * double(k % 2)) - up * (kPanelSpacing * double(k / 2));
     addReferenceSurface(f, projection, centre, scale);
     auto place = [&](const Point& p) { return Point(centre + p * scale); };
+    drawLandmarks(f, findLandmarks(projection, kPanelReach / scale, f.theme), place, 0.85);
     for (std::size_t m = 0; m < paths.size(); ++m) {
       for (auto& piece : pieces(sampled.projected(m, projection), stepsOf(paths[m]))) {
         std::vector<Point> points;
-        // The stereographic image runs off to infinity near the pole: the part near the ball only.
         for (const auto& p : piece) {
-          if (p.norm() * scale > 1.35) {
+          if (p.norm() * scale > kPanelReach) {
             if (points.size() >= 2) f.lines.push_back({points, styles[m].colour, 3, 1, styles[m].dash, int(m)});
             points.clear();
           } else {
@@ -480,29 +680,28 @@ Figure buildProjectionsFigure(const SampledScene& sampled, const ViewOptions& op
       }
       const ProjectedPath<double>& all = sampled.projected(m, projection);
       for (std::size_t i = 0; i < all.points.size(); ++i) {
-        if (!(all.flags[i] & kClamped) && all.points[i].norm() * scale <= 1.35) f.samples.push_back({place(all.points[i]), int(m), paths[m].times[i]});
+        if (!(all.flags[i] & kClamped) && all.points[i].norm() * scale <= kPanelReach) f.samples.push_back({place(all.points[i]), int(m), paths[m].times[i]});
       }
       const ProjectedPath<double> x = project(std::vector<Quaternion<double>>{sampled.at(m, now).q}, projection);
-      if (!(x.flags[0] & kClamped) && x.points[0].norm() * scale <= 1.35) {
+      if (!(x.flags[0] & kClamped) && x.points[0].norm() * scale <= kPanelReach) {
         f.glyphs.push_back({place(x.points[0]), styles[m].shape, styles[m].colour, f.theme.foreground, 14, int(m)});
       }
     }
     const ProjectedPath<double>& keys = sampled.projectedKeys(projection);
     for (std::size_t i = 0; i < keys.points.size(); ++i) {
-      if (keys.flags[i] & kClamped || keys.points[i].norm() * scale > 1.35) continue;
+      if (keys.flags[i] & kClamped || keys.points[i].norm() * scale > kPanelReach) continue;
       f.glyphs.push_back({place(keys.points[i]), MarkerShape::Circle, f.theme.background, f.theme.foreground, 13});
     }
-    addAntipodalKeys(f, sampled, projection, place, 1.35 / scale);
-    f.labels.push_back({centre - up * 1.3, panels[k].name, f.theme.foreground, 22, 3, true});
-    f.framing.fit.push_back(centre + (right + up) * 1.25);
-    f.framing.fit.push_back(centre - (right + up) * 1.25);
-    f.framing.fit.push_back(centre - up * 1.45);
+    addAntipodalKeys(f, sampled, projection, place, kPanelReach / scale);
+    // The panel's name in the top left corner of its square, beside the ball.
+    f.labels.push_back({centre + up * 0.93 - right * 0.68, panels[k].name, f.theme.foreground, 22, 5, true});
+    f.framing.fit.push_back(centre + (right + up) * 1.0);
+    f.framing.fit.push_back(centre - (right + up) * 1.0);
   }
   for (std::size_t m = 0; m < paths.size(); ++m) f.legend.push_back({methods[m].name(), styles[m].colour, styles[m].dash, styles[m].shape, 1, int(m)});
-  f.notes.push_back(detail::formatNow(scene, now) + ";  the same samples in each picture; open circles are the keys");
-  f.notes.push_back("Stereographic keeps great circles as circles; in the log ball slerp from 1 runs straight; the hemisphere "
-                    "folds −q onto q; the Hopf map shows only where z goes.");
-  f.legendBelow = true;
+  f.legend.push_back({.text = "keys", .colour = f.theme.background, .shape = MarkerShape::Circle});
+  f.legend.push_back({.text = "shapes at " + detail::formatNow(scene, now), .colour = f.theme.background, .opacity = 0});
+  f.legend.push_back({.text = "same samples in each", .colour = f.theme.background, .opacity = 0});
   return f;
 }
 

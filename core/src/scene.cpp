@@ -1,5 +1,7 @@
 #include "quatviz/scene.hpp"
 
+#include "quatviz/app/caption.hpp"
+
 #include "default_scene.hpp"
 #include "quatviz/easing_text.hpp"
 
@@ -52,7 +54,6 @@ class SceneReader {
                         "tracks", "vector", "products", "shape", "rbf"});
     Scene scene;
     if (root.contains("name")) scene.name = string(root["name"], "name");
-    if (root.contains("caption")) scene.caption = string(root["caption"], "caption");
     readKeys(root, scene);
     readMethods(root, scene);
     if (root.contains("steps")) {
@@ -69,6 +70,7 @@ class SceneReader {
     }
     if (root.contains("arc")) scene.arc = named(arcNames(), root["arc"], "arc");
     readPresentation(root, scene);
+    if (root.contains("caption")) readCaption(root["caption"], scene);
     return scene;
   }
 
@@ -321,6 +323,27 @@ class SceneReader {
     scene.incremental = inc;
   }
 
+  /// A caption for every view, or an object of captions by view name.
+  void readCaption(const json& c, Scene& scene) const {
+    auto checked = [&](const json& text, const std::string& path) {
+      std::string s = string(text, path);
+      try {
+        app::checkCaption(s, scene);
+      } catch (const InvalidInput& e) {
+        fail(path, e.what());
+      }
+      return s;
+    };
+    if (!c.is_object()) {
+      scene.caption = checked(c, "caption");
+      return;
+    }
+    for (const auto& [view, text] : c.items()) {
+      const std::string path = "caption." + view;
+      scene.viewCaptions[named(viewNames(), json(view), path)] = checked(text, path);
+    }
+  }
+
   void readPresentation(const json& root, Scene& scene) const {
     if (root.contains("views")) {
       const json& views = root["views"];
@@ -526,7 +549,15 @@ Scene forFigures(Scene scene) {
 
 double sceneTime(const Scene& scene) {
   if (scene.time) return *scene.time;
-  return scene.keys.empty() ? 0.0 : 0.5 * (scene.keys.front().time + scene.keys.back().time);
+  if (scene.keys.empty()) return 0.0;
+  // Halfway through the keys' time, unless a key sits there: then halfway through the segment
+  // after it, so the figures show the methods between keys, where they differ.
+  const double halfway = 0.5 * (scene.keys.front().time + scene.keys.back().time);
+  const double span = scene.keys.back().time - scene.keys.front().time;
+  for (std::size_t i = 1; i + 1 < scene.keys.size(); ++i) {
+    if (std::abs(scene.keys[i].time - halfway) <= 1e-3 * span) return 0.5 * (scene.keys[i].time + scene.keys[i + 1].time);
+  }
+  return halfway;
 }
 
 Scene parseScene(const std::string& text, const std::string& source) {

@@ -375,7 +375,6 @@ int metrics(const Options& o, std::istream&, std::ostream& out, std::ostream& er
   std::ostringstream text;
   text << "scene: " << (scene.name.empty() ? "(unnamed)" : scene.name) << "  keys: " << scene.keys.size()
        << "  steps: " << scene.steps << "  arc: " << arcNames().name(scene.arc) << '\n';
-  if (!scene.caption.empty()) text << scene.caption << '\n';
   text << std::left << std::setw(16) << "method" << std::right << std::setw(12) << "total_deg" << std::setw(12)
        << "min_step" << std::setw(12) << "max_step" << std::setw(10) << "max/min" << std::setw(10) << "cv"
        << std::setw(12) << "norm_err" << std::setw(12) << "orth_err" << '\n';

@@ -17,6 +17,20 @@ Theme Theme::dark() {
 
 namespace {
 
+/// The Okabe-Ito colours as drawn on the theme's background: every one at least 3:1 against it
+/// (WCAG's contrast for graphics). On white, orange and sky blue are darkened; on the dark
+/// background, blue is lightened.
+Rgb onBackground(const Rgb& c, const Theme& theme) {
+  using namespace okabe_ito;
+  if (theme.kind == ThemeKind::Light) {
+    if (c == orange) return {190 / 255.0, 125 / 255.0, 0};
+    if (c == skyBlue) return {40 / 255.0, 145 / 255.0, 205 / 255.0};
+  } else if (c == blue) {
+    return {50 / 255.0, 140 / 255.0, 215 / 255.0};
+  }
+  return c;
+}
+
 /// Each kind's own look: colour, pattern and shape together, so a method is told apart by any one.
 MethodStyle ownStyle(const Method& method, const Theme& theme) {
   using namespace okabe_ito;
@@ -42,14 +56,21 @@ MethodStyle ownStyle(const Method& method, const Theme& theme) {
   return {theme.ink};
 }
 
+MethodStyle themedStyle(const Method& method, const Theme& theme) {
+  MethodStyle style = ownStyle(method, theme);
+  style.colour = onBackground(style.colour, theme);
+  return style;
+}
+
 }  // namespace
 
-Rgb methodColour(const Method& method, const Theme& theme) { return ownStyle(method, theme).colour; }
+Rgb methodColour(const Method& method, const Theme& theme) { return themedStyle(method, theme).colour; }
 
 std::vector<MethodStyle> methodStyles(const std::vector<Method>& methods, const Theme& theme) {
   using namespace okabe_ito;
-  const std::vector<Rgb> colours = {blue, vermillion, bluishGreen, reddishPurple, orange, skyBlue, theme.ink,
-                                    theme.kind == ThemeKind::Light ? Rgb{0.45, 0.45, 0.45} : yellow};
+  std::vector<Rgb> colours = {blue, vermillion, bluishGreen, reddishPurple, orange, skyBlue, theme.ink,
+                              theme.kind == ThemeKind::Light ? Rgb{0.45, 0.45, 0.45} : yellow};
+  for (Rgb& c : colours) c = onBackground(c, theme);
   constexpr Dash dashes[] = {Dash::Solid, Dash::Dashed, Dash::Dotted, Dash::DashDot};
   constexpr MarkerShape shapes[] = {MarkerShape::Circle, MarkerShape::Square, MarkerShape::Diamond, MarkerShape::TriangleUp,
                                     MarkerShape::TriangleDown};
@@ -61,7 +82,7 @@ std::vector<MethodStyle> methodStyles(const std::vector<Method>& methods, const 
     return std::any_of(styles.begin(), styles.end(), [&](const MethodStyle& s) { return s.colour == c; });
   };
   for (std::size_t i = 0; i < methods.size(); ++i) {
-    MethodStyle style = ownStyle(methods[i], theme);
+    MethodStyle style = themedStyle(methods[i], theme);
     if (looksTaken(style.colour, style.dash)) {
       // A colour no other method of the figure has, with the method's own pattern; else any
       // colour and pattern pair that is free.
@@ -89,7 +110,7 @@ Rgb axisColour(int axis, const Theme& theme) {
   static constexpr std::array<Rgb, 3> light = {{{0x88 / 255.0, 0x22 / 255.0, 0x55 / 255.0},
                                                 {0x11 / 255.0, 0x77 / 255.0, 0x33 / 255.0},
                                                 {0x33 / 255.0, 0x22 / 255.0, 0x88 / 255.0}}};
-  static constexpr std::array<Rgb, 3> dark = {{{0xee / 255.0, 0x77 / 255.0, 0xaa / 255.0},
+  static constexpr std::array<Rgb, 3> dark = {{{0xff / 255.0, 0x5a / 255.0, 0x6e / 255.0},
                                                {0x88 / 255.0, 0xdd / 255.0, 0x77 / 255.0},
                                                {0x99 / 255.0, 0x99 / 255.0, 0xff / 255.0}}};
   return (theme.kind == ThemeKind::Dark ? dark : light).at(static_cast<std::size_t>(axis));
@@ -98,12 +119,18 @@ Rgb axisColour(int axis, const Theme& theme) {
 namespace {
 
 double toLinear(double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); }
+double relativeLuminance(const Rgb& c) { return 0.2126 * toLinear(c.r) + 0.7152 * toLinear(c.g) + 0.0722 * toLinear(c.b); }
 double toGamma(double c) {
   c = std::clamp(c, 0.0, 1.0);
   return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1 / 2.4) - 0.055;
 }
 
 }  // namespace
+
+double contrastRatio(const Rgb& a, const Rgb& b) {
+  const double la = relativeLuminance(a), lb = relativeLuminance(b);
+  return (std::max(la, lb) + 0.05) / (std::min(la, lb) + 0.05);
+}
 
 Rgb simulateDeficiency(const Rgb& c, int deficiency) {
   static constexpr double m[3][3][3] = {

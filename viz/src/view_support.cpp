@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "quatviz/viz/layout.hpp"
+
 namespace quatviz::viz::detail {
 
 std::vector<Point> circle(const Point& centre, const Point& a, const Point& b, double radius, int segments) {
@@ -103,7 +105,6 @@ std::string formatNow(const Scene& scene, double t) {
 
 void addSceneText(Figure& figure, const Scene& scene, const std::string& viewTitle) {
   figure.title = scene.name.empty() ? viewTitle : scene.name + " — " + viewTitle;
-  figure.caption = scene.caption;
   if (scene.stepsWritten > 0) {
     figure.notes.push_back("Drawn with " + std::to_string(scene.steps) + " of the scene's " + std::to_string(scene.stepsWritten) +
                            " steps: more would not show.");
@@ -139,5 +140,20 @@ Mesh ring(const Matrix3<double>& frame, const Point& a, const Point& b, double r
 }
 
 double zoomAt(const Scene& scene, double t) { return scene.camera.zoom * (scene.zoomTrack ? scene.zoomTrack->value(t) : 1.0); }
+
+}  // namespace quatviz::viz::detail
+
+namespace quatviz::viz::detail {
+
+std::pair<double, double> pagePlotArea(const Figure& figure, double aspect) {
+  // The page's text laid out on the reference canvas, without the drawing: the plot area is what
+  // the title, notes, caption and legend leave.
+  const double width = aspect >= 4.0 / 3.0 ? 900 * aspect : 1200, height = aspect >= 4.0 / 3.0 ? 900 : 1200 / aspect;
+  Figure text;
+  text.title = figure.title, text.caption = figure.caption, text.notes = figure.notes, text.legend = figure.legend;
+  text.legendBelow = figure.legendBelow, text.colourBar = figure.colourBar;
+  const FigureLayout layout = layoutFigure(text, static_cast<int>(std::lround(width)), static_cast<int>(std::lround(height)));
+  return {layout.plot.width / layout.unit, layout.plot.height / layout.unit};
+}
 
 }  // namespace quatviz::viz::detail

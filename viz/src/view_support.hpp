@@ -32,7 +32,7 @@ std::string formatTime(double t);
 /// A number with `decimals` decimals, trailing zeros trimmed.
 std::string formatFixed(double value, int decimals);
 
-/// Appends the title and caption lines every view shows.
+/// Sets the title every view shows (buildFigure adds the view's caption).
 void addSceneText(Figure& figure, const Scene& scene, const std::string& viewTitle);
 
 
@@ -55,4 +55,12 @@ Mesh ring(const Matrix3<double>& frame, const Point& a, const Point& b, double r
 /// The body view's zoom at time t: the scene camera's times its zoom track (the other views keep
 /// the scene camera's, framed on their data).
 double zoomAt(const Scene& scene, double t);
+}  // namespace quatviz::viz::detail
+
+namespace quatviz::viz::detail {
+/// Where layoutFigure will put the plot area of `figure` on a page of `aspect` (width / height),
+/// in pixels of the reference canvas (1200 x 900 at 4:3; as tall and wider, or as wide and taller,
+/// at other shapes): {width, height}, from the title, notes, caption and legend the figure has so
+/// far. For views that size their cells to the page.
+std::pair<double, double> pagePlotArea(const Figure& figure, double aspect);
 }  // namespace quatviz::viz::detail

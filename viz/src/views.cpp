@@ -17,14 +17,6 @@ std::pair<double, double> timeRange(const Scene& scene) {
   return {scene.keys.front().time, scene.keys.back().time};
 }
 
-Method gimbalMethod(const Scene& scene) {
-  if (scene.gimbal) return *scene.gimbal;
-  for (const auto& m : scene.methods) {
-    if (m.kind == MethodKind::Euler || m.kind == MethodKind::Fixed) return m;
-  }
-  return Method::parse("euler:ZYX");
-}
-
 namespace {
 
 Figure buildViewFigure(const SampledScene& scene, ViewKind view, const ViewOptions& options) {
@@ -47,6 +39,9 @@ Figure buildViewFigure(const SampledScene& scene, ViewKind view, const ViewOptio
 
 Figure buildFigure(const SampledScene& scene, ViewKind view, const ViewOptions& options) {
   Figure f = buildViewFigure(scene, view, options);
+  app::ExpandedCaption caption = app::viewCaption(scene, view);
+  f.caption = std::move(caption.text);
+  f.captionNumbers = std::move(caption.numbers);
   if (!options.highlight.empty()) highlightMethod(f, options.highlight);
   return f;
 }

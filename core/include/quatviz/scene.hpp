@@ -5,6 +5,7 @@
 /// (sampled_scene.hpp), which every view, readout and output reads.
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -63,7 +64,14 @@ struct SceneIncremental {
 
 struct Scene {
   std::string name;
+  /// The caption under every view without one of its own in `viewCaptions`. Either may name
+  /// computed quantities, "{key_angle}" (app/caption.hpp).
   std::string caption;
+  std::map<ViewKind, std::string> viewCaptions;
+  const std::string& captionFor(ViewKind view) const {
+    const auto own = viewCaptions.find(view);
+    return own == viewCaptions.end() ? caption : own->second;
+  }
   /// At least two keys with strictly increasing times.
   std::vector<SceneKey> keys;
   std::vector<Method> methods;
@@ -74,7 +82,7 @@ struct Scene {
   Projection projection;
   ThemeKind theme = ThemeKind::Light;
   SceneCamera camera;
-  /// The current time of the figures (default: halfway between the first and last key).
+  /// The current time of the figures (default: sceneTime's, off the keys).
   std::optional<double> time;
   /// S^3 view extras: the antipodal copy -q of every path, and slerp the long way round.
   bool showAntipodes = false, showLongWay = false;
@@ -138,7 +146,8 @@ Scene defaultScene();
 /// stepsWritten when it has more). Exports of the samples use the scene itself.
 Scene forFigures(Scene scene);
 
-/// The scene's current time: its "time", else halfway between the first and last key.
+/// The scene's current time: its "time", else halfway between the first and last key, or where
+/// a key sits there, halfway through the segment after it.
 double sceneTime(const Scene& scene);
 
 /// The scene's key times (validated when the scene was read).

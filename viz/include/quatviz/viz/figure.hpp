@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "quatviz/app/caption.hpp"
 #include "quatviz/quaternion.hpp"
 #include "quatviz/viz/style.hpp"
 
@@ -159,6 +160,8 @@ struct Framing {
 
 struct Figure {
   std::string title, caption;
+  /// The numbers the caption states, each with the value it was computed from.
+  std::vector<app::StatedNumber> captionNumbers;
   /// Lines of text under the title (the state, warnings such as gimbal lock).
   std::vector<std::string> notes;
   std::vector<Polyline> lines;

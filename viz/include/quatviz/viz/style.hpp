@@ -52,7 +52,9 @@ struct MethodStyle {
   bool operator==(const MethodStyle&) const = default;
 };
 
-/// The method's own colour (slerp blue, lerp vermillion, ...), the same in every lesson.
+/// The method's own colour (slerp blue, lerp vermillion, ...), the same in every lesson; each at
+/// least 3:1 against the theme's background (orange and sky blue darker on white, blue lighter
+/// on the dark background).
 Rgb methodColour(const Method& method, const Theme& theme);
 
 /// The styles of the methods of one figure, in order: each method's own colour, pattern and
@@ -68,6 +70,8 @@ Rgb axisColour(int axis, const Theme& theme);
 /// A colour as seen with a colour-vision deficiency (Machado, Oliveira & Fernandes 2009, severity
 /// 1): 0 protanopia, 1 deuteranopia, 2 tritanopia.
 Rgb simulateDeficiency(const Rgb& colour, int deficiency);
+/// WCAG 2 contrast ratio of two colours, 1 to 21 (3 is the least for lines and marks).
+double contrastRatio(const Rgb& a, const Rgb& b);
 /// CIE76 colour difference in CIELAB.
 double deltaE(const Rgb& a, const Rgb& b);
 

@@ -3,6 +3,7 @@
 /// @brief The scene builders: a sampled scene and the current time in, a Figure out. The S^3 view, the
 /// body view, the gimbal view and the curve view are Figures; the plots are VTK charts (plots.hpp).
 
+#include "quatviz/app/caption.hpp"
 #include "quatviz/sampled_scene.hpp"
 #include "quatviz/viz/figure.hpp"
 
@@ -59,12 +60,12 @@ Figure buildShapeFigure(const SampledScene& scene, const ViewOptions& options);
 /// without an "rbf".
 Figure buildRbfFigure(const SampledScene& scene, const ViewOptions& options);
 
-/// The builder for `view`. Throws InvalidInput when the scene lacks what the view needs.
+/// The builder for `view`, with the view's caption (its numbers computed, app::viewCaption).
+/// Throws InvalidInput when the scene lacks what the view needs.
 Figure buildFigure(const SampledScene& scene, ViewKind view, const ViewOptions& options);
 
-/// The Euler or fixed order the gimbal view uses: the scene's "gimbal", else its first euler: or
-/// fixed: method, else euler:ZYX.
-Method gimbalMethod(const Scene& scene);
+/// The Euler or fixed order the gimbal view uses (app::gimbalMethod).
+using app::gimbalMethod;
 
 /// The time at the start and end of the scene's keys.
 std::pair<double, double> timeRange(const Scene& scene);

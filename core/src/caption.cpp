@@ -1,0 +1,403 @@
+#include "quatviz/app/caption.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+
+#include "quatviz/rotation_set.hpp"
+
+namespace quatviz::app {
+
+namespace {
+
+constexpr double kDegrees = 180 / M_PI;
+
+/// A number with up to `decimals` decimals, trailing zeros trimmed and a true minus sign.
+std::string fixed(double value, int decimals) {
+  if (std::abs(value) < 0.5 * std::pow(10.0, -decimals)) value = 0;
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  std::string s = text;
+  if (s.find('.') != std::string::npos) {
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  return s[0] == '-' ? "−" + s.substr(1) : s;
+}
+
+std::string superscriptDigits(int n) {
+  static const char* digits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+  std::string out = n < 0 ? "⁻" : "";
+  for (char c : std::to_string(std::abs(n))) out += digits[c - '0'];
+  return out;
+}
+
+/// One significant digit in scientific form, "3×10⁻¹⁵"; 0 as "0".
+std::string scientific(double value) {
+  if (value == 0 || !std::isfinite(value)) return value == 0 ? "0" : fixed(value, 3);
+  int exponent = int(std::floor(std::log10(std::abs(value))));
+  long mantissa = std::lround(value / std::pow(10.0, exponent));
+  if (std::abs(mantissa) == 10) mantissa /= 10, ++exponent;
+  return (mantissa == 1 ? std::string() : std::to_string(mantissa) + "×") + "10" + superscriptDigits(exponent);
+}
+
+/// The value a scientific text shows, for the stated number.
+double shownScientific(double value) {
+  if (value == 0 || !std::isfinite(value)) return value;
+  int exponent = int(std::floor(std::log10(std::abs(value))));
+  return double(std::lround(value / std::pow(10.0, exponent))) * std::pow(10.0, exponent);
+}
+
+/// Thousands grouped by thin spaces, as the lecture writes frame counts: "200 000".
+std::string grouped(long long n) {
+  std::string digits = std::to_string(n), out;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += " ";
+    out += digits[i];
+  }
+  return out;
+}
+
+std::string timeText(double t) { return "t = " + fixed(t, 2); }
+
+struct Quantity {
+  std::string about;
+  enum class Argument { None, Method, Key, MethodPair } argument = Argument::None;
+};
+
+const std::map<std::string, Quantity>& quantities() {
+  using A = Quantity::Argument;
+  static const std::map<std::string, Quantity> table = {
+      {"key_angle", {"the angle of the turn from key i to key i + 1 (default: the first two), in degrees", A::Key}},
+      {"long_angle", {"360° less key_angle: the turn the long way round", A::Key}},
+      {"key_count", {"the number of keys", A::None}},
+      {"key_angles", {"key i's angles in the gimbal's order, as given: (a, b, c)", A::Key}},
+      {"lock_time", {"the time the gimbal's middle angle comes nearest ±90°", A::None}},
+      {"step_ratio", {"a method's largest step angle over its smallest (the ticks' spacing)", A::Method}},
+      {"min_det", {"a method's least determinant of M(t) over its samples", A::Method}},
+      {"max_orth", {"a method's largest ‖MᵀM − I‖ over its samples", A::Method}},
+      {"collapse_matrix", {"a method's M(t) where its determinant is least", A::Method}},
+      {"collapse_time", {"the time a method's determinant is least", A::Method}},
+      {"ends", {"where the methods end: all at the last key, or which at its antipode", A::None}},
+      {"ease_in", {"the share of the time the curve's easing accelerates", A::None}},
+      {"ease_out", {"the share of the time the curve's easing decelerates", A::None}},
+      {"drift_step", {"the incremental experiment's turn per frame", A::None}},
+      {"drift_frames", {"the incremental experiment's frame count", A::None}},
+      {"drift_precision", {"float or double: the incremental experiment's precision", A::None}},
+      {"zoom_start", {"the camera zoom at the first key", A::None}},
+      {"zoom_end", {"the camera zoom at the last key", A::None}},
+      {"zoom_mid", {"the camera zoom halfway through the keys' time", A::None}},
+      {"shape_key_count", {"the number of shape keys", A::None}},
+      {"table_chords", {"the chords of the curve's arc-length table", A::None}},
+      {"table_error", {"the largest step of the table's samples off the mean step, as a share of the mean", A::None}},
+      {"gauss_error", {"the same for the samples placed by Gauss quadrature", A::None}},
+      {"max_gap", {"the largest angle between two methods' samples, in degrees", A::MethodPair}},
+      {"handle_count", {"the RBF edit's handles", A::None}},
+      {"pinned_count", {"the RBF handles that do not move", A::None}},
+  };
+  return table;
+}
+
+struct Placeholder {
+  std::string name, argument;
+  std::size_t begin = 0, end = 0;  ///< the braces' span in the text
+};
+
+std::vector<Placeholder> placeholders(const std::string& text) {
+  std::vector<Placeholder> found;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '}') throw InvalidInput("a '}' without its '{' at character " + std::to_string(i + 1));
+    if (text[i] != '{') continue;
+    const std::size_t close = text.find_first_of("{}", i + 1);
+    if (close == std::string::npos || text[close] != '}') {
+      throw InvalidInput("the '{' at character " + std::to_string(i + 1) + " is not closed");
+    }
+    const std::string inside = text.substr(i + 1, close - i - 1);
+    const std::size_t colon = inside.find(':');
+    Placeholder p{inside.substr(0, colon), colon == std::string::npos ? "" : inside.substr(colon + 1), i, close + 1};
+    const auto q = quantities().find(p.name);
+    if (q == quantities().end()) {
+      std::string known;
+      for (const auto& [name, quantity] : quantities()) known += (known.empty() ? "" : ", ") + name;
+      throw InvalidInput("unknown quantity {" + inside + "} (known: " + known + ")");
+    }
+    const bool takes = q->second.argument != Quantity::Argument::None;
+    const bool needs = q->second.argument == Quantity::Argument::Method || q->second.argument == Quantity::Argument::MethodPair;
+    if (!takes && !p.argument.empty()) throw InvalidInput("{" + p.name + "} takes no argument, got {" + inside + "}");
+    if (needs && p.argument.empty()) throw InvalidInput("{" + p.name + "} needs a method, as in {" + p.name + ":slerp}");
+    found.push_back(p);
+    i = close;
+  }
+  return found;
+}
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (std::size_t at; (at = text.find(separator, start)) != std::string::npos; start = at + 1) parts.push_back(text.substr(start, at - start));
+  parts.push_back(text.substr(start));
+  return parts;
+}
+
+std::size_t methodIndex(const std::vector<Method>& methods, const std::string& name, const std::string& placeholder) {
+  for (std::size_t i = 0; i < methods.size(); ++i) {
+    if (methods[i].name() == name) return i;
+  }
+  std::string known;
+  for (const auto& m : methods) known += (known.empty() ? "" : ", ") + m.name();
+  throw InvalidInput("{" + placeholder + "} names '" + name + "', not a method of the scene (" + known + ")");
+}
+
+std::size_t keyIndex(const std::string& argument, std::size_t limit, const std::string& placeholder) {
+  if (argument.empty()) return 0;
+  if (argument.size() > 6 || argument.find_first_not_of("0123456789") != std::string::npos || std::stoul(argument) >= limit) {
+    throw InvalidInput("{" + placeholder + "} needs a key index below " + std::to_string(limit) + ", got '" + argument + "'");
+  }
+  return std::stoul(argument);
+}
+
+std::string argumentText(const Placeholder& p) { return p.argument.empty() ? p.name : p.name + ":" + p.argument; }
+
+std::string subscriptDigits(std::size_t n) {
+  static const char* digits[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
+  std::string out;
+  for (char c : std::to_string(n)) out += digits[c - '0'];
+  return out;
+}
+
+/// Where the methods end: "every method ends at q₁" or "every method ends at q₁ but a, which ends
+/// at −q₁ (the same rotation)".
+std::string endsText(const SampledScene& sampled) {
+  const Quaternion<double>& last = sampled.chainedKeys().back();
+  const std::string key = "q" + subscriptDigits(sampled.scene().keys.size() - 1);
+  std::vector<std::string> antipodal, elsewhere;
+  for (const auto& path : sampled.paths()) {
+    const Quaternion<double> end = path.samples.back().q.normalized();
+    const double dot = end.coeffs().dot(last.coeffs());
+    if (dot > 1 - 1e-9) continue;
+    (dot < -(1 - 1e-9) ? antipodal : elsewhere).push_back(path.method.name());
+  }
+  auto list = [](const std::vector<std::string>& names) {
+    std::string out;
+    for (std::size_t i = 0; i < names.size(); ++i) out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+    return out;
+  };
+  std::string text = "every method ends at " + key;
+  if (!antipodal.empty() || !elsewhere.empty()) text = "the methods end at " + key;
+  if (!antipodal.empty()) text += ", " + list(antipodal) + " at −" + key + " (the same rotation)";
+  if (!elsewhere.empty()) text += ", " + list(elsewhere) + " elsewhere (approximating the keys)";
+  return text;
+}
+
+std::string matrixText(const Matrix3<double>& m) {
+  auto entry = [](double v) { return fixed(v, 2); };
+  const Matrix3<double> offDiagonal = m - Matrix3<double>(m.diagonal().asDiagonal());
+  if (offDiagonal.cwiseAbs().maxCoeff() < 0.005) return "diag(" + entry(m(0, 0)) + ", " + entry(m(1, 1)) + ", " + entry(m(2, 2)) + ")";
+  std::string out = "[";
+  for (int r = 0; r < 3; ++r) {
+    out += r == 0 ? "(" : "; (";
+    for (int c = 0; c < 3; ++c) out += (c == 0 ? "" : ", ") + entry(m(r, c));
+    out += ")";
+  }
+  return out + "]";
+}
+
+/// Index of the sample where a method's determinant is least; throws when the method has none.
+std::size_t leastDeterminant(const MethodPath& path, const std::string& placeholder) {
+  std::size_t best = path.samples.size();
+  for (std::size_t i = 0; i < path.samples.size(); ++i) {
+    const auto& d = path.samples[i].determinant;
+    if (d && (best == path.samples.size() || *d < *path.samples[best].determinant)) best = i;
+  }
+  if (best == path.samples.size()) throw InvalidInput("{" + placeholder + "} needs a matrix method, got " + path.method.name());
+  return best;
+}
+
+/// The largest deviation of a curve row's steps from their mean, as a share of the mean.
+double rowError(const CurveSampling& curve, std::size_t row) {
+  const auto& steps = curve.rows.at(row).stepLengths;
+  double mean = 0, worst = 0;
+  for (double s : steps) mean += s;
+  mean /= double(steps.size());
+  for (double s : steps) worst = std::max(worst, std::abs(s - mean));
+  return worst / mean;
+}
+
+StatedNumber compute(const Placeholder& p, const SampledScene& sampled) {
+  const Scene& scene = sampled.scene();
+  const std::string name = argumentText(p);
+  auto number = [&](double value, std::string text) { return StatedNumber{name, value, std::move(text)}; };
+  auto degrees = [&](double value) { return number(std::round(value * 10) / 10, fixed(value, 1) + "°"); };
+  auto path = [&]() -> const MethodPath& { return sampled.paths()[methodIndex(scene.methods, p.argument, name)]; };
+  auto need = [&](bool has, const char* what) {
+    if (!has) throw InvalidInput("{" + name + "} needs the scene's " + what);
+  };
+  if (p.name == "key_angle" || p.name == "long_angle") {
+    const std::size_t i = keyIndex(p.argument, scene.keys.size() - 1, name);
+    const double angle = geodesicDistance(scene.keys[i].rotation.quaternion(), scene.keys[i + 1].rotation.quaternion()) * kDegrees;
+    return degrees(p.name == "key_angle" ? angle : 360 - angle);
+  }
+  if (p.name == "key_count") return number(double(scene.keys.size()), std::to_string(scene.keys.size()));
+  if (p.name == "key_angles") {
+    const std::size_t i = keyIndex(p.argument, scene.keys.size(), name);
+    const Method order = gimbalMethod(scene);
+    const auto e = scene.keys[i].rotation.euler(order.kind == MethodKind::Fixed ? AngleConvention::Fixed : AngleConvention::Euler, order.order);
+    std::string text = "(";
+    for (int a = 0; a < 3; ++a) text += (a ? ", " : "") + fixed(e.angles[std::size_t(a)].degrees(), 1) + "°";
+    return number(e.angles[1].degrees(), text + ")");
+  }
+  if (p.name == "lock_time") {
+    const Method order = gimbalMethod(scene);
+    const auto& track = sampled.track(order);
+    const auto [t0, t1] = std::pair{scene.keys.front().time, scene.keys.back().time};
+    const int n = 4096;
+    double best = t0, closest = 2;
+    for (int k = 0; k <= n; ++k) {
+      const double t = t0 + (t1 - t0) * k / n;
+      const auto e = eulerFromQuaternion(track.value(t), order.kind == MethodKind::Fixed ? AngleConvention::Fixed : AngleConvention::Euler, order.order);
+      const double c = std::abs(std::cos(e.angles[1].radians()));
+      if (c < closest) closest = c, best = t;
+    }
+    return number(std::round(best * 100) / 100, timeText(best));
+  }
+  if (p.name == "step_ratio") {
+    const double r = path().measured().spacingRatio;
+    return number(std::round(r * 100) / 100, fixed(r, 2));
+  }
+  if (p.name == "min_det" || p.name == "collapse_matrix" || p.name == "collapse_time") {
+    const MethodPath& m = path();
+    const std::size_t i = leastDeterminant(m, name);
+    if (p.name == "min_det") return number(std::round(*m.samples[i].determinant * 100) / 100, fixed(*m.samples[i].determinant, 2));
+    if (p.name == "collapse_time") return number(std::round(m.times[i] * 100) / 100, timeText(m.times[i]));
+    return number(*m.samples[i].determinant, matrixText(*m.samples[i].matrix));
+  }
+  if (p.name == "max_orth") {
+    double worst = 0;
+    for (const auto& s : path().samples) worst = std::max(worst, s.orthogonalityError.value_or(0.0));
+    return number(std::round(worst * 100) / 100, fixed(worst, 2));
+  }
+  if (p.name == "ends") return number(0, endsText(sampled));
+  if (p.name == "ease_in" || p.name == "ease_out") {
+    need(scene.curve.has_value(), "curve");
+    const auto [k1, k2] = scene.curve->easing.phases();
+    const double share = p.name == "ease_in" ? k1 : 1 - k2;
+    return number(std::round(share * 100), fixed(share * 100, 0) + " %");
+  }
+  if (p.name == "drift_step" || p.name == "drift_frames" || p.name == "drift_precision") {
+    need(scene.incremental.has_value(), "incremental experiment");
+    const SceneIncremental& inc = *scene.incremental;
+    if (p.name == "drift_step") return number(inc.degreesPerFrame, fixed(inc.degreesPerFrame, 3) + "°");
+    if (p.name == "drift_frames") return number(double(inc.frames), grouped(inc.frames));
+    return number(0, inc.singlePrecision ? "float" : "double");
+  }
+  if (p.name == "zoom_start" || p.name == "zoom_end" || p.name == "zoom_mid") {
+    need(scene.zoomTrack.has_value(), "zoom track");
+    const double t0 = scene.keys.front().time, t1 = scene.keys.back().time;
+    const double t = p.name == "zoom_start" ? t0 : p.name == "zoom_end" ? t1 : (t0 + t1) / 2;
+    const double zoom = scene.zoomTrack->value(t);
+    return number(std::round(zoom * 100) / 100, fixed(zoom, 2) + "×");
+  }
+  if (p.name == "shape_key_count") {
+    need(scene.shape.has_value(), "shape keys");
+    return number(double(scene.shape->shapes.size()), std::to_string(scene.shape->shapes.size()));
+  }
+  if (p.name == "table_chords") {
+    need(scene.curve.has_value(), "curve");
+    return number(scene.curve->tableIntervals, std::to_string(scene.curve->tableIntervals));
+  }
+  if (p.name == "table_error" || p.name == "gauss_error") {
+    need(scene.curve.has_value(), "curve");
+    const CurveSampling& curve = sampled.curveSampling();
+    // The rows are: evenly in u, by the table, by Gauss quadrature, eased (CurveSampling).
+    const double e = rowError(curve, p.name == "table_error" ? 1 : 2);
+    if (p.name == "table_error") return number(std::round(e * 100), fixed(e * 100, 0) + " %");
+    return number(shownScientific(e), scientific(e));
+  }
+  if (p.name == "max_gap") {
+    const auto names = split(p.argument, ',');
+    if (names.size() != 2) throw InvalidInput("{" + name + "} needs two methods, as in {max_gap:slerp,slerp-power}");
+    const MethodPath& a = sampled.paths()[methodIndex(scene.methods, names[0], name)];
+    const MethodPath& b = sampled.paths()[methodIndex(scene.methods, names[1], name)];
+    double gap = 0;
+    for (std::size_t i = 0; i < std::min(a.quaternions.size(), b.quaternions.size()); ++i) {
+      gap = std::max(gap, geodesicDistance(a.quaternions[i].normalized(), b.quaternions[i].normalized()) * kDegrees);
+    }
+    return number(shownScientific(gap), scientific(gap) + "°");
+  }
+  if (p.name == "handle_count" || p.name == "pinned_count") {
+    need(scene.rbf.has_value(), "rbf edit");
+    std::size_t count = scene.rbf->at.size();
+    if (p.name == "pinned_count") {
+      count = 0;
+      for (std::size_t i = 0; i < scene.rbf->at.size(); ++i) count += scene.rbf->at[i] == scene.rbf->to[i];
+    }
+    return number(double(count), std::to_string(count));
+  }
+  throw InvalidInput("unknown quantity {" + name + "}");
+}
+
+}  // namespace
+
+const std::vector<std::pair<std::string, std::string>>& captionQuantities() {
+  static const std::vector<std::pair<std::string, std::string>> list = [] {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& [name, q] : quantities()) out.emplace_back(name, q.about);
+    return out;
+  }();
+  return list;
+}
+
+void checkCaption(const std::string& text, const Scene& scene) {
+  for (const Placeholder& p : placeholders(text)) {
+    const std::string name = argumentText(p);
+    switch (quantities().at(p.name).argument) {
+      case Quantity::Argument::Method: methodIndex(scene.methods, p.argument, name); break;
+      case Quantity::Argument::MethodPair: {
+        const auto names = split(p.argument, ',');
+        if (names.size() != 2) throw InvalidInput("{" + name + "} needs two methods, as in {max_gap:slerp,slerp-power}");
+        for (const auto& n : names) methodIndex(scene.methods, n, name);
+        break;
+      }
+      case Quantity::Argument::Key:
+        keyIndex(p.argument, p.name == "key_angles" ? scene.keys.size() : scene.keys.size() - 1, name);
+        break;
+      case Quantity::Argument::None: break;
+    }
+    auto need = [&](bool has, const char* what) {
+      if (!has) throw InvalidInput("{" + name + "} needs the scene's " + what);
+    };
+    if (p.name.rfind("ease_", 0) == 0 || p.name.rfind("table_", 0) == 0 || p.name == "gauss_error") need(scene.curve.has_value(), "curve");
+    if (p.name.rfind("drift_", 0) == 0) need(scene.incremental.has_value(), "incremental experiment");
+    if (p.name.rfind("zoom_", 0) == 0) need(scene.zoomTrack.has_value(), "zoom track");
+    if (p.name == "shape_key_count") need(scene.shape.has_value(), "shape keys");
+    if (p.name == "handle_count" || p.name == "pinned_count") need(scene.rbf.has_value(), "rbf edit");
+  }
+}
+
+ExpandedCaption expandCaption(const std::string& text, const SampledScene& scene) {
+  ExpandedCaption out;
+  std::size_t from = 0;
+  for (const Placeholder& p : placeholders(text)) {
+    out.text += text.substr(from, p.begin - from);
+    StatedNumber n = compute(p, scene);
+    out.text += n.text;
+    out.numbers.push_back(std::move(n));
+    from = p.end;
+  }
+  out.text += text.substr(from);
+  return out;
+}
+
+ExpandedCaption viewCaption(const SampledScene& scene, ViewKind view) { return expandCaption(scene.scene().captionFor(view), scene); }
+
+Method gimbalMethod(const Scene& scene) {
+  if (scene.gimbal) return *scene.gimbal;
+  for (const auto& m : scene.methods) {
+    if (m.kind == MethodKind::Euler || m.kind == MethodKind::Fixed) return m;
+  }
+  return Method::parse("euler:ZYX");
+}
+
+}  // namespace quatviz::app

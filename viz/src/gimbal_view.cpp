@@ -28,7 +28,6 @@ bool locked(const EulerAngles<double>& triad) {
 }
 
 constexpr const char* kAxisNames[3] = {"X", "Y", "Z"};
-const Rgb kRingColours[3] = {okabe_ito::vermillion, okabe_ito::bluishGreen, okabe_ito::blue};
 constexpr Dash kRingDashes[3] = {Dash::Solid, Dash::Dashed, Dash::DashDot};
 
 /// One gimbal at `centre`, its rings named with their angles when `named`.
@@ -52,22 +51,26 @@ void addGimbal(Figure& f, const EulerAngles<double>& triad, const Point& centre,
     const int own = axisIndex[k];
     const int other = k < 2 ? axisIndex[k + 1] : 3 - own - axisIndex[1];
     const Point a = Point::Unit(own), b = Point::Unit(other);
-    Mesh ring = detail::ring(frames[k], a, b, radii[k], 0.07, kRingColours[k]);
+    // A ring in the colour of the axis it turns about (x, y, z as the body axes and i, j, k on
+    // S³): no method's colour; its place (outer, middle, inner) is told by its pivot's pattern.
+    const Rgb colour = axisColour(own, f.theme);
+    Mesh ring = detail::ring(frames[k], a, b, radii[k], 0.07, colour);
     for (auto& v : ring.vertices) v += centre;
     f.meshes.push_back(std::move(ring));
     // The pivot axis (fixed in the parent, so also in this ring); at the lock the outer and the
     // inner one are drawn heavy: they lie on one line.
     const Point pivot = frames[k] * a;
     const bool aligned = isLocked && k != 1;
-    f.lines.push_back({{centre - pivot * (radii[k] + 0.35), centre + pivot * (radii[k] + 0.35)}, kRingColours[k], aligned ? 4.5 : 2.5, 1,
+    f.lines.push_back({{centre - pivot * (radii[k] + 0.35), centre + pivot * (radii[k] + 0.35)}, colour, aligned ? 4.5 : 2.5, 1,
                        kRingDashes[k]});
     if (named) {
       const std::string angle = detail::formatSigned(euler.angles[k].degrees(), 1);
       f.labels.push_back({centre + pivot * (radii[k] + 0.45), std::string(names[k]) + " " + kAxisNames[axisIndex[k]] + " " + angle + "°",
-                          kRingColours[k], 20, 2});
+                          colour, 20, 2});
     }
   }
-  detail::addAircraft(f, frames[2], centre, okabe_ito::skyBlue, f.theme.ink, 1, 0.75);
+  // The body in a neutral grey: the rings' colours are the axes', and the body is no method's.
+  detail::addAircraft(f, frames[2], centre, fade(f.theme.foreground, f.theme, 0.45), f.theme.ink, 1, 0.75);
   f.labels.push_back({centre + Point(0, 0, -2.75), caption + (isLocked ? ": locked" : ""), f.theme.foreground, 22, 3, true});
 }
 
@@ -141,7 +144,11 @@ Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options
   }
   f.legendBelow = f.meshes.size() > 5;
   for (int k = 0; k < 3; ++k) {
-    f.legend.push_back({.text = std::string(k == 0 ? "outer" : k == 1 ? "middle" : "inner") + " ring and its pivot", .colour = kRingColours[k], .dash = kRingDashes[k]});
+    f.legend.push_back({.text = std::string("ring about ") + kAxisNames[k], .colour = axisColour(k, f.theme)});
+  }
+  for (int k = 0; k < 3; ++k) {
+    f.legend.push_back({.text = std::string(k == 0 ? "outer" : k == 1 ? "middle" : "inner") + " ring's pivot", .colour = f.theme.foreground,
+                        .dash = kRingDashes[k]});
   }
   if (anyLocked) {
     f.notes.push_back("Gimbal lock: the outer and inner pivots line up (drawn heavy), so turning either ring turns the body about "

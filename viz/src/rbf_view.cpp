@@ -117,7 +117,7 @@ Figure buildRbfFigure(const SampledScene& sampled, const ViewOptions& options) {
       for (double y : {-2.35, 1.85}) f.framing.fit.push_back(at + right * x + up * y);
     }
   }
-  f.colourBar = ColourBar{"distance moved (radii)", 0, cap};
+  f.colourBar = ColourBar{"distance moved (radii); the top colour is " + twoDecimals(cap) + " or more (the most: " + twoDecimals(largest) + ")", 0, cap};
 
   std::size_t pins = 0;  // handles that stay where they are
   for (std::size_t h = 0; h < edit.at.size(); ++h) pins += (edit.to[h] - edit.at[h]).norm() == 0;

@@ -175,6 +175,16 @@ Rgb sequentialColour(double fraction) {
   return {a.r + (b.r - a.r) * u, a.g + (b.g - a.g) * u, a.b + (b.b - a.b) * u};
 }
 
+Rgb scaleColour(ColourScale scale, double fraction, const Theme& theme) {
+  if (scale == ColourScale::Viridis) return sequentialColour(fraction);
+  if (!std::isfinite(fraction)) fraction = 0;
+  const double x = std::clamp(fraction, 0.0, 1.0);
+  // From near the background (small steps) to near the foreground (large ones), even in lightness.
+  const Rgb faint = theme.kind == ThemeKind::Light ? Rgb{0.80, 0.80, 0.82} : Rgb{0.33, 0.34, 0.38};
+  const Rgb strong = theme.kind == ThemeKind::Light ? Rgb{0.10, 0.10, 0.12} : Rgb{0.96, 0.96, 0.96};
+  return {faint.r + (strong.r - faint.r) * x, faint.g + (strong.g - faint.g) * x, faint.b + (strong.b - faint.b) * x};
+}
+
 Rgb fade(const Rgb& c, const Theme& theme, double amount) {
   const Rgb& bg = theme.background;
   return {c.r + (bg.r - c.r) * amount, c.g + (bg.g - c.g) * amount, c.b + (bg.b - c.b) * amount};

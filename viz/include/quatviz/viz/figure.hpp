@@ -97,10 +97,11 @@ struct PickableSample {
   double t = 0;
 };
 
-/// A colour bar (the optional step-angle map).
+/// A colour bar (the optional step-angle map, the RBF displacement).
 struct ColourBar {
   std::string title;
   double minimum = 0, maximum = 1;
+  ColourScale scale = ColourScale::Viridis;
 };
 
 /// One series of a chart.

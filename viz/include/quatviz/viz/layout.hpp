@@ -67,12 +67,13 @@ struct PageGlyph {
   int handle = -1;
 };
 
-/// A filled rectangle (the colour bar's gradient when `gradient`).
+/// A filled rectangle (the colour bar's gradient in `scale` when `gradient`).
 struct PageRect {
   Rect rect;
   Rgb colour;
   double opacity = 1;
   bool gradient = false;
+  ColourScale scale = ColourScale::Viridis;
 };
 
 /// Projects world points into the plot area through a parallel camera, as VTK does.

@@ -75,8 +75,14 @@ double contrastRatio(const Rgb& a, const Rgb& b);
 /// CIE76 colour difference in CIELAB.
 double deltaE(const Rgb& a, const Rgb& b);
 
-/// Sequential colour map (viridis), for step angles and displacements: fraction in [0, 1] -> colour.
+/// Sequential colour map (viridis), for displacements: fraction in [0, 1] -> colour.
 Rgb sequentialColour(double fraction);
+
+/// The colour scales of colour bars: viridis where no method is drawn (the RBF edit's
+/// displacement); on method paths (step angles) a grey ramp from faint to strong, which no
+/// method's colour resembles.
+enum class ColourScale { Viridis, Steps };
+Rgb scaleColour(ColourScale scale, double fraction, const Theme& theme);
 
 /// Mixes a colour toward the background: amount 0 keeps it, 1 gives the background.
 Rgb fade(const Rgb& colour, const Theme& theme, double amount);

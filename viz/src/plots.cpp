@@ -269,7 +269,7 @@ std::optional<Chart> projectionSpacingChart(const SampledScene& sampled, const T
     spreads.push_back(std::string(map.name) + " " + detail::formatFixed(hi / lo, hi / lo < 10 ? 2 : 0) + "×");
     c.series.push_back(std::move(s));
   }
-  c.notes = {"Longest step over shortest: " + detail::joinedNames(spreads) + "."};
+  c.notes = {"Most stretched step over least: " + detail::joinedNames(spreads) + "."};
   double top = 0;
   for (const auto& s : c.series) top = std::max(top, largest(s.y));
   c.xRange = timeRange(sampled.scene());
@@ -286,7 +286,9 @@ std::optional<Chart> directionChart(const SampledScene& sampled, const std::vect
   const KeyTimes<double>& keys = sampled.keyTimes();
   const bool corners = std::any_of(paths.begin(), paths.end(), [](const MethodPath& p) { return p.method.kind == MethodKind::PiecewiseSlerp; });
   const bool smooth = std::any_of(paths.begin(), paths.end(), [](const MethodPath& p) { return p.method.isCurve() && p.method.kind != MethodKind::PiecewiseSlerp; });
-  if (keys.size() < 3 || !corners || !smooth) return std::nullopt;
+  // The space-time lesson compares accelerations, which its own chart shows.
+  const bool spaceTime = std::any_of(paths.begin(), paths.end(), [](const MethodPath& p) { return p.method.kind == MethodKind::SpaceTime; });
+  if (keys.size() < 3 || !corners || !smooth || spaceTime) return std::nullopt;
   constexpr int perSegment = 64;
   Chart c{.title = "Direction of angular velocity: a corner at a key is a jump", .xLabel = "t",
           .yLabel = "turn of ω's direction in one step (degrees)", .logY = false, .cursor = now,
@@ -336,7 +338,7 @@ std::optional<Chart> matrixChart(const SampledScene& sampled, const Theme& theme
   for (const MethodPath& p : sampled.paths()) {
     if (p.method.kind != MethodKind::Matrix) continue;
     Chart c{.title = "The interpolated matrix leaves the rotations", .xLabel = "t", .yLabel = "det M(t) and ‖MᵀM − I‖", .logY = false, .cursor = now, .marks = keyMarks(sampled.scene())};
-    Series det{.name = "det M(t) (1 for a rotation)", .x = {}, .y = {}, .colour = theme.foreground, .dash = Dash::Solid};
+    Series det{.name = "det M(t) (1 for a rotation)", .x = {}, .y = {}, .colour = axisColour(2, theme), .dash = Dash::Solid};
     Series ortho{.name = "‖M(t)ᵀM(t) − I‖ (0 for a rotation)", .x = {}, .y = {}, .colour = axisColour(0, theme), .dash = Dash::Dashed};
     for (const SceneSample& s : p.samples) {
       if (!s.determinant || !s.orthogonalityError) continue;

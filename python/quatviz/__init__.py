@@ -465,7 +465,10 @@ class Scene:
         return cls.from_json(json.dumps(d), source)
 
     name = property(lambda self: self._scene.name)
-    caption = property(lambda self: self._scene.caption)
+    captions = property(lambda self: self._scene.captions,
+                        doc="{view name: caption} for each of the scene's views, numbers computed as the figures print them")
+    caption = property(lambda self: next(iter(self._scene.captions.values()), ""),
+                       doc="the caption of the scene's first view (its main figure)")
     steps = property(lambda self: self._scene.steps)
     keys = property(lambda self: self._scene.keys, doc="(ROT text, time) of each key")
     methods = property(lambda self: self._scene.methods)

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "quatviz/app/caption.hpp"
 #include "quatviz/arc_length.hpp"
 #include "quatviz/atomic_file.hpp"
 #include "quatviz/batch.hpp"
@@ -606,7 +607,13 @@ PYBIND11_MODULE(_core, m) {
       .def_readonly("text", &PyScene::text)
       .def_readonly("source", &PyScene::source)
       .def_property_readonly("name", [](const PyScene& s) { return s.scene.name; })
-      .def_property_readonly("caption", [](const PyScene& s) { return s.scene.caption; })
+      .def_property_readonly("captions", [](const PyScene& s) {
+        // Each of the scene's views' captions with their numbers computed, as the figures print them.
+        const SampledScene sampled(forFigures(s.scene));
+        py::dict captions;
+        for (ViewKind view : s.scene.views) captions[py::str(viewName(view))] = app::viewCaption(sampled, view).text;
+        return captions;
+      })
       .def_property_readonly("steps", [](const PyScene& s) { return s.scene.steps; })
       .def_property_readonly("keys", [](const PyScene& s) {
         py::list keys;

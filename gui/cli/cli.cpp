@@ -583,15 +583,6 @@ std::pair<int, int> parseSize(const std::string& text) {
   return {int(w), int(h)};
 }
 
-/// The views a scene can be drawn as (the curve view needs a curve).
-std::vector<ViewKind> drawableViews(const Scene& scene) {
-  std::vector<ViewKind> views;
-  for (ViewKind v : viewNames().values()) {
-    if ((v != ViewKind::Curve || scene.curve) && (v != ViewKind::Shape || scene.shape) && (v != ViewKind::Rbf || scene.rbf)) views.push_back(v);
-  }
-  return views;
-}
-
 int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err) {
   // Everything is read and checked before the first figure is drawn: bad input writes nothing.
   struct Job {
@@ -610,7 +601,8 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
     job.stem = source == "default" ? "default" : std::filesystem::path(source).stem().string();
     printWarnings(scene.warnings, err);
     if (viewOption == "all") {
-      job.views = drawableViews(scene);
+      // The scene's own views (its "views", by default s3, body and plots), as the lesson shows them.
+      job.views = scene.views;
     } else if (!viewOption.empty()) {
       job.views = {viewNames().parse(viewOption)};
       if (job.views[0] == ViewKind::Curve && !scene.curve) {
@@ -802,12 +794,12 @@ usage:
                  [--view s3|body|gimbal|plots|curve|circle|projections|rotate|shape|rbf|all]
                  [--size WxH] [--scale K] [--theme light|dark] [--t T] [--highlight M]
       Draw a scene's figure offscreen (no window) and print the path written. Default: the
-      embedded default scene, its first view, 1200x900, the scene's theme and time. PNG is
-      WxH times K pixels; SVG and PDF are vectors of WxH points. --highlight draws method M
-      forward and fades the others. With several figures, OUT.EXT gives OUT-VIEW.EXT (and
-      OUT-SCENE-VIEW.EXT for several scenes); a directory OUT/ gives SCENE-VIEW.EXT there,
-      in the --format png|svg|pdf. PNG needs an X display: under xvfb-run -a when there is
-      none.
+      embedded default scene, its first view, 1200x900, the scene's theme and time; --view all
+      draws each of the scene's "views" (default s3, body, plots). PNG is WxH times K pixels;
+      SVG and PDF are vectors of WxH points. --highlight draws method M forward and fades the
+      others. With several figures, OUT.EXT gives OUT-VIEW.EXT (and OUT-SCENE-VIEW.EXT for
+      several scenes); a directory OUT/ gives SCENE-VIEW.EXT there, in the --format
+      png|svg|pdf. PNG needs an X display: under xvfb-run -a when there is none.
 
 methods (M): lerp nlerp slerp slerp-power axis-angle euler:ORDER fixed:ORDER matrix incremental
              piecewise-slerp squad bezier bspline (curves through all keys)

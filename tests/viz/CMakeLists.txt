@@ -141,7 +141,7 @@ foreach(stem large-curve huge-curve tiny-curve)
            --view all -o ${QUATVIZ_RENDER_OUT}/bounded-${stem}/)
   set_tests_properties(render.bounded.${stem} PROPERTIES LABELS render TIMEOUT 60)
 endforeach()
-quatviz_render_refuses(overflowing_curve "overflowing-curve.json: the plots view: curve: too large to measure"
+quatviz_render_refuses(overflowing_curve "overflowing-curve.json: the curve view: curve: too large to measure"
                        ${PROJECT_SOURCE_DIR}/tests/data/overflowing-curve.json --view all -o ${QUATVIZ_RENDER_OUT}/overflow.svg)
 
 # A scene at the step limit: a small figure and every sample, in bounded time and memory.

@@ -21,7 +21,7 @@ std::string smallNumber(double v) {
   static const char* digits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
   std::string power = exponent < 0 ? "⁻" : "";
   for (char ch : std::to_string(std::abs(exponent))) power += digits[ch - '0'];
-  return detail::formatFixed(v / std::pow(10.0, exponent), 1) + " × 10" + power;
+  return detail::formatFixed(v / std::pow(10.0, exponent), 1) + "\u00a0×\u00a010" + power;
 }
 
 }  // namespace

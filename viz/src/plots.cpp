@@ -42,9 +42,9 @@ std::vector<std::string> coincidences(std::vector<Series>& series, const std::st
     }
     if (names.size() < 2) continue;
     std::size_t later = names.size() - 1;
-    series[i].width = 3 + 3.5 * double(later);
+    series[i].width = 3 + 4.5 * double(later);
     for (std::size_t j = i + 1; j < series.size(); ++j) {
-      if (grouped[j] && series[j].width == 3 && later > 0) series[j].width = 3 + 3.5 * double(--later);
+      if (grouped[j] && series[j].width == 3 && later > 0) series[j].width = 3 + 4.5 * double(--later);
     }
     notes.push_back(detail::joinedNames(names) + ": the same " + what + " (drawn over each other)");
   }
@@ -72,7 +72,7 @@ std::string smallNumber(double v) {
   static const char* digits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
   std::string power = exponent < 0 ? "⁻" : "";
   for (char ch : std::to_string(std::abs(exponent))) power += digits[ch - '0'];
-  return detail::formatFixed(v / std::pow(10.0, exponent), 1) + " × 10" + power;
+  return detail::formatFixed(v / std::pow(10.0, exponent), 1) + "\u00a0×\u00a010" + power;
 }
 
 /// A number of degrees as the charts write it: whole degrees from 10 up.

@@ -235,28 +235,31 @@ TEST(S3Figure, PathsAreCoresProjectedSamples) {
     for (std::size_t m = 0; m < scene.methods.size(); ++m) {
       const std::vector<Point> drawn = drawnPath(f, m);
       const std::vector<Point> expected = projectedSamples(scene, scene.methods[m]);
-      if (drawn.empty()) {
-        // A path several methods share is drawn once, as a band (no method, 8 wide): the
-        // method's samples lie on it.
-        for (const auto& p : expected) {
-          double best = 1e300;
-          for (const auto& line : f.lines) {
-            if (line.method >= 0 || line.width != 8) continue;
-            for (std::size_t i = 0; i + 1 < line.points.size(); ++i) {
-              const Point d = line.points[i + 1] - line.points[i];
-              const double s = d.squaredNorm() > 0 ? std::clamp((p - line.points[i]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-              best = std::min(best, (line.points[i] + d * s - p).norm());
-            }
-          }
-          EXPECT_LT(best, 1e-2) << name << " " << scene.methods[m].name();
-        }
-        continue;
+      // Every point drawn for the method is one of its samples, in order; a path several methods
+      // share is drawn once, as a band (no method, 8 wide), and a stretch that runs on a path
+      // drawn before is left out: every sample lies on a drawn path.
+      std::size_t next = 0;
+      for (const auto& p : drawn) {
+        while (next < expected.size() && (expected[next] - p).norm() > 1e-14) ++next;
+        EXPECT_LT(next, expected.size()) << name << " " << scene.methods[m].name();
       }
-      ASSERT_EQ(drawn.size(), expected.size()) << name << " " << scene.methods[m].name();
-      // The figure draws the sampled scene (batch sampling where it applies); the reference is
-      // core's point-by-point formula, which it matches to rounding.
-      for (std::size_t i = 0; i < drawn.size(); ++i) {
-        EXPECT_LT((drawn[i] - expected[i]).norm(), 1e-14) << name << " " << scene.methods[m].name() << " " << i;
+      for (const auto& p : expected) {
+        double best = 1e300;
+        for (const auto& line : f.lines) {
+          if (!(line.width >= 3.5 && (line.method >= 0 || line.width == 8))) continue;
+          for (std::size_t i = 0; i + 1 < line.points.size(); ++i) {
+            const Point d = line.points[i + 1] - line.points[i];
+            const double s = d.squaredNorm() > 0 ? std::clamp((p - line.points[i]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+            best = std::min(best, (line.points[i] + d * s - p).norm());
+          }
+        }
+        EXPECT_LT(best, 1e-2) << name << " " << scene.methods[m].name();
+      }
+      // A method on a path of its own is drawn whole.
+      if (drawn.size() == expected.size()) {
+        for (std::size_t i = 0; i < drawn.size(); ++i) {
+          EXPECT_LT((drawn[i] - expected[i]).norm(), 1e-14) << name << " " << scene.methods[m].name() << " " << i;
+        }
       }
     }
   }
@@ -443,20 +446,32 @@ TEST(GimbalFigure, TheBodyInsideHasTheInterpolatedOrientation) {
   EXPECT_NEAR((f.meshes[3].vertices[0] - expected).norm(), 0, 1e-12);
 }
 
+/// The body view draws each body as two meshes (hull, marks) and one pickable sample at its
+/// centre, in the same order: the hull of the body of `method` at time t.
+const Mesh* bodyHull(const Figure& f, int method, double t, Point* centre = nullptr) {
+  for (std::size_t k = 0; k < f.samples.size() && 2 * k < f.meshes.size(); ++k) {
+    if (f.samples[k].method == method && std::abs(f.samples[k].t - t) < 1e-9) {
+      if (centre) *centre = f.samples[k].position;
+      return &f.meshes[2 * k];
+    }
+  }
+  return nullptr;
+}
+
 TEST(BodyFigure, MatrixInterpolationCollapsesTheBodyHalfway) {
   const Scene scene = lesson("matrix-collapse");  // Rz(90) -> Rz(-90): M(0.5) = diag(0, 0, 1)
   const Figure f = buildBodyFigure(SampledScene(scene), at(scene, 0.5));
-  // The first row is matrix: its current body (meshes 0 and 1) lies on one line along z.
-  const Point origin = f.meshes[0].vertices[0];
-  for (int m = 0; m < 2; ++m) {
-    for (const auto& v : f.meshes[static_cast<std::size_t>(m)].vertices) {
-      EXPECT_NEAR((v - origin).head<2>().norm(), 0, 1e-12);
-    }
+  // The matrix row's body at t = 0.5 (hull and marks) lies on one line along z.
+  Point centre = Point::Zero();
+  const Mesh* hull = bodyHull(f, 0, 0.5, &centre);
+  ASSERT_NE(hull, nullptr);
+  for (const Mesh* m : {hull, hull + 1}) {
+    for (const auto& v : m->vertices) EXPECT_NEAR((v - centre).head<2>().norm(), 0, 1e-12);
   }
   // The slerp row's body keeps its size.
-  const ViewOptions options = at(scene, 0.5);
-  const auto& hull = f.meshes[static_cast<std::size_t>(2 + 2 * options.ghosts)];  // row 1: after row 0's current body and ghosts
-  EXPECT_NEAR((hull.vertices[1] - hull.vertices[0]).norm(), 1.7, 1e-12);
+  const Mesh* slerp = bodyHull(f, 1, 0.5);
+  ASSERT_NE(slerp, nullptr);
+  EXPECT_NEAR((slerp->vertices[1] - slerp->vertices[0]).norm(), 1.7, 1e-12);
 }
 
 TEST(BodyFigure, RawLerpScalesTheBodyByTheSquaredNorm) {
@@ -465,23 +480,39 @@ TEST(BodyFigure, RawLerpScalesTheBodyByTheSquaredNorm) {
   const Figure f = buildBodyFigure(SampledScene(scene), at(scene, t));
   const double n2 = sampleSceneAt(scene, Method::parse("lerp"), {t})[0].q.coeffs().squaredNorm();
   ASSERT_LT(n2, 0.9);
-  EXPECT_NEAR((f.meshes[0].vertices[1] - f.meshes[0].vertices[0]).norm(), 1.7 * n2, 1e-12);
+  const Mesh* hull = bodyHull(f, 0, t);
+  ASSERT_NE(hull, nullptr);
+  EXPECT_NEAR((hull->vertices[1] - hull->vertices[0]).norm(), 1.7 * n2, 1e-12);
 }
 
-TEST(BodyFigure, TracksSetColourLightAndZoom) {
+TEST(BodyFigure, TracksSetColourLightAndZoomPerPose) {
   const Scene scene = lesson("keyframed-tracks");
-  const Figure mid = buildBodyFigure(SampledScene(scene), at(scene, 1));
+  const Figure f = buildBodyFigure(SampledScene(scene), at(scene, 1));
+  // The body at the key t = 1: the colour of that time, shaded by the light of that time.
   const Vector3<double> c = scene.colourTrack->value(1);
-  EXPECT_NEAR(mid.meshes[0].colour.r, c.x(), 1e-15);
-  EXPECT_NEAR(mid.meshes[0].colour.b, c.z(), 1e-15);
-  EXPECT_NEAR(mid.lightIntensity, scene.lightTrack->value(1), 1e-15);
-  // Zoom keyed 1x -> 2x in log space: 1.41x halfway, 2x at the end.
-  Scene unzoomed = scene;
-  unzoomed.zoomTrack.reset();
-  for (const auto& [t, zoom] : {std::pair{1.0, std::sqrt(2.0)}, {2.0, 2.0}}) {
-    const auto halfHeight = [](const Figure& f) { return layoutFigure(f, 1200, 900).camera.halfHeight; };
-    EXPECT_NEAR(halfHeight(buildBodyFigure(SampledScene(unzoomed), at(scene, t))) / halfHeight(buildBodyFigure(SampledScene(scene), at(scene, t))), zoom, 1e-12);
-  }
+  const double light = scene.lightTrack->value(1);
+  const Mesh* hull = bodyHull(f, 0, 1);
+  ASSERT_NE(hull, nullptr);
+  EXPECT_NEAR(hull->colour.r, c.x() * light, 1e-15);
+  EXPECT_NEAR(hull->colour.b, c.z() * light, 1e-15);
+  const Mesh* first = bodyHull(f, 0, 0);
+  ASSERT_NE(first, nullptr);
+  EXPECT_NEAR(first->colour.r, scene.colourTrack->value(0).x() * scene.lightTrack->value(0), 1e-15);
+  // The camera's frame round each body (three-point corner marks) shrinks as the zoom grows:
+  // keyed 1x -> 2x in log space, 1.41x at t = 1 and 2x at t = 2.
+  auto frame = [&](double t) {
+    Point centre = Point::Zero();
+    if (!bodyHull(f, 0, t, &centre)) return 0.0;
+    // The nearest corner in the frame's colour is this body's own.
+    double nearest = 1e300;
+    for (const auto& line : f.lines) {
+      if (line.points.size() == 3 && line.colour == fade(f.theme.foreground, f.theme, 0.25)) nearest = std::min(nearest, (line.points[1] - centre).norm());
+    }
+    return nearest < 1e300 ? nearest : 0.0;
+  };
+  ASSERT_GT(frame(0), 0);
+  EXPECT_NEAR(frame(0) / frame(1), std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(frame(0) / frame(2), 2.0, 1e-9);
 }
 
 TEST(CurveFigure, QuadratureRowIsEvenInArcLength) {

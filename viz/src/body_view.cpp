@@ -1,10 +1,16 @@
-// The body view: an aircraft-like body per method, now and as a strip of ghosts, with the tips
-// of its body axes traced on a unit sphere.
+// The body view: small multiples of the body. A row per method (methods that turn the body alike
+// share one) and a column per pose that matters -- the keys, the lesson's events found in the
+// samples (gimbal lock, the least determinant, a jump in angular speed) and now -- with what
+// differs between the rows written and drawn under each body: how far it has turned, its angles,
+// det M, its angular velocity, the light and zoom of the tracks.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "quatviz/conversions.hpp"
+#include "quatviz/rotation_set.hpp"
 #include "quatviz/shape.hpp"
+#include "quatviz/viz/layout.hpp"
 #include "view_support.hpp"
 
 namespace quatviz::viz {
@@ -52,94 +58,594 @@ Matrix3<double> bodyTransform(const SceneSample& s) {
 
 }  // namespace detail
 
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+/// Text sizes (pixels of the 1200 x 900 canvas) and the space a line of them takes.
+constexpr double kHeaderSize = 18, kReadoutSize = 18, kRowLabelSize = 22, kLine = 1.4;
+/// The room left around the drawing of a body in its cell, as a share of the drawing's height.
+constexpr double kGap = 0.03;
+
+/// One row: a method (or slerp the other way round) and how it turns the body.
+struct Lane {
+  /// The row's name, a line each (methods that coincide are named together).
+  std::vector<std::pair<std::string, Rgb>> names;
+  int method = -1;
+  Method kind;
+  Rgb colour;
+  std::function<SceneSample(double)> sample;
+  /// The angle turned since the first key (degrees) at evenly spaced times.
+  std::vector<double> times, turned;
+};
+
+/// A column: a time and why it is shown.
+struct Pose {
+  double t = 0;
+  std::vector<std::string> roles;
+  bool fill = false;  ///< an evenly spaced time between the others, dropped first
+};
+
+double tableAt(const std::vector<double>& x, const std::vector<double>& y, double t) {
+  const auto it = std::upper_bound(x.begin(), x.end(), t);
+  if (it == x.begin()) return y.front();
+  if (it == x.end()) return y.back();
+  const auto i = static_cast<std::size_t>(it - x.begin());
+  return y[i - 1] + (t - x[i - 1]) / (x[i] - x[i - 1]) * (y[i] - y[i - 1]);
+}
+
+void measureTurn(Lane& lane, double t0, double t1) {
+  constexpr int kSteps = 240;
+  Quaternion<double> previous;
+  bool started = false;
+  double sum = 0;
+  for (int k = 0; k <= kSteps; ++k) {
+    const double t = t0 + (t1 - t0) * k / kSteps;
+    const Quaternion<double> q = lane.sample(t).q;
+    if (q.norm() > 1e-9) {
+      const Quaternion<double> unit = q.normalized();
+      if (started) sum += geodesicDistance(previous, unit) * 180 / kPi;
+      previous = unit, started = true;
+    }
+    lane.times.push_back(t), lane.turned.push_back(sum);
+  }
+}
+
+/// The angular velocity in world axes (radians per unit of t) just before (side < 0) or just
+/// after t.
+Point angularVelocity(const Lane& lane, double t, int side, double t0, double t1) {
+  const double h = 1e-5 * (t1 - t0);
+  const double a = side < 0 ? std::max(t - h, t0) : t, b = side < 0 ? t : std::min(t + h, t1);
+  if (b - a < h / 2) return Point::Zero();
+  const Quaternion<double> qa = lane.sample(a).q, qb = lane.sample(b).q;
+  if (qa.norm() < 1e-9 || qb.norm() < 1e-9) return Point::Zero();
+  Quaternion<double> d = qb.normalized() * qa.normalized().conjugate();
+  if (d.w() < 0) d = -d;
+  const double sinHalf = d.v().norm();
+  if (sinHalf < 1e-15) return Point::Zero();
+  return d.v() / sinHalf * (2 * std::atan2(sinHalf, d.w()) / (b - a));
+}
+
+char axisLetter(Axis a) { return "xyz"[static_cast<int>(a)]; }
+
+std::string degrees(double radians, int decimals = 0) { return detail::formatSigned(radians * 180 / kPi, decimals) + "°"; }
+
+/// The minimum of f over [a, b] near a sampled minimum (f unimodal there).
+double refineMinimum(const std::function<double(double)>& f, double a, double b) {
+  for (int i = 0; i < 60; ++i) {
+    const double m1 = a + (b - a) / 3, m2 = b - (b - a) / 3;
+    (f(m1) < f(m2) ? b : a) = f(m1) < f(m2) ? m2 : m1;
+  }
+  return (a + b) / 2;
+}
+
+/// Where g is least over [t0, t1], from `steps` samples and a refinement between them.
+double argMinimum(const std::function<double(double)>& g, double t0, double t1, int steps = 200) {
+  int best = 0;
+  double least = 1e300;
+  for (int k = 0; k <= steps; ++k) {
+    const double v = g(t0 + (t1 - t0) * k / steps);
+    if (v < least) least = v, best = k;
+  }
+  const double a = t0 + (t1 - t0) * std::max(best - 1, 0) / steps, b = t0 + (t1 - t0) * std::min(best + 1, steps) / steps;
+  return refineMinimum(g, a, b);
+}
+
+/// A world point of the grid: x to the right, y up, in the screen plane.
+struct Plane {
+  Point right, up;
+  Point at(double x, double y) const { return right * x + up * y; }
+};
+
+/// The grid's measures in world units: a column of labels, a band of headers, cells.
+struct Grid {
+  int rows = 1, columns = 1;
+  double labelWidth = 0, headerHeight = 0, cellWidth = 1, cellHeight = 1, readoutHeight = 0;
+  double scale = 1;  ///< reference pixels per world unit
+  /// How far the drawing of a body reaches above its centre (the cell's top is that and a gap).
+  double up = 1;
+  double width() const { return labelWidth + columns * cellWidth; }
+  double height() const { return headerHeight + rows * cellHeight; }
+  /// The body's centre in cell (row, column).
+  std::pair<double, double> centre(int row, int column) const {
+    return {labelWidth + (column + 0.5) * cellWidth, -(headerHeight + row * cellHeight + up)};
+  }
+};
+
+/// How far the drawings of the bodies reach from their centres, across the page and up and down.
+struct Reach {
+  double side = 0, up = 0, down = 0;
+  void add(const Point& offset, const Plane& plane) {
+    const double x = offset.dot(plane.right), y = offset.dot(plane.up);
+    side = std::max(side, std::abs(x)), up = std::max(up, y), down = std::max(down, -y);
+  }
+};
+
+/// The grid that makes the bodies (drawings reaching as far as `reach`) largest in `area`
+/// (reference pixels): the label column, header band and readout band are text of known size in
+/// pixels.
+Grid fitGrid(int rows, int columns, const Reach& reach, std::pair<double, double> area, double labelPixels, double headerPixels,
+             double readoutPixels, double cellTextPixels) {
+  const double gap = kGap * (reach.up + reach.down);
+  const double w = 0.96 * area.first, h = 0.95 * area.second, d = reach.up + reach.down + 2 * gap, across = 2 * (reach.side + gap);
+  const double byHeight = (h - headerPixels - rows * readoutPixels) / (rows * d);
+  const double byWidth = (w - labelPixels) / (columns * std::max(across, 1e-9));
+  Grid g;
+  g.rows = rows, g.columns = columns, g.up = reach.up + gap;
+  g.scale = std::max(std::min(byHeight, byWidth), 1e-6);
+  g.labelWidth = labelPixels / g.scale, g.headerHeight = headerPixels / g.scale, g.readoutHeight = readoutPixels / g.scale;
+  // Cells widen to the page's width (for their text too); they stay as high as a body and its readout.
+  g.cellWidth = std::max({across, (w - labelPixels) / (columns * g.scale), cellTextPixels / g.scale});
+  g.cellHeight = d + g.readoutHeight;
+  return g;
+}
+
+std::vector<std::string> splitLines(const std::string& text) {
+  std::vector<std::string> lines(1);
+  for (char c : text) {
+    if (c == '\n') lines.emplace_back();
+    else lines.back() += c;
+  }
+  return lines;
+}
+
+double widest(const std::vector<std::string>& texts, double size) {
+  double w = 0;
+  for (const auto& t : texts) w = std::max(w, textWidth(t, size));
+  return w;
+}
+
+}  // namespace
+
 Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) {
   const Scene& scene = sampled.scene();
   Figure f;
   f.theme = options.theme;
   detail::addSceneText(f, scene, "the body");
   const auto [t0, t1] = timeRange(scene);
+  const double span = std::max(t1 - t0, 1e-12);
   const double now = std::clamp(options.time, t0, t1);
-  const int ghosts = std::max(2, options.ghosts);
+  const bool multiKey = scene.keys.size() > 2;
 
-  // Rows and columns are laid out in the screen plane of an oblique camera, so every body is
-  // seen from the same direction.
-  const double az = (scene.camera.azimuth + 30) * M_PI / 180, el = (scene.camera.elevation + 20) * M_PI / 180;
-  const Point direction(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-  const Point right = Point::UnitZ().cross(direction).normalized();
-  const Point up = direction.cross(right).normalized();
-  const double spacing = 2.7, rowSpacing = 2.5;
-  auto cell = [&](int row, int column) { return right * (column * spacing) - up * (row * rowSpacing); };
-
-  const std::vector<double> ghostTimes = sampled.keyTimes().uniformTimes(ghosts - 1);
-  constexpr int kTraceSteps = 160;
-
-  const Rgb accent = f.theme.ink;
+  // The rows: every method, those that turn the body alike at every time in one row.
   std::vector<Method> methods;
   for (const auto& p : sampled.paths()) methods.push_back(p.method), f.methods.push_back(p.method.name());
   const std::vector<MethodStyle> styles = methodStyles(methods, f.theme);
-  int row = 0;
+  std::vector<Lane> lanes;
   for (std::size_t index = 0; index < sampled.paths().size(); ++index) {
-    const Method& method = sampled.paths()[index].method;
-    const Rgb colour = styles[index].colour;
-    const std::size_t firstMesh = f.meshes.size();
-    auto hullAt = [&](double t) { return scene.colourTrack ? [&] { const auto c = scene.colourTrack->value(t); return Rgb{c.x(), c.y(), c.z()}; }() : colour; };
-    // Now, in full.
-    const SceneSample current = sampled.at(index, now);
-    const Matrix3<double> m = detail::bodyTransform(current);
-    detail::addAircraft(f, m, cell(row, 0), hullAt(now), accent, 1, 1);
-    detail::addTriad(f, m, cell(row, 0), 1.25, 2, 1);
-    f.samples.push_back({cell(row, 0), int(index), now});
-    f.labels.push_back({cell(row, 0) - right * 3.3 + up * 0.25, method.name(), colour, 23, 3, true});
-    if (current.matrix) {
-      f.labels.push_back({cell(row, 0) - right * 3.3 - up * 0.45, "det M = " + detail::formatFixed(current.matrix->determinant(), 3),
-                          f.theme.foreground, 19, 2, true});
-    } else if (std::abs(current.q.coeffs().squaredNorm() - 1) > 1e-9) {
-      f.labels.push_back({cell(row, 0) - right * 3.3 - up * 0.45, "‖q‖² = " + detail::formatFixed(current.q.coeffs().squaredNorm(), 3),
-                          f.theme.foreground, 19, 2, true});
+    Lane lane;
+    lane.method = int(index), lane.kind = methods[index], lane.colour = styles[index].colour;
+    lane.sample = [&sampled, index](double t) { return sampled.at(index, t); };
+    auto same = std::find_if(lanes.begin(), lanes.end(), [&](const Lane& other) {
+      if (other.method < 0) return false;
+      for (int k = 0; k <= 32; ++k) {
+        const double t = t0 + span * k / 32;
+        if ((detail::bodyTransform(other.sample(t)) - detail::bodyTransform(lane.sample(t))).norm() > 1e-9) return false;
+      }
+      return true;
+    });
+    if (same != lanes.end()) {
+      same->names.push_back({"= " + methods[index].name(), lane.colour});
+      continue;
     }
-    // The strip of ghosts at evenly spaced times.
-    const auto& strip = sampled.uniformSamples(index, ghosts - 1);
-    for (int k = 0; k < ghosts; ++k) {
-      const Matrix3<double> g = detail::bodyTransform(strip[static_cast<std::size_t>(k)]);
-      const Point at = cell(row, k + 1) + right * 0.4;
-      detail::addAircraft(f, g, at, fade(hullAt(ghostTimes[static_cast<std::size_t>(k)]), f.theme, 0.3), fade(accent, f.theme, 0.3), 1, 0.8);
-      f.samples.push_back({at, int(index), ghostTimes[static_cast<std::size_t>(k)]});
-      if (row == 0) f.labels.push_back({at + up * 1.3, "t = " + detail::formatFixed(ghostTimes[static_cast<std::size_t>(k)], 2), f.theme.foreground, 19, 1, true});
-    }
-    // The tips of the body axes over the whole motion, on a unit sphere.
-    const Point centre = cell(row, ghosts + 1) + right * 0.8;
-    for (const auto& [a, b] : {std::pair<Point, Point>{Point::UnitX(), Point::UnitY()}, {Point::UnitY(), Point::UnitZ()}, {Point::UnitZ(), Point::UnitX()}}) {
-      f.lines.push_back({detail::circle(centre, a, b, 1.0, 72), f.theme.faint, 1, 1});
-    }
-    const auto& trace = sampled.uniformSamples(index, kTraceSteps);
-    for (int a = 0; a < 3; ++a) {
-      Polyline tips{{}, axisColour(a, f.theme), 2.5, 1};
-      for (const auto& s : trace) tips.points.push_back(centre + detail::bodyTransform(s).col(a));
-      f.lines.push_back(std::move(tips));
-    }
-    Markers tipsNow{{}, {}, 11};
-    for (int a = 0; a < 3; ++a) tipsNow.centres.push_back(centre + m.col(a)), tipsNow.colours.push_back(axisColour(a, f.theme));
-    f.markers.push_back(std::move(tipsNow));
-    // The row's bodies are the method's: a highlight of another method fades them.
-    for (std::size_t i = firstMesh; i < f.meshes.size(); ++i) f.meshes[i].method = int(index);
-    if (row == 0) {
-      f.labels.push_back({cell(row, 0) + up * 1.3, "now", f.theme.foreground, 19, 1, true});
-      f.labels.push_back({centre + up * 1.3, "axis tips", f.theme.foreground, 19, 1, true});
-    }
-    ++row;
+    lane.names.push_back({methods[index].name(), lane.colour});
+    lanes.push_back(std::move(lane));
   }
-  f.notes.push_back("Body axes: x to the nose (wine), y to the left wing (green), z up the fin (indigo).");
-  if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
-  f.notes.push_back(detail::formatNow(scene, now) + "; the strip shows " + std::to_string(ghosts) + " evenly spaced times" +
-                    (scene.lightTrack ? "; light intensity " + detail::formatFixed(f.lightIntensity, 2) : std::string()));
-  const double zoom = detail::zoomAt(scene, now);
-  // Room on the left for the row labels, which are centred on their anchors.
-  auto bounds = figureBounds(f);
-  for (int r : {0, row - 1}) {
-    const Point edge = cell(r, 0) - right * 3.9;
-    bounds.first = bounds.first.cwiseMin(edge), bounds.second = bounds.second.cwiseMax(edge);
+  // The long way round beside the short way: slerp of the same keys on the other arc.
+  const auto slerpIndex = std::find_if(methods.begin(), methods.end(), [](const Method& m) { return m.kind == MethodKind::Slerp; });
+  if (scene.showLongWay && !multiKey) {
+    const Arc other = scene.arc == Arc::Longest ? Arc::Shortest : Arc::Longest;
+    const OrientationTrack<double>& track = sampled.track(Method{}, other);
+    Lane lane;
+    lane.method = slerpIndex == methods.end() ? -1 : int(slerpIndex - methods.begin());
+    lane.colour = slerpIndex == methods.end() ? methodColour(Method{}, f.theme) : styles[static_cast<std::size_t>(lane.method)].colour;
+    lane.sample = [&track](double t) { return track.sample(t); };
+    lane.names = {{"slerp,", lane.colour}, {other == Arc::Shortest ? "the short way" : "the long way", lane.colour}};
+    for (auto& l : lanes) {
+      if (l.method >= 0) l.names.push_back({scene.arc == Arc::Longest ? "(long way)" : "(short way)", f.theme.foreground});
+    }
+    lanes.push_back(std::move(lane));
   }
-  f.framing.direction = direction, f.framing.viewUp = up, f.framing.fit = corners(bounds), f.framing.zoom = zoom;
+  double mostTurned = 1e-9;
+  for (auto& lane : lanes) measureTurn(lane, t0, t1), mostTurned = std::max(mostTurned, lane.turned.back());
+
+  // The columns: the keys, the lesson's events and now, then evenly spaced times between them.
+  std::vector<Pose> poses;
+  auto addPose = [&](double t, const std::string& role, bool fill = false) {
+    for (auto& p : poses) {
+      if (std::abs(p.t - t) < 0.03 * span) {
+        if (!role.empty() && std::find(p.roles.begin(), p.roles.end(), role) == p.roles.end()) p.roles.push_back(role);
+        p.fill = p.fill && fill;
+        return;
+      }
+    }
+    poses.push_back({t, role.empty() ? std::vector<std::string>{} : std::vector<std::string>{role}, fill});
+  };
+  for (std::size_t k = 0; k < scene.keys.size(); ++k) addPose(scene.keys[k].time, "key " + std::to_string(k));
+  // Gimbal lock: where an Euler or fixed row's middle angle comes nearest to its locked value.
+  for (const auto& lane : lanes) {
+    if (lane.method < 0 || (lane.kind.kind != MethodKind::Euler && lane.kind.kind != MethodKind::Fixed)) continue;
+    const bool proper = lane.kind.order.isProper();
+    auto distance = [&](double t) {
+      const SceneSample s = lane.sample(t);
+      if (!s.euler) return 1.0;
+      const double m = s.euler->angles[1].radians();
+      return proper ? std::abs(std::sin(m)) : std::abs(std::cos(m));
+    };
+    const double t = argMinimum(distance, t0, t1);
+    if (distance(t) < std::sin(2 * kPi / 180)) {
+      addPose(t, std::string("lock: ") + axisLetter(lane.kind.order[1]) + " = " + degrees(lane.sample(t).euler->angles[1].radians()));
+    }
+  }
+  // Matrix interpolation: where the body is squashed most.
+  for (const auto& lane : lanes) {
+    if (lane.method < 0 || lane.kind.kind != MethodKind::Matrix) continue;
+    auto det = [&](double t) { return detail::bodyTransform(lane.sample(t)).determinant(); };
+    const double t = argMinimum(det, t0, t1);
+    if (det(t) < 0.9) addPose(t, "det M least");
+  }
+  // Several keys: the inner keys where the angular speed jumps.
+  std::vector<double> jumps;
+  if (multiKey) {
+    for (std::size_t k = 1; k + 1 < scene.keys.size(); ++k) {
+      const double t = scene.keys[k].time;
+      for (const auto& lane : lanes) {
+        const double in = angularVelocity(lane, t, -1, t0, t1).norm(), out = angularVelocity(lane, t, 1, t0, t1).norm();
+        if (std::abs(in - out) > 0.1 * std::max(in, out) && std::abs(in - out) > 1e-3) {
+          addPose(t, "ω jumps");
+          break;
+        }
+      }
+    }
+  }
+  addPose(now, "now");
+  const int evenColumns = multiKey ? 0 : 5;
+  for (int k = 0; k < evenColumns; ++k) {
+    const double t = t0 + span * k / (evenColumns - 1);
+    const bool apart = std::all_of(poses.begin(), poses.end(), [&](const Pose& p) { return std::abs(p.t - t) > 0.4 * span / (evenColumns - 1); });
+    if (apart) addPose(t, "", true);
+  }
+  std::sort(poses.begin(), poses.end(), [](const Pose& a, const Pose& b) { return a.t < b.t; });
+
+  // What each body says under it.
+  const bool angles = scene.gimbal.has_value();
+  const Method gimbal = gimbalMethod(scene);
+  std::vector<std::vector<Point>> offSlerp;
+  auto readout = [&](const Lane& lane, double t) {
+    const SceneSample s = lane.sample(t);
+    if (scene.showProducts) {
+      const AxisAngle<double> aa = axisAngleFromQuaternion(s.q.normalized());
+      return "θ " + degrees(aa.angle.radians()) + "\nn (" + detail::formatSigned(aa.axis.x(), 2) + ", " + detail::formatSigned(aa.axis.y(), 2) + ", " +
+             detail::formatSigned(aa.axis.z(), 2) + ")";
+    }
+    if (angles) {
+      const bool own = s.euler && lane.kind == gimbal;
+      const EulerAngles<double> e =
+          own ? *s.euler
+              : eulerFromMatrix(matrixFromQuaternion(s.q.normalized()), gimbal.kind == MethodKind::Fixed ? AngleConvention::Fixed : AngleConvention::Euler, gimbal.order);
+      std::string text;
+      for (int a = 0; a < 3; ++a) text += std::string(a ? ", " : "") + axisLetter(gimbal.order[a]) + " " + degrees(e.angles[static_cast<std::size_t>(a)].radians());
+      return text;
+    }
+    if (s.matrix) return "det M " + detail::formatFixed(s.matrix->determinant(), 2);
+    if (multiKey) {
+      const double in = angularVelocity(lane, t, -1, t0, t1).norm() * 180 / kPi, out = angularVelocity(lane, t, 1, t0, t1).norm() * 180 / kPi;
+      if (t > t0 && t < t1 && std::abs(in - out) > 0.1 * std::max(in, out)) return "ω " + detail::formatFixed(in, 0) + " → " + detail::formatFixed(out, 0);
+      return "ω " + detail::formatFixed(t >= t1 ? in : out, 0);
+    }
+    std::string text = detail::formatFixed(tableAt(lane.times, lane.turned, t), 0) + "°";
+    const double n2 = s.q.coeffs().squaredNorm();
+    if (std::abs(n2 - 1) > 1e-6) text += "\n‖q‖² " + detail::formatFixed(n2, 2);
+    return text;
+  };
+  auto header = [&](const Pose& p) {
+    std::vector<std::string> lines = {"t = " + detail::formatFixed(p.t, 2)};
+    std::string roles;
+    for (const auto& r : p.roles) roles += (roles.empty() ? "" : ", ") + r;
+    if (!roles.empty()) lines.push_back(roles);
+    std::string tracks;
+    if (scene.lightTrack) tracks += "light " + detail::formatFixed(scene.lightTrack->value(p.t), 2);
+    if (scene.zoomTrack) tracks += (tracks.empty() ? "" : ", ") + std::string("zoom ×") + detail::formatFixed(detail::zoomAt(scene, p.t), 2);
+    if (!tracks.empty()) lines.push_back(tracks);
+    return lines;
+  };
+
+  // Notes: what the rows, columns and marks are.
+  {
+    const bool dark = f.theme.kind == ThemeKind::Dark;
+    const std::string axes = angles || scene.showProducts
+                                 ? std::string("Axes: x nose (") + (dark ? "pink" : "wine") + "), y left wing (green), z fin (" + (dark ? "lavender" : "indigo") + "). "
+                                 : std::string();
+    const std::string bar = "bar: the angle turned, of " + detail::formatFixed(mostTurned, 0) + "°";
+    const std::string under = angles ? "Under each body its " + gimbal.name() + " angles; " + bar + "."
+                              : scene.showProducts ? "Under each body the angle θ of q and its axis n (dashed); " + bar + "."
+                              : multiKey ? "Arrows: angular velocity ω after (solid) and before (dashed) each pose, in °/unit of t."
+                                         : "Under each body the angle turned so far; " + bar + ".";
+    f.notes.push_back(axes + under);
+  }
+  if (scene.colourTrack || scene.lightTrack || scene.zoomTrack) {
+    f.notes.push_back("Each body has the colour and the light (its shading) of its time; the corner marks: the camera's frame at its zoom.");
+  }
+
+  // The grid in the screen plane of an oblique camera, so every body is seen from one direction.
+  const double az = (scene.camera.azimuth + 30) * kPi / 180, el = (scene.camera.elevation + 20) * kPi / 180;
+  const Point direction(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+  const Plane plane{Point::UnitZ().cross(direction).normalized(), direction.cross(Point::UnitZ().cross(direction).normalized()).normalized()};
+  const Eigen::Matrix<double, 3, Eigen::Dynamic> standard = aircraftVertices(scene.shape ? scene.shape->shapes.front() : AircraftShape{});
+  double radius = 0;
+  for (long i = 0; i < standard.cols(); ++i) radius = std::max(radius, standard.col(i).norm());
+  if (scene.shape) {
+    for (const auto& shape : scene.shape->shapes) {
+      const auto v = aircraftVertices(shape);
+      for (long i = 0; i < v.cols(); ++i) radius = std::max(radius, v.col(i).norm());
+    }
+  }
+
+  const bool products = scene.showProducts && scene.keys.size() >= 2;
+  // Text lines with their colours: a lane's name, a pose's header.
+  using Lines = std::vector<std::pair<std::string, Rgb>>;
+  const Rgb muted = fade(f.theme.foreground, f.theme, 0.2);
+  std::vector<Lines> laneNames, poseHeaders;
+  for (const auto& lane : lanes) laneNames.push_back(lane.names);
+  if (products) laneNames.push_back({{"products", f.theme.foreground}});
+  auto headersOf = [&](const std::vector<Pose>& list) {
+    std::vector<Lines> out;
+    for (const auto& p : list) {
+      Lines lines;
+      for (const auto& line : header(p)) lines.push_back({line, lines.empty() ? f.theme.foreground : muted});
+      out.push_back(std::move(lines));
+    }
+    return out;
+  };
+  auto widestLine = [](const std::vector<Lines>& all, double size) {
+    double w = 0;
+    for (const auto& lines : all)
+      for (const auto& l : lines) w = std::max(w, textWidth(l.first, size));
+    return w;
+  };
+  auto tallest = [](const std::vector<Lines>& all) {
+    std::size_t n = 1;
+    for (const auto& lines : all) n = std::max(n, lines.size());
+    return double(n);
+  };
+  std::vector<std::string> readouts;
+  for (const auto& lane : lanes)
+    for (const auto& p : poses) readouts.push_back(readout(lane, p.t));
+  if (products) readouts.push_back("q₀q₁: q₁, then q₀");
+  double readoutWidth = 0, readoutLines = 1;
+  for (const auto& r : readouts) {
+    const auto lines = splitLines(r);
+    readoutWidth = std::max(readoutWidth, widest(lines, kReadoutSize)), readoutLines = std::max(readoutLines, double(lines.size()));
+  }
+  // How far the drawing of a body reaches, over every pose it may be drawn in: the cells fit it.
+  const double zoomLeast = scene.zoomTrack ? std::min(detail::zoomAt(scene, t0), detail::zoomAt(scene, t1)) : 1;
+  double fastest = 1e-12;
+  if (multiKey) {
+    for (const auto& lane : lanes) {
+      for (const auto& p : poses) {
+        fastest = std::max({fastest, angularVelocity(lane, p.t, -1, t0, t1).norm(), angularVelocity(lane, p.t, 1, t0, t1).norm()});
+      }
+    }
+  }
+  const double arrowLength = 0.9 * radius, triad = 1.05 * radius;
+  // The body axes where the lesson is about axes (angles about them, a turn about n); elsewhere the
+  // dark nose, fin and left wing tip tell the poses apart.
+  const bool drawAxes = angles || scene.showProducts;
+  auto shapeAt = [&](double t) { return scene.shape ? Eigen::Matrix<double, 3, Eigen::Dynamic>(scene.shape->track.value(t)) : standard; };
+  Reach reach;
+  auto reachOf = [&](const Matrix3<double>& m, const Eigen::Matrix<double, 3, Eigen::Dynamic>& vertices) {
+    for (long i = 0; i < vertices.cols(); ++i) reach.add(m * vertices.col(i), plane);
+    for (int a = 0; a < 3 && drawAxes; ++a) reach.add(m.col(a) * triad, plane);
+  };
+  for (const auto& lane : lanes) {
+    for (const auto& p : poses) {
+      const SceneSample s = lane.sample(p.t);
+      reachOf(detail::bodyTransform(s), shapeAt(p.t));
+      if (multiKey) {
+        for (int side : {-1, 1}) reach.add(angularVelocity(lane, p.t, side, t0, t1) * (arrowLength / fastest), plane);
+      }
+      if (scene.showProducts) {
+        const AxisAngle<double> aa = axisAngleFromQuaternion(s.q.normalized());
+        reach.add(aa.axis * 1.2 * radius, plane), reach.add(-aa.axis * 1.2 * radius, plane);
+      }
+    }
+  }
+  if (products) {
+    const Quaternion<double> q0 = scene.keys[0].rotation.quaternion(), q1 = scene.keys[1].rotation.quaternion();
+    for (const auto& q : {q0 * q1, q1 * q0}) reachOf(matrixFromQuaternion(q.normalized()), standard);
+  }
+  if (scene.zoomTrack) reach.add((plane.right + plane.up) * radius, plane), reach.add(-(plane.right + plane.up) * radius, plane);
+  const double underBody = reach.down + kGap * (reach.up + reach.down);
+  const auto area = detail::pagePlotArea(f, options.aspect);
+  const double readoutPixels = 10 + readoutLines * kReadoutSize * kLine + 2;
+  // A row per lane and a column per pose, or (many lanes, few poses) the other way round.
+  auto layoutFor = [&](bool transposed) {
+    poseHeaders = headersOf(poses);
+    const std::vector<Lines>& side = transposed ? poseHeaders : laneNames;
+    const std::vector<Lines>& top = transposed ? laneNames : poseHeaders;
+    const double sideSize = transposed ? kHeaderSize : kRowLabelSize, topSize = transposed ? kRowLabelSize : kHeaderSize;
+    const double labelPixels = widestLine(side, sideSize) + 28, headerPixels = tallest(top) * topSize * kLine + 14;
+    const double cellText = std::max(readoutWidth, widestLine(top, topSize)) + 18;
+    return fitGrid(int(transposed ? poses.size() : laneNames.size()), int(transposed ? laneNames.size() : poses.size()), reach, area,
+                   labelPixels, headerPixels, readoutPixels, cellText);
+  };
+  // Fewer evenly spaced columns while their text does not fit across the page.
+  auto fits = [&](const Grid& g) { return g.width() * g.scale <= 0.965 * area.first; };
+  auto dropFill = [&] {
+    std::size_t drop = poses.size();
+    double nearest = 1e300;
+    for (std::size_t k = 0; k < poses.size(); ++k) {
+      if (!poses[k].fill) continue;
+      double d = 1e300;
+      for (std::size_t j = 0; j < poses.size(); ++j) {
+        if (j != k) d = std::min(d, std::abs(poses[j].t - poses[k].t));
+      }
+      if (d < nearest) nearest = d, drop = k;
+    }
+    if (drop == poses.size()) return false;
+    poses.erase(poses.begin() + static_cast<long>(drop));
+    return true;
+  };
+  const std::vector<Pose> allPoses = poses;
+  Grid grid = layoutFor(false);
+  while (!fits(grid) && dropFill()) grid = layoutFor(false);
+  const std::vector<Pose> rowPoses = poses;
+  poses = allPoses;
+  Grid turned = layoutFor(true);
+  for (std::vector<Pose> kept = poses; dropFill();) {
+    const Grid fewer = layoutFor(true);
+    if (fewer.scale <= turned.scale * 1.001 && fits(turned)) {
+      poses = kept;
+      break;
+    }
+    turned = fewer, kept = poses;
+  }
+  const std::vector<Pose> columnPoses = poses;
+  // Lanes read across time, left to right; only many of them go across the page instead.
+  const bool transposed = !products && laneNames.size() > 4 && turned.scale > 1.15 * grid.scale && fits(turned);
+  poses = transposed ? columnPoses : rowPoses;
+  grid = layoutFor(transposed);
+  auto cellOf = [&](int lane, int pose) { return transposed ? std::pair{pose, lane} : std::pair{lane, pose}; };
+
+  // The labels: the lanes' names (rows down the left, or over the columns) and the poses' headers.
+  auto sideLabel = [&](int gridRow, const Lines& lines, double size) {
+    const double centre = grid.centre(gridRow, 0).second, step = size * kLine / grid.scale;
+    for (std::size_t n = 0; n < lines.size(); ++n) {
+      const double y = centre + (0.5 * double(lines.size() - 1) - double(n)) * step;
+      f.labels.push_back({plane.at(grid.labelWidth / 2, y), lines[n].first, lines[n].second, size, 5, true});
+    }
+  };
+  auto topLabel = [&](int gridColumn, const Lines& lines, double size) {
+    const double x = grid.labelWidth + (double(gridColumn) + 0.5) * grid.cellWidth, step = size * kLine / grid.scale;
+    // The last line just over the cell, the others above it.
+    for (std::size_t n = 0; n < lines.size(); ++n) {
+      const double y = -grid.headerHeight + (double(lines.size() - 1 - n) + 0.5) * step + 2 / grid.scale;
+      f.labels.push_back({plane.at(x, y), lines[n].first, lines[n].second, size, 4, true});
+    }
+  };
+  for (std::size_t k = 0; k < laneNames.size(); ++k) {
+    if (transposed) topLabel(int(k), laneNames[k], kRowLabelSize);
+    else sideLabel(int(k), laneNames[k], kRowLabelSize);
+  }
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    if (transposed) sideLabel(int(k), poseHeaders[k], kHeaderSize);
+    else topLabel(int(k), poseHeaders[k], kHeaderSize);
+  }
+
+  // The bodies.
+  const Point toViewer = direction * (0.02 * radius);
+  auto arrow = [&](const Point& from, const Point& vector, const Rgb& colour, Dash dash, double width) {
+    const Point tip = from + vector;
+    f.lines.push_back({{from, tip}, colour, width, 1, dash});
+    const Point side = direction.cross(vector);
+    if (side.norm() < 1e-9 * vector.norm() || vector.norm() < 1e-9) return;
+    const Point back = -vector.normalized() * (0.22 * radius), across = side.normalized() * (0.11 * radius);
+    f.lines.push_back({{tip + back + across, tip, tip + back - across}, colour, width, 1});
+  };
+  // The accent (nose, fin, wing tip) apart from the hull: grey on a hull as dark as the ink.
+  auto accentFor = [&](const Rgb& hull) { return deltaE(hull, f.theme.ink) < 40 ? fade(f.theme.ink, f.theme, 0.55) : f.theme.ink; };
+  auto addReadout = [&](double x, double y, const std::string& text) {
+    const auto lines = splitLines(text);
+    for (std::size_t n = 0; n < lines.size(); ++n) {
+      const double below = 10 + (double(n) + 0.5) * kReadoutSize * kLine;
+      f.labels.push_back({plane.at(x, y - underBody - below / grid.scale), lines[n], f.theme.foreground, kReadoutSize, 2, true});
+    }
+  };
+  for (std::size_t r = 0; r < lanes.size(); ++r) {
+    const Lane& lane = lanes[r];
+    for (std::size_t c = 0; c < poses.size(); ++c) {
+      const double t = poses[c].t;
+      const auto [gridRow, gridColumn] = cellOf(int(r), int(c));
+      const auto [x, y] = grid.centre(gridRow, gridColumn);
+      const Point at = plane.at(x, y);
+      const SceneSample s = lane.sample(t);
+      const Matrix3<double> m = detail::bodyTransform(s);
+      Rgb hull = lane.colour;
+      if (scene.colourTrack) {
+        const auto v = scene.colourTrack->value(t);
+        hull = {v.x(), v.y(), v.z()};
+      }
+      Rgb marks = accentFor(hull);
+      if (scene.lightTrack) {
+        // The light of that time, on the body itself.
+        const double light = std::clamp(scene.lightTrack->value(t), 0.0, 1.0);
+        hull = {hull.r * light, hull.g * light, hull.b * light};
+        marks = fade(marks, f.theme, 1 - light);
+      }
+      const std::size_t firstMesh = f.meshes.size();
+      detail::addAircraftShape(f, shapeAt(t), m, at, hull, marks, 1);
+      for (std::size_t i = firstMesh; i < f.meshes.size(); ++i) f.meshes[i].method = lane.method;
+      if (drawAxes) detail::addTriad(f, m, at, triad, 2, 1);
+      f.samples.push_back({at, lane.method < 0 ? 0 : lane.method, t});
+      // How far it has turned, on one scale for every row.
+      const double barY = y - underBody - 4 / grid.scale, half = 0.42 * std::min(grid.cellWidth, 2 * (reach.side + reach.up));
+      const double done = tableAt(lane.times, lane.turned, t) / mostTurned;
+      f.lines.push_back({{plane.at(x - half, barY), plane.at(x + half, barY)}, f.theme.faint, 5, 1});
+      if (done > 1e-3) {
+        f.lines.push_back({{plane.at(x - half, barY) + toViewer, plane.at(x - half + 2 * half * done, barY) + toViewer}, lane.colour, 5, 1, Dash::Solid, lane.method});
+      }
+      addReadout(x, y, readout(lane, t));
+      if (multiKey) {
+        const double length = arrowLength / fastest;
+        const Point in = angularVelocity(lane, t, -1, t0, t1), out = angularVelocity(lane, t, 1, t0, t1);
+        if (t > t0 && (in - out).norm() > 0.02 * fastest) arrow(at + toViewer, in * length, fade(f.theme.foreground, f.theme, 0.45), Dash::Dashed, 3);
+        if (t < t1) arrow(at + toViewer, out * length, f.theme.foreground, Dash::Solid, 3);
+      }
+      if (scene.showProducts) {
+        const AxisAngle<double> aa = axisAngleFromQuaternion(s.q.normalized());
+        f.lines.push_back({{at - aa.axis * 1.2 * radius, at + aa.axis * 1.2 * radius}, fade(f.theme.foreground, f.theme, 0.35), 2, 1, Dash::Dashed});
+      }
+      if (scene.zoomTrack) {
+        // The camera's frame at that zoom: the cell at the least zoom, smaller as it zooms in.
+        const double a = radius * zoomLeast / detail::zoomAt(scene, t), b = 0.3 * a;
+        const Rgb frame = fade(f.theme.foreground, f.theme, 0.25);
+        for (const auto& [sx, sy] : {std::pair{1.0, 1.0}, {1.0, -1.0}, {-1.0, 1.0}, {-1.0, -1.0}}) {
+          f.lines.push_back({{plane.at(x + sx * a, y + sy * (a - b)), plane.at(x + sx * a, y + sy * a), plane.at(x + sx * (a - b), y + sy * a)}, frame, 2.5, 1});
+        }
+      }
+    }
+  }
+  // Products of the keys: composing rotations does not commute, and -q turns the body as q does.
+  if (products) {
+    const int r = int(lanes.size());
+    const Quaternion<double> q0 = scene.keys[0].rotation.quaternion(), q1 = scene.keys[1].rotation.quaternion();
+    const Rgb grey = fade(f.theme.foreground, f.theme, 0.45);
+    const std::vector<std::pair<Quaternion<double>, std::string>> cells = {
+        {q0 * q1, "q₀q₁: q₁, then q₀"}, {q1 * q0, "q₁q₀: q₀, then q₁"}, {-q1, "−q₁: as q₁"}};
+    for (std::size_t c = 0; c < cells.size() && c < poses.size(); ++c) {
+      const auto [x, y] = grid.centre(r, int(c));
+      const Point at = plane.at(x, y);
+      const Matrix3<double> m = matrixFromQuaternion(cells[c].first.normalized());
+      detail::addAircraftShape(f, standard, m, at, grey, accentFor(grey), 1);
+      if (drawAxes) detail::addTriad(f, m, at, triad, 2, 1);
+      f.samples.push_back({at, -1, t0});
+      addReadout(x, y, cells[c].second);
+    }
+  }
+
+  const Point corner0 = plane.at(0, 0), corner1 = plane.at(grid.width(), -grid.height());
+  f.framing.direction = direction, f.framing.viewUp = plane.up;
+  f.framing.fit = {corner0, corner1, plane.at(0, -grid.height()), plane.at(grid.width(), 0)};
+  f.framing.margin = 0.005;
   return f;
 }
 

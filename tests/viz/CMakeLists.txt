@@ -188,3 +188,11 @@ foreach(scene_file ${lesson_scenes})
            --gtest_filter=Lessons/PngText.PixelsInsideTheLayoutsBoxes/${case})
   set_tests_properties(output.png_text.${stem} PROPERTIES LABELS render TIMEOUT 300)
 endforeach()
+
+# Every lesson's every view as SVG and PDF at a slide's and a 4K screen's size: at most 1 MB each.
+foreach(size 1024x768 3840x2160)
+  add_test(NAME vector.size.${size} COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:quatviz> -DSCENES=${PROJECT_SOURCE_DIR}/data/scenes
+           -DOUT=${QUATVIZ_RENDER_OUT}/vector-size-${size} -DSIZE=${size} -DLIMIT=1000000
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_vector_size.cmake)
+  set_tests_properties(vector.size.${size} PROPERTIES LABELS vector TIMEOUT 300)
+endforeach()

@@ -69,6 +69,17 @@ TEST(S3View, NoTwoPathLinesLieOnEachOtherAndEveryMethodIsOnOne) {
       for (std::size_t b = a + 1; b < lines.size(); ++b) {
         const auto groups = detail::coincidentGroups({lines[a], lines[b]}, extent * 2e-3);
         EXPECT_EQ(groups.size(), 2u) << name << ": path lines " << a << " and " << b << " lie on each other";
+        // Nor do they share a stretch (one segment of a path drawn twice).
+        for (const auto& [x, y] : {std::pair{a, b}, {b, a}}) {
+          const auto& pa = lines[x][0];
+          double run = 0, longest = 0;
+          for (std::size_t i = 1; i < pa.size(); ++i) {
+            const bool on = distanceToLine(pa[i], lines[y][0]) < 2e-3 * extent && distanceToLine(pa[i - 1], lines[y][0]) < 2e-3 * extent;
+            run = on ? run + (pa[i] - pa[i - 1]).norm() : 0;
+            longest = std::max(longest, run);
+          }
+          EXPECT_LT(longest, 0.03 * extent) << name << ": path lines " << x << " and " << y << " share a stretch";
+        }
       }
     }
     // Every method's samples lie on a path line (its own or a shared one).
@@ -80,7 +91,7 @@ TEST(S3View, NoTwoPathLinesLieOnEachOtherAndEveryMethodIsOnOne) {
         for (const auto& l : f.lines) {
           if (isPath(l)) best = std::min(best, l.points.size() == 1 ? (l.points[0] - p.points[i]).norm() : distanceToLine(p.points[i], l.points));
         }
-        EXPECT_LT(best, 3e-3 * extent) << name << " " << scene.methods[m].name() << " sample " << i;
+        EXPECT_LT(best, 5e-3 * extent) << name << " " << scene.methods[m].name() << " sample " << i;
       }
     }
   }
@@ -141,7 +152,8 @@ TEST(S3View, LandmarksAreColourCodedAndMinusOneIsAnArrowAtTheEdge) {
     const Scene scene = lesson("default");
     ViewOptions options = ViewOptions::of(scene, 4.0 / 3.0);
     options.theme = theme;
-    const Figure f = buildS3Figure(SampledScene(scene), options);
+    // As the CLI and the window build it, with the view's caption (which takes its share of the page).
+    const Figure f = buildFigure(SampledScene(scene), ViewKind::S3, options);
     auto label = [&](const std::string& text) -> const Label* {
       for (const auto& l : f.labels) {
         if (l.text == text) return &l;

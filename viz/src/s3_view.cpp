@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <unordered_map>
 
+#include "quatviz/app/caption.hpp"
 #include "quatviz/conversions.hpp"
 #include "quatviz/rotation_set.hpp"
 #include "quatviz/viz/layout.hpp"
@@ -167,15 +169,18 @@ void drawLandmarks(Figure& f, const Landmarks& landmarks, const std::function<Po
 /// named "−1 (at ∞)": every ray from the image of the pole's antipode (the origin) runs there.
 /// The plot is the one `f` is laid out in at `aspect`; the arrow ends a little inside its edge,
 /// away from the corners, on the ray whose end is farthest from `avoid`.
-void addInfinityArrow(Figure& f, const std::string& names, const std::vector<Point>& avoid, double aspect) {
+void addInfinityArrow(Figure& f, const std::string& names, const std::vector<Point>& avoid, double aspect, const std::string& caption) {
   if (f.framing.fit.empty()) return;
-  const FigureLayout probe = layoutFigure(f, int(std::lround(900 * std::clamp(aspect, 0.2, 5.0))), 900);
+  // Laid out with the caption buildFigure gives it.
+  Figure probeFigure = f;
+  probeFigure.caption = caption;
+  const FigureLayout probe = layoutFigure(probeFigure, int(std::lround(900 * std::clamp(aspect, 0.2, 5.0))), 900);
   const CameraSpec& camera = probe.camera;
   const Point toViewer = camera.direction.normalized();
   const Point right = camera.viewUp.cross(toViewer).normalized();
   const Point up = toViewer.cross(right);
   // The plot a little inside its edge, in scene units about the focal point.
-  const double hh = camera.halfHeight * 0.95, hw = camera.halfHeight * probe.plot.width / probe.plot.height - camera.halfHeight * 0.05;
+  const double hh = camera.halfHeight * 0.93, hw = camera.halfHeight * probe.plot.width / probe.plot.height - camera.halfHeight * 0.07;
   const Point focal = camera.focalPoint;
   auto screen = [&](const Point& p) { return std::pair{(p - focal).dot(right), (p - focal).dot(up)}; };
   auto [ox, oy] = screen(Point::Zero());
@@ -230,19 +235,68 @@ void addProjectionLegend(Figure& f, const Projection& projection) {
   }
 }
 
-/// The distance from p to the nearest segment of `pieces`.
-double distanceTo(const Point& p, const std::vector<std::vector<Point>>& pieces) {
-  double best = 1e300;
-  for (const auto& piece : pieces) {
+/// Points along drawn path pieces in a grid of cells, to ask quickly whether a point lies on
+/// something drawn already (a path of 10^5 samples against 36 others).
+class NearGrid {
+ public:
+  explicit NearGrid(double cell) : cell_(std::max(cell, 1e-300)) {}
+  void add(const std::vector<Point>& piece) {
+    if (piece.size() == 1) insert(piece[0]);
     for (std::size_t i = 0; i + 1 < piece.size(); ++i) {
-      const Point d = piece[i + 1] - piece[i];
-      const double len2 = d.squaredNorm();
-      const double s = len2 > 0 ? std::clamp((p - piece[i]).dot(d) / len2, 0.0, 1.0) : 0.0;
-      best = std::min(best, (piece[i] + d * s - p).norm());
+      const Point a = piece[i], b = piece[i + 1];
+      const double steps = std::min(4096.0, std::ceil((b - a).norm() / (0.5 * cell_)));
+      const int n = std::max(1, int(steps));
+      for (int k = 0; k < n; ++k) insert(a + (b - a) * (double(k) / n));
+      if (i + 2 == piece.size()) insert(b);
     }
-    if (piece.size() == 1) best = std::min(best, (piece[0] - p).norm());
   }
-  return best;
+  /// Whether a point added lies within `tolerance` (at most the cell size) of p.
+  bool near(const Point& p, double tolerance) const {
+    const auto [x, y, z] = index(p);
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz) {
+          const auto found = cells_.find(key(x + dx, y + dy, z + dz));
+          if (found == cells_.end()) continue;
+          for (const Point& q : found->second) {
+            if ((q - p).norm() <= tolerance) return true;
+          }
+        }
+    return false;
+  }
+
+ private:
+  std::tuple<long long, long long, long long> index(const Point& p) const {
+    auto c = [&](double v) { return static_cast<long long>(std::floor(std::clamp(v / cell_, -1e15, 1e15))); };
+    return {c(p.x()), c(p.y()), c(p.z())};
+  }
+  static long long key(long long x, long long y, long long z) { return (x * 73856093LL) ^ (y * 19349663LL) ^ (z * 83492791LL); }
+  void insert(const Point& p) {
+    const auto [x, y, z] = index(p);
+    cells_[key(x, y, z)].push_back(p);
+  }
+  double cell_;
+  std::unordered_map<long long, std::vector<Point>> cells_;
+};
+
+/// The parts of `piece` not within `tolerance` of what `drawn` holds.
+std::vector<std::vector<Point>> notDrawnYet(const std::vector<Point>& piece, const NearGrid& drawn, double tolerance) {
+  std::vector<std::vector<Point>> out;
+  std::vector<bool> covered(piece.size());
+  for (std::size_t i = 0; i < piece.size(); ++i) covered[i] = drawn.near(piece[i], tolerance);
+  std::vector<Point> run;
+  for (std::size_t i = 0; i + 1 < piece.size(); ++i) {
+    const bool segmentCovered = covered[i] && covered[i + 1] && drawn.near((piece[i] + piece[i + 1]) / 2, tolerance);
+    if (segmentCovered) {
+      if (run.size() >= 2) out.push_back(std::move(run));
+      run.clear();
+      continue;
+    }
+    if (run.empty()) run.push_back(piece[i]);
+    run.push_back(piece[i + 1]);
+  }
+  if (run.size() >= 2) out.push_back(std::move(run));
+  return out;
 }
 
 /// The time where an Euler or fixed track's middle angle is nearest ±90° (Tait-Bryan) or 0/180°
@@ -339,9 +393,17 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   // Paths that lie on one another are drawn once, as a neutral band; each method's ticks stand on
   // it, on its own side.
   const auto groups = detail::coincidentGroups(drawn, extent * 2e-3);
-  std::vector<std::vector<Point>> shown;  // every path piece drawn, for trimming the great circle
-  for (const auto& group : groups)
-    for (const auto& piece : drawn[group.front()]) shown.push_back(piece);
+  // Where a path runs on one drawn before (a segment two methods share), only the first is drawn.
+  const double overlap = extent * 4e-3;
+  NearGrid onPage(overlap);
+  std::vector<std::vector<std::vector<Point>>> own(groups.size());
+  std::vector<std::vector<Point>> shown;  // every path piece drawn
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    for (const auto& piece : drawn[groups[g].front()]) {
+      for (auto& part : notDrawnYet(piece, onPage, overlap)) own[g].push_back(std::move(part));
+    }
+    for (const auto& part : own[g]) onPage.add(part), shown.push_back(part);
+  }
 
   // The great circle of the first two keys, faint and dotted where no path runs: the short and
   // the long way are its two arcs.
@@ -352,7 +414,7 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
       for (std::size_t i = 0; i < projected.points.size(); ++i) {
         // Near the pole the circle runs off to infinity: only the part near the paths is drawn;
         // where a path runs on it the path alone is drawn.
-        if (projected.points[i].norm() > 2 * std::max(reach, r) || distanceTo(projected.points[i], shown) < extent * 0.01) {
+        if (projected.points[i].norm() > 2 * std::max(reach, r) || onPage.near(projected.points[i], overlap)) {
           projected.flags[i] |= kClamped;
         }
       }
@@ -375,7 +437,8 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   const double tickLength = 0.013 * extent;
   std::vector<std::string> sameNotes;
   bool anyBand = false;
-  for (const auto& unordered : groups) {
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const auto& unordered = groups[g];
     // Methods on the same points next to each other.
     std::vector<std::size_t> group;
     std::vector<bool> taken(unordered.size(), false);
@@ -391,10 +454,10 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     const bool shared = group.size() > 1;
     if (shared) {
       anyBand = true;
-      for (const auto& piece : drawn[group.front()]) f.lines.push_back({piece, bandColour, kBandWidth, 1, Dash::Solid, -1});
+      for (const auto& piece : own[g]) f.lines.push_back({piece, bandColour, kBandWidth, 1, Dash::Solid, -1});
     } else {
       const std::size_t m = group.front();
-      for (const auto& piece : drawn[m]) f.lines.push_back({piece, styles[m].colour, kPathWidth, 1, styles[m].dash, int(m)});
+      for (const auto& piece : own[g]) f.lines.push_back({piece, styles[m].colour, kPathWidth, 1, styles[m].dash, int(m)});
     }
     for (std::size_t j = 0; j < group.size(); ++j) {
       const std::size_t m = group[j];
@@ -447,11 +510,11 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
       for (std::size_t i = 0; i < projected.points.size(); ++i) {
         if (projected.flags[i] & kClamped || steps.empty()) continue;
         dots.centres.push_back(projected.points[i]);
-        dots.colours.push_back(sequentialColour(steps[std::min(i, steps.size() - 1)] * 180 / M_PI / maxStep));
+        dots.colours.push_back(scaleColour(ColourScale::Steps, steps[std::min(i, steps.size() - 1)] * 180 / M_PI / maxStep, f.theme));
       }
       f.markers.push_back(std::move(dots));
     }
-    f.colourBar = ColourBar{"step angle (° per step)", 0, maxStep};
+    f.colourBar = ColourBar{"step angle (° per step)", 0, maxStep, ColourScale::Steps};
   }
   // Keys that are all one rotation (q and −q included) leave nothing to interpolate: said once,
   // instead of every method's coincidence with every other.
@@ -625,7 +688,7 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     for (const auto& piece : shown)
       for (std::size_t i = 0; i < piece.size(); i += std::max<std::size_t>(1, piece.size() / 64)) avoid.push_back(piece[i]);
     for (std::size_t i = 0; i < keys.points.size(); i += std::max<std::size_t>(1, keys.points.size() / 64)) avoid.push_back(keys.points[i]);
-    addInfinityArrow(f, detail::joinedNames(landmarks.atInfinity), avoid, options.aspect);
+    addInfinityArrow(f, detail::joinedNames(landmarks.atInfinity), avoid, options.aspect, app::viewCaption(sampled, ViewKind::S3).text);
   }
   if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
   return f;

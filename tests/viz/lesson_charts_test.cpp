@@ -87,6 +87,14 @@ TEST(LessonCharts, GimbalLockChartsTheAnglesAndMarksTheLockWhereTheMiddleAngleIs
   EXPECT_LT(own.y[nearest], 1e-9);
   EXPECT_GT(*std::min_element(series(lock, "slerp").y.begin(), series(lock, "slerp").y.end()), 0.05);
   EXPECT_FALSE(std::any_of(charts.begin(), charts.end(), [](const Chart& c) { return contains(c.title, "Angular speed"); }));
+  // The fastest turn of slerp's outer or inner angle, as the note writes it, from the series drawn.
+  double fastest = 0;
+  for (const char* name : {"x angle of slerp's path", "z angle of slerp's path"}) {
+    const Series& s = series(angles, name);
+    for (std::size_t i = 0; i + 1 < s.y.size(); ++i) fastest = std::max(fastest, std::abs(s.y[i + 1] - s.y[i]) / (s.x[i + 1] - s.x[i]));
+  }
+  EXPECT_GT(fastest, 3 * 60 / (fixed.times.back() - fixed.times.front())) << "slerp's angles swing far faster than the interpolated y's 60°";
+  EXPECT_THAT(allNotes(angles), testing::HasSubstr(std::to_string(int(std::lround(fastest))) + "°/t"));
 }
 
 TEST(LessonCharts, LongWayShowsTheShortWaysSpeedBeside) {

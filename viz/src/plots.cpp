@@ -194,6 +194,20 @@ std::vector<Chart> gimbalCharts(const SampledScene& sampled, std::size_t locking
       angles.series.push_back(std::move(s));
     }
   }
+  if (slerp != paths.end()) {
+    // How fast slerp's outer and inner angles turn: fastest where its path passes nearest the lock.
+    double fastest = 0, at = 0;
+    std::string which;
+    for (int k : {0, 2}) {
+      const Series& s = angles.series[static_cast<std::size_t>(3 + k)];
+      for (std::size_t i = 0; i + 1 < s.y.size(); ++i) {
+        const double rate = std::abs(s.y[i + 1] - s.y[i]) / (s.x[i + 1] - s.x[i]);
+        if (rate > fastest) fastest = rate, at = (s.x[i] + s.x[i + 1]) / 2, which = axisName(order[k]);
+      }
+    }
+    angles.notes.push_back("Solid: the angles interpolated, straight in t. Dashed: slerp's path read as " + kind + " angles; its " + which + " angle turns at up to " +
+                           degreesText(fastest) + "°/t, near t = " + detail::formatFixed(at, 2) + ", where the path passes closest to the lock.");
+  }
   angles.xRange = timeRange(sampled.scene());
   angles.time = std::pair{0.0, 1.0};
 
@@ -222,7 +236,6 @@ std::vector<Chart> gimbalCharts(const SampledScene& sampled, std::size_t locking
     lock.notes.push_back("slerp comes no closer than " + detail::formatFixed(*std::min_element(s.y.begin(), s.y.end()), 2) + ".");
   }
   lock.xRange = timeRange(sampled.scene());
-  lock.yRange = {{0.0, 1.0}};
   lock.time = std::pair{0.0, 1.0};
   return {angles, lock};
 }

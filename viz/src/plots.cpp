@@ -218,8 +218,13 @@ std::vector<Chart> gimbalCharts(const SampledScene& sampled, std::size_t locking
     const MethodPath& p = paths[m];
     Series s{.name = p.method.name(), .x = {}, .y = {}, .colour = styles[m].colour, .dash = styles[m].dash, .method = int(m)};
     for (std::size_t i = 0; i < p.quaternions.size(); ++i) {
-      const EulerAngles<double> e = p.samples[i].euler && p.method == main.method ? *p.samples[i].euler : eulerFromQuaternion(p.quaternions[i].normalized(), convention, order);
-      s.x.push_back(p.times[i]), s.y.push_back(lockCloseness(order, e.angles[1]));
+      // Raw lerp through 0 has no orientation there: no point.
+      const bool oriented = (p.samples[i].euler && p.method == main.method) || p.quaternions[i].norm() > 1e-12;
+      const double y = !oriented ? NAN
+                       : p.samples[i].euler && p.method == main.method
+                           ? lockCloseness(order, p.samples[i].euler->angles[1])
+                           : lockCloseness(order, eulerFromQuaternion(p.quaternions[i].normalized(), convention, order).angles[1]);
+      s.x.push_back(p.times[i]), s.y.push_back(y);
     }
     lock.series.push_back(std::move(s));
   }
@@ -315,6 +320,7 @@ std::optional<Chart> directionChart(const SampledScene& sampled, const std::vect
   for (std::size_t m = 0; m < paths.size(); ++m) {
     const MethodPath& p = paths[m];
     std::vector<Quaternion<double>> q;
+    if (!p.method.isCurve()) continue;
     for (double t : grid) q.push_back(p.track.value(t).normalized());
     Series s{.name = p.method.name(), .x = {}, .y = {}, .colour = styles[m].colour, .dash = styles[m].dash, .method = int(m)};
     Vector3<double> previous = Vector3<double>::Zero();

@@ -22,6 +22,15 @@ ViewOptions optionsAt(const Scene& scene, double t) {
   return o;
 }
 
+/// A number to a tenth without a trailing ".0", as the charts write degrees.
+std::string tenths(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", v);
+  std::string s = text;
+  if (s.ends_with(".0")) s.resize(s.size() - 2);
+  return s;
+}
+
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 /// The chart whose title has `part`; fails the test when there is none.
@@ -94,7 +103,7 @@ TEST(LessonCharts, GimbalLockChartsTheAnglesAndMarksTheLockWhereTheMiddleAngleIs
     for (std::size_t i = 0; i + 1 < s.y.size(); ++i) fastest = std::max(fastest, std::abs(s.y[i + 1] - s.y[i]) / (s.x[i + 1] - s.x[i]));
   }
   EXPECT_GT(fastest, 3 * 60 / (fixed.times.back() - fixed.times.front())) << "slerp's angles swing far faster than the interpolated y's 60°";
-  EXPECT_THAT(allNotes(angles), testing::HasSubstr(std::to_string(int(std::lround(fastest))) + "°/t"));
+  EXPECT_THAT(allNotes(angles), testing::HasSubstr(tenths(fastest) + "°/t"));
 }
 
 TEST(LessonCharts, LongWayShowsTheShortWaysSpeedBeside) {
@@ -109,7 +118,7 @@ TEST(LessonCharts, LongWayShowsTheShortWaysSpeedBeside) {
   for (double v : shortWay.y) EXPECT_NEAR(v, shortAngle / duration, 1e-6);
   for (double v : longWay.y) EXPECT_NEAR(v, (360 - shortAngle) / duration, 1e-6);
   EXPECT_LT(shortWay.method, 0);
-  EXPECT_THAT(allNotes(speed), testing::HasSubstr(std::to_string(int(std::lround(shortAngle))) + "°"));
+  EXPECT_THAT(allNotes(speed), testing::HasSubstr(tenths(shortAngle) + "°"));
 }
 
 TEST(LessonCharts, CurvesShowTheAngularVelocityJumpingAtKeysOnlyForPiecewiseSlerp) {
@@ -152,7 +161,7 @@ TEST(LessonCharts, MatrixCollapseKeepsSlerpReadableAndWritesTheSpike) {
   }
   EXPECT_GE(slerp / top, 0.3) << "slerp at " << slerp << " on an axis to " << top;
   EXPECT_GT(matrix, top) << "the spike is cut";
-  EXPECT_THAT(allNotes(speed), testing::HasSubstr(std::to_string(int(std::lround(matrix))) + "°/t"));
+  EXPECT_THAT(allNotes(speed), testing::HasSubstr(tenths(matrix) + "°/t"));
 }
 
 TEST(LessonCharts, DriftChartsStartAtZeroOnLinearAxes) {

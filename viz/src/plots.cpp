@@ -75,8 +75,8 @@ std::string smallNumber(double v) {
   return detail::formatFixed(v / std::pow(10.0, exponent), 1) + "\u00a0×\u00a010" + power;
 }
 
-/// A number of degrees as the charts write it: whole degrees from 10 up.
-std::string degreesText(double v) { return detail::formatFixed(v, std::abs(v) >= 10 ? 0 : 1); }
+/// A number of degrees as the charts write it: to a tenth, without a trailing ".0".
+std::string degreesText(double v) { return detail::formatFixed(v, 1); }
 
 Chart angularSpeedChart(const SampledScene& sampled, const std::vector<MethodStyle>& styles, const Theme& theme, double now) {
   Chart c{.title = "Angular speed: how fast each method turns", .xLabel = "t", .yLabel = "degrees per unit of t", .logY = false, .cursor = now, .marks = keyMarks(sampled.scene())};

@@ -580,7 +580,9 @@ Figure buildPlotsFigure(const SampledScene& sampled, const ViewOptions& options)
     }
   }
   for (const auto& p : sampled.paths()) f.methods.push_back(p.method.name());
-  if (!scene.incremental) {
+  // The time only where a chart shows it (G(u) and the drift do not depend on it).
+  const bool cursor = std::any_of(f.charts.begin(), f.charts.end(), [](const Chart& c) { return c.cursor.has_value(); });
+  if (!scene.incremental && cursor) {
     f.notes.push_back(detail::formatNow(scene, std::clamp(options.time, t0, t1)) + " (the solid vertical line)" +
                       (scene.curve ? std::string() : "; dashed lines at the key times; " + std::to_string(scene.steps) + " steps per path"));
   }

@@ -299,6 +299,87 @@ std::vector<std::vector<Point>> notDrawnYet(const std::vector<Point>& piece, con
   return out;
 }
 
+/// The share of `a`'s points (48 spread along each piece, and its ends) within `tolerance` of `b`.
+double shareOn(const std::vector<std::vector<Point>>& a, const NearGrid& b, double tolerance) {
+  std::size_t on = 0, all = 0;
+  for (const auto& piece : a) {
+    if (piece.empty()) continue;
+    const std::size_t stride = std::max<std::size_t>(1, piece.size() / 48);
+    for (std::size_t k = 0; k < piece.size(); k += stride) on += b.near(piece[k], tolerance), ++all;
+    on += b.near(piece.back(), tolerance), ++all;
+  }
+  return all == 0 ? 0.0 : double(on) / double(all);
+}
+
+/// Groups of paths that run on one another, as detail::coincidentGroups, but allowing 10 % of
+/// either path off the other: pieces cut at a fold or at the edge of a drawing end at a sample
+/// of their own, a step apart.
+std::vector<std::vector<std::size_t>> runningTogether(const std::vector<std::vector<std::vector<Point>>>& paths, double tolerance) {
+  std::vector<NearGrid> grids;
+  for (const auto& path : paths) {
+    grids.emplace_back(tolerance);
+    for (const auto& piece : path) grids.back().add(piece);
+  }
+  std::vector<std::vector<std::size_t>> groups;
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    auto group = std::find_if(groups.begin(), groups.end(), [&](const auto& g) {
+      const std::size_t j = g.front();
+      return !paths[j].empty() && !paths[i].empty() && shareOn(paths[i], grids[j], tolerance) >= 0.9 && shareOn(paths[j], grids[i], tolerance) >= 0.9;
+    });
+    if (group != groups.end()) group->push_back(i);
+    else groups.push_back({i});
+  }
+  return groups;
+}
+
+/// Ticks at a method's samples (at most about `most` of them, none past `reach` from the origin),
+/// each placed by `place`: across the method's own path, or, for lane j of a path several
+/// methods share, from the path out to one side -- lanes alternate sides and the second pair
+/// reaches farther. Nothing across a jump (a step over 30°) or where the path stands still.
+void addTicks(Figure& f, const ProjectedPath<double>& projected, const std::vector<double>& steps,
+              const std::function<Point(const Point&)>& place, std::optional<std::size_t> lane, double length, const Rgb& colour,
+              int method, const Point& toViewer, std::size_t most, double reach, bool fit) {
+  const std::size_t n = projected.points.size();
+  const std::size_t stride = std::max<std::size_t>(1, n / most);
+  const double side = lane && *lane % 2 == 1 ? -1 : 1;
+  const double reachOut = length * (lane ? 1.3 + 1.1 * double(*lane / 2) : 1.0);
+  auto jump = [&](std::size_t i) { return i < steps.size() && steps[i] > M_PI / 6; };
+  auto usable = [&](std::size_t i) { return !(projected.flags[i] & kClamped) && projected.points[i].norm() <= reach; };
+  for (std::size_t i = 0; i < n; i += stride) {
+    if (!usable(i)) continue;
+    const Point p = place(projected.points[i]);
+    // The direction of motion from the neighbours, not across a jump.
+    Point tangent = Point::Zero();
+    if (i + 1 < n && !jump(i) && usable(i + 1) && !(projected.flags[i + 1] & kBreakBefore)) tangent += place(projected.points[i + 1]) - p;
+    if (i > 0 && !jump(i - 1) && usable(i - 1) && !(projected.flags[i] & kBreakBefore)) tangent += p - place(projected.points[i - 1]);
+    Point across = tangent.cross(toViewer);
+    if (!(across.norm() > 1e-9 * length)) continue;
+    across.normalize();
+    const Point a = lane ? p : Point(p - across * reachOut);
+    const Point b = p + across * (side * reachOut);
+    f.lines.push_back({{a, b}, colour, kTickWidth, 1, Dash::Solid, method});
+    if (fit) f.framing.fit.push_back(b);
+  }
+}
+
+/// A group of coinciding paths reordered so that paths on the same points are neighbours (they
+/// take the two sides of one lane); the names of each such set of two or more go to `same`.
+std::vector<std::size_t> sidesOrder(const std::vector<std::size_t>& unordered, const std::function<bool(std::size_t, std::size_t)>& samePoints,
+                                    const std::vector<Method>& methods, std::vector<std::string>* same) {
+  std::vector<std::size_t> group;
+  std::vector<bool> taken(unordered.size(), false);
+  for (std::size_t a = 0; a < unordered.size(); ++a) {
+    if (taken[a]) continue;
+    std::vector<std::string> names{methods[unordered[a]].name()};
+    group.push_back(unordered[a]);
+    for (std::size_t b = a + 1; b < unordered.size(); ++b) {
+      if (!taken[b] && samePoints(unordered[a], unordered[b])) taken[b] = true, group.push_back(unordered[b]), names.push_back(methods[unordered[b]].name());
+    }
+    if (names.size() >= 2 && same) same->push_back(detail::joinedNames(names));
+  }
+  return group;
+}
+
 /// The time where an Euler or fixed track's middle angle is nearest ±90° (Tait-Bryan) or 0/180°
 /// (proper), when it comes within half a degree: the gimbal lock.
 std::optional<std::pair<double, EulerAngles<double>>> gimbalLockOf(const SampledScene& sampled, std::size_t m, double t0, double t1) {
@@ -392,7 +473,7 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
 
   // Paths that lie on one another are drawn once, as a neutral band; each method's ticks stand on
   // it, on its own side.
-  const auto groups = detail::coincidentGroups(drawn, extent * 2e-3);
+  const auto groups = runningTogether(drawn, extent * 4e-3);
   // Where a path runs on one drawn before (a segment two methods share), only the first is drawn.
   const double overlap = extent * 4e-3;
   NearGrid onPage(overlap);
@@ -439,18 +520,7 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   bool anyBand = false;
   for (std::size_t g = 0; g < groups.size(); ++g) {
     const auto& unordered = groups[g];
-    // Methods on the same points next to each other.
-    std::vector<std::size_t> group;
-    std::vector<bool> taken(unordered.size(), false);
-    for (std::size_t a = 0; a < unordered.size(); ++a) {
-      if (taken[a]) continue;
-      std::vector<std::string> names{methods[unordered[a]].name()};
-      group.push_back(unordered[a]);
-      for (std::size_t b = a + 1; b < unordered.size(); ++b) {
-        if (!taken[b] && samePoints(unordered[a], unordered[b])) taken[b] = true, group.push_back(unordered[b]), names.push_back(methods[unordered[b]].name());
-      }
-      if (names.size() >= 2) sameNotes.push_back(detail::joinedNames(names));
-    }
+    const std::vector<std::size_t> group = sidesOrder(unordered, samePoints, methods, &sameNotes);
     const bool shared = group.size() > 1;
     if (shared) {
       anyBand = true;
@@ -461,31 +531,8 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     }
     for (std::size_t j = 0; j < group.size(); ++j) {
       const std::size_t m = group[j];
-      const auto steps = stepsOf(paths[m]);
-      // Ticks at every sample (at most about 40 of them), across a path of its own, or from the
-      // middle of a shared band out to the method's side: lanes alternate sides, and the second
-      // pair reaches farther.
-      const ProjectedPath<double>& projected = sampled.projected(m, projection);
-      const std::size_t n = projected.points.size();
-      const std::size_t stride = std::max<std::size_t>(1, n / 40);
-      const double side = j % 2 == 0 ? 1 : -1;
-      const double length = tickLength * (shared ? 1.3 + 1.1 * double(j / 2) : 1.0);
-      auto jump = [&](std::size_t i) { return i < steps.size() && steps[i] > M_PI / 6; };
-      for (std::size_t i = 0; i < n; i += stride) {
-        if (projected.flags[i] & kClamped) continue;
-        const Point& p = projected.points[i];
-        // The direction of motion from the neighbours, not across a jump.
-        Point tangent = Point::Zero();
-        if (i + 1 < n && !jump(i) && !(projected.flags[i + 1] & (kClamped | kBreakBefore))) tangent += projected.points[i + 1] - p;
-        if (i > 0 && !jump(i - 1) && !(projected.flags[i] & kBreakBefore) && !(projected.flags[i - 1] & kClamped)) tangent += p - projected.points[i - 1];
-        Point across = tangent.cross(toViewer);
-        if (!(across.norm() > 1e-9 * extent)) continue;
-        across.normalize();
-        const Point a = shared ? p : Point(p - across * length);
-        const Point b = p + across * (side * length);
-        f.lines.push_back({{a, b}, styles[m].colour, kTickWidth, 1, Dash::Solid, int(m)});
-        f.framing.fit.push_back(b);
-      }
+      addTicks(f, sampled.projected(m, projection), stepsOf(paths[m]), [](const Point& p) { return p; }, shared ? std::optional(j) : std::nullopt,
+               tickLength, styles[m].colour, int(m), toViewer, 40, 1e300, true);
     }
   }
   for (std::size_t m = 0; m < paths.size(); ++m) {
@@ -717,6 +764,8 @@ Figure buildProjectionsFigure(const SampledScene& sampled, const ViewOptions& op
   };
   const Panel panels[] = {{ProjectionKind::Stereographic, "stereographic"}, {ProjectionKind::LogBall, "log ball"},
                           {ProjectionKind::Hemisphere, "hemisphere"}, {ProjectionKind::Hopf, "Hopf map"}};
+  const Rgb bandColour = fade(f.theme.foreground, f.theme, f.theme.kind == ThemeKind::Dark ? 0.55 : 0.62);
+  bool anyBand = false;
   // Each panel at its own place, scaled to the unit ball, in a 2 x 2 grid of balls nearly
   // touching: each ball about half the plot's height. What a projection puts outside its ball
   // (the stereographic image near the pole) is left out.
@@ -728,19 +777,71 @@ Figure buildProjectionsFigure(const SampledScene& sampled, const ViewOptions& op
     addReferenceSurface(f, projection, centre, scale);
     auto place = [&](const Point& p) { return Point(centre + p * scale); };
     drawLandmarks(f, findLandmarks(projection, kPanelReach / scale, f.theme), place, 0.85);
+    // Each method's pieces in the panel, split where they leave the ball.
+    std::vector<std::vector<std::vector<Point>>> placed(paths.size());
     for (std::size_t m = 0; m < paths.size(); ++m) {
       for (auto& piece : pieces(sampled.projected(m, projection), stepsOf(paths[m]))) {
         std::vector<Point> points;
-        for (const auto& p : piece) {
-          if (p.norm() * scale > kPanelReach) {
-            if (points.size() >= 2) f.lines.push_back({points, styles[m].colour, 3, 1, styles[m].dash, int(m)});
-            points.clear();
-          } else {
+        // Where a step crosses the edge of what is drawn (so that two methods on one path end
+        // their pieces at one point).
+        auto crossing = [&](const Point& a, const Point& b) {
+          double lo = 0, hi = 1;
+          const bool aInside = a.norm() * scale <= kPanelReach;
+          for (int halving = 0; halving < 40; ++halving) {
+            const double mid = (lo + hi) / 2;
+            const bool inside = (a + (b - a) * mid).norm() * scale <= kPanelReach;
+            (inside == aInside ? lo : hi) = mid;
+          }
+          return place(a + (b - a) * ((lo + hi) / 2));
+        };
+        for (std::size_t i = 0; i < piece.size(); ++i) {
+          const Point& p = piece[i];
+          const bool inside = p.norm() * scale <= kPanelReach;
+          const bool wasInside = i > 0 && piece[i - 1].norm() * scale <= kPanelReach;
+          if (i > 0 && inside != wasInside) points.push_back(crossing(piece[i - 1], p));
+          if (inside) {
             points.push_back(place(p));
+          } else {
+            if (points.size() >= 2) placed[m].push_back(std::move(points));
+            points.clear();
           }
         }
-        if (points.size() >= 2) f.lines.push_back({points, styles[m].colour, 3, 1, styles[m].dash, int(m)});
+        if (points.size() >= 2) placed[m].push_back(std::move(points));
       }
+    }
+    // As in the S³ view: coinciding paths drawn once, as a band with each method's ticks on its
+    // own side; a stretch on a path drawn before left out.
+    const auto groups = runningTogether(placed, 8e-3);
+    NearGrid onPage(8e-3);
+    for (const auto& unordered : groups) {
+      auto samePoints = [&](std::size_t x, std::size_t y) {
+        const auto& px = sampled.projected(x, projection).points;
+        const auto& py = sampled.projected(y, projection).points;
+        if (px.size() != py.size()) return false;
+        for (std::size_t i = 0; i < px.size(); ++i) {
+          if ((px[i] - py[i]).norm() * scale > 1e-9) return false;
+        }
+        return true;
+      };
+      const std::vector<std::size_t> group = sidesOrder(unordered, samePoints, methods, nullptr);
+      const bool shared = group.size() > 1;
+      anyBand = anyBand || shared;
+      std::vector<std::vector<Point>> own;
+      for (const auto& piece : placed[group.front()]) {
+        for (auto& part : notDrawnYet(piece, onPage, 8e-3)) own.push_back(std::move(part));
+      }
+      for (const auto& part : own) {
+        onPage.add(part);
+        if (shared) f.lines.push_back({part, bandColour, 6, 1, Dash::Solid, -1});
+        else f.lines.push_back({part, styles[group.front()].colour, 3, 1, styles[group.front()].dash, int(group.front())});
+      }
+      for (std::size_t j = 0; j < group.size(); ++j) {
+        const std::size_t m = group[j];
+        addTicks(f, sampled.projected(m, projection), stepsOf(paths[m]), place, shared ? std::optional(j) : std::nullopt, 0.04,
+                 styles[m].colour, int(m), f.framing.direction, 24, kPanelReach / scale, false);
+      }
+    }
+    for (std::size_t m = 0; m < paths.size(); ++m) {
       const ProjectedPath<double>& all = sampled.projected(m, projection);
       for (std::size_t i = 0; i < all.points.size(); ++i) {
         if (!(all.flags[i] & kClamped) && all.points[i].norm() * scale <= kPanelReach) f.samples.push_back({place(all.points[i]), int(m), paths[m].times[i]});
@@ -758,10 +859,12 @@ Figure buildProjectionsFigure(const SampledScene& sampled, const ViewOptions& op
     addAntipodalKeys(f, sampled, projection, place, kPanelReach / scale);
     // The panel's name in the top left corner of its square, beside the ball.
     f.labels.push_back({centre + up * 0.93 - right * 0.68, panels[k].name, f.theme.foreground, 22, 5, true});
+    if (projection.kind == ProjectionKind::Stereographic) f.labels.push_back({centre - up * 0.93 - right * 0.78, "−1 at ∞", f.theme.foreground, 20, 4, true});
     f.framing.fit.push_back(centre + (right + up) * 1.0);
     f.framing.fit.push_back(centre - (right + up) * 1.0);
   }
   for (std::size_t m = 0; m < paths.size(); ++m) f.legend.push_back({methods[m].name(), styles[m].colour, styles[m].dash, styles[m].shape, 1, int(m)});
+  if (anyBand) f.legend.push_back({.text = "shared path", .colour = bandColour});
   f.legend.push_back({.text = "keys", .colour = f.theme.background, .shape = MarkerShape::Circle});
   f.legend.push_back({.text = "shapes at " + detail::formatNow(scene, now), .colour = f.theme.background, .opacity = 0});
   f.legend.push_back({.text = "same samples in each", .colour = f.theme.background, .opacity = 0});

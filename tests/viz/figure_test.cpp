@@ -367,14 +367,16 @@ TEST(ProjectionsFigure, EachPanelIsCoresProjectionScaledToTheUnitBall) {
   const ProjectedPath<double> expected = project(sampled.paths()[0].quaternions, logBall);
   std::vector<Point> drawn;
   for (const auto& line : f.lines) {
-    if (line.method == 0) drawn.insert(drawn.end(), line.points.begin(), line.points.end());
+    // Its own line, or the band of a path it shares with others.
+    if (line.method == 0 || (line.method < 0 && line.width >= 5)) drawn.insert(drawn.end(), line.points.begin(), line.points.end());
   }
   for (const auto& p : expected.points) {
     const Point at = right * 2.08 + p / M_PI;
     const bool found = std::any_of(drawn.begin(), drawn.end(), [&](const Point& d) { return (d - at).norm() < 1e-14; });
     EXPECT_TRUE(found) << p.transpose();
   }
-  EXPECT_EQ(std::count_if(f.labels.begin(), f.labels.end(), [](const Label& l) { return l.centred; }), 4);
+  // The four panels' names (and where the stereographic one puts −1).
+  EXPECT_EQ(std::count_if(f.labels.begin(), f.labels.end(), [](const Label& l) { return l.centred && l.text != "−1 at ∞"; }), 4);
 }
 
 TEST(Framing, EveryPathIsInsideThePlotArea) {

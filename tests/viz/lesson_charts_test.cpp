@@ -180,6 +180,15 @@ TEST(LessonCharts, DriftChartsStartAtZeroOnLinearAxes) {
       return t.anchor == Anchor::Right && !t.text.empty() && t.text.find_first_not_of("0.") == std::string::npos;
     })) << c.title << ": a 0 tick";
   }
+  // The note's numbers at the last frame are the series' last points.
+  const Chart& drift = chartTitled(charts, "Drift");
+  const Series& object = series(drift, "rotate the object");
+  EXPECT_EQ(object.x.back(), double(sampled.scene().incremental->frames));
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4f", object.y.back());
+  std::string written = text;
+  while (written.ends_with("0")) written.pop_back();
+  EXPECT_THAT(allNotes(drift), testing::HasSubstr("rotate the object " + written));
   // The rebuilt matrix stays a rotation: its loss of orthogonality is the chart's floor.
   const Series& rebuilt = series(chartTitled(charts, "orthogonality"), "rebuild from the angle");
   EXPECT_LT(maximum(rebuilt.y), 1e-5);

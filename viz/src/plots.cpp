@@ -524,7 +524,9 @@ std::vector<Chart> incrementalCharts(const SampledScene& sampled, const Theme& t
         series.y.push_back(worst);
       }
       if (!values.empty()) {
-        finals.push_back(std::string(l.name) + " " + smallNumber(values.back()));
+        // The last frame itself, which the note reads from the series.
+        if (series.x.back() != double(values.size())) series.x.push_back(double(values.size())), series.y.push_back(values.back());
+        finals.push_back(std::string(l.name) + " " + smallNumber(series.y.back()));
       }
       top = std::max(top, largest(series.y));
       chart->series.push_back(std::move(series));

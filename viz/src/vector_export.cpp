@@ -97,11 +97,13 @@ class Coverage {
  private:
   /// The sample at column c, row r sits at the centre of its cell.
   Pt sample(int c, int r) const { return {plot_.x + (c + 0.5) / scale_, plot_.y + (r + 0.5) / scale_}; }
-  int column(double x) const { return int(std::floor((x - plot_.x) * scale_ - 0.5)); }
-  int row(double y) const { return int(std::floor((y - plot_.y) * scale_ - 0.5)); }
+  /// The sample column or row at or before a coordinate (clamped: a point far off the page).
+  int column(double x) const { return int(std::floor(std::clamp((x - plot_.x) * scale_ - 0.5, -2.0, columns_ + 1.0))); }
+  int row(double y) const { return int(std::floor(std::clamp((y - plot_.y) * scale_ - 0.5, -2.0, rows_ + 1.0))); }
 
   template <typename F>
   void box(double x0, double y0, double x1, double y1, F&& f) const {
+    if (!(std::isfinite(x0) && std::isfinite(y0) && std::isfinite(x1) && std::isfinite(y1))) return;
     const int c0 = std::max(column(x0), 0), c1 = std::min(column(x1) + 1, columns_ - 1);
     const int r0 = std::max(row(y0), 0), r1 = std::min(row(y1) + 1, rows_ - 1);
     for (int r = r0; r <= r1; ++r) {
@@ -334,7 +336,7 @@ void appendHundredths(std::string& out, std::int64_t v) {
   }
 }
 
-std::int64_t hundredths(double v) { return std::llround(v * 100); }
+std::int64_t hundredths(double v) { return std::llround(std::clamp(v, -1e9, 1e9) * 100); }
 
 /// `v` with two decimals at most.
 std::string number(double v) {

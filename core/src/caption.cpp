@@ -91,8 +91,8 @@ const std::map<std::string, Quantity>& quantities() {
       {"zoom_mid", {"the camera zoom halfway through the keys' time", A::None}},
       {"shape_key_count", {"the number of shape keys", A::None}},
       {"table_chords", {"the chords of the curve's arc-length table", A::None}},
-      {"table_error", {"the largest step of the table's samples off the mean step, as a share of the mean", A::None}},
-      {"gauss_error", {"the same for the samples placed by Gauss quadrature", A::None}},
+      {"table_error", {"how far the table's samples miss equal arc length at most, as a share of a step", A::None}},
+      {"gauss_error", {"how far the samples placed by Gauss quadrature miss equal arc length at most", A::None}},
       {"max_gap", {"the largest angle between two methods' samples, in degrees", A::MethodPair}},
       {"handle_count", {"the RBF edit's handles", A::None}},
       {"pinned_count", {"the RBF handles that do not move", A::None}},
@@ -215,16 +215,6 @@ std::size_t leastDeterminant(const MethodPath& path, const std::string& placehol
   return best;
 }
 
-/// The largest deviation of a curve row's steps from their mean, as a share of the mean.
-double rowError(const CurveSampling& curve, std::size_t row) {
-  const auto& steps = curve.rows.at(row).stepLengths;
-  double mean = 0, worst = 0;
-  for (double s : steps) mean += s;
-  mean /= double(steps.size());
-  for (double s : steps) worst = std::max(worst, std::abs(s - mean));
-  return worst / mean;
-}
-
 StatedNumber compute(const Placeholder& p, const SampledScene& sampled) {
   const Scene& scene = sampled.scene();
   const std::string name = argumentText(p);
@@ -310,10 +300,15 @@ StatedNumber compute(const Placeholder& p, const SampledScene& sampled) {
   if (p.name == "table_error" || p.name == "gauss_error") {
     need(scene.curve.has_value(), "curve");
     const CurveSampling& curve = sampled.curveSampling();
-    // The rows are: evenly in u, by the table, by Gauss quadrature, eased (CurveSampling).
-    const double e = rowError(curve, p.name == "table_error" ? 1 : 2);
-    if (p.name == "table_error") return number(std::round(e * 100), fixed(e * 100, 0) + " %");
-    return number(shownScientific(e), scientific(e));
+    // The rows are: evenly in u, by the table, by Gauss quadrature, eased (CurveSampling). The
+    // table's miss as a share of a step; quadrature's in units of length, as the curve view says.
+    const std::size_t row = p.name == "table_error" ? 1 : 2;
+    const double off = curve.offEqualArcLength(curve.rows.at(row));
+    if (p.name == "table_error") {
+      const double share = off / (curve.length / double(curve.rows[row].parameters.size() - 1)) * 100;
+      return number(std::round(share), fixed(share, 0) + " %");
+    }
+    return number(shownScientific(off), scientific(off));
   }
   if (p.name == "max_gap") {
     const auto names = split(p.argument, ',');

@@ -90,6 +90,15 @@ void visitSceneSamples(const Scene& scene,
 
 double CurveSampling::easedParameter(double fraction) const { return gauss->parameterAt(easing.position(fraction) * length); }
 
+double CurveSampling::offEqualArcLength(const Row& row) const {
+  double worst = 0;
+  for (std::size_t i = 0; i < row.parameters.size(); ++i) {
+    const double target = length * double(i) / double(row.parameters.size() - 1);
+    worst = std::max(worst, std::abs(gauss->lengthTo(row.parameters[i]) - target));
+  }
+  return worst;
+}
+
 SampledScene::SampledScene(Scene scene) : scene_(std::move(scene)), times_(sceneKeyTimes(scene_)) {
   if (scene_.steps < 1 || scene_.steps > kMaxSteps) throw InvalidInput("steps out of range");
   paths_.reserve(scene_.methods.size());

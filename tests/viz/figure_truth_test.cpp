@@ -123,6 +123,21 @@ std::optional<double> remeasured(const SampledScene& sampled, const std::string&
     return gap;
   }
   if (name == "table_chords") return double(scene.curve->tableIntervals);
+  if (name == "table_error") {
+    // Arc length along a fine polyline, not by quadrature: the table's samples against equal steps.
+    const PositionCurve<double> curve = scene.curve->build();
+    const CurveSampling::Row& row = sampled.curveSampling().rows.at(1);
+    auto lengthTo = [&](double u) {
+      constexpr int n = 20000;
+      double s = 0;
+      for (int k = 0; k < n; ++k) s += (curve.position(u * (k + 1) / n) - curve.position(u * k / n)).norm();
+      return s;
+    };
+    const double total = lengthTo(1), step = total / double(row.parameters.size() - 1);
+    double worst = 0;
+    for (std::size_t i = 0; i < row.parameters.size(); ++i) worst = std::max(worst, std::abs(lengthTo(row.parameters[i]) - step * double(i)));
+    return worst / step * 100;
+  }
   if (name == "ease_in") return scene.curve->easing.phases().first * 100;
   if (name == "ease_out") return (1 - scene.curve->easing.phases().second) * 100;
   if (name == "drift_step") return scene.incremental->degreesPerFrame;
@@ -195,6 +210,9 @@ TEST(CaptionTruth, EveryStatedNumberIsTheValueTheSamplesGive) {
           const auto e = eulerFromQuaternion(sampled.track(order).value(shownValue(n.text)),
                                              order.kind == MethodKind::Fixed ? AngleConvention::Fixed : AngleConvention::Euler, order.order);
           EXPECT_LT(std::abs(std::cos(e.angles[1].radians())), 0.02) << where << "the gimbal is not locked at " << n.text;
+        } else if (n.name == "gauss_error") {
+          ++checked;
+          EXPECT_LT(n.value, 1e-9) << where << "quadrature's samples are not at equal arc length: " << n.text;
         } else if (n.name == "ends") {
           ++checked;
           // Each method named as ending at −q must end there, and "every method" must be true.
@@ -258,6 +276,18 @@ TEST(CaptionTruth, TheDefaultTimeIsOffTheKeys) {
       for (const auto& k : scene.keys) EXPECT_GT(std::abs(t - k.time), 1e-6) << file.filename() << (own ? " (its time)" : " (default)");
     }
   }
+}
+
+TEST(CaptionTruth, TheSpacetimeChartStatesTheEnergiesTheReadmeQuotes) {
+  const SampledScene sampled(forFigures(loadScene(std::filesystem::path(QUATVIZ_SCENE_DIR) / "spacetime.json")));
+  const Figure f = buildFigure(sampled, ViewKind::Plots, ViewOptions::of(sampled.scene(), 4.0 / 3.0));
+  std::string notes;
+  for (const auto& c : f.charts) {
+    for (const auto& n : c.notes) notes += n + "\n";
+  }
+  EXPECT_THAT(notes, testing::HasSubstr("spacetime 436"));
+  EXPECT_THAT(notes, testing::HasSubstr("bezier 932"));
+  EXPECT_THAT(notes, testing::HasSubstr("squad 1650"));
 }
 
 /// The colours a figure draws its methods, bodies and marks in, each with what it is.

@@ -64,15 +64,7 @@ Figure buildCurveFigure(const SampledScene& sampled, const ViewOptions& options)
   f.lines.push_back(std::move(line));
   f.legend.push_back({.text = "the curve, length " + detail::formatFixed(length, 4) + " by Gauss quadrature", .colour = fade(ink, f.theme, 0.45)});
 
-  // How far a row's samples are from equal steps of arc length, measured by quadrature.
-  auto offEven = [&](const CurveSampling::Row& row) {
-    double worst = 0;
-    for (std::size_t i = 0; i < row.parameters.size(); ++i) {
-      const double target = length * double(i) / double(row.parameters.size() - 1);
-      worst = std::max(worst, std::abs(cs.gauss->lengthTo(row.parameters[i]) - target));
-    }
-    return worst;
-  };
+  auto offEven = [&](const CurveSampling::Row& row) { return cs.offEqualArcLength(row); };
   // Ticks across the curve at a row's samples.
   const double tick = 0.03 * size;
   auto ticks = [&](const CurveSampling::Row& row, const Rgb& colour) {

@@ -179,7 +179,7 @@ double colourBar(Page& page, const Figure& f, double x, double top, double maxHe
   }
   const double barTop = y + 1.0 * size, barW = 18 * u;
   const double barH = std::clamp(maxHeight - (barTop - top) - size, 40 * u, 260 * u);
-  page.out.rects.push_back({{x, barTop, barW, barH}, f.theme.foreground, 1, true});
+  page.out.rects.push_back({{x, barTop, barW, barH}, f.theme.foreground, 1, true, bar.scale});
   const double step = niceStep(bar.minimum, bar.maximum, 4);
   double width = barW;
   for (double v = std::ceil(bar.minimum / step - 1e-9) * step; v <= bar.maximum + step * 1e-9; v += step) {

@@ -118,7 +118,7 @@ void paintPage(cairo_t* cr, const FigureLayout& layout, const Theme& theme, bool
       std::unique_ptr<cairo_pattern_t, decltype(&cairo_pattern_destroy)> pattern(
           cairo_pattern_create_linear(0, r.rect.bottom(), 0, r.rect.y), cairo_pattern_destroy);
       for (int k = 0; k <= 8; ++k) {
-        const Rgb c = sequentialColour(k / 8.0);
+        const Rgb c = scaleColour(r.scale, k / 8.0, theme);
         cairo_pattern_add_color_stop_rgb(pattern.get(), k / 8.0, c.r, c.g, c.b);
       }
       cairo_set_source(cr, pattern.get());

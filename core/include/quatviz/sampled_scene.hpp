@@ -74,6 +74,9 @@ struct CurveSampling {
   long long evaluations = 0;
   /// The curve parameter of the eased position at a fraction of the motion.
   double easedParameter(double fraction) const;
+  /// How far a row's samples are from equal steps of arc length: the largest |G(uᵢ) − i L / n|,
+  /// G by quadrature.
+  double offEqualArcLength(const Row& row) const;
 };
 
 /// Samples each method of `scene` in turn with the same numbers as SampledScene, handing each

@@ -128,7 +128,7 @@ struct Chart {
   /// Where the cursor (the current time) is on the x axis, if the chart has one.
   std::optional<double> cursor{};
   std::vector<ChartMark> marks{};
-  /// Ranges the axes must show (else fitted to the data).
+  /// The ranges the axes show (else fitted to the data); series beyond the y range are cut at the box.
   std::optional<std::pair<double, double>> xRange{}, yRange{};
   /// Notes drawn in the chart's corner: which series coincide.
   std::vector<std::string> notes{};

@@ -66,11 +66,14 @@ std::pair<double, double> cellSize(const std::vector<Body>& all, const ScreenPro
     const auto p = project(b.centre);
     xs.push_back(p.x), ys.push_back(p.y);
   }
+  // Bodies sit a little off their cells' centres (each centred by its own height): steps under a
+  // fifth of the largest are within a cell.
   auto pitch = [](std::vector<double> v) {
     std::sort(v.begin(), v.end());
-    double least = 1e300;
+    double largest = 0, least = 1e300;
+    for (std::size_t i = 1; i < v.size(); ++i) largest = std::max(largest, v[i] - v[i - 1]);
     for (std::size_t i = 1; i < v.size(); ++i) {
-      if (v[i] - v[i - 1] > 1) least = std::min(least, v[i] - v[i - 1]);
+      if (v[i] - v[i - 1] > std::max(1.0, 0.2 * largest)) least = std::min(least, v[i] - v[i - 1]);
     }
     return least;
   };

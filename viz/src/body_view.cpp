@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 
+#include "quatviz/app/caption.hpp"
 #include "quatviz/conversions.hpp"
 #include "quatviz/rotation_set.hpp"
 #include "quatviz/shape.hpp"
@@ -62,9 +63,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 /// Text sizes (pixels of the 1200 x 900 canvas) and the space a line of them takes.
-constexpr double kHeaderSize = 18, kReadoutSize = 18, kRowLabelSize = 22, kLine = 1.4;
+constexpr double kHeaderSize = 18, kReadoutSize = 18, kRowLabelSize = 22, kLine = 1.4, kReadoutLine = 1.32;
 /// The room left around the drawing of a body in its cell, as a share of the drawing's height.
-constexpr double kGap = 0.03;
+constexpr double kGap = 0.02;
 
 /// One row: a method (or slerp the other way round) and how it turns the body.
 struct Lane {
@@ -193,8 +194,10 @@ Grid fitGrid(int rows, int columns, const Reach& reach, std::pair<double, double
   g.rows = rows, g.columns = columns, g.up = reach.up + gap;
   g.scale = std::max(std::min(byHeight, byWidth), 1e-6);
   g.labelWidth = labelPixels / g.scale, g.headerHeight = headerPixels / g.scale, g.readoutHeight = readoutPixels / g.scale;
-  // Cells widen to the page's width (for their text too); they stay as high as a body and its readout.
-  g.cellWidth = std::max({across, (w - labelPixels) / (columns * g.scale), cellTextPixels / g.scale});
+  // Cells are as wide as a body or their text, a little wider where the page has room; they are
+  // as high as a body and its readout.
+  const double needed = std::max(across, cellTextPixels / g.scale);
+  g.cellWidth = std::max(needed, std::min((w - labelPixels) / (columns * g.scale), 1.1 * needed));
   g.cellHeight = d + g.readoutHeight;
   return g;
 }
@@ -221,6 +224,8 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   Figure f;
   f.theme = options.theme;
   detail::addSceneText(f, scene, "the body");
+  // The caption the view is shown with (its size leaves the cells their room).
+  f.caption = app::viewCaption(sampled, ViewKind::Body).text;
   const auto [t0, t1] = timeRange(scene);
   const double span = std::max(t1 - t0, 1e-12);
   const double now = std::clamp(options.time, t0, t1);
@@ -330,6 +335,7 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   const bool angles = scene.gimbal.has_value();
   const Method gimbal = gimbalMethod(scene);
   std::vector<std::vector<Point>> offSlerp;
+  bool stacked = false;  // a readout's parts on lines of their own (narrow cells) or on one
   auto readout = [&](const Lane& lane, double t) {
     const SceneSample s = lane.sample(t);
     if (scene.showProducts) {
@@ -354,7 +360,7 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     }
     std::string text = detail::formatFixed(tableAt(lane.times, lane.turned, t), 0) + "°";
     const double n2 = s.q.coeffs().squaredNorm();
-    if (std::abs(n2 - 1) > 1e-6) text += "\n‖q‖² " + detail::formatFixed(n2, 2);
+    if (std::abs(n2 - 1) > 1e-6) text += (stacked ? "\n‖q‖² " : ", ‖q‖² ") + detail::formatFixed(n2, 2);
     return text;
   };
   auto header = [&](const Pose& p) {
@@ -427,15 +433,19 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     for (const auto& lines : all) n = std::max(n, lines.size());
     return double(n);
   };
-  std::vector<std::string> readouts;
-  for (const auto& lane : lanes)
-    for (const auto& p : poses) readouts.push_back(readout(lane, p.t));
-  if (products) readouts.push_back("q₀q₁: q₁, then q₀");
-  double readoutWidth = 0, readoutLines = 1;
-  for (const auto& r : readouts) {
-    const auto lines = splitLines(r);
-    readoutWidth = std::max(readoutWidth, widest(lines, kReadoutSize)), readoutLines = std::max(readoutLines, double(lines.size()));
-  }
+  double readoutWidth = 0, readoutLines = 1, readoutPixels = 0;
+  auto measureReadouts = [&](bool stack) {
+    stacked = stack, readoutWidth = 0, readoutLines = 1;
+    std::vector<std::string> readouts;
+    for (const auto& lane : lanes)
+      for (const auto& p : poses) readouts.push_back(readout(lane, p.t));
+    if (products) readouts.push_back("q₀q₁: q₁, then q₀");
+    for (const auto& r : readouts) {
+      const auto lines = splitLines(r);
+      readoutWidth = std::max(readoutWidth, widest(lines, kReadoutSize)), readoutLines = std::max(readoutLines, double(lines.size()));
+    }
+    readoutPixels = 8 + readoutLines * kReadoutSize * kReadoutLine + 1;
+  };
   // How far the drawing of a body reaches, over every pose it may be drawn in: the cells fit it.
   const double zoomLeast = scene.zoomTrack ? std::min(detail::zoomAt(scene, t0), detail::zoomAt(scene, t1)) : 1;
   double fastest = 1e-12;
@@ -451,40 +461,47 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   // dark nose, fin and left wing tip tell the poses apart.
   const bool drawAxes = angles || scene.showProducts;
   auto shapeAt = [&](double t) { return scene.shape ? Eigen::Matrix<double, 3, Eigen::Dynamic>(scene.shape->track.value(t)) : standard; };
+  // Each body is centred in its cell by how far it reaches up and down; the cells fit the
+  // tallest and the widest.
+  auto bodyReach = [&](const Lane* lane, double t, const Matrix3<double>& m, const Eigen::Matrix<double, 3, Eigen::Dynamic>& vertices) {
+    Reach r;
+    for (long i = 0; i < vertices.cols(); ++i) r.add(m * vertices.col(i), plane);
+    for (int a = 0; a < 3 && drawAxes; ++a) r.add(m.col(a) * triad, plane);
+    if (lane && multiKey) {
+      for (int side : {-1, 1}) r.add(angularVelocity(*lane, t, side, t0, t1) * (arrowLength / fastest), plane);
+    }
+    if (lane && scene.showProducts) {
+      const AxisAngle<double> aa = axisAngleFromQuaternion(lane->sample(t).q.normalized());
+      r.add(aa.axis * 1.2 * radius, plane), r.add(-aa.axis * 1.2 * radius, plane);
+    }
+    if (scene.zoomTrack) r.add((plane.right + plane.up) * radius, plane), r.add(-(plane.right + plane.up) * radius, plane);
+    return r;
+  };
   Reach reach;
-  auto reachOf = [&](const Matrix3<double>& m, const Eigen::Matrix<double, 3, Eigen::Dynamic>& vertices) {
-    for (long i = 0; i < vertices.cols(); ++i) reach.add(m * vertices.col(i), plane);
-    for (int a = 0; a < 3 && drawAxes; ++a) reach.add(m.col(a) * triad, plane);
+  auto include = [&](const Reach& r) {
+    reach.side = std::max(reach.side, r.side);
+    reach.up = reach.down = std::max(reach.up, (r.up + r.down) / 2);
   };
   for (const auto& lane : lanes) {
-    for (const auto& p : poses) {
-      const SceneSample s = lane.sample(p.t);
-      reachOf(detail::bodyTransform(s), shapeAt(p.t));
-      if (multiKey) {
-        for (int side : {-1, 1}) reach.add(angularVelocity(lane, p.t, side, t0, t1) * (arrowLength / fastest), plane);
-      }
-      if (scene.showProducts) {
-        const AxisAngle<double> aa = axisAngleFromQuaternion(s.q.normalized());
-        reach.add(aa.axis * 1.2 * radius, plane), reach.add(-aa.axis * 1.2 * radius, plane);
-      }
-    }
+    for (const auto& p : poses) include(bodyReach(&lane, p.t, detail::bodyTransform(lane.sample(p.t)), shapeAt(p.t)));
   }
+  const Quaternion<double> q0 = scene.keys[0].rotation.quaternion(), q1 = scene.keys[1].rotation.quaternion();
+  const std::vector<std::pair<Quaternion<double>, std::string>> productCells = {
+      {q0 * q1, "q₀q₁: q₁, then q₀"}, {q1 * q0, "q₁q₀: q₀, then q₁"}, {-q1, "−q₁: as q₁"}};
   if (products) {
-    const Quaternion<double> q0 = scene.keys[0].rotation.quaternion(), q1 = scene.keys[1].rotation.quaternion();
-    for (const auto& q : {q0 * q1, q1 * q0}) reachOf(matrixFromQuaternion(q.normalized()), standard);
+    for (const auto& [q, text] : productCells) include(bodyReach(nullptr, t0, matrixFromQuaternion(q.normalized()), standard));
   }
-  if (scene.zoomTrack) reach.add((plane.right + plane.up) * radius, plane), reach.add(-(plane.right + plane.up) * radius, plane);
   const double underBody = reach.down + kGap * (reach.up + reach.down);
   const auto area = detail::pagePlotArea(f, options.aspect);
-  const double readoutPixels = 10 + readoutLines * kReadoutSize * kLine + 2;
   // A row per lane and a column per pose, or (many lanes, few poses) the other way round.
   auto layoutFor = [&](bool transposed) {
     poseHeaders = headersOf(poses);
+    measureReadouts(transposed);
     const std::vector<Lines>& side = transposed ? poseHeaders : laneNames;
     const std::vector<Lines>& top = transposed ? laneNames : poseHeaders;
-    const double sideSize = transposed ? kHeaderSize : kRowLabelSize, topSize = transposed ? kRowLabelSize : kHeaderSize;
+    const double sideSize = transposed ? kHeaderSize : kRowLabelSize, topSize = kHeaderSize;
     const double labelPixels = widestLine(side, sideSize) + 28, headerPixels = tallest(top) * topSize * kLine + 14;
-    const double cellText = std::max(readoutWidth, widestLine(top, topSize)) + 18;
+    const double cellText = std::max(readoutWidth, widestLine(top, topSize)) + 12;
     return fitGrid(int(transposed ? poses.size() : laneNames.size()), int(transposed ? laneNames.size() : poses.size()), reach, area,
                    labelPixels, headerPixels, readoutPixels, cellText);
   };
@@ -543,7 +560,7 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     }
   };
   for (std::size_t k = 0; k < laneNames.size(); ++k) {
-    if (transposed) topLabel(int(k), laneNames[k], kRowLabelSize);
+    if (transposed) topLabel(int(k), laneNames[k], kHeaderSize);
     else sideLabel(int(k), laneNames[k], kRowLabelSize);
   }
   for (std::size_t k = 0; k < poses.size(); ++k) {
@@ -566,7 +583,7 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   auto addReadout = [&](double x, double y, const std::string& text) {
     const auto lines = splitLines(text);
     for (std::size_t n = 0; n < lines.size(); ++n) {
-      const double below = 10 + (double(n) + 0.5) * kReadoutSize * kLine;
+      const double below = 8 + (double(n) + 0.5) * kReadoutSize * kReadoutLine;
       f.labels.push_back({plane.at(x, y - underBody - below / grid.scale), lines[n], f.theme.foreground, kReadoutSize, 2, true});
     }
   };
@@ -576,9 +593,10 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
       const double t = poses[c].t;
       const auto [gridRow, gridColumn] = cellOf(int(r), int(c));
       const auto [x, y] = grid.centre(gridRow, gridColumn);
-      const Point at = plane.at(x, y);
       const SceneSample s = lane.sample(t);
       const Matrix3<double> m = detail::bodyTransform(s);
+      const Reach own = bodyReach(&lane, t, m, shapeAt(t));
+      const Point at = plane.at(x, y + (own.down - own.up) / 2);
       Rgb hull = lane.colour;
       if (scene.colourTrack) {
         const auto v = scene.colourTrack->value(t);
@@ -627,14 +645,13 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   // Products of the keys: composing rotations does not commute, and -q turns the body as q does.
   if (products) {
     const int r = int(lanes.size());
-    const Quaternion<double> q0 = scene.keys[0].rotation.quaternion(), q1 = scene.keys[1].rotation.quaternion();
     const Rgb grey = fade(f.theme.foreground, f.theme, 0.45);
-    const std::vector<std::pair<Quaternion<double>, std::string>> cells = {
-        {q0 * q1, "q₀q₁: q₁, then q₀"}, {q1 * q0, "q₁q₀: q₀, then q₁"}, {-q1, "−q₁: as q₁"}};
+    const auto& cells = productCells;
     for (std::size_t c = 0; c < cells.size() && c < poses.size(); ++c) {
       const auto [x, y] = grid.centre(r, int(c));
-      const Point at = plane.at(x, y);
       const Matrix3<double> m = matrixFromQuaternion(cells[c].first.normalized());
+      const Reach own = bodyReach(nullptr, t0, m, standard);
+      const Point at = plane.at(x, y + (own.down - own.up) / 2);
       detail::addAircraftShape(f, standard, m, at, grey, accentFor(grey), 1);
       if (drawAxes) detail::addTriad(f, m, at, triad, 2, 1);
       f.samples.push_back({at, -1, t0});

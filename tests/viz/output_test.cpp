@@ -3,8 +3,10 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <regex>
 #include <sstream>
 
+#include "../../viz/src/vector_export.hpp"
 #include "lessons.hpp"
 #include "quatviz/viz/layout.hpp"
 #include "quatviz/viz/render.hpp"
@@ -92,6 +94,83 @@ INSTANTIATE_TEST_SUITE_P(Lessons, PngText, ::testing::ValuesIn(test::lessons()),
   }
   return name;
 });
+
+
+/// A square of side `side` in the plane z, facing the viewer (who looks down the z axis).
+Mesh square(double side, double z, const Rgb& colour) {
+  Mesh m;
+  const double h = side / 2;
+  m.vertices = {Point(-h, -h, z), Point(h, -h, z), Point(h, h, z), Point(-h, h, z)};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  m.colour = colour;
+  m.ambient = 1;
+  return m;
+}
+
+std::string svgOf(const Figure& figure, int width = 800, int height = 600) {
+  std::ostringstream out;
+  detail::writeVectorFigure(figure, FigureFormat::Svg, width, height, out);
+  return out.str();
+}
+
+Figure plainFigure() {
+  Figure f;
+  f.title = "a figure";
+  f.framing.direction = Point::UnitZ();
+  f.framing.viewUp = Point::UnitY();
+  f.framing.fit = {Point(-1, -1, 0), Point(1, 1, 0)};
+  return f;
+}
+
+// What nearer opaque paint hides is not written: a square behind a larger one leaves no path,
+// the one in front is one path (its two triangles joined).
+TEST(VectorSize, HiddenFacesAreNotWritten) {
+  Figure f = plainFigure();
+  f.meshes.push_back(square(1, -0.5, Rgb{0, 0, 1}));  // behind
+  f.meshes.push_back(square(2, 0, Rgb{1, 0, 0}));     // in front, larger
+  const std::string svg = svgOf(f);
+  EXPECT_THAT(svg, ::testing::Not(::testing::HasSubstr("#0000ff")));
+  const std::regex front("<path fill=\"#ff0000\"");
+  EXPECT_EQ(std::distance(std::sregex_iterator(svg.begin(), svg.end(), front), std::sregex_iterator()), 1);
+  // In front of it, the small square is drawn.
+  f.meshes[0] = square(1, 0.5, Rgb{0, 0, 1});
+  EXPECT_THAT(svgOf(f), ::testing::HasSubstr("#0000ff"));
+}
+
+// A line of very many points keeps only those a quarter pixel apart, written with two decimals.
+TEST(VectorSize, LinePointsCloserThanAQuarterPixelAreDropped) {
+  Figure f = plainFigure();
+  Polyline line;
+  for (int i = 0; i <= 20000; ++i) line.points.push_back(Point(-1 + 2.0 * i / 20000, 0.3 * std::sin(3.0 * i / 20000), 0));
+  line.colour = Rgb{0, 0.5, 0};
+  f.lines.push_back(line);
+  const std::string svg = svgOf(f);
+  // About 500 pixels long: some 2000 points at most, not 20000.
+  const std::regex numbers("-?[0-9]*\\.[0-9]+|-?[0-9]+");
+  const auto at = svg.find("stroke:rgb(0%,50%,0%)");
+  ASSERT_NE(at, std::string::npos) << svg.substr(0, 2000);
+  const auto d = svg.find("d=\"", at), end = svg.find('"', d + 3);
+  const std::string data = svg.substr(d + 3, end - d - 3);
+  const auto count = std::distance(std::sregex_iterator(data.begin(), data.end(), numbers), std::sregex_iterator());
+  EXPECT_LT(count, 2 * 2500);
+  EXPECT_GT(count, 2 * 100);
+  // No number with more than two decimals anywhere in the drawing.
+  EXPECT_FALSE(std::regex_search(data, std::regex("\\.[0-9]{3}")));
+}
+
+// Every lesson's largest figure (the RBF panels, the gimbals) stays under 1 MB as SVG, on a
+// slide and on a 4K screen.
+TEST(VectorSize, EveryLessonFigureUnderAMegabyte) {
+  for (const auto& file : test::lessons()) {
+    const SampledScene scene(forFigures(loadScene(file)));
+    for (ViewKind view : scene.scene().views) {
+      for (const auto& [w, h] : {std::pair{1024, 768}, {3840, 2160}}) {
+        const Figure f = buildFigure(scene, view, ViewOptions::of(scene.scene(), double(w) / h));
+        EXPECT_LT(svgOf(f, w, h).size(), 1000000u) << stemOf(file) << " " << viewName(view) << " at " << w << "x" << h;
+      }
+    }
+  }
+}
 
 }  // namespace
 }  // namespace quatviz::viz

@@ -160,6 +160,20 @@ class Coverage {
   std::vector<unsigned char> covered_;
 };
 
+/// The points of a line the page can tell apart: each at least kLineStep from the one before,
+/// the line's ends kept.
+std::vector<Pt> distinctPoints(const std::vector<Pt>& line) {
+  std::vector<Pt> points;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const Pt& p = line[i];
+    const bool close = !points.empty() && std::hypot(p.x - points.back().x, p.y - points.back().y) < kLineStep;
+    if (close && i + 1 < line.size()) continue;
+    if (close && points.size() >= 2) points.back() = p;
+    else points.push_back(p);
+  }
+  return points;
+}
+
 /// The figure's 3D content as page items, far to near (the painter's algorithm), without what the
 /// page cannot show: points of a line closer than a quarter pixel, faces seen edge-on, and items
 /// the nearer opaque ones cover (or too small to cover a sample); items of one look that follow
@@ -185,14 +199,10 @@ std::vector<Item> pageItems(const Figure& figure, const FigureLayout& layout) {
         double depth = 0;
         std::vector<Pt> points;
         for (std::size_t i = start; i <= end; ++i) {
-          const auto& p = projected[i];
-          depth += p.depth;
-          const bool close = !points.empty() && std::hypot(p.x - points.back().x, p.y - points.back().y) < kLineStep;
-          if (close && i < end) continue;
-          if (close && points.size() >= 2) points.back() = {p.x, p.y};
-          else points.push_back({p.x, p.y});
+          depth += projected[i].depth;
+          points.push_back({projected[i].x, projected[i].y});
         }
-        items.push_back({depth / double(end - start + 1), Kind::Stroke, {std::move(points)}, colour, line.width * unit, line.opacity});
+        items.push_back({depth / double(end - start + 1), Kind::Stroke, {distinctPoints(points)}, colour, line.width * unit, line.opacity});
       }
     }
   }
@@ -237,10 +247,23 @@ std::vector<Item> pageItems(const Figure& figure, const FigureLayout& layout) {
     // Opaque faces and strokes of one look drawn one after another are one path (faces all turn
     // the same way, so their union is filled; translucent ones would blend once instead of twice).
     if (!kept.empty() && items[i].kind != Kind::Ball && items[i].opacity >= 1 && sameLook(kept.back(), items[i])) {
-      for (auto& p : items[i].paths) kept.back().paths.push_back(std::move(p));
+      auto& paths = kept.back().paths;
+      for (auto& p : items[i].paths) {
+        // A run that goes on where the last one ended continues its line.
+        if (items[i].kind == Kind::Stroke && paths.back().back().x == p.front().x && paths.back().back().y == p.front().y) {
+          paths.back().insert(paths.back().end(), p.begin() + 1, p.end());
+        } else {
+          paths.push_back(std::move(p));
+        }
+      }
       continue;
     }
     kept.push_back(std::move(items[i]));
+  }
+  for (auto& item : kept) {
+    if (item.kind == Kind::Stroke) {
+      for (auto& p : item.paths) p = distinctPoints(p);
+    }
   }
   return kept;
 }

@@ -34,20 +34,21 @@ std::string superscriptDigits(int n) {
   return out;
 }
 
-/// One significant digit in scientific form, "3×10⁻¹⁵"; 0 as "0".
+/// Two significant digits in scientific form, as the charts write small numbers: "1.2 × 10⁻¹³";
+/// 0 as "0".
 std::string scientific(double value) {
   if (value == 0 || !std::isfinite(value)) return value == 0 ? "0" : fixed(value, 3);
   int exponent = int(std::floor(std::log10(std::abs(value))));
-  long mantissa = std::lround(value / std::pow(10.0, exponent));
-  if (std::abs(mantissa) == 10) mantissa /= 10, ++exponent;
-  return (mantissa == 1 ? std::string() : std::to_string(mantissa) + "×") + "10" + superscriptDigits(exponent);
+  double mantissa = std::round(value / std::pow(10.0, exponent) * 10) / 10;
+  if (std::abs(mantissa) >= 10) mantissa /= 10, ++exponent;
+  return (mantissa == 1 ? std::string() : fixed(mantissa, 1) + " × ") + "10" + superscriptDigits(exponent);
 }
 
 /// The value a scientific text shows, for the stated number.
 double shownScientific(double value) {
   if (value == 0 || !std::isfinite(value)) return value;
-  int exponent = int(std::floor(std::log10(std::abs(value))));
-  return double(std::lround(value / std::pow(10.0, exponent))) * std::pow(10.0, exponent);
+  const int exponent = int(std::floor(std::log10(std::abs(value))));
+  return std::round(value / std::pow(10.0, exponent) * 10) / 10 * std::pow(10.0, exponent);
 }
 
 /// Thousands grouped by thin spaces, as the lecture writes frame counts: "200 000".

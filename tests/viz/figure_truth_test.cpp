@@ -29,7 +29,7 @@ std::vector<std::pair<std::string, std::string>> writtenCaptions(const std::file
   return out;
 }
 
-/// The value a stated number's text shows: its first decimal number, or m×10ⁿ.
+/// The value a stated number's text shows: its first decimal number, or m × 10ⁿ.
 double shownValue(const std::string& text) {
   static const std::regex number(R"((−|-)?(\d[\d ]*)(\.\d+)?)");
   std::smatch m;
@@ -38,7 +38,7 @@ double shownValue(const std::string& text) {
   digits.erase(std::remove(digits.begin(), digits.end(), ' '), digits.end());
   double v = std::stod(digits) * (m[1].matched ? -1 : 1);
   const std::size_t power = text.find("10");
-  if (text.find("×10") != std::string::npos || text.rfind("10", 0) == 0) {
+  if (text.find("× 10") != std::string::npos || text.rfind("10", 0) == 0) {
     // m×10⁻ⁿ or 10⁻ⁿ: the exponent in superscript digits.
     static const std::vector<std::string> sup = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
     std::string rest = text.substr(power + 2);

@@ -570,13 +570,20 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
 
   // The bodies.
   const Point toViewer = direction * (0.02 * radius);
+  // The arrows moved toward the viewer, where the parallel projection leaves them in place but
+  // in front of the body they start in.
+  const Point inFront = direction * (2.5 * radius);
   auto arrow = [&](const Point& from, const Point& vector, const Rgb& colour, Dash dash, double width) {
     const Point tip = from + vector;
-    f.lines.push_back({{from, tip}, colour, width, 1, dash});
+    std::vector<std::vector<Point>> strokes = {{from, tip}};
     const Point side = direction.cross(vector);
-    if (side.norm() < 1e-9 * vector.norm() || vector.norm() < 1e-9) return;
-    const Point back = -vector.normalized() * (0.22 * radius), across = side.normalized() * (0.11 * radius);
-    f.lines.push_back({{tip + back + across, tip, tip + back - across}, colour, width, 1});
+    if (side.norm() > 1e-9 * vector.norm() && vector.norm() > 1e-9) {
+      const Point back = -vector.normalized() * (0.22 * radius), across = side.normalized() * (0.11 * radius);
+      strokes.push_back({tip + back + across, tip, tip + back - across});
+    }
+    // On a halo of the background, so it shows on a hull of any colour.
+    for (const auto& points : strokes) f.lines.push_back({points, f.theme.background, width + 3, 1});
+    for (std::size_t k = 0; k < strokes.size(); ++k) f.lines.push_back({strokes[k], colour, width, 1, k == 0 ? dash : Dash::Solid});
   };
   // The accent (nose, fin, wing tip) apart from the hull: grey on a hull as dark as the ink.
   auto accentFor = [&](const Rgb& hull) { return deltaE(hull, f.theme.ink) < 40 ? fade(f.theme.ink, f.theme, 0.55) : f.theme.ink; };
@@ -625,8 +632,8 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
       if (multiKey) {
         const double length = arrowLength / fastest;
         const Point in = angularVelocity(lane, t, -1, t0, t1), out = angularVelocity(lane, t, 1, t0, t1);
-        if (t > t0 && (in - out).norm() > 0.02 * fastest) arrow(at + toViewer, in * length, fade(f.theme.foreground, f.theme, 0.45), Dash::Dashed, 3);
-        if (t < t1) arrow(at + toViewer, out * length, f.theme.foreground, Dash::Solid, 3);
+        if (t > t0 && (in - out).norm() > 0.02 * fastest) arrow(at + inFront, in * length, fade(f.theme.foreground, f.theme, 0.45), Dash::Dashed, 3);
+        if (t < t1) arrow(at + inFront, out * length, f.theme.foreground, Dash::Solid, 3);
       }
       if (scene.showProducts) {
         const AxisAngle<double> aa = axisAngleFromQuaternion(s.q.normalized());

@@ -209,7 +209,7 @@ Rect pathBox(const Figure& f, const FigureLayout& layout) {
 
 TEST(S3View, PathsFillMostOfThePlotInTheDefaultScene) {
   const Scene scene = lesson("default");
-  const Figure f = buildS3Figure(SampledScene(scene), ViewOptions::of(scene, 4.0 / 3.0));
+  const Figure f = buildFigure(SampledScene(scene), ViewKind::S3, ViewOptions::of(scene, 4.0 / 3.0));
   for (const auto& [w, h] : {std::pair{1200, 900}, {1600, 1200}, {640, 480}}) {
     const FigureLayout layout = layoutFigure(f, w, h);
     const Rect box = pathBox(f, layout);
@@ -217,9 +217,10 @@ TEST(S3View, PathsFillMostOfThePlotInTheDefaultScene) {
     EXPECT_TRUE(box.inside({plot.x - 1, plot.y - 1, plot.width + 2, plot.height + 2}));
     // The paths span most of the plot's tighter side and a good share of its area, and the
     // plot most of the page.
-    EXPECT_GT(std::max(box.width / plot.width, box.height / plot.height), 0.8) << w;
-    EXPECT_GT(box.width * box.height / (plot.width * plot.height), 0.4) << w;
-    EXPECT_GT(plot.width * plot.height / (double(w) * h), 0.5) << w;
+    EXPECT_GT(std::max(box.width / plot.width, box.height / plot.height), 0.85) << w;
+    EXPECT_GT(box.width * box.height / (plot.width * plot.height), 0.55) << w;
+    // A third of the page (the scene's 7 methods once took a fifth).
+    EXPECT_GT(box.width * box.height / (double(w) * h), 0.3) << w;
   }
 }
 

@@ -366,17 +366,25 @@ void addTicks(Figure& f, const ProjectedPath<double>& projected, const std::vect
 /// take the two sides of one lane); the names of each such set of two or more go to `same`.
 std::vector<std::size_t> sidesOrder(const std::vector<std::size_t>& unordered, const std::function<bool(std::size_t, std::size_t)>& samePoints,
                                     const std::vector<Method>& methods, std::vector<std::string>* same) {
-  std::vector<std::size_t> group;
+  std::vector<std::vector<std::size_t>> sets;
   std::vector<bool> taken(unordered.size(), false);
   for (std::size_t a = 0; a < unordered.size(); ++a) {
     if (taken[a]) continue;
     std::vector<std::string> names{methods[unordered[a]].name()};
-    group.push_back(unordered[a]);
+    sets.push_back({unordered[a]});
     for (std::size_t b = a + 1; b < unordered.size(); ++b) {
-      if (!taken[b] && samePoints(unordered[a], unordered[b])) taken[b] = true, group.push_back(unordered[b]), names.push_back(methods[unordered[b]].name());
+      if (!taken[b] && samePoints(unordered[a], unordered[b])) taken[b] = true, sets.back().push_back(unordered[b]), names.push_back(methods[unordered[b]].name());
     }
-    if (names.size() >= 2 && same) same->push_back(detail::joinedNames(names));
+    if (names.size() >= 2 && same) {
+      std::string equal = names[0];
+      for (std::size_t k = 1; k < names.size(); ++k) equal += " = " + names[k];
+      same->push_back(equal);
+    }
   }
+  // Pairs first, so that each starts a lane (its two sides).
+  std::stable_sort(sets.begin(), sets.end(), [](const auto& a, const auto& b) { return a.size() >= 2 && b.size() < 2; });
+  std::vector<std::size_t> group;
+  for (const auto& set : sets) group.insert(group.end(), set.begin(), set.end());
   return group;
 }
 
@@ -590,8 +598,9 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   if (anyBand && !standstill) {
     f.legend.push_back({.text = "shared path", .colour = bandColour, .dash = Dash::Solid});
     for (const auto& same : sameNotes) {
-      const std::string text = same + " coincide";
-      if (textWidth(text, 21) < 260) f.legend.push_back({.text = text, .colour = f.theme.background, .opacity = 0});
+      // "lerp = nlerp (same points)", or as much of it as a legend column holds.
+      const std::string text = textWidth(same + " (same points)", 21) < 300 ? same + " (same points)" : same;
+      if (textWidth(text, 21) < 300) f.legend.push_back({.text = text, .colour = f.theme.background, .opacity = 0});
     }
   }
 

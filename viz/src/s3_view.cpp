@@ -25,6 +25,8 @@ constexpr std::size_t kMaxMarkedKeys = 2048;
 /// Widths of a method's own path, of a path several methods share (a neutral band the ticks
 /// stand on) and of the ticks.
 constexpr double kPathWidth = 3.5, kBandWidth = 8, kTickWidth = 2.2;
+/// Width of the axes through opposite landmarks.
+constexpr double kAxisWidth = 1.2;
 /// The projections view: centre-to-centre distance of the unit balls, and how far from a ball's
 /// centre (in its radii) its projection is drawn.
 constexpr double kPanelSpacing = 2.08, kPanelReach = 1.03;
@@ -155,7 +157,7 @@ void drawLandmarks(Figure& f, const Landmarks& landmarks, const std::function<Po
       const std::string& na = placed[a].name;
       const std::string& nb = placed[b].name;
       if (nb == "−" + na && na != "1") {
-        f.lines.push_back({{place(placed[a].point), place(placed[b].point)}, fade(placed[a].colour, f.theme, 0.7), 1.2});
+        f.lines.push_back({{place(placed[a].point), place(placed[b].point)}, fade(placed[a].colour, f.theme, 0.7), kAxisWidth});
       }
     }
   }
@@ -492,6 +494,20 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
       for (auto& part : notDrawnYet(piece, onPage, overlap)) own[g].push_back(std::move(part));
     }
     for (const auto& part : own[g]) onPage.add(part), shown.push_back(part);
+  }
+  // The landmarks' axes (i to −i ...) left out where a path runs on them.
+  {
+    std::vector<Polyline> kept;
+    for (auto& line : f.lines) {
+      if (line.method >= 0 || line.width != kAxisWidth || line.points.size() != 2) {
+        kept.push_back(std::move(line));
+        continue;
+      }
+      std::vector<Point> fine;
+      for (int k = 0; k <= 256; ++k) fine.push_back(line.points[0] + (line.points[1] - line.points[0]) * (k / 256.0));
+      for (auto& part : notDrawnYet(fine, onPage, overlap)) kept.push_back({{part.front(), part.back()}, line.colour, line.width});
+    }
+    f.lines = std::move(kept);
   }
 
   // The great circle of the first two keys, faint and dotted where no path runs: the short and

@@ -385,7 +385,10 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     const std::string under = angles ? "Under each body its " + gimbal.name() + " angles; " + bar + "."
                               : scene.showProducts ? "Under each body the angle θ of q and its axis n (dashed); " + bar + "."
                               : multiKey ? "Arrows: angular velocity ω after (solid) and before (dashed) each pose, in °/unit of t."
-                                         : "Under each body the angle turned so far; " + bar + ".";
+                                         : "Under each body the angle turned so far; " + bar + "." +
+                                               (std::any_of(lanes.begin(), lanes.end(), [](const Lane& l) { return l.kind.kind == MethodKind::Matrix; })
+                                                    ? " Matrix: det M, and the axes M x, M y, M z squashed with the body."
+                                                    : "");
     f.notes.push_back(axes + under);
   }
   if (scene.colourTrack || scene.lightTrack || scene.zoomTrack) {
@@ -460,13 +463,15 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   // The body axes where the lesson is about axes (angles about them, a turn about n); elsewhere the
   // dark nose, fin and left wing tip tell the poses apart.
   const bool drawAxes = angles || scene.showProducts;
+  // Matrix interpolation squashes the axes with the body: they show what det M measures.
+  auto axesFor = [&](const Lane* lane) { return drawAxes || (lane && lane->kind.kind == MethodKind::Matrix); };
   auto shapeAt = [&](double t) { return scene.shape ? Eigen::Matrix<double, 3, Eigen::Dynamic>(scene.shape->track.value(t)) : standard; };
   // Each body is centred in its cell by how far it reaches up and down; the cells fit the
   // tallest and the widest.
   auto bodyReach = [&](const Lane* lane, double t, const Matrix3<double>& m, const Eigen::Matrix<double, 3, Eigen::Dynamic>& vertices) {
     Reach r;
     for (long i = 0; i < vertices.cols(); ++i) r.add(m * vertices.col(i), plane);
-    for (int a = 0; a < 3 && drawAxes; ++a) r.add(m.col(a) * triad, plane);
+    for (int a = 0; a < 3 && axesFor(lane); ++a) r.add(m.col(a) * triad, plane);
     if (lane && multiKey) {
       for (int side : {-1, 1}) r.add(angularVelocity(*lane, t, side, t0, t1) * (arrowLength / fastest), plane);
     }
@@ -619,13 +624,24 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
       const std::size_t firstMesh = f.meshes.size();
       detail::addAircraftShape(f, shapeAt(t), m, at, hull, marks, 1);
       for (std::size_t i = firstMesh; i < f.meshes.size(); ++i) f.meshes[i].method = lane.method;
-      if (drawAxes) detail::addTriad(f, m, at, triad, 2, 1);
+      if (axesFor(&lane)) detail::addTriad(f, m, at, triad, 2, 1);
+      if (std::abs(m.determinant()) < 0.02) {
+        // Flattened onto a line, the body has no faces to see: the line it lies on, drawn.
+        const auto& flat = f.meshes[firstMesh].vertices;
+        std::pair<std::size_t, std::size_t> ends{0, 0};
+        double longest = 0;
+        for (std::size_t i = 0; i < flat.size(); ++i)
+          for (std::size_t j = i + 1; j < flat.size(); ++j)
+            if ((flat[i] - flat[j]).norm() > longest) longest = (flat[i] - flat[j]).norm(), ends = {i, j};
+        if (!flat.empty()) f.lines.push_back({{flat[ends.first] + toViewer, flat[ends.second] + toViewer}, hull, 6, 1, Dash::Solid, lane.method});
+      }
       f.samples.push_back({at, lane.method < 0 ? 0 : lane.method, t});
       // How far it has turned, on one scale for every row.
       const double barY = y - underBody - 4 / grid.scale, half = 0.42 * std::min(grid.cellWidth, 2 * (reach.side + reach.up));
       const double done = tableAt(lane.times, lane.turned, t) / mostTurned;
-      f.lines.push_back({{plane.at(x - half, barY), plane.at(x + half, barY)}, f.theme.faint, 5, 1});
-      if (done > 1e-3) {
+      // (Not for matrix interpolation: what it turns is no rotation; det M says what it does.)
+      if (!s.matrix) f.lines.push_back({{plane.at(x - half, barY), plane.at(x + half, barY)}, f.theme.faint, 5, 1});
+      if (!s.matrix && done > 1e-3) {
         f.lines.push_back({{plane.at(x - half, barY) + toViewer, plane.at(x - half + 2 * half * done, barY) + toViewer}, lane.colour, 5, 1, Dash::Solid, lane.method});
       }
       addReadout(x, y, readout(lane, t));

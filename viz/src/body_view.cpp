@@ -285,7 +285,13 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     }
     poses.push_back({t, role.empty() ? std::vector<std::string>{} : std::vector<std::string>{role}, fill});
   };
-  for (std::size_t k = 0; k < scene.keys.size(); ++k) addPose(scene.keys[k].time, "key " + std::to_string(k));
+  // The keys shown: all of a lesson's few, or of many a few spread evenly by index.
+  std::vector<std::size_t> shownKeys;
+  constexpr std::size_t kMostKeys = 7;
+  for (std::size_t i = 0; i < std::min(scene.keys.size(), kMostKeys); ++i) {
+    shownKeys.push_back(scene.keys.size() <= kMostKeys ? i : (i * (scene.keys.size() - 1) + (kMostKeys - 1) / 2) / (kMostKeys - 1));
+  }
+  for (std::size_t k : shownKeys) addPose(scene.keys[k].time, "key " + std::to_string(k));
   // Gimbal lock: where an Euler or fixed row's middle angle comes nearest to its locked value.
   for (const auto& lane : lanes) {
     if (lane.method < 0 || (lane.kind.kind != MethodKind::Euler && lane.kind.kind != MethodKind::Fixed)) continue;
@@ -311,7 +317,8 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   // Several keys: the inner keys where the angular speed jumps.
   std::vector<double> jumps;
   if (multiKey) {
-    for (std::size_t k = 1; k + 1 < scene.keys.size(); ++k) {
+    for (std::size_t k : shownKeys) {
+      if (k == 0 || k + 1 == scene.keys.size()) continue;
       const double t = scene.keys[k].time;
       for (const auto& lane : lanes) {
         const double in = angularVelocity(lane, t, -1, t0, t1).norm(), out = angularVelocity(lane, t, 1, t0, t1).norm();

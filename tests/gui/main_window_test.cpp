@@ -47,13 +47,27 @@ QString lesson(const char* name) { return QString(QUATVIZ_SCENE_DIR) + "/" + nam
 
 /// The points the S3 view drew in a method's colour (its path lines).
 /// The points of a method's path lines (not its ticks) in an S3 figure.
-std::vector<viz::Point> drawnPath(const viz::Figure& f, const Method& m) {
+/// Where the figure draws method m's samples (its pickable samples, looked up by method).
+std::vector<viz::Point> drawnSamples(const viz::Figure& f, const Method& m) {
   std::vector<viz::Point> points;
   const auto index = std::find(f.methods.begin(), f.methods.end(), m.name()) - f.methods.begin();
-  for (const auto& line : f.lines) {
-    if (line.method == int(index) && line.width >= 3.5) points.insert(points.end(), line.points.begin(), line.points.end());
+  for (const auto& s : f.samples) {
+    if (s.method == int(index)) points.push_back(s.position);
   }
   return points;
+}
+
+/// The distance from p to the nearest line the figure draws.
+double distanceToLines(const viz::Figure& f, const viz::Point& p) {
+  double best = 1e300;
+  for (const auto& line : f.lines) {
+    for (std::size_t i = 0; i + 1 < line.points.size(); ++i) {
+      const viz::Point d = line.points[i + 1] - line.points[i];
+      const double s = d.squaredNorm() > 0 ? std::clamp((p - line.points[i]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+      best = std::min(best, (line.points[i] + d * s - p).norm());
+    }
+  }
+  return best;
 }
 
 std::string readFile(const QString& path) {
@@ -101,13 +115,22 @@ class MainWindowTest : public QObject {
     std::vector<Quaternion<double>> q;
     for (const auto& s : sampleScene(expected, slerp)) q.push_back(s.q);
     const ProjectedPath<double> projected = project(q, expected.projection);
-    const auto drawn = drawnPath(window_->view(ViewKind::S3)->figure(), slerp);
+    const viz::Figure& s3 = window_->view(ViewKind::S3)->figure();
+    const auto drawn = drawnSamples(s3, slerp);
     QCOMPARE(drawn.size(), projected.points.size());
-    for (std::size_t i = 0; i < drawn.size(); ++i) QVERIFY((drawn[i] - projected.points[i]).norm() < 1e-14);
+    for (std::size_t i = 0; i < drawn.size(); ++i) {
+      QVERIFY((drawn[i] - projected.points[i]).norm() < 1e-14);
+      // On a drawn line: slerp's own, or the band of the paths it shares.
+      QVERIFY(distanceToLines(s3, drawn[i]) < 1e-9);
+    }
     // The plots: slerp now turns at 90 deg per unit time.
     viz::ViewOptions options = viz::ViewOptions::of(window_->document().scene(), 1);
     const auto charts = viz::buildCharts(*window_->document().sampled(), options);
-    for (double speed : charts[0].series[2].y) QVERIFY(std::abs(speed - 90) < 1e-9);
+    const auto speed = std::find_if(charts.begin(), charts.end(), [](const viz::Chart& c) { return c.title.rfind("Angular speed", 0) == 0; });
+    QVERIFY(speed != charts.end());
+    const auto slerpSeries = std::find_if(speed->series.begin(), speed->series.end(), [](const viz::Series& s) { return s.name == "slerp"; });
+    QVERIFY(slerpSeries != speed->series.end() && !slerpSeries->y.empty());
+    for (double v : slerpSeries->y) QVERIFY(std::abs(v - 90) < 1e-9);
   }
 
   void anInvalidEntryIsRefusedWithItsReasonAndChangesNothing() {

@@ -223,9 +223,8 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   const Scene& scene = sampled.scene();
   Figure f;
   f.theme = options.theme;
-  detail::addSceneText(f, scene, "the body");
+  detail::addSceneText(f, sampled, ViewKind::Body, "the body");
   // The caption the view is shown with (its size leaves the cells their room).
-  f.caption = app::viewCaption(sampled, ViewKind::Body).text;
   const auto [t0, t1] = timeRange(scene);
   const double span = std::max(t1 - t0, 1e-12);
   const double now = std::clamp(options.time, t0, t1);

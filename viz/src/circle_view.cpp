@@ -36,7 +36,7 @@ Figure buildCircleFigure(const SampledScene& sampled, const ViewOptions& options
   const Scene& scene = sampled.scene();
   Figure f;
   f.theme = options.theme;
-  detail::addSceneText(f, scene, "on the great circle");
+  detail::addSceneText(f, sampled, ViewKind::Circle, "on the great circle");
   const auto [t0, t1] = timeRange(scene);
   const double now = std::clamp(options.time, t0, t1);
   // The segment the current time is in.

@@ -31,7 +31,7 @@ Figure buildCurveFigure(const SampledScene& sampled, const ViewOptions& options)
   if (!scene.curve) throw InvalidInput("the curve view needs a \"curve\" in the scene");
   Figure f;
   f.theme = options.theme;
-  detail::addSceneText(f, scene, scene.curve->easing.kind() != EaseKind::Linear ? "easing on the curve" : "samples on the curve");
+  detail::addSceneText(f, sampled, ViewKind::Curve, scene.curve->easing.kind() != EaseKind::Linear ? "easing on the curve" : "samples on the curve");
   const auto [t0, t1] = timeRange(scene);
   const double now = std::clamp(options.time, t0, t1);
   const double fraction = t1 > t0 ? (now - t0) / (t1 - t0) : 0;

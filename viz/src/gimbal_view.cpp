@@ -115,7 +115,7 @@ Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options
   }
   if (lockTime) {
     // Before, at and after the lock.
-    detail::addSceneText(f, scene, "gimbal lock, " + main.name());
+    detail::addSceneText(f, sampled, ViewKind::Gimbal, "gimbal lock, " + main.name());
     const double step = 0.25 * (t1 - t0);
     const double times[3] = {std::max(t0, *lockTime - step), *lockTime, std::min(t1, *lockTime + step)};
     const char* names[3] = {"before", "at the lock", "after"};
@@ -128,7 +128,7 @@ Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options
                       (interpolated ? " angles interpolated" : " angles of the slerp orientation"));
   } else if (triads.size() >= 2) {
     // One gimbal per triad of the scene, at the same time: the same orientation, other rings.
-    detail::addSceneText(f, scene, "gimbals");
+    detail::addSceneText(f, sampled, ViewKind::Gimbal, "gimbals");
     for (std::size_t i = 0; i < triads.size(); ++i) {
       const EulerAngles<double> triad = triadAt(sampled, triads[i], now, &interpolated);
       anyLocked = anyLocked || locked(triad);
@@ -136,7 +136,7 @@ Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options
     }
     f.notes.push_back(detail::formatNow(scene, now) + ";  each gimbal turned by its own interpolated angles");
   } else {
-    detail::addSceneText(f, scene, "gimbal, " + main.name());
+    detail::addSceneText(f, sampled, ViewKind::Gimbal, "gimbal, " + main.name());
     const EulerAngles<double> triad = triadAt(sampled, main, now, &interpolated);
     anyLocked = locked(triad);
     addGimbal(f, triad, place(0), detail::formatTime(now), true);

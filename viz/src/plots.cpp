@@ -570,7 +570,7 @@ Figure buildPlotsFigure(const SampledScene& sampled, const ViewOptions& options)
   const Scene& scene = sampled.scene();
   Figure f;
   f.theme = options.theme;
-  detail::addSceneText(f, scene, "plots");
+  detail::addSceneText(f, sampled, ViewKind::Plots, "plots");
   const auto [t0, t1] = timeRange(scene);
   f.charts = buildCharts(sampled, options);
   // One legend for all charts: each series name once.

@@ -46,7 +46,7 @@ Figure buildRbfFigure(const SampledScene& sampled, const ViewOptions& options) {
   const Scene::RbfEdit& edit = *scene.rbf;
   Figure f;
   f.theme = options.theme;
-  detail::addSceneText(f, scene, "one edit, " + std::to_string(edit.kernels.size()) + (edit.kernels.size() == 1 ? " kernel" : " kernels"));
+  detail::addSceneText(f, sampled, ViewKind::Rbf, "one edit, " + std::to_string(edit.kernels.size()) + (edit.kernels.size() == 1 ? " kernel" : " kernels"));
   // From the side: x to the right, z up, y away from the viewer.
   f.framing = framingFrom(scene.camera.azimuth - 70, scene.camera.elevation + 20, scene.camera.zoom);
   const Point toViewer = f.framing.direction;

@@ -41,7 +41,7 @@ Figure buildRotateFigure(const SampledScene& sampled, const ViewOptions& options
   const Scene& scene = sampled.scene();
   Figure f;
   f.theme = options.theme;
-  detail::addSceneText(f, scene, "q v q⁻¹");
+  detail::addSceneText(f, sampled, ViewKind::Rotate, "q v q⁻¹");
   const auto [t0, t1] = timeRange(scene);
   const double now = std::clamp(options.time, t0, t1);
   const Rgb& fg = f.theme.foreground;

@@ -440,7 +440,7 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   const Scene& scene = sampled.scene();
   Figure f;
   f.theme = options.theme;
-  detail::addSceneText(f, scene, "paths on S³");
+  detail::addSceneText(f, sampled, ViewKind::S3, "paths on S³");
   f.notes.clear();  // the one line of notes is made at the end
   const Projection& projection = scene.projection;
   const auto [t0, t1] = timeRange(scene);
@@ -760,7 +760,7 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     for (const auto& piece : shown)
       for (std::size_t i = 0; i < piece.size(); i += std::max<std::size_t>(1, piece.size() / 64)) avoid.push_back(piece[i]);
     for (std::size_t i = 0; i < keys.points.size(); i += std::max<std::size_t>(1, keys.points.size() / 64)) avoid.push_back(keys.points[i]);
-    addInfinityArrow(f, detail::joinedNames(landmarks.atInfinity), avoid, options.aspect, app::viewCaption(sampled, ViewKind::S3).text);
+    addInfinityArrow(f, detail::joinedNames(landmarks.atInfinity), avoid, options.aspect, f.caption);
   }
   if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
   return f;
@@ -770,7 +770,7 @@ Figure buildProjectionsFigure(const SampledScene& sampled, const ViewOptions& op
   const Scene& scene = sampled.scene();
   Figure f;
   f.theme = options.theme;
-  detail::addSceneText(f, scene, "one motion, four projections");
+  detail::addSceneText(f, sampled, ViewKind::Projections, "one motion, four projections");
   f.notes.clear();  // what the notes said is in the legend and the panels' names
   const auto [t0, t1] = timeRange(scene);
   const double now = std::clamp(options.time, t0, t1);

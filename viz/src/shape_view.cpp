@@ -50,8 +50,7 @@ Figure buildShapeFigure(const SampledScene& sampled, const ViewOptions& options)
   const Scene::ShapeKeys& shape = *scene.shape;
   Figure f;
   f.theme = options.theme;
-  detail::addSceneText(f, scene, "shape and orientation keyframed");
-  f.caption = app::viewCaption(sampled, ViewKind::Shape).text;
+  detail::addSceneText(f, sampled, ViewKind::Shape, "shape and orientation keyframed");
   const auto [t0, t1] = timeRange(scene);
   const double span = std::max(t1 - t0, 1e-12);
   const double now = std::clamp(options.time, t0, t1);

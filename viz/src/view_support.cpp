@@ -103,7 +103,11 @@ std::string formatNow(const Scene& scene, double t) {
   return formatTime(t) + " (of " + formatSigned(t0, 3) + " to " + formatSigned(t1, 3) + ")";
 }
 
-void addSceneText(Figure& figure, const Scene& scene, const std::string& viewTitle) {
+void addSceneText(Figure& figure, const SampledScene& sampled, ViewKind view, const std::string& viewTitle) {
+  const Scene& scene = sampled.scene();
+  app::ExpandedCaption caption = app::viewCaption(sampled, view);
+  figure.caption = std::move(caption.text);
+  figure.captionNumbers = std::move(caption.numbers);
   figure.title = scene.name.empty() ? viewTitle : scene.name + " — " + viewTitle;
   if (scene.stepsWritten > 0) {
     figure.notes.push_back("Drawn with " + std::to_string(scene.steps) + " of the scene's " + std::to_string(scene.stepsWritten) +

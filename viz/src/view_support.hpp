@@ -32,8 +32,9 @@ std::string formatTime(double t);
 /// A number with `decimals` decimals, trailing zeros trimmed.
 std::string formatFixed(double value, int decimals);
 
-/// Sets the title every view shows (buildFigure adds the view's caption).
-void addSceneText(Figure& figure, const Scene& scene, const std::string& viewTitle);
+/// Sets the title and `view`'s caption (its numbers computed, app::viewCaption): first, so that a
+/// view that sizes its drawing to the page knows the text around it.
+void addSceneText(Figure& figure, const SampledScene& sampled, ViewKind view, const std::string& viewTitle);
 
 
 }  // namespace quatviz::viz::detail

@@ -39,9 +39,6 @@ Figure buildViewFigure(const SampledScene& scene, ViewKind view, const ViewOptio
 
 Figure buildFigure(const SampledScene& scene, ViewKind view, const ViewOptions& options) {
   Figure f = buildViewFigure(scene, view, options);
-  app::ExpandedCaption caption = app::viewCaption(scene, view);
-  f.caption = std::move(caption.text);
-  f.captionNumbers = std::move(caption.numbers);
   if (!options.highlight.empty()) highlightMethod(f, options.highlight);
   return f;
 }

@@ -15,8 +15,6 @@ struct ViewOptions {
   Theme theme = Theme::light();
   /// Width / height of the image, for framing.
   double aspect = 4.0 / 3.0;
-  /// Ghost copies per method in the body view's strip.
-  int ghosts = 6;
   /// A method brought forward, the others faded (highlightMethod); empty for none.
   std::string highlight;
 
@@ -29,8 +27,10 @@ struct ViewOptions {
 /// the long-way slerp.
 Figure buildS3Figure(const SampledScene& scene, const ViewOptions& options);
 
-/// A row per method: the body at the current time, a strip of ghost copies at evenly spaced
-/// times, and the tips of its body axes traced on a unit sphere.
+/// A grid of bodies: a row per method (methods that turn the body alike share one), a column per
+/// pose the lesson needs: the keys, the events found in the samples (the gimbal lock, the least
+/// det M, a key where the angular speed jumps), now, and evenly spaced times between two keys;
+/// under each body what it shows (the angle turned so far, the Euler angles, det M, ‖q‖², ω).
 Figure buildBodyFigure(const SampledScene& scene, const ViewOptions& options);
 
 /// Three nested gimbal rings turned by the Euler or fixed angles at the current time.

@@ -150,12 +150,17 @@ class MainWindowTest : public QObject {
     for (double t : {0.0, 0.25, 0.5}) {
       window_->setTime(t);
       const viz::Figure& body = window_->view(ViewKind::Body)->figure();
-      // Row 0 is matrix: its current body is the raw matrix M(t) applied to the model.
+      const int matrix = int(std::find(body.methods.begin(), body.methods.end(), "matrix") - body.methods.begin());
+      // The body "now" is the raw matrix M(t) applied to the model, at the place the view shows it.
       const auto sample = sampleSceneAt(window_->document().scene(), Method::parse("matrix"), {t})[0];
-      const viz::Point corner = *sample.matrix * viz::Point(-0.9, -0.13, -0.13);
-      const viz::Point origin = body.meshes[0].vertices[0] - corner;
-      const viz::Point other = *sample.matrix * viz::Point(0.8, -0.13, -0.13);
-      QVERIFY((body.meshes[0].vertices[1] - origin - other).norm() < 1e-12);
+      const auto now = std::find_if(body.samples.begin(), body.samples.end(),
+                                    [&](const viz::PickableSample& p) { return p.method == matrix && std::abs(p.t - t) < 1e-12; });
+      QVERIFY(now != body.samples.end());
+      const viz::Point nose = now->position + *sample.matrix * viz::Point(-0.9, -0.13, -0.13);
+      const viz::Point tail = now->position + *sample.matrix * viz::Point(0.8, -0.13, -0.13);
+      QVERIFY(std::any_of(body.meshes.begin(), body.meshes.end(), [&](const viz::Mesh& m) {
+        return m.method == matrix && m.vertices.size() > 1 && (m.vertices[0] - nose).norm() < 1e-12 && (m.vertices[1] - tail).norm() < 1e-12;
+      }));
     }
   }
 
@@ -307,9 +312,9 @@ class MainWindowTest : public QObject {
     window_->setTime(0.542);
     window_->findChild<QDockWidget*>("view-body")->raise();
     QTest::qWait(200);
-    const auto& notes = window_->view(ViewKind::Body)->figure().notes;
-    QVERIFY2(std::any_of(notes.begin(), notes.end(), [](const std::string& n) { return n.find("t = 0.542") != std::string::npos; }),
-             qPrintable(QString::fromStdString(notes.empty() ? std::string("no notes") : notes.back())));
+    // The body view's "now" pose is at the timeline's time.
+    const auto& samples = window_->view(ViewKind::Body)->figure().samples;
+    QVERIFY(std::any_of(samples.begin(), samples.end(), [](const viz::PickableSample& p) { return std::abs(p.t - 0.542) < 1e-12; }));
   }
 
   void clickingASampleMovesTheTimelineThereAndArrowsNudgeTheKey() {
@@ -363,8 +368,13 @@ class MainWindowTest : public QObject {
     for (gui::ViewWidget* view : {s3, body}) {
       const viz::Figure& f = view->figure();
       const int nlerp = int(std::find(f.methods.begin(), f.methods.end(), "nlerp") - f.methods.begin());
-      viz::Figure plain = viz::buildFigure(*window_->document().sampled(), view->view(),
-                                           [&] { auto o = viz::ViewOptions::of(window_->document().scene(), 1); o.time = window_->time(); return o; }());
+      // The same figure without the highlight: built for the view's own shape, as the view builds it.
+      const double aspect = double(view->width()) / view->height();
+      viz::Figure plain = viz::buildFigure(*window_->document().sampled(), view->view(), [&] {
+        auto o = viz::ViewOptions::of(window_->document().scene(), aspect);
+        o.time = window_->time();
+        return o;
+      }());
       QVERIFY2(f.lines.size() == plain.lines.size(), qPrintable(QString::fromStdString(viewName(view->view()) + ": " + (f.notes.empty() ? "" : f.notes[0]))));
       bool faded = false, wider = false;
       for (std::size_t i = 0; i < f.lines.size(); ++i) {
@@ -377,8 +387,12 @@ class MainWindowTest : public QObject {
       QVERIFY2(faded, qPrintable(QString::fromStdString(viewName(view->view()))));
       if (view == s3) QVERIFY(wider);
     }
-    // A second click shows all alike again.
-    QTest::mouseClick(s3->embeddedOpenGLWindow(), Qt::LeftButton, Qt::NoModifier, at);
+    // A second click on the entry (where the highlighted figure's layout puts it) shows all alike again.
+    const auto& again = s3->layout().texts;
+    const auto second = std::find_if(again.begin(), again.end(), [](const viz::PageText& t) { return t.text == "nlerp" && t.method >= 0; });
+    QVERIFY(second != again.end());
+    QTest::mouseClick(s3->embeddedOpenGLWindow(), Qt::LeftButton, Qt::NoModifier,
+                      QPoint(int((second->box.x + second->box.width / 2) / ratio), int((second->box.y + second->box.height / 2) / ratio)));
     QVERIFY(window_->highlight().isEmpty());
   }
 

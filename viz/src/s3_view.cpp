@@ -608,8 +608,8 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     std::snprintf(apart, sizeof apart, "the keys are at most %.2g° apart", most);
     state = (most == 0 ? std::string("the keys are one rotation") : std::string(apart)) + ": every path is one point";
   } else {
-    state = "ticks at equal steps in t (" + std::to_string(scene.steps) + (scene.stepsWritten > 0 ? " of " + std::to_string(scene.stepsWritten) : std::string()) +
-            " steps)";
+    state = "ticks at equal steps in t (" + std::to_string(scene.steps) +
+            (scene.stepsWritten > 0 ? " of the scene's " + std::to_string(scene.stepsWritten) : std::string()) + " steps)";
   }
   if (anyBand && !standstill) {
     f.legend.push_back({.text = "shared path", .colour = bandColour, .dash = Dash::Solid});

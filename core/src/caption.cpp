@@ -7,49 +7,13 @@
 #include <map>
 
 #include "quatviz/rotation_set.hpp"
+#include "quatviz/text_format.hpp"
 
 namespace quatviz::app {
 
 namespace {
 
 constexpr double kDegrees = 180 / M_PI;
-
-/// A number with up to `decimals` decimals, trailing zeros trimmed and a true minus sign.
-std::string fixed(double value, int decimals) {
-  if (std::abs(value) < 0.5 * std::pow(10.0, -decimals)) value = 0;
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  std::string s = text;
-  if (s.find('.') != std::string::npos) {
-    while (s.back() == '0') s.pop_back();
-    if (s.back() == '.') s.pop_back();
-  }
-  return s[0] == '-' ? "−" + s.substr(1) : s;
-}
-
-std::string superscriptDigits(int n) {
-  static const char* digits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
-  std::string out = n < 0 ? "⁻" : "";
-  for (char c : std::to_string(std::abs(n))) out += digits[c - '0'];
-  return out;
-}
-
-/// Two significant digits in scientific form, as the charts write small numbers: "1.2 × 10⁻¹³";
-/// 0 as "0".
-std::string scientific(double value) {
-  if (value == 0 || !std::isfinite(value)) return value == 0 ? "0" : fixed(value, 3);
-  int exponent = int(std::floor(std::log10(std::abs(value))));
-  double mantissa = std::round(value / std::pow(10.0, exponent) * 10) / 10;
-  if (std::abs(mantissa) >= 10) mantissa /= 10, ++exponent;
-  return (mantissa == 1 ? std::string() : fixed(mantissa, 1) + " × ") + "10" + superscriptDigits(exponent);
-}
-
-/// The value a scientific text shows, for the stated number.
-double shownScientific(double value) {
-  if (value == 0 || !std::isfinite(value)) return value;
-  const int exponent = int(std::floor(std::log10(std::abs(value))));
-  return std::round(value / std::pow(10.0, exponent) * 10) / 10 * std::pow(10.0, exponent);
-}
 
 /// Thousands grouped by thin spaces, as the lecture writes frame counts: "200 000".
 std::string grouped(long long n) {
@@ -61,7 +25,7 @@ std::string grouped(long long n) {
   return out;
 }
 
-std::string timeText(double t) { return "t = " + fixed(t, 2); }
+std::string timeText(double t) { return "t = " + formatSigned(t, 2); }
 
 struct Quantity {
   std::string about;
@@ -161,18 +125,11 @@ std::size_t keyIndex(const std::string& argument, std::size_t limit, const std::
 
 std::string argumentText(const Placeholder& p) { return p.argument.empty() ? p.name : p.name + ":" + p.argument; }
 
-std::string subscriptDigits(std::size_t n) {
-  static const char* digits[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
-  std::string out;
-  for (char c : std::to_string(n)) out += digits[c - '0'];
-  return out;
-}
-
 /// Where the methods end: "every method ends at q₁" or "every method ends at q₁ but a, which ends
 /// at −q₁ (the same rotation)".
 std::string endsText(const SampledScene& sampled) {
   const Quaternion<double>& last = sampled.chainedKeys().back();
-  const std::string key = "q" + subscriptDigits(sampled.scene().keys.size() - 1);
+  const std::string key = "q" + subscript(int(sampled.scene().keys.size()) - 1);
   std::vector<std::string> antipodal, elsewhere;
   for (const auto& path : sampled.paths()) {
     const Quaternion<double> end = path.samples.back().q.normalized();
@@ -180,20 +137,15 @@ std::string endsText(const SampledScene& sampled) {
     if (dot > 1 - 1e-9) continue;
     (dot < -(1 - 1e-9) ? antipodal : elsewhere).push_back(path.method.name());
   }
-  auto list = [](const std::vector<std::string>& names) {
-    std::string out;
-    for (std::size_t i = 0; i < names.size(); ++i) out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
-    return out;
-  };
   std::string text = "every method ends at " + key;
   if (!antipodal.empty() || !elsewhere.empty()) text = "the methods end at " + key;
-  if (!antipodal.empty()) text += ", " + list(antipodal) + " at −" + key + " (the same rotation)";
-  if (!elsewhere.empty()) text += ", " + list(elsewhere) + " elsewhere (approximating the keys)";
+  if (!antipodal.empty()) text += ", " + joinedNames(antipodal) + " at −" + key + " (the same rotation)";
+  if (!elsewhere.empty()) text += ", " + joinedNames(elsewhere) + " elsewhere (approximating the keys)";
   return text;
 }
 
 std::string matrixText(const Matrix3<double>& m) {
-  auto entry = [](double v) { return fixed(v, 2); };
+  auto entry = [](double v) { return formatSigned(v, 2); };
   const Matrix3<double> offDiagonal = m - Matrix3<double>(m.diagonal().asDiagonal());
   if (offDiagonal.cwiseAbs().maxCoeff() < 0.005) return "diag(" + entry(m(0, 0)) + ", " + entry(m(1, 1)) + ", " + entry(m(2, 2)) + ")";
   std::string out = "[";
@@ -220,7 +172,7 @@ StatedNumber compute(const Placeholder& p, const SampledScene& sampled) {
   const Scene& scene = sampled.scene();
   const std::string name = argumentText(p);
   auto number = [&](double value, std::string text) { return StatedNumber{name, value, std::move(text)}; };
-  auto degrees = [&](double value) { return number(std::round(value * 10) / 10, fixed(value, 1) + "°"); };
+  auto degrees = [&](double value) { return number(std::round(value * 10) / 10, formatSigned(value, 1) + "°"); };
   auto path = [&]() -> const MethodPath& { return sampled.paths()[methodIndex(scene.methods, p.argument, name)]; };
   auto need = [&](bool has, const char* what) {
     if (!has) throw InvalidInput("{" + name + "} needs the scene's " + what);
@@ -236,7 +188,7 @@ StatedNumber compute(const Placeholder& p, const SampledScene& sampled) {
     const Method order = gimbalMethod(scene);
     const auto e = scene.keys[i].rotation.euler(order.kind == MethodKind::Fixed ? AngleConvention::Fixed : AngleConvention::Euler, order.order);
     std::string text = "(";
-    for (int a = 0; a < 3; ++a) text += (a ? ", " : "") + fixed(e.angles[std::size_t(a)].degrees(), 1) + "°";
+    for (int a = 0; a < 3; ++a) text += (a ? ", " : "") + formatSigned(e.angles[std::size_t(a)].degrees(), 1) + "°";
     return number(e.angles[1].degrees(), text + ")");
   }
   if (p.name == "lock_time") {
@@ -255,31 +207,31 @@ StatedNumber compute(const Placeholder& p, const SampledScene& sampled) {
   }
   if (p.name == "step_ratio") {
     const double r = path().measured().spacingRatio;
-    return number(std::round(r * 100) / 100, fixed(r, 2));
+    return number(std::round(r * 100) / 100, formatSigned(r, 2));
   }
   if (p.name == "min_det" || p.name == "collapse_matrix" || p.name == "collapse_time") {
     const MethodPath& m = path();
     const std::size_t i = leastDeterminant(m, name);
-    if (p.name == "min_det") return number(std::round(*m.samples[i].determinant * 100) / 100, fixed(*m.samples[i].determinant, 2));
+    if (p.name == "min_det") return number(std::round(*m.samples[i].determinant * 100) / 100, formatSigned(*m.samples[i].determinant, 2));
     if (p.name == "collapse_time") return number(std::round(m.times[i] * 100) / 100, timeText(m.times[i]));
     return number(*m.samples[i].determinant, matrixText(*m.samples[i].matrix));
   }
   if (p.name == "max_orth") {
     double worst = 0;
     for (const auto& s : path().samples) worst = std::max(worst, s.orthogonalityError.value_or(0.0));
-    return number(std::round(worst * 100) / 100, fixed(worst, 2));
+    return number(std::round(worst * 100) / 100, formatSigned(worst, 2));
   }
   if (p.name == "ends") return number(0, endsText(sampled));
   if (p.name == "ease_in" || p.name == "ease_out") {
     need(scene.curve.has_value(), "curve");
     const auto [k1, k2] = scene.curve->easing.phases();
     const double share = p.name == "ease_in" ? k1 : 1 - k2;
-    return number(std::round(share * 100), fixed(share * 100, 0) + " %");
+    return number(std::round(share * 100), formatSigned(share * 100, 0) + " %");
   }
   if (p.name == "drift_step" || p.name == "drift_frames" || p.name == "drift_precision") {
     need(scene.incremental.has_value(), "incremental experiment");
     const SceneIncremental& inc = *scene.incremental;
-    if (p.name == "drift_step") return number(inc.degreesPerFrame, fixed(inc.degreesPerFrame, 3) + "°");
+    if (p.name == "drift_step") return number(inc.degreesPerFrame, formatSigned(inc.degreesPerFrame, 3) + "°");
     if (p.name == "drift_frames") return number(double(inc.frames), grouped(inc.frames));
     return number(0, inc.singlePrecision ? "float" : "double");
   }
@@ -288,7 +240,7 @@ StatedNumber compute(const Placeholder& p, const SampledScene& sampled) {
     const double t0 = scene.keys.front().time, t1 = scene.keys.back().time;
     const double t = p.name == "zoom_start" ? t0 : p.name == "zoom_end" ? t1 : (t0 + t1) / 2;
     const double zoom = scene.zoomTrack->value(t);
-    return number(std::round(zoom * 100) / 100, fixed(zoom, 2) + "×");
+    return number(std::round(zoom * 100) / 100, formatSigned(zoom, 2) + "×");
   }
   if (p.name == "shape_key_count") {
     need(scene.shape.has_value(), "shape keys");
@@ -307,9 +259,9 @@ StatedNumber compute(const Placeholder& p, const SampledScene& sampled) {
     const double off = curve.offEqualArcLength(curve.rows.at(row));
     if (p.name == "table_error") {
       const double share = off / (curve.length / double(curve.rows[row].parameters.size() - 1)) * 100;
-      return number(std::round(share), fixed(share, 0) + " %");
+      return number(std::round(share), formatSigned(share, 0) + " %");
     }
-    return number(shownScientific(off), scientific(off));
+    return number(shownSmall(off), formatSmall(off));
   }
   if (p.name == "max_gap") {
     const auto names = split(p.argument, ',');
@@ -320,7 +272,7 @@ StatedNumber compute(const Placeholder& p, const SampledScene& sampled) {
     for (std::size_t i = 0; i < std::min(a.quaternions.size(), b.quaternions.size()); ++i) {
       gap = std::max(gap, geodesicDistance(a.quaternions[i].normalized(), b.quaternions[i].normalized()) * kDegrees);
     }
-    return number(shownScientific(gap), scientific(gap) + "°");
+    return number(shownSmall(gap), formatSmall(gap) + "°");
   }
   if (p.name == "handle_count" || p.name == "pinned_count") {
     need(scene.rbf.has_value(), "rbf edit");

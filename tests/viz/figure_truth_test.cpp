@@ -37,8 +37,9 @@ double shownValue(const std::string& text) {
   std::string digits = m[2].str() + m[3].str();
   digits.erase(std::remove(digits.begin(), digits.end(), ' '), digits.end());
   double v = std::stod(digits) * (m[1].matched ? -1 : 1);
-  const std::size_t power = text.find("10");
-  if (text.find("× 10") != std::string::npos || text.rfind("10", 0) == 0) {
+  const std::size_t times = text.find("×");
+  const std::size_t power = times == std::string::npos ? text.find("10") : text.find("10", times);
+  if (times != std::string::npos || text.rfind("10", 0) == 0) {
     // m×10⁻ⁿ or 10⁻ⁿ: the exponent in superscript digits.
     static const std::vector<std::string> sup = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
     std::string rest = text.substr(power + 2);

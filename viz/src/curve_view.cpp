@@ -14,16 +14,6 @@ namespace quatviz::viz {
 
 namespace {
 
-/// 0.2213, or 3.1 × 10⁻¹⁵ for a number below 10⁻³.
-std::string smallNumber(double v) {
-  if (v == 0 || std::abs(v) >= 1e-3) return detail::formatFixed(v, 4);
-  const int exponent = static_cast<int>(std::floor(std::log10(std::abs(v))));
-  static const char* digits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
-  std::string power = exponent < 0 ? "⁻" : "";
-  for (char ch : std::to_string(std::abs(exponent))) power += digits[ch - '0'];
-  return detail::formatFixed(v / std::pow(10.0, exponent), 1) + "\u00a0×\u00a010" + power;
-}
-
 }  // namespace
 
 Figure buildCurveFigure(const SampledScene& sampled, const ViewOptions& options) {
@@ -95,11 +85,11 @@ Figure buildCurveFigure(const SampledScene& sampled, const ViewOptions& options)
     glyphs(table, MarkerShape::Square, tableColour, 19);
     glyphs(gauss, MarkerShape::Circle, ink, 10);
     const double tableOff = offEven(table), gaussOff = offEven(gauss), evenOff = offEven(even);
-    f.legend.push_back({.text = count + " evenly in u: off by up to " + smallNumber(evenOff), .colour = tickColour});
-    f.legend.push_back({.text = count + " by the table: off by up to " + smallNumber(tableOff), .colour = tableColour, .dash = Dash::Solid, .shape = MarkerShape::Square});
-    f.legend.push_back({.text = count + " by Gauss quadrature: off by up to " + smallNumber(gaussOff), .colour = ink, .dash = Dash::Solid, .shape = MarkerShape::Circle});
+    f.legend.push_back({.text = count + " evenly in u: off by up to " + detail::formatSmall(evenOff), .colour = tickColour});
+    f.legend.push_back({.text = count + " by the table: off by up to " + detail::formatSmall(tableOff), .colour = tableColour, .dash = Dash::Solid, .shape = MarkerShape::Square});
+    f.legend.push_back({.text = count + " by Gauss quadrature: off by up to " + detail::formatSmall(gaussOff), .colour = ink, .dash = Dash::Solid, .shape = MarkerShape::Circle});
     f.notes.push_back("Off = distance along the curve from equal steps of arc length (a step is " + detail::formatFixed(step, 4) + "): the table's samples miss by " +
-                      detail::formatFixed(100 * tableOff / step, 0) + " % of a step, Gauss's by " + smallNumber(gaussOff) + ".");
+                      detail::formatFixed(100 * tableOff / step, 0) + " % of a step, Gauss's by " + detail::formatSmall(gaussOff) + ".");
   } else {
     ticks(gauss, tickColour);
     glyphs(easedRow, MarkerShape::Circle, ink, 12);
@@ -107,7 +97,7 @@ Figure buildCurveFigure(const SampledScene& sampled, const ViewOptions& options)
     for (double s : easedRow.stepLengths) shortest = std::min(shortest, s), longest = std::max(longest, s);
     f.legend.push_back({.text = count + " at equal arc length (no easing)", .colour = tickColour});
     f.legend.push_back({.text = count + " at equal times, eased (" + scene.curve->easingName + ")", .colour = ink, .dash = Dash::Solid, .shape = MarkerShape::Circle});
-    f.notes.push_back("Eased steps along the curve from " + smallNumber(shortest) + " (at the ends) to " + smallNumber(longest) + " (in the middle); equal arc length: " +
+    f.notes.push_back("Eased steps along the curve from " + detail::formatSmall(shortest) + " (at the ends) to " + detail::formatSmall(longest) + " (in the middle); equal arc length: " +
                       detail::formatFixed(step, 4) + " each.");
   }
   const Rgb nowColour = axisColour(1, f.theme);

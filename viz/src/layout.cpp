@@ -1,5 +1,7 @@
 #include "quatviz/viz/layout.hpp"
 
+#include "quatviz/text_format.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -79,14 +81,6 @@ double niceStep(double lo, double hi, int count) {
     if (m * power >= raw * 0.999) return m * power;
   }
   return 10 * power;
-}
-
-std::string superscript(int n) {
-  static const char* digits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
-  std::string s = n < 0 ? "⁻" : "";
-  const std::string d = std::to_string(std::abs(n));
-  for (char c : d) s += digits[c - '0'];
-  return s;
 }
 
 std::string tickText(double v, double step) {

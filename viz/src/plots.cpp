@@ -65,16 +65,6 @@ double largest(const std::vector<double>& v) {
   return m;
 }
 
-/// 0.0084, or 2.8 × 10⁻⁷ for a number below 10⁻³.
-std::string smallNumber(double v) {
-  if (v == 0 || std::abs(v) >= 1e-3) return detail::formatFixed(v, 4);
-  const int exponent = static_cast<int>(std::floor(std::log10(std::abs(v))));
-  static const char* digits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
-  std::string power = exponent < 0 ? "⁻" : "";
-  for (char ch : std::to_string(std::abs(exponent))) power += digits[ch - '0'];
-  return detail::formatFixed(v / std::pow(10.0, exponent), 1) + "\u00a0×\u00a010" + power;
-}
-
 /// A number of degrees as the charts write it: to a tenth, without a trailing ".0".
 std::string degreesText(double v) { return detail::formatFixed(v, 1); }
 
@@ -526,7 +516,7 @@ std::vector<Chart> incrementalCharts(const SampledScene& sampled, const Theme& t
       if (!values.empty()) {
         // The last frame itself, which the note reads from the series.
         if (series.x.back() != double(values.size())) series.x.push_back(double(values.size())), series.y.push_back(values.back());
-        finals.push_back(std::string(l.name) + " " + smallNumber(series.y.back()));
+        finals.push_back(std::string(l.name) + " " + detail::formatSmall(series.y.back()));
       }
       top = std::max(top, largest(series.y));
       chart->series.push_back(std::move(series));

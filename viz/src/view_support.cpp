@@ -18,36 +18,6 @@ std::vector<Point> circle(const Point& centre, const Point& a, const Point& b, d
   return points;
 }
 
-std::string formatFixed(double value, int decimals) {
-  char text[64];
-  // Very large numbers in scientific notation, not hundreds of digits.
-  if (std::isfinite(value) && std::abs(value) >= 1e7) {
-    std::snprintf(text, sizeof text, "%.*e", std::max(decimals - 1, 2), value);
-    return text;
-  }
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  std::string s = text;
-  if (s.find('.') != std::string::npos) {
-    while (s.back() == '0') s.pop_back();
-    if (s.back() == '.') s.pop_back();
-  }
-  if (s == "-0") s = "0";
-  return s;
-}
-
-std::string subscript(int n) {
-  static const char* digits[] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
-  std::string s;
-  for (char c : std::to_string(n)) s += c == '-' ? "₋" : digits[c - '0'];
-  return s;
-}
-
-std::string joinedNames(const std::vector<std::string>& names) {
-  std::string list;
-  for (std::size_t k = 0; k < names.size(); ++k) list += (k == 0 ? "" : k + 1 == names.size() ? " and " : ", ") + names[k];
-  return list;
-}
-
 namespace {
 
 /// Whether the points of `a` lie within `tolerance` of a piece of `b`: 48 points spread along
@@ -88,11 +58,6 @@ std::vector<std::vector<std::size_t>> coincidentGroups(const std::vector<std::ve
     else groups.push_back({i});
   }
   return groups;
-}
-
-std::string formatSigned(double value, int decimals) {
-  const std::string s = formatFixed(value, decimals);
-  return s[0] == '-' ? "−" + s.substr(1) : s;
 }
 
 std::string formatTime(double t) { return "t = " + formatFixed(t, 3); }

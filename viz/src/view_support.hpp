@@ -3,34 +3,35 @@
 #include <string>
 #include <vector>
 
+#include "quatviz/text_format.hpp"
 #include "quatviz/viz/views.hpp"
 
 namespace quatviz::viz::detail {
 
+// The figures' number and name formats are core's (text_format.hpp), shared with the captions.
+using quatviz::formatFixed;
+using quatviz::formatSigned;
+using quatviz::formatSmall;
+using quatviz::joinedNames;
+using quatviz::subscript;
+using quatviz::superscript;
+
 /// A circle of `radius` about `centre` in the plane spanned by unit vectors a and b.
 std::vector<Point> circle(const Point& centre, const Point& a, const Point& b, double radius, int segments = 96);
 
-/// Subscript digits: 12 -> "₁₂".
-std::string subscript(int n);
 
-/// Names as a sentence lists them: "a", "a and b", "a, b and c".
-std::string joinedNames(const std::vector<std::string>& names);
 
 /// Groups of paths (each a list of pieces) that lie on one another as sets of points, within
 /// `tolerance`: each group lists path indices in order; a path apart from all others is a group
 /// of its own.
 std::vector<std::vector<std::size_t>> coincidentGroups(const std::vector<std::vector<std::vector<Point>>>& paths, double tolerance);
 
-/// formatFixed with a true minus sign (−), for text on figures.
-std::string formatSigned(double value, int decimals);
 
 /// "t = 0.5", and where the keys do not span [0, 1] the span too: "t = 0.5 (of 0 to 2)".
 std::string formatNow(const Scene& scene, double t);
 
 /// "t = 0.5" with up to 3 decimals.
 std::string formatTime(double t);
-/// A number with `decimals` decimals, trailing zeros trimmed.
-std::string formatFixed(double value, int decimals);
 
 /// Sets the title and `view`'s caption (its numbers computed, app::viewCaption): first, so that a
 /// view that sizes its drawing to the page knows the text around it.

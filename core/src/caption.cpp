@@ -58,7 +58,7 @@ const std::map<std::string, Quantity>& quantities() {
       {"table_chords", {"the chords of the curve's arc-length table", A::None}},
       {"table_error", {"how far the table's samples miss equal arc length at most, as a share of a step", A::None}},
       {"gauss_error", {"how far the samples placed by Gauss quadrature miss equal arc length at most", A::None}},
-      {"max_gap", {"the largest angle between two methods' samples, in degrees", A::MethodPair}},
+      {"max_gap", {"the largest angle on S³ between two methods' samples at the same time, in degrees", A::MethodPair}},
       {"handle_count", {"the RBF edit's handles", A::None}},
       {"pinned_count", {"the RBF handles that do not move", A::None}},
   };
@@ -270,7 +270,7 @@ StatedNumber compute(const Placeholder& p, const SampledScene& sampled) {
     const MethodPath& b = sampled.paths()[methodIndex(scene.methods, names[1], name)];
     double gap = 0;
     for (std::size_t i = 0; i < std::min(a.quaternions.size(), b.quaternions.size()); ++i) {
-      gap = std::max(gap, geodesicDistance(a.quaternions[i].normalized(), b.quaternions[i].normalized()) * kDegrees);
+      gap = std::max(gap, sphereAngle(a.quaternions[i].normalized(), b.quaternions[i].normalized()).degrees());
     }
     return number(shownSmall(gap), formatSmall(gap) + "°");
   }

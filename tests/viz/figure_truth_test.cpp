@@ -120,7 +120,16 @@ std::optional<double> remeasured(const SampledScene& sampled, const std::string&
     const auto& a = sampled.paths()[methodIndex(sampled, argument.substr(0, comma))].quaternions;
     const auto& b = sampled.paths()[methodIndex(sampled, argument.substr(comma + 1))].quaternions;
     double gap = 0;
-    for (std::size_t i = 0; i < a.size(); ++i) gap = std::max(gap, geodesicDistance(a[i].normalized(), b[i].normalized()) * kDegrees);
+    // The angle on S³, as the forms chart draws it: 2 atan2(|a − b|, |a + b|), in long double.
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const Quaternion<double> p = a[i].normalized(), q = b[i].normalized();
+      long double minus = 0, plus = 0;
+      for (int k = 0; k < 4; ++k) {
+        const long double x = p.coeffs()[k], y = q.coeffs()[k];
+        minus += (x - y) * (x - y), plus += (x + y) * (x + y);
+      }
+      gap = std::max(gap, double(2 * std::atan2(std::sqrt(minus), std::sqrt(plus)) * 180 / M_PI));
+    }
     return gap;
   }
   if (name == "table_chords") return double(scene.curve->tableIntervals);

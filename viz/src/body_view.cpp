@@ -615,7 +615,9 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
       const Matrix3<double> m = detail::bodyTransform(s);
       const Reach own = bodyReach(&lane, t, m, shapeAt(t));
       const Point at = plane.at(x, y + (own.down - own.up) / 2);
-      Rgb hull = lane.colour;
+      // A black method (fixed angles, the space-time optimum) would be drawn as a silhouette:
+      // its body in a dark grey, on which the shading and the black marks show the pose.
+      Rgb hull = contrastRatio(lane.colour, Rgb{0, 0, 0}) < 1.5 ? fade(lane.colour, f.theme, 0.35) : lane.colour;
       if (scene.colourTrack) {
         const auto v = scene.colourTrack->value(t);
         hull = {v.x(), v.y(), v.z()};

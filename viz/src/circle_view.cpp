@@ -66,8 +66,11 @@ Figure buildCircleFigure(const SampledScene& sampled, const ViewOptions& options
   f.lines.push_back({{Point(0, 0, 0), plane.at(b)}, faint, 1.2});
   f.glyphs.push_back({Point::Zero(), MarkerShape::Circle, fg, fg, 6});
   f.labels.push_back({Point::Zero(), "0", arcInk, 20, 1});
-  f.labels.push_back({Point(std::cos(theta / 2), std::sin(theta / 2), 0) * 1.0, "θ = " + detail::formatFixed(theta * 180 / M_PI, 1) + "° on S³: a " + detail::formatFixed(2 * theta * 180 / M_PI, 1) + "° turn",
-                      fg, 21, 2});
+  // The angle's name inside the circle, between the centre and lerp's chord, clear of the ticks
+  // that stand on the chord and the arc.
+  f.labels.push_back({Point(std::cos(theta / 2), std::sin(theta / 2), 0) * (0.55 * std::cos(theta / 2)),
+                      "θ = " + detail::formatFixed(theta * 180 / M_PI, 1) + "° on S³: a " + detail::formatFixed(2 * theta * 180 / M_PI, 1) + "° turn",
+                      fg, 21, 2, true});
   f.labels.push_back({Point(std::cos((theta - M_PI) / 2), std::sin((theta - M_PI) / 2), 0) * 1.0,
                       "the other way round: " + detail::formatFixed((M_PI - theta) * 180 / M_PI, 1) + "° to " + minusQb, arcInk, 21, 2});
 

@@ -123,7 +123,7 @@ Chart angularSpeedChart(const SampledScene& sampled, const std::vector<MethodSty
       c.marks.push_back({(from + to) / 2, s.name + " " + degreesText(top) + "°/t ↑"});
       c.notes.push_back(s.name + " leaves the scale: " + degreesText(top) + "°/t " +
                         (from == to ? "at t = " + detail::formatFixed(from, 3) : "from t = " + detail::formatFixed(from, 3) + " to " + detail::formatFixed(to, 3)) +
-                        " (the axis stops at " + degreesText(limit) + "°/t), " + degreesText(elsewhere) + "°/t elsewhere.");
+                        " (above the top of the axis), " + degreesText(elsewhere) + "°/t elsewhere.");
       return c;
     }
   }

@@ -745,11 +745,18 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     }
   }
 
-  // Where every method is now, in its own shape.
+  // Where every method is now, in its own shape. Methods that are now at one point are drawn
+  // concentric, the first largest, so none hides another.
+  std::vector<std::optional<Point>> nowAt(paths.size());
   for (std::size_t m = 0; m < paths.size(); ++m) {
     const ProjectedPath<double> x = project(std::vector<Quaternion<double>>{sampled.at(m, now).q}, projection);
-    if (x.flags[0] & kClamped) continue;
-    f.glyphs.push_back({x.points[0], styles[m].shape, styles[m].colour, f.theme.foreground, 15, int(m)});
+    if (!(x.flags[0] & kClamped)) nowAt[m] = x.points[0];
+  }
+  for (std::size_t m = 0; m < paths.size(); ++m) {
+    if (!nowAt[m]) continue;
+    int later = 0;
+    for (std::size_t k = m + 1; k < paths.size(); ++k) later += nowAt[k] && (*nowAt[k] - *nowAt[m]).norm() < 0.01 * r;
+    f.glyphs.push_back({*nowAt[m], styles[m].shape, styles[m].colour, f.theme.foreground, 15.0 + 8.0 * later, int(m)});
   }
   addProjectionLegend(f, projection);
   // The one line of notes (before the arrow, which is placed in the plot the notes leave).

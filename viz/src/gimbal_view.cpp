@@ -65,7 +65,8 @@ void addGimbal(Figure& f, const EulerAngles<double>& triad, const Point& centre,
                        kRingDashes[k]});
     if (named) {
       const std::string angle = detail::formatSigned(euler.angles[k].degrees(), 1);
-      f.labels.push_back({centre + pivot * (radii[k] + 0.45), std::string(names[k]) + " " + kAxisNames[axisIndex[k]] + " " + angle + "°",
+      // Beyond the outer ring, where no ring runs under the text; coloured like its ring.
+      f.labels.push_back({centre + pivot * (radii[0] + 0.75), std::string(names[k]) + " " + kAxisNames[axisIndex[k]] + " " + angle + "°",
                           colour, 20, 2});
     }
   }

@@ -271,7 +271,9 @@ TEST(S3Figure, KeysAndCurrentMarkersSitWhereCoreProjectsThem) {
   const Figure f = buildS3Figure(SampledScene(scene), at(scene, t));
   std::vector<const Glyph*> keys, current;
   for (const auto& g : f.glyphs) {
-    if (g.method >= 0 && g.size == 15) current.push_back(&g);
+    // Where each method is now: 15 wide, and 8 wider for each later method at the same point
+    // (drawn concentric).
+    if (g.method >= 0 && g.key < 0 && g.size >= 15 && g.size < 17 + 8.0 * double(scene.methods.size()) && std::fmod(g.size - 15, 8) == 0) current.push_back(&g);
     else if (g.size == 17) keys.push_back(&g);
   }
   ASSERT_EQ(keys.size(), 2u);

@@ -575,7 +575,12 @@ Figure buildPlotsFigure(const SampledScene& sampled, const ViewOptions& options)
   // The time only where a chart shows it (G(u) and the drift do not depend on it).
   const bool cursor = std::any_of(f.charts.begin(), f.charts.end(), [](const Chart& c) { return c.cursor.has_value(); });
   if (!scene.incremental && cursor) {
-    f.notes.push_back(detail::formatNow(scene, std::clamp(options.time, t0, t1)) + " (the solid vertical line)" +
+    // A curve's charts run over the fraction of the motion: say where the time falls on it.
+    const double now = std::clamp(options.time, t0, t1);
+    const std::string fraction = scene.curve && t1 > t0 && (t0 != 0 || t1 != 1)
+                                     ? ", " + detail::formatFixed((now - t0) / (t1 - t0), 3) + " of the motion"
+                                     : std::string();
+    f.notes.push_back(detail::formatNow(scene, now) + fraction + " (the solid vertical line)" +
                       (scene.curve ? std::string() : "; dashed lines at the key times; " + std::to_string(scene.steps) + " steps per path"));
   }
   return f;

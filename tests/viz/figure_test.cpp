@@ -12,6 +12,7 @@
 #include <vtkRenderer.h>
 #include <vtkTable.h>
 
+#include "lessons.hpp"
 #include "quatviz/conversions.hpp"
 #include "quatviz/viz/layout.hpp"
 #include "quatviz/viz/plots.hpp"
@@ -21,13 +22,8 @@
 namespace quatviz::viz {
 namespace {
 
-Scene lesson(const std::string& name) { return loadScene(std::filesystem::path(QUATVIZ_SCENE_DIR) / (name + ".json")); }
-
-ViewOptions at(const Scene& scene, double t) {
-  ViewOptions o = ViewOptions::of(scene, 4.0 / 3.0);
-  o.time = t;
-  return o;
-}
+using test::at;
+using test::lesson;
 
 std::vector<Point> projectedSamples(const Scene& scene, const Method& method) {
   std::vector<Quaternion<double>> q;

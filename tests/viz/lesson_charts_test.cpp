@@ -14,13 +14,8 @@
 namespace quatviz::viz {
 namespace {
 
-Scene lessonScene(const std::string& name) { return loadScene(std::filesystem::path(QUATVIZ_SCENE_DIR) / (name + ".json")); }
-
-ViewOptions optionsAt(const Scene& scene, double t) {
-  ViewOptions o = ViewOptions::of(scene, 4.0 / 3.0);
-  o.time = t;
-  return o;
-}
+using test::at;
+using test::lesson;
 
 /// A number to a tenth without a trailing ".0", as the charts write degrees.
 std::string tenths(double v) {
@@ -68,8 +63,8 @@ std::string allNotes(const Chart& c) {
 }
 
 TEST(LessonCharts, GimbalLockChartsTheAnglesAndMarksTheLockWhereTheMiddleAngleIsNearest90) {
-  const SampledScene sampled(lessonScene("gimbal-lock"));
-  const auto charts = buildCharts(sampled, optionsAt(sampled.scene(), 0.5));
+  const SampledScene sampled(lesson("gimbal-lock"));
+  const auto charts = buildCharts(sampled, at(sampled.scene(), 0.5));
   const Chart& angles = chartTitled(charts, "angles");
   const MethodPath& fixed = pathOf(sampled, MethodKind::Fixed);
   // The interpolated angles are the fixed path's own triad, one series per axis, in axis colours.
@@ -107,8 +102,8 @@ TEST(LessonCharts, GimbalLockChartsTheAnglesAndMarksTheLockWhereTheMiddleAngleIs
 }
 
 TEST(LessonCharts, LongWayShowsTheShortWaysSpeedBeside) {
-  const SampledScene sampled(lessonScene("long-way"));
-  const auto charts = buildCharts(sampled, optionsAt(sampled.scene(), 0.3));
+  const SampledScene sampled(lesson("long-way"));
+  const auto charts = buildCharts(sampled, at(sampled.scene(), 0.3));
   const Chart& speed = chartTitled(charts, "Angular speed");
   const Scene& scene = sampled.scene();
   const double duration = scene.keys.back().time - scene.keys.front().time;
@@ -122,8 +117,8 @@ TEST(LessonCharts, LongWayShowsTheShortWaysSpeedBeside) {
 }
 
 TEST(LessonCharts, CurvesShowTheAngularVelocityJumpingAtKeysOnlyForPiecewiseSlerp) {
-  const SampledScene sampled(lessonScene("curves"));
-  const auto charts = buildCharts(sampled, optionsAt(sampled.scene(), 0.4));
+  const SampledScene sampled(lesson("curves"));
+  const auto charts = buildCharts(sampled, at(sampled.scene(), 0.4));
   const Chart& direction = chartTitled(charts, "Direction of angular velocity");
   const Series& piecewise = series(direction, "piecewise-slerp");
   const KeyTimes<double>& keys = sampled.keyTimes();
@@ -141,8 +136,8 @@ TEST(LessonCharts, CurvesShowTheAngularVelocityJumpingAtKeysOnlyForPiecewiseSler
 }
 
 TEST(LessonCharts, MatrixCollapseKeepsSlerpReadableAndWritesTheSpike) {
-  const SampledScene sampled(lessonScene("matrix-collapse"));
-  const auto charts = buildCharts(sampled, optionsAt(sampled.scene(), 0.5));
+  const SampledScene sampled(lesson("matrix-collapse"));
+  const auto charts = buildCharts(sampled, at(sampled.scene(), 0.5));
   const Chart& speed = chartTitled(charts, "Angular speed");
   ASSERT_TRUE(speed.yRange);
   const double slerp = maximum(series(speed, "slerp").y), matrix = maximum(series(speed, "matrix").y);
@@ -165,8 +160,8 @@ TEST(LessonCharts, MatrixCollapseKeepsSlerpReadableAndWritesTheSpike) {
 }
 
 TEST(LessonCharts, DriftChartsStartAtZeroOnLinearAxes) {
-  const SampledScene sampled(lessonScene("incremental-drift"));
-  const auto charts = buildCharts(sampled, optionsAt(sampled.scene(), 0));
+  const SampledScene sampled(lesson("incremental-drift"));
+  const auto charts = buildCharts(sampled, at(sampled.scene(), 0));
   ASSERT_EQ(charts.size(), 2u);
   for (const Chart& c : charts) {
     EXPECT_FALSE(c.logY) << c.title;
@@ -196,8 +191,8 @@ TEST(LessonCharts, DriftChartsStartAtZeroOnLinearAxes) {
 
 TEST(LessonCharts, CurveLessonsChartOnlyWhatTheyAreAbout) {
   {
-    const SampledScene sampled(lessonScene("arc-length"));
-    const auto charts = buildCharts(sampled, optionsAt(sampled.scene(), 0.5));
+    const SampledScene sampled(lesson("arc-length"));
+    const auto charts = buildCharts(sampled, at(sampled.scene(), 0.5));
     ASSERT_EQ(charts.size(), 1u);
     const Series& table = series(charts[0], "table of 6 chords");
     const Series& gauss = series(charts[0], "Gauss quadrature");
@@ -208,8 +203,8 @@ TEST(LessonCharts, CurveLessonsChartOnlyWhatTheyAreAbout) {
     EXPECT_THAT(allNotes(charts[0]), testing::HasSubstr(text));
   }
   {
-    const SampledScene sampled(lessonScene("ease-in-out"));
-    const auto charts = buildCharts(sampled, optionsAt(sampled.scene(), 0.5));
+    const SampledScene sampled(lesson("ease-in-out"));
+    const auto charts = buildCharts(sampled, at(sampled.scene(), 0.5));
     ASSERT_EQ(charts.size(), 1u);
     EXPECT_NO_THROW(series(charts[0], "distance s(t)"));
     EXPECT_NO_THROW(series(charts[0], "speed v(t)"));
@@ -217,8 +212,8 @@ TEST(LessonCharts, CurveLessonsChartOnlyWhatTheyAreAbout) {
 }
 
 TEST(LessonCharts, ProjectionsChartDependsOnTheMap) {
-  const SampledScene sampled(lessonScene("projections"));
-  const auto charts = buildCharts(sampled, optionsAt(sampled.scene(), 0.35));
+  const SampledScene sampled(lesson("projections"));
+  const auto charts = buildCharts(sampled, at(sampled.scene(), 0.35));
   ASSERT_EQ(charts.size(), 1u);
   EXPECT_FALSE(contains(charts[0].title, "Angular speed"));
   const Series& stereographic = series(charts[0], "stereographic");
@@ -238,9 +233,9 @@ TEST(LessonCharts, ProjectionsChartDependsOnTheMap) {
 }
 
 TEST(LessonCharts, ArcLengthCurveTellsTableAndGaussApartWithTheirErrors) {
-  const Scene scene = lessonScene("arc-length");
+  const Scene scene = lesson("arc-length");
   const SampledScene sampled(scene);
-  const Figure f = buildCurveFigure(sampled, optionsAt(scene, 0.5));
+  const Figure f = buildCurveFigure(sampled, at(scene, 0.5));
   const auto entry = [&](const std::string& part) {
     const auto e = std::find_if(f.legend.begin(), f.legend.end(), [&](const LegendEntry& x) { return contains(x.text, part); });
     if (e == f.legend.end()) throw std::runtime_error("no legend entry " + part);

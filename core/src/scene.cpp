@@ -22,7 +22,7 @@ class SceneReader {
   explicit SceneReader(std::string source) : source_(std::move(source)) {}
 
   [[noreturn]] void fail(const std::string& path, const std::string& message) const {
-    throw InvalidInput(source_ + ": " + (path.empty() ? "" : path + ": ") + message);
+    throw InvalidInput(path, message, source_);
   }
 
   static std::string typeName(const json& j) { return j.type_name(); }

@@ -92,7 +92,7 @@ def test_nearly_rotation_matrices_are_refused_unless_orthonormalized():
     (lambda: qv.random_rotations(-1, 1), "count must be in"),
     (lambda: qv.random_rotations(2.7, 1), "count must be a whole number"),
     (lambda: qv.random_rotations(1, 2**70), "seed must be in"),
-    (lambda: qv.sample("slerp", "quat:1,0,0,0", "quat:0,0,0,1", 10**12), "steps must be in"),
+    (lambda: qv.sample("slerp", "quat:1,0,0,0", "quat:0,0,0,1", 10**12), "steps: must be in"),
     (lambda: qv.from_matrix(np.eye(2)), r"shape \(3, 3\) or \(N, 3, 3\)"),
     (lambda: qv.unproject([[1, 2]]), r"points must be an array of shape \(N, 3\)"),
     (lambda: qv.rotation(None), "a ROT is text"),

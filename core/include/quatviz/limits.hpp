@@ -44,8 +44,8 @@ inline constexpr std::size_t kMaxCsvRows = 10'000'000;
 /// Longest line read from one CSV (a row of sample prints is under 200 characters).
 inline constexpr std::size_t kMaxCsvLine = 65'536;
 
-/// Throws InvalidInput "WHAT must be in [1, kMaxSteps], got N" unless 1 <= steps <= kMaxSteps.
-/// `what` is the field as the caller's user spells it ("--steps", "steps").
+/// Throws InvalidInput about field `what` ("steps"), "must be in [1, kMaxSteps], got N", unless
+/// 1 <= steps <= kMaxSteps.
 void checkSteps(long long steps, const std::string& what);
 
 }  // namespace quatviz

@@ -2,11 +2,13 @@
 # context for VTK), and the screenshot program of the README.
 add_executable(gui_screenshot screenshot.cpp)
 target_link_libraries(gui_screenshot PRIVATE quatviz_app Qt5::Test)
+quatviz_target_options(gui_screenshot)
 vtk_module_autoinit(TARGETS gui_screenshot MODULES ${QUATVIZ_VIZ_VTK} VTK::GUISupportQt)
 
 add_executable(gui_tests main_window_test.cpp)
 set_target_properties(gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(gui_tests PRIVATE quatviz_app Qt5::Test)
+quatviz_target_options(gui_tests)
 target_compile_definitions(gui_tests PRIVATE QUATVIZ_SCENE_DIR="${PROJECT_SOURCE_DIR}/data/scenes"
                            QUATVIZ_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
                            QUATVIZ_BASELINE_DIR="${PROJECT_SOURCE_DIR}/data/baselines"

@@ -288,15 +288,6 @@ StatedNumber compute(const Placeholder& p, const SampledScene& sampled) {
 
 }  // namespace
 
-const std::vector<std::pair<std::string, std::string>>& captionQuantities() {
-  static const std::vector<std::pair<std::string, std::string>> list = [] {
-    std::vector<std::pair<std::string, std::string>> out;
-    for (const auto& [name, q] : quantities()) out.emplace_back(name, q.about);
-    return out;
-  }();
-  return list;
-}
-
 void checkCaption(const std::string& text, const Scene& scene) {
   for (const Placeholder& p : placeholders(text)) {
     const std::string name = argumentText(p);

@@ -66,13 +66,6 @@ class KeyTimes {
 
   KeyTimes(std::initializer_list<S> times) : KeyTimes(std::vector<S>(times)) {}
 
-  /// `count` keys spread evenly over [0, 1] (one key: at 0).
-  static KeyTimes evenlySpread(std::size_t count, const std::string& what = "track") {
-    std::vector<S> t(count);
-    for (std::size_t i = 0; i < count; ++i) t[i] = count > 1 ? S(i) / S(count - 1) : S(0);
-    return KeyTimes(std::move(t), what);
-  }
-
   std::size_t size() const { return times_.size(); }
   std::size_t segments() const { return times_.size() > 1 ? times_.size() - 1 : 0; }
   S front() const { return times_.front(); }

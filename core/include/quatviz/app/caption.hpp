@@ -26,11 +26,8 @@ struct ExpandedCaption {
   std::vector<StatedNumber> numbers;
 };
 
-/// The quantities a caption may name, each with what it states.
-const std::vector<std::pair<std::string, std::string>>& captionQuantities();
-
-/// Throws InvalidInput (naming the placeholder) when `text` has an unmatched brace, a quantity
-/// not in captionQuantities, an argument that is not a method of `scene` or a key index where the
+/// Throws InvalidInput (naming the placeholder) when `text` has an unmatched brace, an unknown
+/// quantity, an argument that is not a method of `scene` or a key index where the
 /// quantity takes one, or names a quantity of a part the scene lacks (a curve, a zoom track).
 /// Checked when a scene is read.
 void checkCaption(const std::string& text, const Scene& scene);

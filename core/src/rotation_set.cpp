@@ -8,6 +8,7 @@
 #include <string>
 
 #include "quatviz/key_times.hpp"
+#include "quatviz/metrics.hpp"
 #include "quatviz/number_text.hpp"
 
 namespace quatviz {
@@ -42,17 +43,6 @@ std::vector<double> checkedWeights(const std::vector<Quaternion<double>>& rotati
   std::vector<double> scaled(weights.size());
   for (std::size_t i = 0; i < weights.size(); ++i) scaled[i] = weights[i] / largest;
   return scaled;
-}
-
-void checkTimes(std::size_t samples, const std::vector<double>& times) {
-  if (samples < 2) throw InvalidInput("angular velocity needs at least 2 samples");
-  if (times.size() != samples) throw InvalidInput("angular velocity needs one time per sample: " + std::to_string(samples) + " samples, " + std::to_string(times.size()) + " times");
-  for (std::size_t i = 0; i < times.size(); ++i) {
-    if (!std::isfinite(times[i])) throw InvalidInput("time " + std::to_string(i) + " is not finite");
-    if (i > 0 && !(times[i] > times[i - 1])) throw InvalidInput("times must increase strictly (time " + std::to_string(i) + ")");
-  }
-  // The key times' bound of the limits table: their spans stay numbers.
-  if (const auto problem = findKeyTimeProblem(times)) throw InvalidInput("time " + std::to_string(problem->key) + " " + problem->message);
 }
 
 /// The times mapped to [0, 1]: differences that are subnormal (or squares of them that would be)
@@ -207,12 +197,12 @@ std::vector<Vector3<double>> velocitiesAt(const std::vector<Quaternion<double>>&
 }  // namespace
 
 std::vector<Vector3<double>> angularVelocities(const std::vector<Quaternion<double>>& samples, const std::vector<double>& times, AngularFrame frame) {
-  checkTimes(samples.size(), times);
+  checkSampleTimes(samples.size(), times);
   return perTime(velocitiesAt(samples, unitSpan(times), frame), times.back() - times.front(), 1, "angular velocity");
 }
 
 std::vector<Vector3<double>> angularAccelerations(const std::vector<Quaternion<double>>& samples, const std::vector<double>& times, AngularFrame frame) {
-  checkTimes(samples.size(), times);
+  checkSampleTimes(samples.size(), times);
   const std::vector<double> u = unitSpan(times);
   return perTime(derivative(velocitiesAt(samples, u, frame), u), times.back() - times.front(), 2, "angular acceleration");
 }

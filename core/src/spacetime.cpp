@@ -9,6 +9,7 @@
 #include "quatviz/interpolation.hpp"
 #include "quatviz/key_times.hpp"
 #include "quatviz/limits.hpp"
+#include "quatviz/metrics.hpp"
 
 namespace quatviz {
 
@@ -86,8 +87,7 @@ double energyOf(const std::vector<Vec3>& r) {
 }  // namespace
 
 std::vector<double> spaceTimeGrid(const std::vector<double>& keyTimes, int steps) {
-  if (keyTimes.size() < 2) throw InvalidInput("space-time optimization needs at least 2 keys");
-  if (const auto problem = findKeyTimeProblem(keyTimes)) throw InvalidInput("key time " + std::to_string(problem->key) + " " + problem->message);
+  checkSampleTimes(keyTimes.size(), keyTimes, "keyTimes");
   const std::size_t segments = keyTimes.size() - 1;
   if (steps < int(segments) || steps > kMaxSpaceTimeSteps) {
     throw InvalidInput("space-time optimization needs " + std::to_string(segments) + " to " + std::to_string(kMaxSpaceTimeSteps) +

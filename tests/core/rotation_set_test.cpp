@@ -146,7 +146,7 @@ TEST(RotationSet, AngularVelocityAtTheEdgesOfTheTimesIsRightOrRefusedNeverNaN) {
   // Subnormal steps: the velocities are beyond a double -- refused, naming the times.
   for (bool acceleration : {false, true}) {
     EXPECT_THAT(message({0, 5e-324, 1e-323, 1.5e-323, 2e-323}, acceleration), ::testing::HasSubstr("times are too close together"));
-    EXPECT_THAT(message({-1e308, -1e307, 0, 1e307, 1e308}, acceleration), ::testing::HasSubstr("time 0 must be within [-1e9, 1e9]"));
+    EXPECT_THAT(message({-1e308, -1e307, 0, 1e307, 1e308}, acceleration), ::testing::HasSubstr("times[0]: must be within [-1e9, 1e9]"));
   }
   // Subnormal times of a path that does not turn: no velocity at all, not NaN.
   const std::vector<Quaternion<double>> still(3, Quaternion<double>());

@@ -6,8 +6,11 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
+#include <string>
 #include <vector>
 
+#include "quatviz/errors.hpp"
+#include "quatviz/key_times.hpp"
 #include "quatviz/quaternion.hpp"
 
 namespace quatviz {
@@ -27,12 +30,25 @@ struct PathMetrics {
   S maxNormError = 0;
 };
 
-/// Measures samples taken at `times` (same length, increasing).
+/// The one check of the times of sampled rotations (path metrics, angular velocity, the key
+/// times of a space-time optimization): at least `minimum` samples, one time each, finite,
+/// strictly increasing, within the key times' bound with spans that are numbers
+/// (findKeyTimeProblem). Throws InvalidInput about field `what` for the counts and "WHAT[I]" for
+/// the first bad time.
+template <typename S>
+void checkSampleTimes(std::size_t samples, const std::vector<S>& times, const std::string& what = "times",
+                      std::size_t minimum = 2) {
+  if (times.size() != samples) {
+    throw InvalidInput(what, "needs one time per sample: " + std::to_string(samples) + " samples, " + std::to_string(times.size()) + " times");
+  }
+  if (samples < minimum) throw InvalidInput(what, "at least " + std::to_string(minimum) + " are needed, got " + std::to_string(samples));
+  if (const auto problem = findKeyTimeProblem(times)) throw InvalidInput(what + "[" + std::to_string(problem->key) + "]", problem->message);
+}
+
+/// Measures samples taken at `times` (checkSampleTimes).
 template <typename S>
 PathMetrics<S> measurePath(const std::vector<Quaternion<S>>& samples, const std::vector<S>& times) {
-  if (samples.size() != times.size() || samples.size() < 2) {
-    throw InvalidInput("path metrics need at least 2 samples with one time each");
-  }
+  checkSampleTimes(samples.size(), times);
   PathMetrics<S> m;
   std::vector<Quaternion<S>> unit;
   unit.reserve(samples.size());
@@ -48,7 +64,6 @@ PathMetrics<S> measurePath(const std::vector<Quaternion<S>>& samples, const std:
   for (std::size_t i = 0; i + 1 < unit.size(); ++i) {
     const S step = rotationDistance(unit[i], unit[i + 1]).radians();
     const S dt = times[i + 1] - times[i];
-    if (!(dt > S(0))) throw InvalidInput("path metrics: times must increase");
     m.stepAngles.push_back(step);
     m.angularSpeed.push_back(step / dt);
   }

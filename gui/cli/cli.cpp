@@ -3,17 +3,20 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 #include <sstream>
 
+#include "quatviz/app/operations.hpp"
 #include "quatviz/arc_length.hpp"
 #include "quatviz/atomic_file.hpp"
 #include "quatviz/easing.hpp"
@@ -94,8 +97,8 @@ long long parseInteger(const std::string& text, const std::string& what) {
   return static_cast<long long>(value);
 }
 
-/// A direction typed as x,y,z, unit length; messages quote what was typed under its option's name.
-Vector3<double> parseAxis(const std::string& text, const std::string& option) {
+/// Three numbers typed as x,y,z; messages quote what was typed under its option's name.
+Vector3<double> parseVector(const std::string& text, const std::string& option) {
   std::vector<std::string> parts;
   std::string part;
   for (char c : text + ",") {
@@ -107,6 +110,12 @@ Vector3<double> parseAxis(const std::string& text, const std::string& option) {
   }
   Vector3<double> v;
   for (int i = 0; i < 3; ++i) v[i] = parseNumber(parts[static_cast<std::size_t>(i)], option);
+  return v;
+}
+
+/// A direction typed as x,y,z, unit length.
+Vector3<double> parseAxis(const std::string& text, const std::string& option) {
+  const Vector3<double> v = parseVector(text, option);
   if (!v.allFinite()) throw InvalidInput(option + " " + quatviz::quoted(text) + " is not finite");
   if (v.isZero(0)) throw InvalidInput(option + " " + quatviz::quoted(text) + " has no direction");
   return unitDirection<double>(v);
@@ -116,6 +125,18 @@ int parseSteps(const std::string& text) {
   const long long steps = parseInteger(text, "--steps");
   checkSteps(steps, "--steps");
   return static_cast<int>(steps);
+}
+
+/// The CLI's names of core's fields: each argument is the option that gives it ("steps" is
+/// --steps, "keys[2]" --keys[2]), but for those named otherwise here.
+app::FieldSpelling optionSpelling(std::vector<std::pair<std::string, std::string>> names = {}) {
+  return app::FieldSpelling{std::move(names), "--"};
+}
+
+/// Runs the app operation `f`, naming the fields of its errors as the options they come from.
+template <typename F>
+decltype(auto) asOptions(F&& f, std::vector<std::pair<std::string, std::string>> names = {}) {
+  return app::withFieldSpelling(optionSpelling(std::move(names)), std::forward<F>(f));
 }
 
 enum class Format { Csv, Json };
@@ -181,9 +202,40 @@ int convert(const Options& o, std::istream&, std::ostream& out, std::ostream& er
   return kExitOk;
 }
 
-// --- sample -----------------------------------------------------------------------------------
+// --- sample ---------------------------------------------------------------------------------
 
-void readKeyOptions(const Options& o, Scene& scene, std::vector<std::string>& warnings);
+/// What --from/--to or --keys and --times give, before core reads it.
+struct KeyOptions {
+  std::vector<app::KeyInput> keys;
+  std::optional<std::vector<double>> times;
+  /// --from and --to name keys 0 and 1.
+  std::vector<std::pair<std::string, std::string>> names;
+  std::string optionOf(std::size_t key) const {
+    return names.empty() ? "--keys[" + std::to_string(key) + "]" : names[std::min<std::size_t>(key, 1)].second;
+  }
+};
+
+KeyOptions keyOptions(const Options& o) {
+  KeyOptions k;
+  if (o.has("keys")) {
+    if (o.has("from") || o.has("to")) throw InvalidInput("give either --keys or --from/--to, not both");
+    for (auto& text : splitFields(o.require("keys"), ';')) k.keys.emplace_back(std::move(text));
+  } else {
+    if (o.has("times")) throw InvalidInput("--times goes with --keys");
+    k.keys = {o.require("from"), o.require("to")};
+    k.names = {{"keys[0]", "--from"}, {"keys[1]", "--to"}};
+  }
+  if (const auto text = o.get("times")) {
+    const auto fields = splitFields(*text, ';');
+    k.times.emplace();
+    for (std::size_t i = 0; i < fields.size(); ++i) k.times->push_back(parseNumber(fields[i], "--times[" + std::to_string(i) + "]"));
+  }
+  return k;
+}
+
+void keyWarnings(const KeyOptions& k, const std::vector<app::KeyWarning>& read, std::vector<std::string>& warnings) {
+  for (const auto& w : read) warnings.push_back(k.optionOf(w.key) + ": " + w.text);
+}
 
 Scene sceneFromOptions(const Options& o, std::vector<std::string>& warnings) {
   const bool fromScene = o.has("scene");
@@ -196,52 +248,17 @@ Scene sceneFromOptions(const Options& o, std::vector<std::string>& warnings) {
     return scene;
   }
   if (!fromKeys) throw InvalidInput("give --scene FILE, or --method M --from ROT --to ROT (or --keys) --steps N");
-  Scene scene;
-  scene.name = "command line";
-  scene.methods = {Method::parse(o.require("method"))};
-  readKeyOptions(o, scene, warnings);
-  scene.steps = parseSteps(o.require("steps"));
-  scene.arc = o.has("long-path") ? Arc::Longest : Arc::Shortest;
-  return scene;
-}
-
-/// The keys of --from/--to or --keys, with --times (evenly spread over [0, 1] without it).
-void readKeyOptions(const Options& o, Scene& scene, std::vector<std::string>& warnings) {
-  auto addKey = [&](const std::string& text, const std::string& label) {
-    ParsedRotation parsed;
-    try {
-      parsed = parseRotation(text);
-    } catch (const InvalidInput& e) {
-      throw InvalidInput(label + ": " + e.what());
-    }
-    for (auto& w : parsed.warnings) warnings.push_back(label + ": " + w);
-    scene.keys.push_back(SceneKey{parsed.key, text, double(scene.keys.size())});
-  };
-  if (o.has("keys")) {
-    if (o.has("from") || o.has("to")) throw InvalidInput("give either --keys or --from/--to, not both");
-    const auto list = splitFields(o.require("keys"), ';');
-    if (list.size() < 2) throw InvalidInput("--keys needs at least two ROTs separated by ';'");
-    if (list.size() > kMaxKeys) throw InvalidInput("--keys: at most " + std::to_string(kMaxKeys) + " keys");
-    for (std::size_t i = 0; i < list.size(); ++i) addKey(list[i], "--keys[" + std::to_string(i) + "]");
-  } else {
-    if (o.has("times")) throw InvalidInput("--times goes with --keys");
-    addKey(o.require("from"), "--from");
-    addKey(o.require("to"), "--to");
-  }
-  const std::size_t count = scene.keys.size();
-  for (std::size_t i = 0; i < count; ++i) scene.keys[i].time = double(i) / double(count - 1);
-  if (const auto times = o.get("times")) {
-    const auto list = splitFields(*times, ';');
-    if (list.size() != count) {
-      throw InvalidInput("--times has " + std::to_string(list.size()) + " values for " + std::to_string(count) + " keys");
-    }
-    std::vector<double> values;
-    for (std::size_t i = 0; i < count; ++i) values.push_back(parseNumber(list[i], "--times[" + std::to_string(i) + "]"));
-    if (const auto problem = findKeyTimeProblem(values)) {
-      throw InvalidInput("--times[" + std::to_string(problem->key) + "] " + problem->message);
-    }
-    for (std::size_t i = 0; i < count; ++i) scene.keys[i].time = values[i];
-  }
+  app::KeyedSceneRequest request;
+  request.name = "command line";
+  request.method = o.require("method");
+  KeyOptions k = keyOptions(o);
+  request.keys = std::move(k.keys);
+  request.times = std::move(k.times);
+  request.steps = parseInteger(o.require("steps"), "--steps");
+  request.arc = o.has("long-path") ? Arc::Longest : Arc::Shortest;
+  app::KeyedScene made = asOptions([&] { return app::keyedScene(request); }, k.names);
+  keyWarnings(k, made.warnings, warnings);
+  return std::move(made.scene);
 }
 
 int sample(const Options& o, std::istream&, std::ostream& out, std::ostream& err) {
@@ -314,16 +331,17 @@ int optimize(const Options& o, std::istream&, std::ostream& out, std::ostream& e
   if (!o.positional().empty()) throw InvalidInput("unexpected argument '" + o.positional()[0] + "'");
   const Format format = parseFormat(o);
   std::vector<std::string> warnings;
-  Scene scene;
   if (!o.has("keys") && !(o.has("from") && o.has("to"))) throw InvalidInput("give --keys \"ROT;ROT;...\" (or --from ROT --to ROT) and --steps N");
-  readKeyOptions(o, scene, warnings);
+  const KeyOptions k = keyOptions(o);
+  const app::ReadKeys read = asOptions([&] { return app::readKeys(k.keys, k.times); }, k.names);
+  keyWarnings(k, read.warnings, warnings);
   const int steps = parseSteps(o.require("steps"));
   const std::string endsText = o.get("ends").value_or("free");
   if (endsText != "free" && endsText != "rest") throw InvalidInput("--ends " + quatviz::quoted(endsText) + " (expected free or rest)");
   const EndCondition ends = endsText == "rest" ? EndCondition::Rest : EndCondition::Free;
   std::vector<Quaternion<double>> keys;
   std::vector<double> times;
-  for (const auto& k : scene.keys) keys.push_back(k.rotation.quaternion()), times.push_back(k.time);
+  for (const auto& key : read.keys) keys.push_back(key.rotation.quaternion()), times.push_back(key.time);
   const SpaceTimePath path = optimizeSpaceTime(keys, times, steps, ends);
   auto write = [&](std::ostream& text) {
     if (format == Format::Csv) {
@@ -410,33 +428,22 @@ int metrics(const Options& o, std::istream&, std::ostream& out, std::ostream& er
 
 // --- incremental ------------------------------------------------------------------------------
 
-template <typename S>
-void incrementalRows(const Options& o, std::ostringstream& text) {
-  const Vector3<double> axis = parseAxis(o.get("axis").value_or("0,0,1"), "--axis");
-  const double delta = parseNumber(o.get("delta").value_or("1"), "--delta");
-  const long long frames = parseInteger(o.get("frames").value_or("3600"), "--frames");
-  if (frames < 1 || frames > kMaxIncrementalFrames) {
-    throw InvalidInput("--frames " + std::to_string(frames) + " is out of range [1, " +
-                       std::to_string(kMaxIncrementalFrames) + "]");
-  }
-  const char* type = std::is_same_v<S, float> ? "float" : "double";
-  for (auto [strategy, name] : {std::pair{IncrementalStrategy::RotateObject, "rotate-object"},
-                                std::pair{IncrementalStrategy::AccumulateMatrix, "accumulate-matrix"},
-                                std::pair{IncrementalStrategy::RebuildMatrix, "rebuild-matrix"}}) {
-    const auto run = simulateIncremental<S>(strategy, axis.cast<S>(), Angle<S>::degrees(S(delta)), int(frames));
-    char line[160];
-    std::snprintf(line, sizeof line, "%-18s %-7s %10lld %14.6e %14.6e\n", name, type, frames,
-                  double(run.errorToExact.back()), double(run.orthogonalityError.back()));
-    text << line;
-  }
-}
-
 int incremental(const Options& o, std::istream&, std::ostream& out, std::ostream&) {
   if (!o.positional().empty()) throw InvalidInput("unexpected argument '" + o.positional()[0] + "'");
+  const Vector3<double> axis = parseVector(o.get("axis").value_or("0,0,1"), "--axis");
+  const double delta = parseNumber(o.get("delta").value_or("1"), "--delta");
+  const long long frames = parseInteger(o.get("frames").value_or("3600"), "--frames");
   std::ostringstream text;
   text << "strategy           scalar      frames   error_to_exact  orthogonality\n";
-  incrementalRows<float>(o, text);
-  incrementalRows<double>(o, text);
+  for (const app::Precision precision : app::precisionNames().values()) {
+    const IncrementalDrift drift = asOptions([&] { return app::runDrift(axis, delta, frames, precision); }, {{"degreesPerFrame", "--delta"}});
+    for (const auto& run : drift.runs) {
+      char line[160];
+      std::snprintf(line, sizeof line, "%-18s %-7s %10lld %14.6e %14.6e\n", app::incrementalStrategyNames().name(run.strategy).c_str(),
+                    app::precisionNames().name(precision).c_str(), frames, run.errorToExact.back(), run.orthogonalityError.back());
+      text << line;
+    }
+  }
   out << text.str();
   return kExitOk;
 }
@@ -502,35 +509,18 @@ PositionCurve<double> parseBezier(const std::string& text) {
     if (v.size() != 3) throw InvalidInput(label + " " + quatviz::quoted(list[i]) + " needs 3 coordinates x,y,z, got " + std::to_string(v.size()));
     points.emplace_back(v[0], v[1], v[2]);
   }
-  if (points.size() < 4 || (points.size() - 1) % 3 != 0) {
-    throw InvalidInput("--bezier needs 3n + 1 control points 'x,y,z;x,y,z;...' (4 for one cubic), got " +
-                       std::to_string(points.size()));
-  }
-  return PositionCurve<double>::bezier(points);
+  return asOptions([&] { return app::bezierCurve(points); }, {{"points", "--bezier"}});
 }
 
 int arclength(const Options& o, std::istream&, std::ostream& out, std::ostream&) {
   if (!o.positional().empty()) throw InvalidInput("unexpected argument '" + o.positional()[0] + "'");
   const PositionCurve<double> curve = parseBezier(o.require("bezier"));
-  const std::string method = o.get("method").value_or("gauss");
-  LengthEstimate<double> estimate;
-  if (method == "gauss") {
-    if (o.has("samples")) throw InvalidInput("--samples goes with --method table");
-    const double tolerance = parseNumber(o.get("tolerance").value_or("1e-12"), "--tolerance");
-    if (!(tolerance > 0) || tolerance >= 1) throw InvalidInput("--tolerance must be in (0, 1) (relative to the length)");
-    const double scale = controlPolygonLength(curve);
-    estimate = adaptiveGaussLength(curve, 0.0, 1.0, tolerance * scale);
-  } else if (method == "table") {
-    if (o.has("tolerance")) throw InvalidInput("--tolerance goes with --method gauss");
-    const long long samples = parseInteger(o.get("samples").value_or("1000"), "--samples");
-    if (samples < 1 || samples > kMaxArcLengthTable) {
-      throw InvalidInput("--samples must be in [1, " + std::to_string(kMaxArcLengthTable) + "], got " + std::to_string(samples));
-    }
-    const ArcLengthTable<double> table(curve, int(samples));
-    estimate = {table.totalLength(), table.evaluations()};
-  } else {
-    throw InvalidInput("--method '" + method + "' (expected gauss or table)");
-  }
+  std::optional<double> tolerance;
+  std::optional<long long> samples;
+  if (const auto t = o.get("tolerance")) tolerance = parseNumber(*t, "--tolerance");
+  if (const auto n = o.get("samples")) samples = parseInteger(*n, "--samples");
+  const LengthEstimate<double> estimate =
+      asOptions([&] { return app::arcLength(curve, o.get("method").value_or("gauss"), tolerance, samples); });
   out << "length=" << formatNumber(estimate.length) << "\nevaluations=" << estimate.evaluations << '\n';
   return kExitOk;
 }
@@ -551,20 +541,13 @@ Easing<double> parseEase(const Options& o) {
 int reparam(const Options& o, std::istream&, std::ostream& out, std::ostream&) {
   if (!o.positional().empty()) throw InvalidInput("unexpected argument '" + o.positional()[0] + "'");
   const PositionCurve<double> curve = parseBezier(o.require("bezier"));
-  const int steps = parseSteps(o.require("steps"));
+  const long long steps = parseInteger(o.require("steps"), "--steps");
   const Easing<double> ease = parseEase(o);
-  const double scale = controlPolygonLength(curve);
-  const ArcLengthParametrization<double> arc(curve, 1e-13 * scale);
-  const double total = arc.totalLength();
   std::ostringstream text;
   text << "t,u,s,x,y,z\n";
-  for (int i = 0; i <= steps; ++i) {
-    const double t = i == steps ? 1.0 : double(i) / double(steps);
-    const double s = i == steps ? total : total * ease.position(t);
-    const double u = arc.parameterAt(s);
-    const Vector3<double> p = curve.position(u);
-    text << formatNumber(t) << ',' << formatNumber(u) << ',' << formatNumber(s) << ',' << formatNumber(p.x()) << ','
-         << formatNumber(p.y()) << ',' << formatNumber(p.z()) << '\n';
+  for (const app::ArcLengthRow& row : asOptions([&] { return app::reparameterize(curve, steps, ease); })) {
+    text << formatNumber(row.t) << ',' << formatNumber(row.u) << ',' << formatNumber(row.s) << ',' << formatNumber(row.point.x()) << ','
+         << formatNumber(row.point.y()) << ',' << formatNumber(row.point.z()) << '\n';
   }
   emit(o, text.str(), out);
   return kExitOk;
@@ -573,14 +556,14 @@ int reparam(const Options& o, std::istream&, std::ostream& out, std::ostream&) {
 #ifdef QUATVIZ_HAVE_VIZ
 // --- render --------------------------------------------------------------------------------
 
+/// WIDTHxHEIGHT; viz::validate checks the sides.
 std::pair<int, int> parseSize(const std::string& text) {
   const auto x = text.find('x');
   if (x == std::string::npos) throw InvalidInput("--size '" + text + "' (expected WIDTHxHEIGHT, e.g. 1200x900)");
   const long long w = parseInteger(text.substr(0, x), "--size width"), h = parseInteger(text.substr(x + 1), "--size height");
-  if (w < 64 || h < 64 || w > viz::kMaxImageSide || h > viz::kMaxImageSide) {
-    throw InvalidInput("--size '" + text + "': each side must be in [64, " + std::to_string(viz::kMaxImageSide) + "]");
-  }
-  return {int(w), int(h)};
+  // Any side past an int is past the largest the check allows.
+  auto side = [](long long v) { return int(std::clamp<long long>(v, std::numeric_limits<int>::min(), std::numeric_limits<int>::max())); };
+  return {side(w), side(h)};
 }
 
 int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err) {
@@ -652,7 +635,7 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
     }
     request.highlight = name;
   }
-  viz::validate(request);
+  asOptions([&] { viz::validate(request); }, {{"time", "--t"}});
 
   const std::filesystem::path output = o.require("output");
   std::size_t figures = 0;

@@ -14,6 +14,7 @@
 #include <cstdlib>
 
 #include "quatviz/atomic_file.hpp"
+#include "quatviz/number_text.hpp"
 #include "quatviz/viz/views.hpp"
 #include "quatviz/viz/vtk_figure.hpp"
 #include "vector_export.hpp"
@@ -81,15 +82,22 @@ FigureFormat formatOf(const std::filesystem::path& path) {
 }
 
 void validate(const RenderRequest& r) {
-  if (!(r.scale > 0) || !std::isfinite(r.scale) || r.scale > 16) throw InvalidInput("--scale must be in (0, 16]");
-  if (r.width < 64 || r.height < 64) throw InvalidInput("--size must be at least 64x64");
-  if (double(r.width) * r.scale < 64 || double(r.height) * r.scale < 64) {
-    throw InvalidInput("--size times --scale must be at least 64 pixels a side");
+  if (!(r.scale > 0) || !std::isfinite(r.scale) || r.scale > kMaxScale) {
+    throw InvalidInput("scale", "must be in (0, " + formatNumber(kMaxScale) + "], got " + formatNumber(r.scale));
   }
-  if (double(r.width) * r.scale > kMaxImageSide || double(r.height) * r.scale > kMaxImageSide) {
-    throw InvalidInput("--size times --scale must be at most " + std::to_string(kMaxImageSide) + " pixels a side");
+  const std::string size = std::to_string(r.width) + "x" + std::to_string(r.height);
+  if (r.width < kMinImageSide || r.height < kMinImageSide || r.width > kMaxImageSide || r.height > kMaxImageSide) {
+    throw InvalidInput("size", "each side must be in [" + std::to_string(kMinImageSide) + ", " + std::to_string(kMaxImageSide) + "], got " + size);
   }
-  if (r.time && !std::isfinite(*r.time)) throw InvalidInput("--t must be finite");
+  const double w = double(r.width) * r.scale, h = double(r.height) * r.scale;
+  const std::string scaled = ": " + size + " at scale " + formatNumber(r.scale) + " is " + formatNumber(std::round(w)) + "x" + formatNumber(std::round(h));
+  if (w < kMinImageSide || h < kMinImageSide) {
+    throw InvalidInput("size", "times the scale must be at least " + std::to_string(kMinImageSide) + " pixels a side" + scaled);
+  }
+  if (w > kMaxImageSide || h > kMaxImageSide) {
+    throw InvalidInput("size", "times the scale must be at most " + std::to_string(kMaxImageSide) + " pixels a side" + scaled);
+  }
+  if (r.time && !std::isfinite(*r.time)) throw InvalidInput("time", "must be finite");
 }
 
 void requireDisplay() { (void)sharedDisplay(); }

@@ -35,10 +35,15 @@ struct RenderRequest {
   bool text = true;
 };
 
-/// Largest image side in pixels (after scaling).
+/// Smallest and largest image side, in points and in pixels (after scaling).
+inline constexpr int kMinImageSide = 64;
 inline constexpr int kMaxImageSide = 16384;
+/// Largest number of pixels a point.
+inline constexpr double kMaxScale = 16;
 
-/// Checks the request (size, scale, time); throws InvalidInput naming the bad part.
+/// The one check of a request's limits, for every front-end: each side of the size in
+/// [kMinImageSide, kMaxImageSide] points and, times the scale, pixels; the scale in
+/// (0, kMaxScale]; the time finite. Throws InvalidInput about field "size", "scale" or "time".
 void validate(const RenderRequest& request);
 
 /// Throws InvalidInput with what to do when there is no X display to render with.

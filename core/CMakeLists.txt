@@ -23,6 +23,8 @@ add_library(quatviz_core
   src/shape.cpp
   src/rotation_set.cpp
   src/scene.cpp
+  src/scene_edit.cpp
+  src/scene_writer.cpp
   src/solvers.cpp)
 target_include_directories(quatviz_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/src)
 add_library(quatviz::core ALIAS quatviz_core)

@@ -239,7 +239,7 @@ StatedNumber compute(const Placeholder& p, const SampledScene& sampled) {
     need(scene.zoomTrack.has_value(), "zoom track");
     const double t0 = scene.keys.front().time, t1 = scene.keys.back().time;
     const double t = p.name == "zoom_start" ? t0 : p.name == "zoom_end" ? t1 : (t0 + t1) / 2;
-    const double zoom = scene.zoomTrack->value(t);
+    const double zoom = sampled.zoomTrack()->value(t);
     return number(std::round(zoom * 100) / 100, formatSigned(zoom, 2) + "×");
   }
   if (p.name == "shape_key_count") {

@@ -126,6 +126,47 @@ SampledScene::SampledScene(Scene scene) : scene_(std::move(scene)), times_(scene
   }
   const std::vector<KeyRotation<double>> chain = chainHemispheres(keyRotations(scene_), scene_.arc);
   for (const auto& k : chain) chainedKeys_.push_back(k.quaternion());
+  buildTracks();
+  solveRbf();
+}
+
+void SampledScene::buildTracks() {
+  if (const auto& c = scene_.colourTrack) {
+    colour_.emplace(c->times, c->values, c->space);
+    colour_->timing().setInterpolation(c->interpolation);
+  }
+  if (const auto& l = scene_.lightTrack) {
+    light_.emplace(l->times, l->values);
+    light_->timing().setInterpolation(l->interpolation);
+  }
+  if (const auto& z = scene_.zoomTrack) {
+    zoom_.emplace(z->times, z->values);
+    zoom_->timing().setInterpolation(z->interpolation);
+  }
+  if (const auto& s = scene_.shape) {
+    std::vector<ShapeTrack<double>::Shape> vertices;
+    vertices.reserve(s->shapes.size());
+    for (const AircraftShape& a : s->shapes) vertices.push_back(aircraftVertices(a));
+    shape_.emplace(s->times, std::move(vertices));
+    shape_->timing().setInterpolation(s->interpolation);
+  }
+}
+
+void SampledScene::solveRbf() {
+  if (!scene_.rbf) return;
+  const Scene::RbfEdit& edit = *scene_.rbf;
+  deformations_.reserve(edit.kernels.size());
+  for (RbfKernel kernel : edit.kernels) {
+    try {
+      deformations_.emplace_back(edit.at, edit.to, RbfOptions{kernel, edit.scale, edit.affine});
+      ++work_.rbfSolves;
+    } catch (const InvalidInput& e) {
+      // Coincident or too few handles fail every kernel alike; conditioning is the kernel's own.
+      std::string why = e.problem();
+      if (why.starts_with("RBF editing: ")) why.erase(0, 13);
+      throw InvalidInput("rbf.handles", why.find("ill-conditioned") != std::string::npos ? "with the " + rbfKernelName(kernel) + " kernel, " + why : why);
+    }
+  }
 }
 
 const OrientationTrack<double>& SampledScene::track(const Method& method, Arc arc) const {

@@ -6,6 +6,7 @@
 #include "quatviz/easing_text.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -252,9 +253,11 @@ class SceneReader {
           if (c.minCoeff() < 0 || c.maxCoeff() > 1) fail(p, "sRGB components must be in [0, 1]");
           return c;
         });
-        const ColourSpace space = t.contains("space") ? named(colourSpaceNames(), t["space"], "tracks.colour.space") : ColourSpace::LinearRgb;
-        scene.colourTrack.emplace(times, values, space);
-        scene.colourTrack->timing().setInterpolation(interpolation(t, "tracks.colour"));
+        SceneColourTrack colour;
+        colour.times = std::move(times), colour.values = std::move(values);
+        colour.space = t.contains("space") ? named(colourSpaceNames(), t["space"], "tracks.colour.space") : ColourSpace::LinearRgb;
+        colour.interpolation = interpolation(t, "tracks.colour");
+        scene.colourTrack = std::move(colour);
       }
       if (tracks.contains("light")) {
         const json& t = object("light");
@@ -263,8 +266,7 @@ class SceneReader {
         for (std::size_t i = 0; i < values.size(); ++i) {
           if (values[i] < 0) fail("tracks.light.keys[" + std::to_string(i) + "].value", "must be >= 0");
         }
-        scene.lightTrack.emplace(times, values);
-        scene.lightTrack->timing().setInterpolation(interpolation(t, "tracks.light"));
+        scene.lightTrack = SceneTrack<double>{std::move(times), std::move(values), interpolation(t, "tracks.light")};
       }
       if (tracks.contains("zoom")) {
         const json& t = object("zoom");
@@ -273,8 +275,7 @@ class SceneReader {
         for (std::size_t i = 0; i < values.size(); ++i) {
           if (!(values[i] > 0)) fail("tracks.zoom.keys[" + std::to_string(i) + "].value", "must be > 0");
         }
-        scene.zoomTrack.emplace(times, values);
-        scene.zoomTrack->timing().setInterpolation(interpolation(t, "tracks.zoom"));
+        scene.zoomTrack = SceneTrack<double>{std::move(times), std::move(values), interpolation(t, "tracks.zoom")};
       }
     } catch (const InvalidInput& e) {
       fail("tracks", e.what());
@@ -437,19 +438,10 @@ class SceneReader {
       edit.to.push_back(h.contains("to") ? vector3(h["to"], path + ".to") : edit.at.back());
       // Handles belong near the unit sphere they edit.
       for (const auto& [p, name] : {std::pair{edit.at.back(), ".at"}, std::pair{edit.to.back(), ".to"}}) {
-        if (!(p.cwiseAbs().maxCoeff() <= 10)) fail(path + name, "must lie within 10 of the centre (the sphere has radius 1)");
+        if (!(p.cwiseAbs().maxCoeff() <= kMaxRbfHandleReach)) fail(path + name, rbfReachProblem());
       }
     }
-    for (RbfKernel kernel : edit.kernels) {
-      try {
-        edit.deformations.emplace_back(edit.at, edit.to, RbfOptions{kernel, edit.scale, edit.affine});
-      } catch (const InvalidInput& e) {
-        // Coincident or too few handles fail every kernel alike; conditioning is the kernel's own.
-        std::string why = e.what();
-        if (why.starts_with("RBF editing: ")) why.erase(0, 13);
-        fail("rbf.handles", why.find("ill-conditioned") != std::string::npos ? "with the " + rbfKernelName(kernel) + " kernel, " + why : why);
-      }
-    }
+    // Whether each kernel's system can be solved is the sampled scene's to find (it solves them).
     scene.rbf = std::move(edit);
   }
 
@@ -461,7 +453,6 @@ class SceneReader {
     }
     std::vector<double> times;
     std::vector<AircraftShape> shapes;
-    std::vector<Eigen::Matrix<double, 3, Eigen::Dynamic>> vertices;
     for (std::size_t i = 0; i < s["keys"].size(); ++i) {
       const json& k = s["keys"][i];
       const std::string path = "shape.keys[" + std::to_string(i) + "]";
@@ -474,16 +465,14 @@ class SceneReader {
       if (k.contains("sweep")) a.sweep = finite(k["sweep"], path + ".sweep");
       if (k.contains("fin")) a.fin = finite(k["fin"], path + ".fin");
       try {
-        vertices.push_back(aircraftVertices(a));
+        (void)aircraftVertices(a);  // the shape's bounds
       } catch (const InvalidInput& e) {
         fail(path, e.what());
       }
       shapes.push_back(a);
     }
     if (const auto problem = findKeyTimeProblem(times)) fail("shape.keys[" + std::to_string(problem->key) + "].time", problem->message);
-    Scene::ShapeKeys keys{times, shapes, ShapeTrack<double>(times, vertices)};
-    keys.track.timing().setInterpolation(interpolation(s, "shape"));
-    scene.shape = std::move(keys);
+    scene.shape = Scene::ShapeKeys{std::move(times), std::move(shapes), interpolation(s, "shape")};
   }
 
   std::string source_;
@@ -560,7 +549,14 @@ double sceneTime(const Scene& scene) {
   return halfway;
 }
 
+namespace {
+std::atomic<std::size_t> parsed{0};
+}  // namespace
+
+std::size_t scenesParsed() { return parsed.load(); }
+
 Scene parseScene(const std::string& text, const std::string& source) {
+  ++parsed;
   // A NUL would end the text for some readers and not for others: refused, not skipped.
   if (const auto nul = text.find('\0'); nul != std::string::npos) {
     throw InvalidInput(source + ": not valid JSON (a NUL byte at byte " + std::to_string(nul + 1) + ")");

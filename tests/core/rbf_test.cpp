@@ -8,7 +8,7 @@
 #include <random>
 #include <set>
 
-#include "quatviz/scene.hpp"
+#include "quatviz/sampled_scene.hpp"
 #include "test_support.hpp"
 
 namespace quatviz {
@@ -111,7 +111,8 @@ TEST(Icosphere, IsAClosedOutwardUnitSphereOfEvenTriangles) {
 
 std::string sceneError(const std::string& rbf) {
   try {
-    parseScene(R"({"keys": [{"rotation": "quat:1,0,0,0"}, {"rotation": "axis-angle:0,0,1,90"}], "rbf": )" + rbf + "}", "r.json");
+    // Read, then solved: the reader checks the handles, the sampled scene solves each kernel's system.
+    const SampledScene sampled(parseScene(R"({"keys": [{"rotation": "quat:1,0,0,0"}, {"rotation": "axis-angle:0,0,1,90"}], "rbf": )" + rbf + "}", "r.json"));
   } catch (const InvalidInput& e) {
     return e.what();
   }
@@ -122,10 +123,13 @@ TEST(RbfScene, TheLessonsEditPutsEveryHandleWhereItWasMovedWithEveryKernel) {
   const Scene scene = loadScene(std::filesystem::path(QUATVIZ_SCENE_DIR) / "rbf-editing.json");
   ASSERT_TRUE(scene.rbf);
   const auto& edit = *scene.rbf;
-  ASSERT_EQ(edit.deformations.size(), allRbfKernels().size());
+  const SampledScene sampled(scene);
+  const auto& deformations = sampled.rbfDeformations();
+  ASSERT_EQ(deformations.size(), allRbfKernels().size());
+  EXPECT_EQ(sampled.work().rbfSolves, deformations.size());
   for (std::size_t k = 0; k < edit.kernels.size(); ++k) {
-    EXPECT_EQ(edit.deformations[k].options().kernel, edit.kernels[k]);
-    for (std::size_t h = 0; h < edit.at.size(); ++h) EXPECT_LT((edit.deformations[k].apply(edit.at[h]) - edit.to[h]).norm(), 1e-10) << k << " " << h;
+    EXPECT_EQ(deformations[k].options().kernel, edit.kernels[k]);
+    for (std::size_t h = 0; h < edit.at.size(); ++h) EXPECT_LT((deformations[k].apply(edit.at[h]) - edit.to[h]).norm(), 1e-10) << k << " " << h;
   }
   // A handle without "to" is pinned.
   EXPECT_EQ(edit.to.back(), edit.at.back());
@@ -133,7 +137,7 @@ TEST(RbfScene, TheLessonsEditPutsEveryHandleWhereItWasMovedWithEveryKernel) {
 
 TEST(RbfScene, BadEditsAreRefusedNamingTheHandles) {
   EXPECT_EQ(sceneError(R"({"handles": [{"at": [1, 0, 0], "to": [1.5, 0, 0]}, {"at": [0, 1, 0]}, {"at": [1, 0, 0]}, {"at": [0, 0, 1]}]})"),
-            "r.json: rbf.handles: handles 0 and 2 coincide");
+            "rbf.handles: handles 0 and 2 coincide");
   EXPECT_THAT(sceneError(R"({"handles": [{"at": [1, 0, 0], "to": [1.5, 0, 0]}, {"at": [0, 1, 0]}, {"at": [0, 0, 1]}]})"),
               HasSubstr("rbf.handles: RBF editing with an affine part needs 4 handles not all in one plane; handles 0 to 2 are too few"));
   EXPECT_THAT(sceneError(R"({"kernels": ["gaussian"], "handles": [{"at": [1, 0, 0], "to": [1.5, 0, 0]}, {"at": [0, 1, 0]}]})"), "(accepted)");

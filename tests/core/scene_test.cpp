@@ -177,8 +177,10 @@ TEST(Scene, ReadsThePresentationFields) {
   ASSERT_TRUE(scene.incremental);
   EXPECT_FALSE(scene.incremental->singlePrecision);
   ASSERT_TRUE(scene.zoomTrack && scene.lightTrack && scene.colourTrack);
-  EXPECT_NEAR(scene.zoomTrack->value(1), 2, 1e-15);  // zoom is keyed in log space
-  EXPECT_NEAR(scene.lightTrack->value(1), 0.6, 1e-15);
+  const SampledScene sampled(scene);
+  ASSERT_TRUE(sampled.zoomTrack() && sampled.lightTrack() && sampled.colourTrack());
+  EXPECT_NEAR(sampled.zoomTrack()->value(1), 2, 1e-15);  // zoom is keyed in log space
+  EXPECT_NEAR(sampled.lightTrack()->value(1), 0.6, 1e-15);
 }
 
 TEST(Scene, DefaultTimeIsHalfwayThroughTheKeys) {

@@ -4,7 +4,7 @@
 
 #include <gmock/gmock.h>
 
-#include "quatviz/scene.hpp"
+#include "quatviz/sampled_scene.hpp"
 #include "test_support.hpp"
 
 namespace quatviz {
@@ -19,8 +19,10 @@ TEST(Shape, TheBlendReproducesEveryKeyAtItsTimeAndIsC1ForTheCubic) {
   const Scene scene = parseScene(kScene, "shape.json");
   ASSERT_TRUE(scene.shape);
   const auto& shape = *scene.shape;
+  const SampledScene sampled(scene);
+  const ShapeTrack<double>& blend = *sampled.shapeTrack();
   for (std::size_t k = 0; k < shape.times.size(); ++k) {
-    EXPECT_LT((shape.track.value(shape.times[k]) - aircraftVertices(shape.shapes[k])).norm(), 1e-12) << k;
+    EXPECT_LT((blend.value(shape.times[k]) - aircraftVertices(shape.shapes[k])).norm(), 1e-12) << k;
   }
   // One-sided difference quotients at the inner key agree as h -> 0 (C1); the linear blend's do not.
   const double t = shape.times[1];
@@ -29,14 +31,14 @@ TEST(Shape, TheBlendReproducesEveryKeyAtItsTimeAndIsC1ForTheCubic) {
     const Shape after = track.value(t + h), here = track.value(t), before = track.value(t - h);
     return std::pair<Shape, Shape>{(after - here) / h, (here - before) / h};
   };
-  const auto [right, left] = slopes(shape.track, 1e-6);
+  const auto [right, left] = slopes(blend, 1e-6);
   EXPECT_LT((right - left).norm(), 1e-4 * std::max(1.0, right.norm()));
-  ShapeTrack<double> linear = shape.track;
+  ShapeTrack<double> linear = blend;
   linear.timing().setInterpolation(Interpolation::Linear);
   const auto [lr, ll] = slopes(linear, 1e-6);
   EXPECT_GT((lr - ll).norm(), 0.1);
   // Every vertex of the topology is blended: the vertex count never changes.
-  EXPECT_EQ(shape.track.value(0.7).cols(), 48);
+  EXPECT_EQ(blend.value(0.7).cols(), 48);
 }
 
 TEST(Shape, BadShapeKeysAreRefusedNamingTheField) {

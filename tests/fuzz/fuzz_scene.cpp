@@ -1,6 +1,8 @@
 // Scene files: any bytes are either refused with InvalidInput or give a valid scene whose every
 // method samples to finite quaternions.
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <string>
 
 #include "fuzz_support.hpp"
@@ -22,6 +24,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (i > 0) QUATVIZ_FUZZ_REQUIRE(scene.keys[i].time > scene.keys[i - 1].time);
   }
   scene.steps = std::min(scene.steps, 16);
+  // The RBF edit is solved (and may be refused) on its own below.
+  std::optional<Scene::RbfEdit> rbf = std::exchange(scene.rbf, std::nullopt);
   for (const Method& m : scene.methods) {
     Scene one = scene;
     one.methods = {m};
@@ -38,12 +42,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       QUATVIZ_FUZZ_REQUIRE(m.kind == MethodKind::Nlerp);
     }
   }
-  // An RBF edit that was accepted moves every handle finitely, and where the system is well
-  // conditioned, to where it was moved.
-  if (scene.rbf) {
-    const auto& edit = *scene.rbf;
-    QUATVIZ_FUZZ_REQUIRE(edit.deformations.size() == edit.kernels.size());
-    for (const auto& deformation : edit.deformations) {
+  // An RBF edit is solved or refused about its handles; one that was solved moves every handle
+  // finitely, and where the system is well conditioned, to where it was moved.
+  if (rbf) {
+    const auto& edit = *rbf;
+    scene.rbf = rbf;
+    scene.methods.resize(1);
+    std::optional<SampledScene> solved;
+    try {
+      solved.emplace(scene);
+    } catch (const InvalidInput& e) {
+      QUATVIZ_FUZZ_REQUIRE(e.field() == "rbf.handles" || scene.methods[0].kind == MethodKind::Nlerp);
+      return 0;
+    }
+    const SampledScene& sampled = *solved;
+    QUATVIZ_FUZZ_REQUIRE(sampled.rbfDeformations().size() == edit.kernels.size());
+    for (const auto& deformation : sampled.rbfDeformations()) {
       for (std::size_t h = 0; h < edit.at.size(); ++h) {
         const Vector3<double> landed = deformation.apply(edit.at[h]);
         QUATVIZ_FUZZ_REQUIRE(landed.allFinite());

@@ -270,7 +270,7 @@ class MainWindowTest : public QObject {
     const Vector3<double> expected = before + right * (30 * ratio / pixelsPerUnit) - up * (20 * ratio / pixelsPerUnit);
     const auto& edit = *window_->document().scene().rbf;
     QVERIFY2((edit.to[1] - expected).norm() < 1e-6, qPrintable(QString::fromStdString(window_->document().json()["rbf"]["handles"][1].dump())));
-    for (const auto& deformation : edit.deformations) QVERIFY((deformation.apply(edit.at[1]) - edit.to[1]).norm() < 1e-10);
+    for (const auto& deformation : window_->document().sampled()->rbfDeformations()) QVERIFY((deformation.apply(edit.at[1]) - edit.to[1]).norm() < 1e-10);
     // The camera stayed, the drag is one step of undo, and undo puts the handle back.
     QVERIFY((rbf->camera().direction - camera.direction).norm() < 1e-12);
     QCOMPARE(window_->document().undoStack()->count(), undoBefore + 1);

@@ -167,7 +167,7 @@ TEST(ShapeFigure, TheShapeNowIsTheBlendAtThatTimeTurnedByTheFirstMethod) {
     // Meshes: hull and accent per key, then the shape now.
     ASSERT_GE(f.meshes.size(), 2 * keys + 2);
     const Mesh& now = f.meshes[2 * keys];
-    const auto blended = scene.shape->track.value(t);
+    const auto blended = sampled.shapeTrack()->value(t);
     const Matrix3<double> turn = matrixFromQuaternion(sampled.at(0, t).q.normalized());
     // The hull mesh holds the first three boxes' vertices (the accent mesh the rest).
     ASSERT_EQ(now.vertices.size() + f.meshes[2 * keys + 1].vertices.size(), std::size_t(blended.cols()));
@@ -183,7 +183,9 @@ TEST(RbfFigure, EachPanelIsTheSphereDeformedByItsKernelWithTheHandlesWhereTheyWe
   const Scene scene = lesson("rbf-editing");
   ASSERT_TRUE(scene.rbf);
   const auto& edit = *scene.rbf;
-  const Figure f = buildRbfFigure(SampledScene(scene), at(scene, 0.5));
+  const SampledScene sampled(scene);
+  const auto& deformations = sampled.rbfDeformations();
+  const Figure f = buildRbfFigure(sampled, at(scene, 0.5));
   const TriangleMesh sphere = icosphere(4);
   ASSERT_EQ(f.meshes.size(), edit.kernels.size());
   double largest = 0;
@@ -192,9 +194,9 @@ TEST(RbfFigure, EachPanelIsTheSphereDeformedByItsKernelWithTheHandlesWhereTheyWe
     ASSERT_EQ(mesh.vertices.size(), sphere.vertices.size());
     ASSERT_EQ(mesh.triangleColours.size(), mesh.triangles.size());
     // The drawn surface is the deformation of the sphere, moved to its panel.
-    const Point offset = mesh.vertices[0] - edit.deformations[k].apply(sphere.vertices[0]);
+    const Point offset = mesh.vertices[0] - deformations[k].apply(sphere.vertices[0]);
     for (std::size_t v = 0; v < sphere.vertices.size(); ++v) {
-      const Point moved = edit.deformations[k].apply(sphere.vertices[v]);
+      const Point moved = deformations[k].apply(sphere.vertices[v]);
       ASSERT_LT((mesh.vertices[v] - offset - moved).norm(), 1e-12) << k << " " << v;
       largest = std::max(largest, (moved - sphere.vertices[v]).norm());
     }
@@ -217,7 +219,7 @@ TEST(RbfFigure, EachPanelIsTheSphereDeformedByItsKernelWithTheHandlesWhereTheyWe
   };
   EXPECT_EQ(label("biharmonic"), "biharmonic + affine");
   // The first panel's condition number, as rounded for the figure.
-  const double condition = edit.deformations[0].condition();
+  const double condition = deformations[0].condition();
   EXPECT_NEAR(std::stod(label("cond₂ ").substr(std::string("cond₂ ").size())), condition, 0.005 * condition);
   // The Gaussian leaves the far side where it was; the biharmonic spline moves it.
   EXPECT_EQ(label("far side moves "), "far side moves 0.00");
@@ -487,17 +489,18 @@ TEST(BodyFigure, RawLerpScalesTheBodyByTheSquaredNorm) {
 
 TEST(BodyFigure, TracksSetColourLightAndZoomPerPose) {
   const Scene scene = lesson("keyframed-tracks");
-  const Figure f = buildBodyFigure(SampledScene(scene), at(scene, 1));
+  const SampledScene sampled(scene);
+  const Figure f = buildBodyFigure(sampled, at(scene, 1));
   // The body at the key t = 1: the colour of that time, shaded by the light of that time.
-  const Vector3<double> c = scene.colourTrack->value(1);
-  const double light = scene.lightTrack->value(1);
+  const Vector3<double> c = sampled.colourTrack()->value(1);
+  const double light = sampled.lightTrack()->value(1);
   const Mesh* hull = bodyHull(f, 0, 1);
   ASSERT_NE(hull, nullptr);
   EXPECT_NEAR(hull->colour.r, c.x() * light, 1e-15);
   EXPECT_NEAR(hull->colour.b, c.z() * light, 1e-15);
   const Mesh* first = bodyHull(f, 0, 0);
   ASSERT_NE(first, nullptr);
-  EXPECT_NEAR(first->colour.r, scene.colourTrack->value(0).x() * scene.lightTrack->value(0), 1e-15);
+  EXPECT_NEAR(first->colour.r, sampled.colourTrack()->value(0).x() * sampled.lightTrack()->value(0), 1e-15);
   // The camera's frame round each body (three-point corner marks) shrinks as the zoom grows:
   // keyed 1x -> 2x in log space, 1.41x at t = 1 and 2x at t = 2.
   auto frame = [&](double t) {

@@ -113,7 +113,7 @@ std::optional<double> remeasured(const SampledScene& sampled, const std::string&
   }
   if (name == "zoom_start" || name == "zoom_end" || name == "zoom_mid") {
     const double t0 = scene.keys.front().time, t1 = scene.keys.back().time;
-    return scene.zoomTrack->value(name == "zoom_start" ? t0 : name == "zoom_end" ? t1 : (t0 + t1) / 2);
+    return sampled.zoomTrack()->value(name == "zoom_start" ? t0 : name == "zoom_end" ? t1 : (t0 + t1) / 2);
   }
   if (name == "max_gap") {
     const std::size_t comma = argument.find(',');

@@ -375,8 +375,8 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     for (const auto& r : p.roles) roles += (roles.empty() ? "" : ", ") + r;
     if (!roles.empty()) lines.push_back(roles);
     std::string tracks;
-    if (scene.lightTrack) tracks += "light " + detail::formatFixed(scene.lightTrack->value(p.t), 2);
-    if (scene.zoomTrack) tracks += (tracks.empty() ? "" : ", ") + std::string("zoom ×") + detail::formatFixed(detail::zoomAt(scene, p.t), 2);
+    if (scene.lightTrack) tracks += "light " + detail::formatFixed(sampled.lightTrack()->value(p.t), 2);
+    if (scene.zoomTrack) tracks += (tracks.empty() ? "" : ", ") + std::string("zoom ×") + detail::formatFixed(sampled.zoomAt(p.t), 2);
     if (!tracks.empty()) lines.push_back(tracks);
     return lines;
   };
@@ -456,7 +456,7 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     readoutPixels = 8 + readoutLines * kReadoutSize * kReadoutLine + 1;
   };
   // How far the drawing of a body reaches, over every pose it may be drawn in: the cells fit it.
-  const double zoomLeast = scene.zoomTrack ? std::min(detail::zoomAt(scene, t0), detail::zoomAt(scene, t1)) : 1;
+  const double zoomLeast = scene.zoomTrack ? std::min(sampled.zoomAt(t0), sampled.zoomAt(t1)) : 1;
   double fastest = 1e-12;
   if (multiKey) {
     for (const auto& lane : lanes) {
@@ -471,7 +471,7 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   const bool drawAxes = angles || scene.showProducts;
   // Matrix interpolation squashes the axes with the body: they show what det M measures.
   auto axesFor = [&](const Lane* lane) { return drawAxes || (lane && lane->kind.kind == MethodKind::Matrix); };
-  auto shapeAt = [&](double t) { return scene.shape ? Eigen::Matrix<double, 3, Eigen::Dynamic>(scene.shape->track.value(t)) : standard; };
+  auto shapeAt = [&](double t) { return scene.shape ? Eigen::Matrix<double, 3, Eigen::Dynamic>(sampled.shapeTrack()->value(t)) : standard; };
   // Each body is centred in its cell by how far it reaches up and down; the cells fit the
   // tallest and the widest.
   auto bodyReach = [&](const Lane* lane, double t, const Matrix3<double>& m, const Eigen::Matrix<double, 3, Eigen::Dynamic>& vertices) {
@@ -619,13 +619,13 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
       // its body in a dark grey, on which the shading and the black marks show the pose.
       Rgb hull = contrastRatio(lane.colour, Rgb{0, 0, 0}) < 1.5 ? fade(lane.colour, f.theme, 0.35) : lane.colour;
       if (scene.colourTrack) {
-        const auto v = scene.colourTrack->value(t);
+        const auto v = sampled.colourTrack()->value(t);
         hull = {v.x(), v.y(), v.z()};
       }
       Rgb marks = accentFor(hull);
       if (scene.lightTrack) {
         // The light of that time, on the body itself.
-        const double light = std::clamp(scene.lightTrack->value(t), 0.0, 1.0);
+        const double light = std::clamp(sampled.lightTrack()->value(t), 0.0, 1.0);
         hull = {hull.r * light, hull.g * light, hull.b * light};
         marks = fade(marks, f.theme, 1 - light);
       }
@@ -665,7 +665,7 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
       }
       if (scene.zoomTrack) {
         // The camera's frame at that zoom: the cell at the least zoom, smaller as it zooms in.
-        const double a = radius * zoomLeast / detail::zoomAt(scene, t), b = 0.3 * a;
+        const double a = radius * zoomLeast / sampled.zoomAt(t), b = 0.3 * a;
         const Rgb frame = fade(f.theme.foreground, f.theme, 0.25);
         for (const auto& [sx, sy] : {std::pair{1.0, 1.0}, {1.0, -1.0}, {-1.0, 1.0}, {-1.0, -1.0}}) {
           f.lines.push_back({{plane.at(x + sx * a, y + sy * (a - b)), plane.at(x + sx * a, y + sy * a), plane.at(x + sx * (a - b), y + sy * a)}, frame, 2.5, 1});

@@ -106,7 +106,7 @@ Figure buildCurveFigure(const SampledScene& sampled, const ViewOptions& options)
   f.legendBelow = true;
   f.notes.insert(f.notes.begin(), detail::formatNow(scene, now));
   if (rescaled) f.notes.push_back("Drawn at 1 : " + detail::formatFixed(extent, 3) + " (the curve's extent), about its centre.");
-  if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
+  if (scene.lightTrack) f.lightIntensity = sampled.lightTrack()->value(now);
   f.framing.direction = Point::UnitZ(), f.framing.viewUp = Point::UnitY(), f.framing.zoom = scene.camera.zoom;
   return f;
 }

@@ -155,7 +155,7 @@ Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options
     f.notes.push_back("Gimbal lock: the outer and inner pivots line up (drawn heavy), so turning either ring turns the body about "
                       "the same axis — one degree of freedom is lost.");
   }
-  if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
+  if (scene.lightTrack) f.lightIntensity = sampled.lightTrack()->value(now);
   return f;
 }
 

@@ -74,13 +74,13 @@ Figure buildRbfFigure(const SampledScene& sampled, const ViewOptions& options) {
   // capped at half the largest, beyond which it is all the top colour.
   std::vector<std::vector<Point>> deformed;
   double largest = 0;
-  for (const RbfDeformation& deformation : edit.deformations) {
+  for (const RbfDeformation& deformation : sampled.rbfDeformations()) {
     deformed.push_back(deformation.apply(sphere.vertices));
     for (std::size_t v = 0; v < sphere.vertices.size(); ++v) largest = std::max(largest, (deformed.back()[v] - sphere.vertices[v]).norm());
   }
   const double cap = largest > 0 ? largest / 2 : 1;
   for (std::size_t p = 0; p < panels; ++p) {
-    const RbfDeformation& deformation = edit.deformations[p];
+    const RbfDeformation& deformation = sampled.rbfDeformations()[p];
     const Point at = right * (4.8 * double(p % columns)) - up * (5.0 * double(p / columns));
     Mesh surface{{}, sphere.triangles, okabe_ito::blue};
     for (const auto& x : deformed[p]) surface.vertices.push_back(x + at);

@@ -769,7 +769,7 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     for (std::size_t i = 0; i < keys.points.size(); i += std::max<std::size_t>(1, keys.points.size() / 64)) avoid.push_back(keys.points[i]);
     addInfinityArrow(f, detail::joinedNames(landmarks.atInfinity), avoid, options.aspect, f.caption);
   }
-  if (scene.lightTrack) f.lightIntensity = scene.lightTrack->value(now);
+  if (scene.lightTrack) f.lightIntensity = sampled.lightTrack()->value(now);
   return f;
 }
 

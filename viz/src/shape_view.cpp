@@ -55,7 +55,7 @@ Figure buildShapeFigure(const SampledScene& sampled, const ViewOptions& options)
   const double span = std::max(t1 - t0, 1e-12);
   const double now = std::clamp(options.time, t0, t1);
   const Method& method = sampled.paths().front().method;
-  f.notes.push_back("Top: the shape keys as given; middle: the shape " + interpolationName(shape.track.timing().interpolation(0)) +
+  f.notes.push_back("Top: the shape keys as given; middle: the shape " + interpolationName(shape.interpolation) +
                     ", vertex by vertex, all seen alike; bottom: the same shape turned by " + method.name() + ".");
 
   // The columns: the keys, halfway between them and now.
@@ -85,8 +85,8 @@ Figure buildShapeFigure(const SampledScene& sampled, const ViewOptions& options)
     return centre;
   };
   for (double t : times) {
-    reach(shape.track.value(t), Matrix3<double>::Identity());
-    reach(shape.track.value(t), detail::bodyTransform(sampled.at(0, t)));
+    reach(sampled.shapeTrack()->value(t), Matrix3<double>::Identity());
+    reach(sampled.shapeTrack()->value(t), detail::bodyTransform(sampled.at(0, t)));
   }
   for (const auto& s : shape.shapes) reach(aircraftVertices(s), Matrix3<double>::Identity());
   const double gap = 0.03 * (above + below);
@@ -164,12 +164,12 @@ Figure buildShapeFigure(const SampledScene& sampled, const ViewOptions& options)
   }
   for (int c : order) {
     const double t = times[static_cast<std::size_t>(c)];
-    detail::addAircraftShape(f, shape.track.value(t), detail::bodyTransform(sampled.at(0, t)), centre(2, c), hull, accent, 1);
+    detail::addAircraftShape(f, sampled.shapeTrack()->value(t), detail::bodyTransform(sampled.at(0, t)), centre(2, c), hull, accent, 1);
     f.samples.push_back({centre(2, c), 0, t});
   }
   // Row 1: the blend, unturned.
   for (int c = 0; c < columns; ++c) {
-    const Vertices v = shape.track.value(times[static_cast<std::size_t>(c)]);
+    const Vertices v = sampled.shapeTrack()->value(times[static_cast<std::size_t>(c)]);
     detail::addAircraftShape(f, v, Matrix3<double>::Identity(), centre(1, c), blendHull, accent, 1);
     readout(1, c, measuredShape(v));
   }

@@ -108,8 +108,6 @@ Mesh ring(const Matrix3<double>& frame, const Point& a, const Point& b, double r
   return mesh;
 }
 
-double zoomAt(const Scene& scene, double t) { return scene.camera.zoom * (scene.zoomTrack ? scene.zoomTrack->value(t) : 1.0); }
-
 }  // namespace quatviz::viz::detail
 
 namespace quatviz::viz::detail {

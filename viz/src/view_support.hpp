@@ -54,9 +54,6 @@ void addTriad(Figure& f, const Matrix3<double>& m, const Point& at, double lengt
 Matrix3<double> bodyTransform(const SceneSample& sample);
 /// A torus around the circle of `radius` about the origin in the plane of unit vectors a and b.
 Mesh ring(const Matrix3<double>& frame, const Point& a, const Point& b, double radius, double tube, const Rgb& colour);
-/// The body view's zoom at time t: the scene camera's times its zoom track (the other views keep
-/// the scene camera's, framed on their data).
-double zoomAt(const Scene& scene, double t);
 }  // namespace quatviz::viz::detail
 
 namespace quatviz::viz::detail {

@@ -24,6 +24,10 @@ inline constexpr std::size_t kMaxSceneBytes = 64u << 20;
 inline constexpr std::size_t kMaxShapeKeys = 1000;
 /// Largest number of RBF handles (the system is dense: handles² entries).
 inline constexpr std::size_t kMaxRbfHandles = 64;
+/// How far from the centre an RBF handle may be, along each axis (the sphere has radius 1).
+inline constexpr double kMaxRbfHandleReach = 10;
+/// What is wrong with a handle past kMaxRbfHandleReach.
+inline std::string rbfReachProblem() { return "must lie within 10 of the centre (the sphere has radius 1)"; }
 /// Largest number of control points of a scene's curve.
 inline constexpr std::size_t kMaxCurvePoints = kMaxKeys;
 /// Largest number of points a curve is sampled at for the curve view.

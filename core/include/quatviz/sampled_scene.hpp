@@ -15,7 +15,9 @@
 #include "quatviz/incremental.hpp"
 #include "quatviz/metrics.hpp"
 #include "quatviz/orientation_track.hpp"
+#include "quatviz/rbf.hpp"
 #include "quatviz/scene.hpp"
+#include "quatviz/track.hpp"
 
 namespace quatviz {
 
@@ -88,8 +90,10 @@ void visitSceneSamples(const Scene& scene,
 
 class SampledScene {
  public:
-  /// Samples every method of `scene`. Throws InvalidInput when a method cannot interpolate the
-  /// keys (nlerp between exact antipodes the long way), naming the method.
+  /// Samples every method of `scene`, builds its presentation and shape tracks and solves its RBF
+  /// edit with each kernel. Throws InvalidInput when a method cannot interpolate the keys (nlerp
+  /// between exact antipodes the long way), naming the method, or when an RBF system cannot be
+  /// solved (coincident handles, an ill-conditioned kernel), about field "rbf.handles".
   explicit SampledScene(Scene scene);
 
   SampledScene(const SampledScene&) = delete;
@@ -121,6 +125,17 @@ class SampledScene {
   /// Slerp the other way round (the long way when the scene takes the short one), projected.
   const ProjectedPath<double>& projectedOtherArc(const Projection& projection) const;
 
+  /// The scene's presentation tracks, or null when it has none.
+  const ColourTrack<double>* colourTrack() const { return colour_ ? &*colour_ : nullptr; }
+  const IntensityTrack<double>* lightTrack() const { return light_ ? &*light_ : nullptr; }
+  const ZoomTrack<double>* zoomTrack() const { return zoom_ ? &*zoom_ : nullptr; }
+  /// The camera's zoom at t: the scene's camera zoom times its zoom track's.
+  double zoomAt(double t) const { return scene_.camera.zoom * (zoom_ ? zoom_->value(t) : 1.0); }
+  /// The aircraft's vertices blended between the shape keys, or null when the scene has none.
+  const ShapeTrack<double>* shapeTrack() const { return shape_ ? &*shape_ : nullptr; }
+  /// The RBF edit solved with each of its kernels, in the scene's order (empty without one).
+  const std::vector<RbfDeformation>& rbfDeformations() const { return deformations_; }
+
   /// The incremental experiment's drift. Throws InvalidInput when the scene has none.
   const IncrementalDrift& incrementalDrift() const;
   /// The position curve's arc-length tables and rows. Throws InvalidInput when the scene has none.
@@ -130,9 +145,10 @@ class SampledScene {
   /// at construction), other samplings made on first use (strips at other counts, the other arc),
   /// paths projected, incremental simulations run, curve tables built, and point queries answered.
   struct Work {
-    std::size_t pathSamplings = 0, otherSamplings = 0, projections = 0, simulations = 0, curveTables = 0, pointQueries = 0;
+    std::size_t pathSamplings = 0, otherSamplings = 0, projections = 0, simulations = 0, curveTables = 0, rbfSolves = 0,
+                pointQueries = 0;
     /// Everything but point queries: what must not grow when only the time changes.
-    std::size_t sampled() const { return pathSamplings + otherSamplings + projections + simulations + curveTables; }
+    std::size_t sampled() const { return pathSamplings + otherSamplings + projections + simulations + curveTables + rbfSolves; }
   };
   const Work& work() const { return work_; }
 
@@ -141,6 +157,13 @@ class SampledScene {
   KeyTimes<double> times_;
   std::vector<MethodPath> paths_;
   std::vector<Quaternion<double>> chainedKeys_;
+  std::optional<ColourTrack<double>> colour_;
+  std::optional<IntensityTrack<double>> light_;
+  std::optional<ZoomTrack<double>> zoom_;
+  std::optional<ShapeTrack<double>> shape_;
+  std::vector<RbfDeformation> deformations_;
+  void buildTracks();
+  void solveRbf();
   mutable std::map<std::string, std::unique_ptr<OrientationTrack<double>>> otherTracks_;
   mutable std::map<std::pair<std::size_t, int>, std::vector<SceneSample>> uniform_;
   struct ProjectionEntry {

@@ -62,6 +62,17 @@ struct SceneIncremental {
   bool singlePrecision = true;
 };
 
+/// A presentation track's keys as the scene gives them: times in increasing order, one value each.
+template <typename V>
+struct SceneTrack {
+  std::vector<double> times;
+  std::vector<V> values;
+  Interpolation interpolation = Interpolation::Linear;
+};
+struct SceneColourTrack : SceneTrack<Vector3<double>> {
+  ColourSpace space = ColourSpace::LinearRgb;
+};
+
 struct Scene {
   std::string name;
   /// The caption under every view without one of its own in `viewCaptions`. Either may name
@@ -97,27 +108,25 @@ struct Scene {
   std::optional<Method> gimbal;
   std::optional<SceneCurve> curve;
   std::optional<SceneIncremental> incremental;
-  /// Keyframed body colour, light intensity and camera zoom, over the keys' time.
-  std::optional<ColourTrack<double>> colourTrack;
-  std::optional<IntensityTrack<double>> lightTrack;
-  std::optional<ZoomTrack<double>> zoomTrack;
-  /// Shape keys of the aircraft (at the keys' own times) and their per-vertex blend.
+  /// Keyframed body colour (sRGB), light intensity and camera zoom, over the keys' time, as the
+  /// scene gives them (SampledScene builds the tracks).
+  std::optional<SceneColourTrack> colourTrack;
+  std::optional<SceneTrack<double>> lightTrack, zoomTrack;
+  /// Shape keys of the aircraft (at their own times), blended per vertex (SampledScene::shapeTrack).
   struct ShapeKeys {
     std::vector<double> times;
     std::vector<AircraftShape> shapes;
-    ShapeTrack<double> track;
+    Interpolation interpolation = Interpolation::Linear;
   };
   std::optional<ShapeKeys> shape;
   /// RBF shape editing of a sphere: handles moved from `at` to `to`, the deformation solved with
-  /// each kernel (one panel each in the rbf view).
+  /// each kernel (one panel each in the rbf view; SampledScene::rbfDeformations).
   struct RbfEdit {
     std::vector<RbfKernel> kernels;
     double scale = 0.8;
     /// An affine part for the kernels other than the thin-plate spline (which always has one).
     bool affine = false;
     std::vector<Vector3<double>> at, to;
-    /// One per kernel, solved when the scene is read.
-    std::vector<RbfDeformation> deformations;
   };
   std::optional<RbfEdit> rbf;
   /// The scene's own step count when it is sampled with fewer for figures (forFigures); else 0.
@@ -129,6 +138,9 @@ struct Scene {
 /// Parses scene JSON. `source` names the file in messages, which read
 /// "SOURCE: keys[2].rotation: expected ...". Throws InvalidInput.
 Scene parseScene(const std::string& json, const std::string& source);
+
+/// How many scene texts parseScene has read in this process: edits of a scene read none.
+std::size_t scenesParsed();
 
 /// The text of a scene file. Throws InvalidInput for a missing or unreadable file, a directory,
 /// anything else that is not a regular file (a device, FIFO or socket; symlinks are followed) or

@@ -1,0 +1,195 @@
+// The application layer's scene writer and typed edits: what the writer writes reads back as the
+// same scene, an edit gives a scene the reader would accept (or is refused naming the field), and
+// no edit reads any JSON.
+#include "quatviz/app/scene_edit.hpp"
+
+#include <gmock/gmock.h>
+
+#include <filesystem>
+
+#include "quatviz/app/scene_writer.hpp"
+#include "test_support.hpp"
+
+namespace quatviz::app {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+std::vector<std::filesystem::path> lessonFiles() {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(QUATVIZ_SCENE_DIR)) {
+    if (entry.path().extension() == ".json") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+/// The two scenes sample alike: every method's every sample, the tracks, the RBF solutions.
+void expectSameScene(const Scene& a, const Scene& b, const std::string& what) {
+  EXPECT_EQ(sceneText(a), sceneText(b)) << what;
+  ASSERT_EQ(a.keys.size(), b.keys.size()) << what;
+  for (std::size_t i = 0; i < a.keys.size(); ++i) {
+    EXPECT_EQ(a.keys[i].text, b.keys[i].text) << what;
+    EXPECT_EQ(a.keys[i].time, b.keys[i].time) << what;
+    EXPECT_LT((a.keys[i].rotation.quaternion().coeffs() - b.keys[i].rotation.quaternion().coeffs()).norm(), 1e-15) << what;
+  }
+  EXPECT_EQ(a.methods, b.methods) << what;
+  EXPECT_EQ(a.views, b.views) << what;
+  EXPECT_EQ(a.caption, b.caption) << what;
+  EXPECT_EQ(a.viewCaptions, b.viewCaptions) << what;
+  EXPECT_LT((a.projection.pole.coeffs() - b.projection.pole.coeffs()).norm(), 1e-15) << what;
+  const SampledScene sa(forFigures(a)), sb(forFigures(b));
+  for (std::size_t m = 0; m < sa.paths().size(); ++m) {
+    const auto& pa = sa.paths()[m].samples;
+    const auto& pb = sb.paths()[m].samples;
+    ASSERT_EQ(pa.size(), pb.size()) << what;
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+      ASSERT_EQ(pa[i].t, pb[i].t) << what;
+      ASSERT_LT((pa[i].q.coeffs() - pb[i].q.coeffs()).norm(), 1e-14) << what << " " << sa.paths()[m].method.name() << " " << i;
+    }
+  }
+  const double t = sceneTime(a);
+  if (sa.colourTrack()) {
+    EXPECT_EQ(sa.colourTrack()->value(t), sb.colourTrack()->value(t)) << what;
+  }
+  if (sa.zoomTrack()) {
+    EXPECT_EQ(sa.zoomTrack()->value(t), sb.zoomTrack()->value(t)) << what;
+  }
+  if (sa.shapeTrack()) {
+    EXPECT_EQ(sa.shapeTrack()->value(t), sb.shapeTrack()->value(t)) << what;
+  }
+  ASSERT_EQ(sa.rbfDeformations().size(), sb.rbfDeformations().size()) << what;
+  for (std::size_t k = 0; k < sa.rbfDeformations().size(); ++k) {
+    const Vector3<double> x(0.3, -0.5, 0.8);
+    EXPECT_EQ(sa.rbfDeformations()[k].apply(x), sb.rbfDeformations()[k].apply(x)) << what;
+  }
+}
+
+TEST(SceneWriter, EveryLessonReadsBackAsTheSameScene) {
+  int count = 0;
+  for (const auto& file : lessonFiles()) {
+    const Scene read = loadScene(file);
+    const Scene again = parseScene(sceneText(read), "written " + file.filename().string());
+    expectSameScene(read, again, file.filename().string());
+    ++count;
+  }
+  EXPECT_GE(count, 19);
+}
+
+TEST(SceneWriter, LeavesDefaultsOutAndKeepsTheStepCountOfAFigureScene) {
+  const Scene scene = parseScene(R"({"keys": [{"rotation": "quat:1,0,0,0"}, {"rotation": "axis-angle:0,0,1,90"}], "steps": 10000})", "s");
+  const std::string text = sceneText(forFigures(scene));
+  EXPECT_THAT(text, HasSubstr("\"steps\": 10000"));
+  EXPECT_THAT(text, Not(HasSubstr("\"time\"")));  // evenly spread, as the reader spreads them
+  EXPECT_THAT(text, Not(HasSubstr("\"projection\"")));
+  EXPECT_EQ(sceneText(parseScene(text, "again")), sceneText(scene));
+}
+
+Scene lesson(const std::string& name) { return loadScene(std::filesystem::path(QUATVIZ_SCENE_DIR) / (name + ".json")); }
+
+/// The edit's scene, written and read back, is the same scene: an edit never makes a file the
+/// reader refuses.
+Scene checkedEdit(const Scene& scene, const SceneEdit& edit) {
+  Scene result = edited(scene, edit);
+  expectSameScene(result, parseScene(sceneText(result), "edited"), describe(edit));
+  return result;
+}
+
+std::string refusal(const Scene& scene, const SceneEdit& edit) {
+  try {
+    (void)edited(scene, edit);
+  } catch (const InvalidInput& e) {
+    return e.field() + " | " + e.problem();
+  }
+  return "(accepted)";
+}
+
+TEST(SceneEdit, EachEditChangesItsFieldAndReadsBack) {
+  const Scene scene = lesson("curves");
+  ASSERT_GE(scene.keys.size(), 3u);
+  const std::size_t n = scene.keys.size();
+  Scene s = checkedEdit(scene, SetKeyRotation::fromText(1, "euler:ZYX:10,20,30"));
+  EXPECT_EQ(s.keys[1].text, "euler:ZYX:10,20,30");
+  s = checkedEdit(scene, SetKeyRotation::fromQuaternion(1, Quaternion<double>(2, 0, 0, 2)));
+  EXPECT_NEAR(s.keys[1].rotation.quaternion().w(), std::sqrt(0.5), 2e-16);
+  EXPECT_THAT(s.keys[1].text, HasSubstr("quat:"));
+  s = checkedEdit(scene, SetKeyTime{0, scene.keys[0].time - 0.25});
+  EXPECT_EQ(s.keys[0].time, scene.keys[0].time - 0.25);
+  s = checkedEdit(scene, AppendKey{});
+  ASSERT_EQ(s.keys.size(), n + 1);
+  EXPECT_GT(s.keys[n].time, s.keys[n - 1].time);
+  EXPECT_GT(rotationDistance(s.keys[n].rotation.quaternion(), s.keys[n - 1].rotation.quaternion()).degrees(), 29);
+  s = checkedEdit(scene, DuplicateKey{0});
+  ASSERT_EQ(s.keys.size(), n + 1);
+  EXPECT_EQ(s.keys[1].text, scene.keys[0].text);
+  s = checkedEdit(scene, RemoveKey{0});
+  ASSERT_EQ(s.keys.size(), n - 1);
+  EXPECT_EQ(s.keys[0].text, scene.keys[1].text);
+  s = checkedEdit(scene, MoveKey{0, 1});
+  EXPECT_EQ(s.keys[0].text, scene.keys[1].text);
+  EXPECT_EQ(s.keys[0].time, scene.keys[0].time);
+  s = checkedEdit(scene, ShowMethod{Method::parse("matrix"), true});
+  EXPECT_EQ(s.methods.back(), Method::parse("matrix"));
+  s = checkedEdit(s, ShowMethod{Method::parse("matrix"), false});
+  EXPECT_EQ(s.methods, scene.methods);
+  EXPECT_EQ(checkedEdit(scene, SetSteps{17}).steps, 17);
+  EXPECT_EQ(checkedEdit(scene, SetArc{Arc::Longest}).arc, Arc::Longest);
+  EXPECT_EQ(checkedEdit(scene, SetProjection{ProjectionKind::Hopf}).projection.kind, ProjectionKind::Hopf);
+  s = checkedEdit(scene, SetPole{Quaternion<double>(0, 0, 0, 3)});
+  EXPECT_EQ(s.projection.pole.coeffs(), Quaternion<double>(0, 0, 0, 1).coeffs());
+  EXPECT_TRUE(checkedEdit(scene, ShowExtra{Extra::LongWay, true}).showLongWay);
+  const Scene rbf = lesson("rbf-editing");
+  s = checkedEdit(rbf, MoveRbfHandle{1, Vector3<double>(0.1234567891, 0.5, -0.25)});
+  EXPECT_EQ(s.rbf->to[1], Vector3<double>(0.123457, 0.5, -0.25));
+  const Scene curve = lesson("ease-in-out");
+  EXPECT_EQ(checkedEdit(curve, SetCurveEasing{"parabolic:0.2,0.6"}).curve->easingName, "parabolic:0.2,0.6");
+}
+
+TEST(SceneEdit, ABadEditIsRefusedNamingTheFieldAndTheSceneStays) {
+  const Scene scene = lesson("default");
+  const std::string before = sceneText(scene);
+  EXPECT_EQ(refusal(scene, SetKeyTime{1, scene.keys[0].time}).substr(0, 14), "keys[1].time |");
+  EXPECT_THAT(refusal(scene, SetKeyTime{1, std::nan("")}), HasSubstr("keys[1].time | must be finite"));
+  EXPECT_THAT(refusal(scene, SetKeyRotation{9, {}, "quat:1,0,0,0"}), HasSubstr("keys | there is no key 9"));
+  EXPECT_THAT(refusal(scene, SetSteps{0}), HasSubstr("steps | must be in [1, 1000000], got 0"));
+  EXPECT_THAT(refusal(scene, SetSteps{kMaxSteps + 1LL}), HasSubstr("steps | "));
+  EXPECT_THAT(refusal(scene, MoveKey{0, -1}), HasSubstr("keys[0] | cannot move past the first key"));
+  EXPECT_THAT(refusal(scene, SetPole{Quaternion<double>(0, 0, 0, 0)}), HasSubstr("pole | "));
+  EXPECT_THAT(refusal(scene, SetCurveEasing{"sine:0.3,0.7"}), HasSubstr("curve | "));
+  EXPECT_THAT(refusal(lesson("rbf-editing"), MoveRbfHandle{1, Vector3<double>(11, 0, 0)}), HasSubstr("rbf.handles[1].to | must lie within 10"));
+  EXPECT_THAT(refusal(lesson("ease-in-out"), SetCurveEasing{"sine:0.9,0.1"}), HasSubstr("curve.easing | "));
+  try {
+    (void)SetKeyRotation::fromText(2, "quat:0,0,0,0");
+    ADD_FAILURE() << "a zero quaternion was accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(e.field(), "keys[2].rotation");
+  }
+  Scene two = parseScene(R"({"keys": [{"rotation": "quat:1,0,0,0"}, {"rotation": "axis-angle:0,0,1,90"}]})", "s");
+  EXPECT_THAT(refusal(two, RemoveKey{0}), HasSubstr("keys | a scene needs at least two keys"));
+  Scene one = two;
+  one.methods = {Method::parse("slerp")};
+  EXPECT_THAT(refusal(one, ShowMethod{Method::parse("slerp"), false}), HasSubstr("methods | keep at least one method"));
+  EXPECT_EQ(sceneText(scene), before);
+}
+
+TEST(SceneEdit, ACaptionThatNeedsAKeyKeepsIt) {
+  Scene scene = parseScene(R"({"keys": [{"rotation": "quat:1,0,0,0"}, {"rotation": "axis-angle:0,0,1,90"},
+                                        {"rotation": "axis-angle:0,0,1,180"}], "caption": "{key_angle:1}"})", "s");
+  EXPECT_THAT(refusal(scene, RemoveKey{2}), HasSubstr("caption | "));
+}
+
+TEST(SceneEdit, EditsAndSamplingReadNoJson) {
+  const Scene scene = lesson("rbf-editing");
+  const std::size_t parsed = scenesParsed();
+  Scene s = scene;
+  for (int i = 0; i < 20; ++i) {
+    s = edited(s, MoveRbfHandle{1, Vector3<double>(0.3 + 0.01 * i, 0.5, -0.25)});
+    (void)sampleForFigures(s);
+    s = edited(s, SetKeyRotation::fromQuaternion(1, Quaternion<double>(1, 0.01 * i, 0.2, 0.1)));
+  }
+  EXPECT_EQ(scenesParsed(), parsed);
+}
+
+}  // namespace
+}  // namespace quatviz::app

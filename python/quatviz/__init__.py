@@ -9,8 +9,19 @@ PDF, shown inline in a notebook).
 Quaternion arrays have one rotation per row. ``order="wxyz"`` (the default, the scalar first) or
 ``order="xyzw"`` (scipy's) says how the four components are laid out, in and out.
 
-Errors in the input raise ``quatviz.InvalidInput`` (a ``ValueError``) with the same one-line message
-as the CLI.
+Errors:
+
+``quatviz.InvalidInput`` (a ``ValueError``)
+    The input cannot give a correct answer. The one-line message is the CLI's, the field named as
+    the keyword argument it came from ("steps: must be in [1, 1000000], got 0"); ``field``,
+    ``problem`` and ``source`` hold its parts (``source`` is the file a scene was read from).
+``quatviz.IoError`` (an ``OSError``)
+    A read or write started but could not finish (a full disk, a device error).
+``quatviz.Unavailable`` (a ``RuntimeError``)
+    The machine lacks what the call needs: an X display to draw a PNG with (run under
+    ``xvfb-run -a``, or draw SVG or PDF, which need none).
+
+The checks are core's, the same as the CLI's: this package converts arguments and results only.
 """
 
 import collections
@@ -31,10 +42,10 @@ except ImportError:  # pragma: no cover - depends on the interpreter
     import numpy as np
 
 from . import _core
-from ._core import InvalidInput, __version__, easings, formats, methods
+from ._core import InvalidInput, IoError, Unavailable, __version__, easings, formats, methods
 
 __all__ = [
-    "InvalidInput", "LIMITS", "Samples", "Scene", "Figure",
+    "InvalidInput", "IoError", "Unavailable", "LIMITS", "Samples", "Scene", "Figure",
     "rotation", "convert", "formats", "methods", "sample", "sample_keys", "sample_at",
     "multiply", "conjugate", "inverse", "normalize", "exp", "log", "rotate",
     "as_matrix", "from_matrix", "as_rotvec", "from_rotvec", "magnitude", "identity", "as_euler", "from_euler", "scipy_sequence", "from_scipy_sequence",
@@ -85,15 +96,24 @@ def _vectors(v, name, width=3):
 LIMITS = dict(_core.limits)
 
 
-def _count(n, name, largest, smallest=None):
-    """A whole number in [smallest, largest] (smallest: 1 for steps, else 0), or InvalidInput naming it."""
+def _integer(n, name):
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) and not (isinstance(n, float) and n.is_integer()):
-        raise InvalidInput(f"{name} must be a whole number, got {n!r}")
-    n = int(n)
-    if smallest is None:
-        smallest = 1 if name == "steps" else 0
+        raise InvalidInput(f"{name}: must be a whole number, got {n!r}")
+    return int(n)
+
+
+def _whole(n, name, bits=64):
+    """A whole number as core takes it (core checks its range), or InvalidInput naming it. Past a
+    signed `bits`-bit integer it is the largest one, which core refuses as it would the number."""
+    largest = 2 ** (bits - 1) - 1
+    return max(-largest, min(largest, _integer(n, name)))
+
+
+def _count(n, name, largest, smallest=0):
+    """A whole number in [smallest, largest], for the counts that only this package bounds."""
+    n = _integer(n, name)
     if not smallest <= n <= largest:
-        raise InvalidInput(f"{name} must be in [{smallest}, {largest}], got {n}")
+        raise InvalidInput(f"{name}: must be in [{smallest}, {largest}], got {n}")
     return n
 
 
@@ -300,7 +320,7 @@ def to_scipy(q, order="wxyz"):
 def sample(method, q0, q1, steps, long_path=False, order="wxyz"):
     """steps + 1 samples of a two-key method at t = i / steps, e.g.
     sample("slerp", "quat:1,0,0,0", "axis-angle:0,0,1,90", 4). Keys are ROT texts or quaternions."""
-    t, q = _core.sample(method, _key(q0, order, "q0"), _key(q1, order, "q1"), _count(steps, "steps", LIMITS["steps"]), long_path)
+    t, q = _core.sample(method, _key(q0, order, "q0"), _key(q1, order, "q1"), _whole(steps, "steps"), long_path)
     return Samples(t, _out(q, order))
 
 
@@ -313,7 +333,7 @@ def _keys(keys, order):
 def sample_keys(method, keys, steps, times=None, long_path=False, order="wxyz"):
     """steps + 1 samples over K keys (two-key methods segment by segment, curves through all keys);
     times default to evenly spread over [0, 1]."""
-    t, q = _core.sample_keys(method, _keys(keys, order), _count(steps, "steps", LIMITS["steps"]), None if times is None else list(times), long_path)
+    t, q = _core.sample_keys(method, _keys(keys, order), _whole(steps, "steps"), None if times is None else list(times), long_path)
     return Samples(t, _out(q, order))
 
 
@@ -342,14 +362,16 @@ def unproject(points, projection="stereographic", pole=None, order="wxyz"):
     return _out(_same_shape(_core.unproject(np.atleast_2d(p), projection, None if pole is None else _key(pole, order, "pole")), p), order)
 
 
-def arc_length(points, method="gauss", tolerance=1e-12, samples=1000):
-    """(length, evaluations) of a cubic Bezier curve (3n + 1 control points)."""
-    return _core.arc_length(np.asarray(points, dtype=float), method, tolerance, _count(samples, "samples", LIMITS["arc_length_table"], 1))
+def arc_length(points, method="gauss", tolerance=None, samples=None):
+    """(length, evaluations) of a cubic Bezier curve (3n + 1 control points): "gauss", adaptive
+    Gauss-Legendre to the relative tolerance (default 1e-12), or "table", the forward-differencing
+    table of samples chords (default 1000)."""
+    return _core.arc_length(_vectors(points, "points"), method, tolerance, None if samples is None else _whole(samples, "samples"))
 
 
 def reparameterize(points, steps, ease="linear", k1=0.25, k2=0.75):
     """steps + 1 points equally spaced in (eased) arc length: a dict of t, u, s and points."""
-    return _core.reparameterize(np.asarray(points, dtype=float), _count(steps, "steps", LIMITS["steps"]), ease, k1, k2)
+    return _core.reparameterize(_vectors(points, "points"), _whole(steps, "steps"), ease, k1, k2)
 
 
 def ease(name, t, k1=0.25, k2=0.75):
@@ -372,7 +394,7 @@ def track(times, values, t, interpolation="linear", ease="linear", kind="values"
 
 def incremental(axis=(0, 0, 1), degrees_per_frame=1.0, frames=3600, precision="float"):
     """The drift of the three incremental-rotation strategies, per frame."""
-    return _core.incremental(np.asarray(axis, dtype=float), degrees_per_frame, _count(frames, "frames", LIMITS["incremental_frames"], 1), precision)
+    return _core.incremental(_vectors(axis, "axis"), degrees_per_frame, _whole(frames, "frames"), precision)
 
 
 # -- Sets and sequences ----------------------------------------------------------------------
@@ -403,7 +425,7 @@ def chordal_mean(q, weights=None, order="wxyz"):
 
 def geodesic_mean(q, weights=None, tolerance=1e-14, max_iterations=200, order="wxyz"):
     """The geodesic (Karcher) mean (minimizes the sum of squared rotation angles to the R_i)."""
-    mean, _ = _core.geodesic_mean(np.atleast_2d(_in(q, order)), None if weights is None else np.asarray(weights, dtype=float), tolerance, _count(max_iterations, "max_iterations", 1_000_000, 1))
+    mean, _ = _core.geodesic_mean(np.atleast_2d(_in(q, order)), None if weights is None else np.asarray(weights, dtype=float), tolerance, _whole(max_iterations, "max_iterations"))
     return _out(mean, order)
 
 
@@ -510,24 +532,14 @@ def parse_scene(text, source="scene"):
     return Scene.from_json(text, source)
 
 
-def _lesson_dir():
-    for d in _core._scene_dirs:
-        if os.path.isdir(d):
-            return d
-    raise InvalidInput("the lessons are not installed (looked in " + " and ".join(_core._scene_dirs) + ")")
-
-
 def lessons():
     """The lessons' names in the lecture's order."""
-    with open(os.path.join(_lesson_dir(), "lessons.txt"), encoding="utf-8") as f:
-        return [line.strip() for line in f if line.strip() and not line.startswith("#")]
+    return [name for name, _, _, in_lecture in _core._lessons() if in_lecture]
 
 
 def lesson(name):
     """The lesson scene called name, e.g. lesson("lerp-vs-slerp")."""
-    if name not in lessons():
-        raise InvalidInput(f"no lesson {name!r} (lessons: {', '.join(lessons())})")
-    return Scene.load(os.path.join(_lesson_dir(), name + ".json"))
+    return Scene.load(_core._lesson_file(name))
 
 
 # -- Figures ---------------------------------------------------------------------------------
@@ -552,24 +564,23 @@ def render(scene, path, view=None, size=(1200, 900), scale=1.0, theme=None, time
     _require_figures()
     s = _scene_of(scene)
     width, height = _size(size)
-    if not (isinstance(scale, (int, float)) and 0 < scale <= 16):
-        raise InvalidInput(f"scale must be a number in (0, 16], got {scale!r}")
-    if max(width, height) * scale > 16384:
-        raise InvalidInput(f"size times scale must be at most 16384 pixels a side, got {width}x{height} at {scale}")
-    if time is not None and not (isinstance(time, (int, float)) and np.isfinite(time)):
-        raise InvalidInput(f"time must be a finite number, got {time!r}")
-    return _core._render(s._scene, os.fspath(path), view or s.views[0], width, height, float(scale), theme, time, highlight)
+    return _core._render(s._scene, os.fspath(path), view or s.views[0], width, height, _number(scale, "scale"),
+                         theme, None if time is None else _number(time, "time"), highlight)
+
+
+def _number(x, name):
+    if isinstance(x, bool) or not isinstance(x, (int, float, np.integer, np.floating)):
+        raise InvalidInput(f"{name}: must be a number, got {x!r}")
+    return float(x)
 
 
 def _size(size):
+    """(width, height) as two whole numbers; core checks their range."""
     try:
         width, height = size
     except (TypeError, ValueError):
-        raise InvalidInput(f"size must be (width, height), got {size!r}") from None
-    for side in (width, height):
-        if isinstance(side, bool) or not isinstance(side, (int, np.integer)) or not 64 <= side <= 16384:
-            raise InvalidInput(f"size must be two whole numbers in [64, 16384], got {size!r}")
-    return int(width), int(height)
+        raise InvalidInput(f"size: must be (width, height), got {size!r}") from None
+    return _whole(width, "size", 32), _whole(height, "size", 32)
 
 
 def animate(scene, path, view=None, frames=60, size=(800, 600), theme=None):
@@ -582,7 +593,7 @@ def animate(scene, path, view=None, frames=60, size=(800, 600), theme=None):
     parent = os.path.dirname(os.path.abspath(os.fspath(path)))
     if not os.path.isdir(parent):
         raise InvalidInput(f"{os.fspath(path)}: no directory {parent}")
-    return _core._animate(s._scene, os.fspath(path), view or s.views[0], _count(frames, "frames", 10000), width, height, theme)
+    return _core._animate(s._scene, os.fspath(path), view or s.views[0], _whole(frames, "frames", 32), width, height, theme)
 
 
 class Figure:

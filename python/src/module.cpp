@@ -1,7 +1,11 @@
 // quatviz._core: quatviz's core library (and its figures, when built with the views) for Python.
 // Arrays cross as numpy arrays of (w, x, y, z) rows; the package (quatviz/__init__.py) adds the
-// component order, scipy conversions and the notebook figure on top. Every InvalidInput becomes
-// quatviz.InvalidInput (a ValueError) with the library's message unchanged.
+// component order, scipy conversions and the notebook figure on top.
+//
+// The module translates: it converts arguments, calls core (and its app:: operations) or viz, and
+// converts the results. Core's errors become quatviz.InvalidInput (a ValueError, its field spelt
+// as the keyword argument it came from), quatviz.IoError (an OSError) and quatviz.Unavailable (a
+// RuntimeError).
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -12,6 +16,7 @@
 #include <sstream>
 
 #include "quatviz/app/caption.hpp"
+#include "quatviz/app/operations.hpp"
 #include "quatviz/arc_length.hpp"
 #include "quatviz/atomic_file.hpp"
 #include "quatviz/batch.hpp"
@@ -37,14 +42,14 @@ using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 template <int W>
 std::vector<Eigen::Matrix<double, W, 1>> rows(const Array& a, const char* what) {
   if (!((a.ndim() == 2 && a.shape(1) == W) || (a.ndim() == 1 && a.shape(0) == W))) {
-    throw InvalidInput(std::string(what) + " must be an array of shape (N, " + std::to_string(W) + ") or (" + std::to_string(W) + ",)");
+    throw InvalidInput(what, "must be an array of shape (N, " + std::to_string(W) + ") or (" + std::to_string(W) + ",)");
   }
   const py::ssize_t n = a.ndim() == 2 ? a.shape(0) : 1;
   std::vector<Eigen::Matrix<double, W, 1>> out;
   out.reserve(std::size_t(n));
   for (py::ssize_t i = 0; i < n; ++i) {
     out.emplace_back(Eigen::Map<const Eigen::Matrix<double, W, 1>>(a.data() + W * i));
-    if (!out.back().allFinite()) throw InvalidInput(std::string(what) + " row " + std::to_string(i) + " is not finite");
+    if (!out.back().allFinite()) throw InvalidInput(a.ndim() == 1 ? std::string(what) : std::string(what) + "[" + std::to_string(i) + "]", "is not finite");
   }
   return out;
 }
@@ -57,17 +62,17 @@ std::vector<Quaternion<double>> quaternions(const Array& a, const char* what) {
 }
 
 Quaternion<double> oneQuaternion(const Array& a, const char* what) {
-  if (a.ndim() != 1 || a.shape(0) != 4) throw InvalidInput(std::string(what) + " must be one quaternion (4 numbers)");
+  if (a.ndim() != 1 || a.shape(0) != 4) throw InvalidInput(what, "must be one quaternion (4 numbers)");
   return quaternions(a, what)[0];
 }
 
 std::vector<Vector3<double>> vectors(const Array& a, const char* what) { return rows<3>(a, what); }
 
 std::vector<double> numbers(const Array& a, const char* what) {
-  if (a.ndim() != 1) throw InvalidInput(std::string(what) + " must be a 1-D array");
+  if (a.ndim() != 1) throw InvalidInput(what, "must be a 1-D array");
   std::vector<double> out(a.data(), a.data() + a.shape(0));
   for (std::size_t i = 0; i < out.size(); ++i) {
-    if (!std::isfinite(out[i])) throw InvalidInput(std::string(what) + "[" + std::to_string(i) + "] is not finite");
+    if (!std::isfinite(out[i])) throw InvalidInput(std::string(what) + "[" + std::to_string(i) + "]", "is not finite");
   }
   return out;
 }
@@ -110,53 +115,54 @@ Array toArray(const std::vector<double>& v) {
   return out;
 }
 
-/// A ROT text or a quaternion array, as a key.
-KeyRotation<double> keyOf(const py::handle& h, const char* what) {
-  if (py::isinstance<py::str>(h)) return parseRotation(h.cast<std::string>()).key;
-  return KeyRotation<double>::fromQuaternion(oneQuaternion(h.cast<Array>(), what));
+/// Runs `f`, naming the fields of its errors as the keyword arguments they come from: core's name
+/// where it is the keyword's, else as `names` says ({"degreesPerFrame", "degrees_per_frame"}).
+template <typename F>
+decltype(auto) asKeywords(F&& f, std::vector<std::pair<std::string, std::string>> names = {}) {
+  return app::withFieldSpelling(app::FieldSpelling{std::move(names), ""}, std::forward<F>(f));
 }
 
-std::string keyText(const py::handle& h, const char* what) {
-  if (py::isinstance<py::str>(h)) {
-    const std::string text = h.cast<std::string>();
-    (void)parseRotation(text);
-    return text;
+/// A ROT text or a quaternion array, as core takes a key; `what` names the argument.
+app::KeyInput keyInput(const py::handle& h, const std::string& what) {
+  if (py::isinstance<py::str>(h)) return h.cast<std::string>();
+  try {
+    return oneQuaternion(h.cast<Array>(), what.c_str());
+  } catch (const py::cast_error&) {
+    throw InvalidInput(what, "must be a ROT text or one quaternion (4 numbers)");
   }
-  const Quaternion<double> q = oneQuaternion(h.cast<Array>(), what);
-  if (!(q.coeffs().cwiseAbs().maxCoeff() > 0)) throw InvalidInput(std::string(what) + ": a zero quaternion is not a rotation");
-  return "quat:" + formatNumber(q.w()) + "," + formatNumber(q.x()) + "," + formatNumber(q.y()) + "," + formatNumber(q.z());
+}
+
+std::vector<app::KeyInput> keyInputs(const py::sequence& keys) {
+  std::vector<app::KeyInput> out;
+  // Counted by core; only the first kMaxKeys + 1 need converting to be refused.
+  const std::size_t n = std::min<std::size_t>(keys.size(), kMaxKeys + 1);
+  for (std::size_t i = 0; i < n; ++i) out.push_back(keyInput(keys[i], "keys[" + std::to_string(i) + "]"));
+  if (keys.size() > n) throw InvalidInput("keys", "at most " + std::to_string(kMaxKeys) + " keys, got " + std::to_string(keys.size()));
+  return out;
+}
+
+/// A key as core reads it (a ROT or a quaternion), under the name of its argument.
+KeyRotation<double> keyOf(const py::handle& h, const std::string& what) {
+  const app::KeyInput key = keyInput(h, what);
+  try {
+    if (const auto* text = std::get_if<std::string>(&key)) return parseRotation(*text).key;
+    return KeyRotation<double>::fromQuaternion(std::get<Quaternion<double>>(key));
+  } catch (const InvalidInput& e) {
+    throw e.within(what);
+  }
 }
 
 /// A scene of `keys` (ROT texts or quaternions) and one method, as the CLI's sample builds it.
-Scene keyScene(const std::string& method, const py::sequence& keys, const std::optional<std::vector<double>>& times, long long steps, bool longPath) {
-  if (keys.size() < 2) throw InvalidInput("sampling needs at least two keys");
-  if (keys.size() > kMaxKeys) throw InvalidInput("keys: at most " + std::to_string(kMaxKeys) + " keys, got " + std::to_string(keys.size()));
-  if (times && times->size() != keys.size()) {
-    throw InvalidInput("times: " + std::to_string(times->size()) + " times for " + std::to_string(keys.size()) + " keys");
-  }
-  checkSteps(steps, "steps");
-  Scene scene;
-  scene.name = "python";
-  scene.methods = {Method::parse(method)};
-  for (std::size_t i = 0; i < keys.size(); ++i) {
-    const std::string label = "keys[" + std::to_string(i) + "]";
-    std::string text;
-    KeyRotation<double> key;
-    try {
-      text = keyText(keys[i], label.c_str());
-      key = parseRotation(text).key;
-    } catch (const InvalidInput& e) {
-      throw InvalidInput(label + ": " + e.what());
-    }
-    scene.keys.push_back(SceneKey{key, text, times ? (*times)[i] : double(i) / double(keys.size() - 1)});
-  }
-  if (times) {
-    std::vector<double> t = *times;
-    if (const auto problem = findKeyTimeProblem(t)) throw InvalidInput("times[" + std::to_string(problem->key) + "]: " + problem->message);
-  }
-  scene.steps = steps;
-  scene.arc = longPath ? Arc::Longest : Arc::Shortest;
-  return scene;
+Scene keyScene(const std::string& method, std::vector<app::KeyInput> keys, const std::optional<std::vector<double>>& times, long long steps,
+               bool longPath) {
+  app::KeyedSceneRequest request;
+  request.name = "python";
+  request.method = method;
+  request.keys = std::move(keys);
+  request.times = times;
+  request.steps = steps;
+  request.arc = longPath ? Arc::Longest : Arc::Shortest;
+  return app::keyedScene(request).scene;
 }
 
 py::tuple samplesOf(const std::vector<SceneSample>& samples) {
@@ -175,11 +181,12 @@ py::tuple samplesOf(const std::vector<SceneSample>& samples) {
 /// steps + 1 samples of a two-key method at t = i / steps. Slerp and nlerp are written by the batch
 /// samplers straight into the array, the others through the track, point by point.
 py::tuple sampleTwo(const std::string& methodText, const py::handle& from, const py::handle& to, long long steps, bool longPath) {
-  const Method method = Method::parse(methodText);
-  checkSteps(steps, "steps");
-  const Arc arc = longPath ? Arc::Longest : Arc::Shortest;
+  const std::vector<app::KeyInput> keys{keyInput(from, "q0"), keyInput(to, "q1")};
+  // The scene checks the method, the keys and the steps; the batch samplers then write it.
+  const Scene scene = asKeywords([&] { return keyScene(methodText, keys, std::nullopt, steps, longPath); }, {{"keys[0]", "q0"}, {"keys[1]", "q1"}});
+  const Method& method = scene.methods[0];
   if (method.kind == MethodKind::Slerp || method.kind == MethodKind::Nlerp) {
-    const Quaternion<double> q0 = keyOf(from, "q0").quaternion(), q1 = keyOf(to, "q1").quaternion();
+    const Quaternion<double> q0 = scene.keys[0].rotation.quaternion(), q1 = scene.keys[1].rotation.quaternion();
     const std::size_t n = std::size_t(steps) + 1;
     Array t = Array(static_cast<py::ssize_t>(n));
     Array q({py::ssize_t(n), py::ssize_t(4)});
@@ -187,19 +194,15 @@ py::tuple sampleTwo(const std::string& methodText, const py::handle& from, const
     std::span<Vector4<double>> rows(reinterpret_cast<Vector4<double>*>(q.mutable_data()), n);
     {
       py::gil_scoped_release free;
-      if (method.kind == MethodKind::Slerp) SlerpFrame<double>(q0, q1, arc).sampleUniform(rows);
-      else sampleNlerpUniform(q0, q1, arc, rows);
+      if (method.kind == MethodKind::Slerp) SlerpFrame<double>(q0, q1, scene.arc).sampleUniform(rows);
+      else sampleNlerpUniform(q0, q1, scene.arc, rows);
       double* td = t.mutable_data();
       for (std::size_t i = 0; i < n; ++i) td[i] = double(i) / double(steps);
       td[n - 1] = 1;
     }
     return py::make_tuple(t, q);
   }
-  py::list keys;
-  keys.append(from);
-  keys.append(to);
-  const Scene scene = keyScene(methodText, keys, std::nullopt, steps, longPath);
-  return samplesOf(sampleScene(scene, scene.methods[0]));
+  return samplesOf(sampleScene(scene, method));
 }
 
 /// f(a_i, b_i) for the rows of two quaternion arrays of one length.
@@ -273,29 +276,43 @@ Projection projectionOf(const std::string& kind, const std::optional<py::object>
   return p;
 }
 
-PositionCurve<double> bezierOf(const Array& points) {
-  const auto p = vectors(points, "points");
-  if (p.size() < 4 || (p.size() - 1) % 3 != 0) {
-    throw InvalidInput("a Bezier curve needs 3n + 1 control points (4 for one cubic), got " + std::to_string(p.size()));
-  }
-  return PositionCurve<double>::bezier(p);
-}
+PositionCurve<double> bezierOf(const Array& points) { return app::bezierCurve(vectors(points, "points")); }
 
-}  // namespace
-
-PYBIND11_MODULE(_core, m) {
-  m.doc() = "quatviz's interpolation library: rotations, methods, metrics, projections, scenes and figures";
-  m.attr("__version__") = kVersion;
+/// Core's errors as Python's: InvalidInput a ValueError carrying field, problem and source (the
+/// field spelt as the keyword argument), IoError an OSError, Unavailable a RuntimeError.
+void bindErrors(py::module_& m) {
   static py::exception<InvalidInput> invalid(m, "InvalidInput", PyExc_ValueError);
+  static py::exception<IoError> io(m, "IoError", PyExc_OSError);
+  static py::exception<Unavailable> unavailable(m, "Unavailable", PyExc_RuntimeError);
+  invalid.doc() = "Input that cannot give a correct answer. field: the argument (or the path in a scene) that is wrong, "
+                  "problem: what is wrong with it, source: the file it was read from (empty for an argument).";
+  io.doc() = "A read or write that started but could not finish (a full disk, a device error).";
+  unavailable.doc() = "Something the machine must provide is missing: an X display to draw a PNG with (run under xvfb-run -a).";
+  // Raised and shown as the package's own (quatviz.InvalidInput).
+  for (py::object* type : {static_cast<py::object*>(&invalid), static_cast<py::object*>(&io), static_cast<py::object*>(&unavailable)}) {
+    type->attr("__module__") = "quatviz";
+  }
+  // What an InvalidInput raised in Python itself says of its field: nothing.
+  for (const char* name : {"field", "problem", "source"}) invalid.attr(name) = "";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const InvalidInput& e) {
-      PyErr_SetString(invalid.ptr(), e.what());
+      py::object error = py::reinterpret_borrow<py::object>(invalid.ptr())(py::str(e.what()));
+      error.attr("field") = e.field();
+      error.attr("problem") = e.problem();
+      error.attr("source") = e.source();
+      PyErr_SetObject(invalid.ptr(), error.ptr());
+    } catch (const IoError& e) {
+      PyErr_SetString(io.ptr(), e.what());
+    } catch (const Unavailable& e) {
+      PyErr_SetString(unavailable.ptr(), e.what());
     }
   });
+}
 
-  // -- Rotations as text ----------------------------------------------------------------------
+/// ROT texts and conversions between rotation forms.
+void bindRotations(py::module_& m) {
   m.def("rotation", [](const std::string& text) { return toArray(parseRotation(text).key.quaternion()); },
         py::arg("rot"), "The unit quaternion (w, x, y, z) a ROT defines (quat:, axis-angle:, euler:, fixed:, scipy:, matrix:).");
   m.def("rotation_warnings", [](const std::string& text) { return parseRotation(text).warnings; }, py::arg("rot"));
@@ -361,8 +378,10 @@ PYBIND11_MODULE(_core, m) {
     }
     return toArray(out);
   }, py::arg("matrices"));
+}
 
-  // -- Quaternion algebra (row by row; one row broadcasts) -------------------------------------
+/// Quaternion algebra, row by row (one row broadcasts).
+void bindAlgebra(py::module_& m) {
   auto pairwise = [](const Array& a, const Array& b, auto op) {
     const auto x = quaternions(a, "a"), y = quaternions(b, "b");
     if (x.size() != y.size() && x.size() != 1 && y.size() != 1) throw InvalidInput("a and b must have the same number of rows, or one row");
@@ -408,8 +427,10 @@ PYBIND11_MODULE(_core, m) {
     }
     return toArray(out);
   }, py::arg("q"), py::arg("v"), "q v q⁻¹ for each row.");
+}
 
-  // -- Methods ---------------------------------------------------------------------------------
+/// The interpolation methods, sampled.
+void bindMethods(py::module_& m) {
   m.def("methods", [] {
     std::vector<std::string> names;
     for (const Method& method : Method::all()) names.push_back(method.name());
@@ -417,11 +438,11 @@ PYBIND11_MODULE(_core, m) {
   });
   m.def("sample", &sampleTwo, py::arg("method"), py::arg("q0"), py::arg("q1"), py::arg("steps"), py::arg("long_path") = false);
   m.def("sample_keys", [](const std::string& method, const py::sequence& keys, long long steps, const std::optional<std::vector<double>>& times, bool longPath) {
-    const Scene scene = keyScene(method, keys, times, steps, longPath);
+    const Scene scene = keyScene(method, keyInputs(keys), times, steps, longPath);
     return samplesOf(sampleScene(scene, scene.methods[0]));
   }, py::arg("method"), py::arg("keys"), py::arg("steps"), py::arg("times") = std::nullopt, py::arg("long_path") = false);
   m.def("sample_keys_at", [](const std::string& method, const py::sequence& keys, const Array& at, const std::optional<std::vector<double>>& times, bool longPath) {
-    const Scene scene = keyScene(method, keys, times, 1, longPath);
+    const Scene scene = keyScene(method, keyInputs(keys), times, 1, longPath);
     return samplesOf(sampleSceneAt(scene, scene.methods[0], numbers(at, "t")));
   }, py::arg("method"), py::arg("keys"), py::arg("t"), py::arg("times") = std::nullopt, py::arg("long_path") = false);
   m.def("measure_path", [](const Array& q, const std::optional<Array>& t) {
@@ -444,8 +465,10 @@ PYBIND11_MODULE(_core, m) {
     }
     return best;
   }, py::arg("samples"), py::arg("repeats"));
+}
 
-  // -- Rotation sets and sequences ------------------------------------------------------------
+/// Distances, means, random rotations, angular velocity and sequences.
+void bindSets(py::module_& m) {
   m.def("geodesic_distance", [](const Array& a, const Array& b) { return rowByRow(a, b, geodesicDistance); }, py::arg("a"), py::arg("b"));
   m.def("chordal_distance", [](const Array& a, const Array& b) { return rowByRow(a, b, chordalDistance); }, py::arg("a"), py::arg("b"));
   m.def("quaternion_distance", [](const Array& a, const Array& b) { return rowByRow(a, b, quaternionDistance); }, py::arg("a"), py::arg("b"));
@@ -478,8 +501,10 @@ PYBIND11_MODULE(_core, m) {
     unwrapEuler(all, order);
     return toArray(all);
   }, py::arg("angles"), py::arg("convention"));
+}
 
-  // -- Projections, curves, easing, drift ------------------------------------------------------
+/// Projections of S³, Bezier arc length, easing, tracks and the incremental drift.
+void bindCurves(py::module_& m) {
   m.def("project", [](const Array& q, const std::string& projection, const std::optional<py::object>& pole, const std::optional<Array>& axis) {
     const ProjectedPath<double> p = quatviz::project(quaternions(q, "q"), projectionOf(projection, pole, axis));
     std::vector<double> flags(p.flags.begin(), p.flags.end());
@@ -493,35 +518,22 @@ PYBIND11_MODULE(_core, m) {
     for (const auto& x : vectors(points, "points")) out.push_back(inverseProject(x, p));
     return toArray(out);
   }, py::arg("points"), py::arg("projection") = "stereographic", py::arg("pole") = std::nullopt);
-  m.def("arc_length", [](const Array& points, const std::string& method, double tolerance, long long samples) {
-    const PositionCurve<double> curve = bezierOf(points);
-    if (method == "gauss") {
-      if (!(tolerance > 0) || tolerance >= 1) throw InvalidInput("tolerance must be in (0, 1) (relative to the length)");
-      const auto e = adaptiveGaussLength(curve, 0.0, 1.0, tolerance * controlPolygonLength(curve));
-      return py::make_tuple(e.length, e.evaluations);
-    }
-    if (method == "table") {
-      if (samples < 1 || samples > kMaxArcLengthTable) {
-        throw InvalidInput("samples must be in [1, " + std::to_string(kMaxArcLengthTable) + "], got " + std::to_string(samples));
-      }
-      const ArcLengthTable<double> table(curve, static_cast<int>(samples));
-      return py::make_tuple(table.totalLength(), table.evaluations());
-    }
-    throw InvalidInput("method " + quatviz::quoted(method) + ": expected gauss or table");
-  }, py::arg("points"), py::arg("method") = "gauss", py::arg("tolerance") = 1e-12, py::arg("samples") = 1000);
+  m.def("arc_length", [](const Array& points, const std::string& method, const std::optional<double>& tolerance, const std::optional<long long>& samples) {
+    const LengthEstimate<double> e = app::arcLength(bezierOf(points), method, tolerance, samples);
+    return py::make_tuple(e.length, e.evaluations);
+  }, py::arg("points"), py::arg("method") = "gauss", py::arg("tolerance") = std::nullopt, py::arg("samples") = std::nullopt);
   m.def("reparameterize", [](const Array& points, long long steps, const std::string& ease, double k1, double k2) {
     const PositionCurve<double> curve = bezierOf(points);
-    checkSteps(steps, "steps");
-    const Easing<double> easing = makeEasing(easeKindNames().parse(ease), k1, k2);
-    const ArcLengthParametrization<double> arc(curve, 1e-13 * controlPolygonLength(curve));
+    Easing<double> easing;
+    try {
+      easing = makeEasing(easeKindNames().parse(ease), k1, k2);
+    } catch (const InvalidInput& e) {
+      throw e.within("ease");
+    }
+    const std::vector<app::ArcLengthRow> rows = app::reparameterize(curve, steps, easing);
     std::vector<double> t, u, s;
     std::vector<Vector3<double>> p;
-    for (int i = 0; i <= steps; ++i) {
-      t.push_back(i == steps ? 1.0 : double(i) / double(steps));
-      s.push_back(i == steps ? arc.totalLength() : arc.totalLength() * easing.position(t.back()));
-      u.push_back(arc.parameterAt(s.back()));
-      p.push_back(curve.position(u.back()));
-    }
+    for (const auto& row : rows) t.push_back(row.t), u.push_back(row.u), s.push_back(row.s), p.push_back(row.point);
     py::dict d;
     d["t"] = toArray(t), d["u"] = toArray(u), d["s"] = toArray(s), d["points"] = toArray(p);
     return d;
@@ -577,32 +589,29 @@ PYBIND11_MODULE(_core, m) {
     }
     return out;
   }, py::arg("times"), py::arg("values"), py::arg("t"), py::arg("interpolation") = "linear", py::arg("ease") = "linear", py::arg("kind") = "values");
-  m.def("incremental", [](const Array& axis, double degrees, long long frames, const std::string& precision) {
-    if (frames < 1 || frames > kMaxIncrementalFrames) {
-      throw InvalidInput("frames must be in [1, " + std::to_string(kMaxIncrementalFrames) + "], got " + std::to_string(frames));
-    }
+  m.def("incremental", [](const Array& axis, double degrees, long long frames, const std::string& precisionName) {
     const auto a = vectors(axis, "axis");
-    if (a.size() != 1) throw InvalidInput("axis must be one vector (x, y, z)");
-    if (precision != "float" && precision != "double") throw InvalidInput("precision " + quatviz::quoted(precision) + ": expected float or double");
+    if (a.size() != 1) throw InvalidInput("axis", "must be one vector (x, y, z)");
+    app::Precision precision;
+    try {
+      precision = app::precisionNames().parse(precisionName);
+    } catch (const InvalidInput& e) {
+      throw e.within("precision");
+    }
+    const IncrementalDrift drift = asKeywords([&] { return app::runDrift(a[0], degrees, frames, precision); }, {{"degreesPerFrame", "degrees_per_frame"}});
     py::dict d;
-    for (auto [strategy, name] : {std::pair{IncrementalStrategy::RotateObject, "rotate-object"}, std::pair{IncrementalStrategy::AccumulateMatrix, "accumulate-matrix"},
-                                  std::pair{IncrementalStrategy::RebuildMatrix, "rebuild-matrix"}}) {
-      py::dict run;
-      if (precision == "float") {
-        const auto r = simulateIncremental<float>(strategy, a[0].cast<float>(), Angle<float>::degrees(float(degrees)), static_cast<int>(frames));
-        run["error_to_exact"] = toArray(std::vector<double>(r.errorToExact.begin(), r.errorToExact.end()));
-        run["orthogonality_error"] = toArray(std::vector<double>(r.orthogonalityError.begin(), r.orthogonalityError.end()));
-      } else {
-        const auto r = simulateIncremental<double>(strategy, a[0], Angle<double>::degrees(degrees), static_cast<int>(frames));
-        run["error_to_exact"] = toArray(r.errorToExact);
-        run["orthogonality_error"] = toArray(r.orthogonalityError);
-      }
-      d[name] = run;
+    for (const auto& run : drift.runs) {
+      py::dict one;
+      one["error_to_exact"] = toArray(run.errorToExact);
+      one["orthogonality_error"] = toArray(run.orthogonalityError);
+      d[py::str(app::incrementalStrategyNames().name(run.strategy))] = one;
     }
     return d;
   }, py::arg("axis"), py::arg("degrees_per_frame"), py::arg("frames"), py::arg("precision") = "float");
+}
 
-  // -- Scenes -----------------------------------------------------------------------------------
+/// Scene files and the lessons.
+void bindScenes(py::module_& m) {
   py::class_<PyScene>(m, "_Scene")
       .def_readonly("text", &PyScene::text)
       .def_readonly("source", &PyScene::source)
@@ -643,10 +652,21 @@ PYBIND11_MODULE(_core, m) {
       }, py::arg("path"));
   m.def("_parse_scene", &readScene, py::arg("text"), py::arg("source") = "scene");
   m.def("_load_scene", &loadSceneFile, py::arg("path"));
-  // Where the lessons are: the source tree's, else the installed ones.
-  m.attr("_scene_dirs") = py::make_tuple(QUATVIZ_SOURCE_SCENES, QUATVIZ_INSTALLED_SCENES);
+  // The lessons: the source tree's, else the installed ones; (name, file, title, in the lecture).
+  m.def("_lessons", [] {
+    py::list out;
+    for (const app::Lesson& l : app::lessonCatalogue({QUATVIZ_SOURCE_SCENES, QUATVIZ_INSTALLED_SCENES}).lessons) {
+      out.append(py::make_tuple(l.name, l.file.string(), l.title, l.inLecture));
+    }
+    return out;
+  });
+  m.def("_lesson_file", [](const std::string& name) {
+    return asKeywords([&] { return app::lessonCatalogue({QUATVIZ_SOURCE_SCENES, QUATVIZ_INSTALLED_SCENES}).find(name).file.string(); });
+  }, py::arg("name"));
+}
 
-  // -- Figures ----------------------------------------------------------------------------------
+/// Core's limits and, with the views, the figures.
+void bindFigures(py::module_& m) {
   // Core's limits, so that the module refuses exactly what the CLI refuses.
   py::dict limits;
   limits["steps"] = kMaxSteps;
@@ -658,13 +678,24 @@ PYBIND11_MODULE(_core, m) {
   limits["figure_steps"] = kFigureSteps;
   m.attr("limits") = limits;
 #ifdef QUATVIZ_HAVE_VIZ
+  limits["image_side"] = viz::kMaxImageSide;
+  limits["smallest_image_side"] = viz::kMinImageSide;
+  limits["scale"] = viz::kMaxScale;
   m.attr("_has_figures") = true;
   auto request = [](const std::string& view, int width, int height, double scale, const std::optional<std::string>& theme,
                     const std::optional<double>& time, const std::string& highlight) {
     viz::RenderRequest r;
-    r.view = viewNames().parse(view);
+    try {
+      r.view = viewNames().parse(view);
+    } catch (const InvalidInput& e) {
+      throw e.within("view");
+    }
     r.width = width, r.height = height, r.scale = scale;
-    if (theme) r.theme = themeNames().parse(*theme);
+    try {
+      if (theme) r.theme = themeNames().parse(*theme);
+    } catch (const InvalidInput& e) {
+      throw e.within("theme");
+    }
     r.time = time;
     r.highlight = highlight;
     viz::validate(r);
@@ -683,7 +714,7 @@ PYBIND11_MODULE(_core, m) {
      py::arg("time") = std::nullopt, py::arg("highlight") = "");
   m.def("_animate", [request](const PyScene& s, const std::filesystem::path& output, const std::string& view, int frames, int width, int height,
                               const std::optional<std::string>& theme) {
-    if (frames < 2 || frames > 10000) throw InvalidInput("frames must be in [2, 10000]");
+    if (frames < 2 || frames > 10000) throw InvalidInput("frames", "must be in [2, 10000], got " + std::to_string(frames));
     viz::requireDisplay();
     const viz::RenderRequest r = request(view, width, height, 1.0, theme, std::nullopt, "");
     const SampledScene sampled(forFigures(s.scene));
@@ -694,4 +725,19 @@ PYBIND11_MODULE(_core, m) {
 #else
   m.attr("_has_figures") = false;
 #endif
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "quatviz's interpolation library: rotations, methods, metrics, projections, scenes and figures";
+  m.attr("__version__") = kVersion;
+  bindErrors(m);
+  bindRotations(m);
+  bindAlgebra(m);
+  bindMethods(m);
+  bindSets(m);
+  bindCurves(m);
+  bindScenes(m);
+  bindFigures(m);
 }

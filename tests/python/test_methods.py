@@ -98,7 +98,7 @@ def test_slerps_angular_velocity_is_its_closed_form_and_constant(frame):
 
 def test_angular_velocity_refuses_times_that_do_not_increase():
     q = qv.random_rotations(3, 1)
-    with pytest.raises(qv.InvalidInput, match="times must increase strictly"):
+    with pytest.raises(qv.InvalidInput, match=r"times\[2\]: must be greater than the time of the key before it"):
         qv.angular_velocity(q, [0, 1, 1])
 
 
@@ -160,7 +160,9 @@ def test_an_unknown_method_raises_the_clis_message(cli):
     with pytest.raises(qv.InvalidInput) as python:
         qv.sample("slurp", "quat:1,0,0,0", "quat:0,0,0,1", 4)
     shell = cli("sample", "--method", "slurp", "--from", "quat:1,0,0,0", "--to", "quat:0,0,0,1", "--steps", "4")
-    assert shell.returncode == 2 and shell.stderr.strip() == f"quatviz sample: {python.value}"
+    # The same problem about the same field, each spelling the field its own way.
+    assert python.value.field == "method"
+    assert shell.returncode == 2 and shell.stderr.strip() == f"quatviz sample: --{python.value}"
 
 
 def test_nlerp_through_zero_is_refused_as_the_cli_refuses_it(cli):

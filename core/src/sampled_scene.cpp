@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <span>
 
+#include "quatviz/app/operations.hpp"
 #include "quatviz/arc_length.hpp"
 #include "quatviz/batch.hpp"
 
@@ -237,22 +238,9 @@ const IncrementalDrift& SampledScene::incrementalDrift() const {
   if (drift_) return *drift_;
   if (!scene_.incremental) throw InvalidInput("the scene has no \"incremental\" experiment");
   const SceneIncremental& inc = *scene_.incremental;
-  auto drift = std::make_unique<IncrementalDrift>();
-  for (IncrementalStrategy strategy :
-       {IncrementalStrategy::RotateObject, IncrementalStrategy::AccumulateMatrix, IncrementalStrategy::RebuildMatrix}) {
-    IncrementalDrift::Run run{strategy, {}, {}};
-    if (inc.singlePrecision) {
-      const auto r = simulateIncremental<float>(strategy, inc.axis.cast<float>(), Angle<float>::degrees(float(inc.degreesPerFrame)), inc.frames);
-      run.errorToExact.assign(r.errorToExact.begin(), r.errorToExact.end());
-      run.orthogonalityError.assign(r.orthogonalityError.begin(), r.orthogonalityError.end());
-    } else {
-      const auto r = simulateIncremental<double>(strategy, inc.axis, Angle<double>::degrees(inc.degreesPerFrame), inc.frames);
-      run.errorToExact = r.errorToExact;
-      run.orthogonalityError = r.orthogonalityError;
-    }
-    ++work_.simulations;
-    drift->runs.push_back(std::move(run));
-  }
+  auto drift = std::make_unique<IncrementalDrift>(
+      app::runDrift(inc.axis, inc.degreesPerFrame, inc.frames, inc.singlePrecision ? app::Precision::Float : app::Precision::Double));
+  work_.simulations += drift->runs.size();
   drift_ = std::move(drift);
   return *drift_;
 }

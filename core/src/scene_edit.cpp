@@ -20,17 +20,16 @@ void requireKey(const Scene& scene, std::size_t key) {
   }
 }
 
-/// Key i's time must lie strictly between its neighbours'.
+/// Key i's time checked as the reader checks a file's: finite, within kMaxKeyTime, strictly
+/// between its neighbours'.
 void checkKeyTime(const std::vector<SceneKey>& keys, std::size_t i) {
-  const std::string field = keyField(i) + ".time";
-  const double t = keys[i].time;
-  if (!std::isfinite(t)) throw InvalidInput(field, "must be finite");
-  if (std::abs(t) > kMaxKeyTime) throw InvalidInput(field, "must be within ±" + formatNumber(kMaxKeyTime));
-  if (i > 0 && !(t > keys[i - 1].time)) {
-    throw InvalidInput(field, "must be after key " + std::to_string(i - 1) + "'s time (" + formatNumber(keys[i - 1].time) + ")");
-  }
-  if (i + 1 < keys.size() && !(t < keys[i + 1].time)) {
-    throw InvalidInput(field, "must be before key " + std::to_string(i + 1) + "'s time (" + formatNumber(keys[i + 1].time) + ")");
+  const std::size_t first = i > 0 ? i - 1 : 0;
+  std::vector<double> times;
+  for (std::size_t k = first; k < std::min(keys.size(), i + 2); ++k) times.push_back(keys[k].time);
+  if (const auto problem = findKeyTimeProblem(times)) {
+    // A problem found at the key after is this key's: it must come before that one.
+    if (first + problem->key == i) throw InvalidInput(keyField(i) + ".time", problem->message);
+    throw InvalidInput(keyField(i) + ".time", "must be less than the time of the key after it (" + formatNumber(keys[i + 1].time) + ")");
   }
 }
 

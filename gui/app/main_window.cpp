@@ -1,6 +1,9 @@
 #include "main_window.hpp"
 
 #include "application.hpp"
+#include "quatviz/app/operations.hpp"
+#include "quatviz/text_format.hpp"
+#include <QRegularExpression>
 
 #include <QAction>
 #include <QApplication>
@@ -184,28 +187,24 @@ QString keyName(int index) {
   return name;
 }
 
-QString lessonDirectory() {
-  for (const QString& dir : {QString(QUATVIZ_SOURCE_SCENES), QString(QUATVIZ_INSTALLED_SCENES)}) {
-    if (QDir(dir).exists()) return dir;
-  }
-  return QUATVIZ_SOURCE_SCENES;
+const app::LessonCatalogue& lessonCatalogue() {
+  // Without the lessons installed the menu is empty; the window still opens any scene file.
+  static const app::LessonCatalogue catalogue = [] {
+    try {
+      return app::lessonCatalogue({QUATVIZ_SOURCE_SCENES, QUATVIZ_INSTALLED_SCENES});
+    } catch (const InvalidInput&) {
+      return app::LessonCatalogue{QUATVIZ_SOURCE_SCENES, {}};
+    }
+  }();
+  return catalogue;
 }
 
+QString lessonDirectory() { return QString::fromStdString(lessonCatalogue().directory.string()); }
+
+/// The lecture's order (lessons.txt), then any other scene of the folder by name.
 QStringList lessonFiles() {
-  const QDir dir(lessonDirectory());
   QStringList files;
-  // The lecture's order (lessons.txt), then any other scene of the folder by name.
-  QFile order(dir.filePath("lessons.txt"));
-  if (order.open(QIODevice::ReadOnly | QIODevice::Text)) {
-    for (const QString& line : QString::fromUtf8(order.readAll()).split('\n')) {
-      const QString stem = line.trimmed();
-      if (stem.isEmpty() || stem.startsWith('#')) continue;
-      if (QFileInfo::exists(dir.filePath(stem + ".json"))) files << dir.filePath(stem + ".json");
-    }
-  }
-  for (const QFileInfo& info : dir.entryInfoList({"*.json"}, QDir::Files, QDir::Name)) {
-    if (!files.contains(info.filePath())) files << info.filePath();
-  }
+  for (const app::Lesson& lesson : lessonCatalogue().lessons) files << QString::fromStdString(lesson.file.string());
   return files;
 }
 
@@ -358,10 +357,7 @@ void MainWindow::connectView(ViewWidget* view) {
     dragKey(row, q, finished, "Turn key " + keyName(row));
   });
   connect(view, &ViewWidget::poleDragged, this, [this](const Quaternion<double>& pole, bool finished) {
-    tryEdit([&] {
-      document_.previewPole("quat:" + formatNumber(pole.w()) + "," + formatNumber(pole.x()) + "," + formatNumber(pole.y()) + "," +
-                            formatNumber(pole.z()));
-    });
+    tryEdit([&] { document_.preview(app::SetPole{pole}); });
     if (finished) document_.commitPreview("Turn S³ in 4D");
   });
   connect(view, &ViewWidget::samplePicked, this, [this](const QString& method, double t) {
@@ -387,7 +383,7 @@ void MainWindow::connectView(ViewWidget* view) {
   connect(view, &ViewWidget::legendClicked, this, [this](const QString& method) { setHighlight(highlight_ == method ? QString() : method); });
   connect(view, &ViewWidget::keyDragRefused, this, [this](const QString& reason) { statusBar()->showMessage(reason, 4000); });
   connect(view, &ViewWidget::handleDragged, this, [this](int handle, const Vector3<double>& to, bool finished) {
-    tryEdit([&] { document_.previewRbfHandle(handle, to); });
+    tryEdit([&] { document_.preview(app::MoveRbfHandle{static_cast<std::size_t>(handle), to}); });
     if (finished) document_.commitPreview(QString("Move handle h%1").arg(handle));
   });
   connect(view, &ViewWidget::handleHovered, this, [this](int handle, const QPoint& global) {
@@ -437,12 +433,12 @@ void MainWindow::setHighlight(const QString& method) {
 }
 
 void MainWindow::dragKey(int key, const Quaternion<double>& q, bool finished, const QString& what) {
-  dragKeyText(key, "quat:" + formatNumber(q.w()) + "," + formatNumber(q.x()) + "," + formatNumber(q.y()) + "," + formatNumber(q.z()), finished, what);
+  dragKeyEdit(app::SetKeyRotation::fromQuaternion(static_cast<std::size_t>(key), q), finished, what);
 }
 
-void MainWindow::dragKeyText(int key, const std::string& rotation, bool finished, const QString& what) {
+void MainWindow::dragKeyEdit(const app::SetKeyRotation& edit, bool finished, const QString& what) {
   // Every step of a drag shows at once; the whole drag is one step of undo.
-  tryEdit([&] { document_.previewKeyRotation(key, rotation); });
+  tryEdit([&] { document_.preview(edit); });
   if (finished) {
     document_.commitPreview(what);
     gestureKey_.reset();
@@ -499,21 +495,13 @@ void MainWindow::buildKeyEditor() {
     connect(b, &QToolButton::clicked, this, [this, action] { tryEdit(action); });
     buttons->addWidget(b);
   };
-  auto row = [this] { return std::max(0, keyTable_->currentRow()); };
-  button("Add", [this] {
-    // One more key, turned on from the last as the path was turning, one key interval later.
-    const auto& keys = document_.scene().keys;
-    std::vector<Quaternion<double>> rotations;
-    for (const auto& k : keys) rotations.push_back(k.rotation.quaternion());
-    const Quaternion<double> next = app::nextKeyRotation(rotations);
-    const double interval = keys.size() >= 2 ? keys.back().time - keys[keys.size() - 2].time : 1.0;
-    document_.insertKey(static_cast<int>(keys.size()), formatRotation(KeyRotation<double>::fromQuaternion(next), "quat"),
-                        keys.back().time + interval);
-  });
-  button("Duplicate", [this, row] { document_.duplicateKey(row()); });
-  button("Delete", [this, row] { document_.removeKey(row()); });
-  button("Up", [this, row] { document_.moveKey(row(), -1); });
-  button("Down", [this, row] { document_.moveKey(row(), +1); });
+  auto row = [this] { return static_cast<std::size_t>(std::max(0, keyTable_->currentRow())); };
+  // One more key, turned on from the last as the path was turning, one key interval later.
+  button("Add", [this] { document_.apply(app::AppendKey{}); });
+  button("Duplicate", [this, row] { document_.apply(app::DuplicateKey{row()}); });
+  button("Delete", [this, row] { document_.apply(app::RemoveKey{row()}); });
+  button("Up", [this, row] { document_.apply(app::MoveKey{row(), -1}); });
+  button("Down", [this, row] { document_.apply(app::MoveKey{row(), +1}); });
   layout->addLayout(buttons);
   buildKeySliders(layout);
   connect(keyTable_, &QTableWidget::cellChanged, this, [this](int r, int c) {
@@ -613,16 +601,24 @@ void MainWindow::refreshKeySliders() {
 void MainWindow::keySlid(int group, bool finished) {
   const int row = std::max(0, keyTable_->currentRow());
   auto degrees = [this](int i) { return keySliders_[static_cast<std::size_t>(i)]->value() / 10.0; };
-  std::string rotation;
+  // The key in the sliders' own form: axis and angle, or the three angles.
+  KeyRotation<double> rotation;
+  std::string format;
   if (group == 0) {
     const double azimuth = degrees(1) * M_PI / 180, elevation = degrees(2) * M_PI / 180;
-    rotation = "axis-angle:" + formatNumber(std::cos(elevation) * std::cos(azimuth)) + "," + formatNumber(std::cos(elevation) * std::sin(azimuth)) +
-               "," + formatNumber(std::sin(elevation)) + "," + formatNumber(degrees(0));
+    const Vector3<double> axis(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+    rotation = KeyRotation<double>::fromAxisAngle(axis, Angle<double>::degrees(degrees(0)));
+    format = "axis-angle";
   } else {
-    rotation = std::string(sliderConvention_ == AngleConvention::Fixed ? "fixed:" : "euler:") + eulerOrder_->currentText().toStdString() + ":" +
-               formatNumber(degrees(3)) + "," + formatNumber(degrees(4)) + "," + formatNumber(degrees(5));
+    EulerAngles<double> e;
+    e.convention = sliderConvention_;
+    e.order = AxisOrder::parse(eulerOrder_->currentText().toStdString());
+    for (int k = 0; k < 3; ++k) e.angles[k] = Angle<double>::degrees(degrees(3 + k));
+    rotation = KeyRotation<double>::fromEuler(e);
+    format = std::string(sliderConvention_ == AngleConvention::Fixed ? "fixed:" : "euler:") + e.order.name();
   }
-  dragKeyText(row, rotation, finished, "Turn key " + keyName(row));
+  const auto key = static_cast<std::size_t>(row);
+  dragKeyEdit(app::SetKeyRotation{key, rotation, formatRotation(rotation, format)}, finished, "Turn key " + keyName(row));
 }
 
 QString MainWindow::keyColumnFormat(int column) const {
@@ -645,18 +641,23 @@ bool MainWindow::editKeyCell(int row, int column, const QString& typed) {
       bool number = false;
       const double t = text.toDouble(&number);
       if (!number) throw InvalidInput("'" + text.toStdString() + "' is not a time");
-      document_.setKeyTime(row, t);
+      document_.apply(app::SetKeyTime{static_cast<std::size_t>(row), t});
     } else {
       // A bare list of numbers is read in the column's own representation.
       QString rot = text;
       const QString format = keyColumnFormat(column);
       if (column >= 2 && !text.contains(':')) rot = format + ":" + text;
-      document_.setKeyRotation(row, rot.toStdString());
+      document_.apply(app::SetKeyRotation::fromText(static_cast<std::size_t>(row), rot.toStdString()));
     }
     keyError_->clear();
+  } catch (const InvalidInput& e) {
+    ok = false;
+    keyError_->setText(QString("Key %1: %2").arg(keyName(row)).arg(QString::fromStdString(e.problem())));
+    lastError_ = keyError_->text();
+    refreshKeyTable();  // back to the key's value
   } catch (const std::exception& e) {
     ok = false;
-    keyError_->setText(QString("Key %1: %2").arg(keyName(row)).arg(e.what()));
+    keyError_->setText(QString("Internal error (please report it): %1").arg(e.what()));
     lastError_ = keyError_->text();
     refreshKeyTable();  // back to the key's value
   }
@@ -673,7 +674,7 @@ void MainWindow::buildMethodsPanel() {
   connect(extraMethod_, &QLineEdit::returnPressed, this, [this] {
     tryEdit([this] {
       const Method m = Method::parse(extraMethod_->text().trimmed().toStdString());
-      document_.setMethodEnabled(m.name(), true);
+      document_.apply(app::ShowMethod{m, true});
       extraMethod_->clear();
     });
   });
@@ -682,7 +683,7 @@ void MainWindow::buildMethodsPanel() {
   longWay_ = new QCheckBox("take the long way (-q)", panel);
   longWay_->setToolTip("q and -q are the same rotation: heading for -q turns the other way round, 360 deg minus the short angle.");
   connect(longWay_, &QCheckBox::toggled, this, [this](bool on) {
-    if (!refreshing_) tryEdit([this, on] { document_.setArc(on ? Arc::Longest : Arc::Shortest); });
+    if (!refreshing_) tryEdit([this, on] { document_.apply(app::SetArc{on ? Arc::Longest : Arc::Shortest}); });
   });
   form->addRow(longWay_);
   steps_ = new QSpinBox(panel);
@@ -691,19 +692,29 @@ void MainWindow::buildMethodsPanel() {
   connect(steps_, &QSpinBox::editingFinished, this, [this] {
     const Scene& scene = document_.scene();
     const int written = scene.stepsWritten > 0 ? scene.stepsWritten : scene.steps;
-    if (!refreshing_ && steps_->value() != written) tryEdit([this] { document_.setSteps(steps_->value()); });
+    if (!refreshing_ && steps_->value() != written) tryEdit([this] { document_.apply(app::SetSteps{steps_->value()}); });
   });
   form->addRow("steps", steps_);
   projection_ = new QComboBox(panel);
   for (const std::string& p : projectionNames().names()) projection_->addItem(QString::fromStdString(p));
   connect(projection_, &QComboBox::currentTextChanged, this, [this](const QString& p) {
-    if (!refreshing_) tryEdit([this, p] { document_.setProjection(p.toStdString()); });
+    if (!refreshing_) tryEdit([this, p] { document_.apply(app::SetProjection{projectionNames().parse(p.toStdString())}); });
   });
   form->addRow("projection", projection_);
   pole_ = new QLineEdit(panel);
   pole_->setToolTip("The stereographic pole (a ROT): it goes to infinity, its antipode to the centre.");
   connect(pole_, &QLineEdit::editingFinished, this, [this] {
-    if (!refreshing_) tryEdit([this] { document_.setPole(pole_->text().trimmed().toStdString()); });
+    if (!refreshing_) {
+      tryEdit([this] {
+        Quaternion<double> pole;
+        try {
+          pole = parseRotation(pole_->text().trimmed().toStdString()).key.quaternion();
+        } catch (const InvalidInput& e) {
+          throw e.within("pole");
+        }
+        document_.apply(app::SetPole{pole});
+      });
+    }
   });
   form->addRow("pole", pole_);
   easing_ = new QComboBox(panel);
@@ -711,11 +722,7 @@ void MainWindow::buildMethodsPanel() {
   easing_->setToolTip("The ease-in/ease-out of the scene's position curve (curve view and plots).");
   connect(easing_, &QComboBox::currentTextChanged, this, [this](const QString& e) {
     if (refreshing_ || !document_.scene().curve) return;
-    tryEdit([this, e] {
-      SceneDocument::Json j = document_.json();
-      j["curve"]["easing"] = e.toStdString();
-      document_.edit(j, "Choose the easing");
-    });
+    tryEdit([this, e] { document_.apply(app::SetCurveEasing{e.toStdString()}); });
   });
   form->addRow("easing", easing_);
   auto* theme = new QComboBox(panel);
@@ -993,14 +1000,39 @@ void MainWindow::advancePlayback() {
   setTime(t);
 }
 
+namespace {
+/// An error's field as the window shows it: "keys[1].time" is "q₁ time", "rbf.handles[2].to" is
+/// "handle h2".
+QString fieldInWords(const std::string& field) {
+  static const QRegularExpression key(R"(^keys\[(\d+)\]\.?)"), handle(R"(^rbf\.handles\[(\d+)\](\.to)?)");
+  QString f = QString::fromStdString(field);
+  if (const auto m = key.match(f); m.hasMatch()) {
+    const QString rest = f.mid(m.capturedLength());
+    return QString::fromStdString("q" + subscript(m.captured(1).toInt())) + (rest.isEmpty() ? "" : " " + rest);
+  }
+  if (const auto m = handle.match(f); m.hasMatch()) return "handle h" + m.captured(1);
+  return f.replace('_', ' ');
+}
+}  // namespace
+
+QString MainWindow::refusal(const InvalidInput& e) {
+  const QString problem = QString::fromStdString(e.problem());
+  return e.field().empty() ? problem : fieldInWords(e.field()) + ": " + problem;
+}
+
 void MainWindow::tryEdit(const std::function<void()>& edit) {
   try {
     edit();
     keyError_->clear();
-  } catch (const std::exception& e) {
+  } catch (const InvalidInput& e) {
     // A refused edit is said once, in the status bar; the scene stays as it was.
-    lastError_ = QString::fromUtf8(e.what());
+    lastError_ = refusal(e);
     statusBar()->showMessage("Refused: " + lastError_, 10000);
+    refresh();
+  } catch (const std::exception& e) {
+    // Not the input's fault: said as the program's own error, apart from a refusal.
+    lastError_ = QString::fromUtf8(e.what());
+    statusBar()->showMessage("Internal error (the scene is unchanged; please report it): " + lastError_, 15000);
     refresh();
   }
 }
@@ -1130,8 +1162,8 @@ bool MainWindow::exportSamples(const QString& path) {
   try {
     std::ostringstream csv;
     // Every step of the scene, not only the ones the views draw.
-    if (document_.scene().stepsWritten > 0) {
-      writeSceneSamplesCsv(SampledScene(parseScene(document_.text(), document_.source().toStdString())), csv);
+    if (document_.scene().steps != document_.sampled()->scene().steps) {
+      writeSceneSamplesCsv(SampledScene(document_.scene()), csv);
     } else {
       writeSceneSamplesCsv(*document_.sampled(), csv);
     }
@@ -1234,7 +1266,7 @@ void MainWindow::refreshMethods() {
       box = new QCheckBox(QString::fromStdString(name), this);
       box->setToolTip(tooltipFor(m));
       connect(box, &QCheckBox::toggled, this, [this, name](bool on) {
-        if (!refreshing_) tryEdit([this, name, on] { document_.setMethodEnabled(name, on); });
+        if (!refreshing_) tryEdit([this, name, on] { document_.apply(app::ShowMethod{Method::parse(name), on}); });
       });
       // The next free cell, two a row.
       int n = 0;
@@ -1253,8 +1285,7 @@ void MainWindow::refreshMethods() {
   steps_->setValue(scene.stepsWritten > 0 ? scene.stepsWritten : scene.steps);
   projection_->setCurrentText(QString::fromStdString(projectionNames().name(scene.projection.kind)));
   const auto& p = scene.projection.pole;
-  pole_->setText(QString::fromStdString("quat:" + formatNumber(p.w()) + "," + formatNumber(p.x()) + "," + formatNumber(p.y()) + "," +
-                                        formatNumber(p.z())));
+  pole_->setText(QString::fromStdString(formatRotation(KeyRotation<double>::fromQuaternion(p), "quat")));
   easing_->setEnabled(scene.curve.has_value());
   if (scene.curve) {
     if (easing_->findText(QString::fromStdString(scene.curve->easingName)) < 0) easing_->addItem(QString::fromStdString(scene.curve->easingName));

@@ -96,6 +96,8 @@ class MainWindow : public QMainWindow {
   void fillReadouts();
   void refreshTitle();
   void advancePlayback();
+  /// A refused edit's message, its field named as the window names it ("q₁ time: ...").
+  static QString refusal(const InvalidInput& e);
   void tryEdit(const std::function<void()>& edit);
   void addRecent(const QString& path);
   void rebuildRecentMenu();
@@ -114,8 +116,8 @@ class MainWindow : public QMainWindow {
   void connectView(ViewWidget* view);
   /// One step of a drag of a key (a move on S^3 or an arcball turn), live; `finished` ends it.
   void dragKey(int key, const Quaternion<double>& q, bool finished, const QString& what);
-  /// The same with the key as a ROT (the sliders keep the key in their own form).
-  void dragKeyText(int key, const std::string& rotation, bool finished, const QString& what);
+  /// The same with the key as the sliders make it (in their own form).
+  void dragKeyEdit(const app::SetKeyRotation& edit, bool finished, const QString& what);
   void buildKeySliders(QVBoxLayout* layout);
   /// The sliders follow the selected key (all but the one being dragged).
   void refreshKeySliders();

@@ -1,5 +1,6 @@
 // The window, driven as a student would drive it, checked against core's numbers. Runs under
 // Xvfb with the xcb platform.
+#include <nlohmann/json.hpp>
 #include <QAction>
 #include <QComboBox>
 #include <QApplication>
@@ -139,7 +140,7 @@ class MainWindowTest : public QObject {
     QVERIFY(!window_->editKeyCell(0, 2, "1,2,x,0"));
     QVERIFY(window_->lastError().contains("'x' is not a number"));
     QVERIFY(!window_->editKeyCell(1, 0, "-3"));  // before key 0
-    QVERIFY(window_->lastError().contains("must be after"));
+    QVERIFY(window_->lastError().contains("must be greater than the time of the key before it"));
     QVERIFY(!window_->editKeyCell(0, 6, "1,0,0,0,1,0,0,0,2"));  // not a rotation
     QCOMPARE(window_->document().text(), before);
     QVERIFY(!window_->isWindowModified());
@@ -195,7 +196,7 @@ class MainWindowTest : public QObject {
   void draggingAKeyOnS3MovesItThroughTheInverseProjectionLive() {
     QFETCH(QString, projection);
     QVERIFY(window_->openScene(lesson("lerp-vs-slerp")));
-    window_->document().setProjection(projection.toStdString());
+    window_->document().apply(app::SetProjection{projectionNames().parse(projection.toStdString())});
     const std::string given = window_->document().scene().keys[1].text;
     const Quaternion<double> before = window_->document().scene().keys[1].rotation.quaternion();
     window_->findChild<QDockWidget*>("view-s3")->raise();
@@ -214,6 +215,8 @@ class MainWindowTest : public QObject {
     const viz::CameraSpec camera = s3->camera();
     const viz::Rect plot = s3->layout().plot;
     const int undoBefore = window_->document().undoStack()->count();
+    // Each move of the drag is a typed edit of the scene: no scene text is read.
+    const std::size_t parsedBefore = scenesParsed();
     QWindow* surface = s3->embeddedOpenGLWindow();
     QTest::mousePress(surface, Qt::LeftButton, Qt::NoModifier, start);
     QTest::mouseMove(surface, start + QPoint(20, -10));
@@ -222,6 +225,7 @@ class MainWindowTest : public QObject {
     QTest::mouseMove(surface, start + QPoint(40, -25));
     QTest::mouseRelease(surface, Qt::LeftButton, Qt::NoModifier, start + QPoint(40, -25));
     QVERIFY(during != given);
+    QCOMPARE(scenesParsed(), parsedBefore);
     // Where the key must be: the grabbed point moved in the screen plane, mapped back to S^3.
     const double pixelsPerUnit = plot.height / (2 * camera.halfHeight);
     const Vector3<double> right = camera.viewUp.cross(camera.direction).normalized();
@@ -269,7 +273,7 @@ class MainWindowTest : public QObject {
     const Vector3<double> up = camera.direction.cross(right).normalized();
     const Vector3<double> expected = before + right * (30 * ratio / pixelsPerUnit) - up * (20 * ratio / pixelsPerUnit);
     const auto& edit = *window_->document().scene().rbf;
-    QVERIFY2((edit.to[1] - expected).norm() < 1e-6, qPrintable(QString::fromStdString(window_->document().json()["rbf"]["handles"][1].dump())));
+    QVERIFY2((edit.to[1] - expected).norm() < 1e-6, qPrintable(QString::fromStdString(window_->document().text())));
     for (const auto& deformation : window_->document().sampled()->rbfDeformations()) QVERIFY((deformation.apply(edit.at[1]) - edit.to[1]).norm() < 1e-10);
     // The camera stayed, the drag is one step of undo, and undo puts the handle back.
     QVERIFY((rbf->camera().direction - camera.direction).norm() < 1e-12);
@@ -532,9 +536,9 @@ class MainWindowTest : public QObject {
     }
     // The million steps: the views draw 4096 of them, the steps box and the file keep them all.
     QVERIFY(window_->openScene(QString(QUATVIZ_TEST_DATA_DIR) + "/million-steps.json"));
-    QCOMPARE(window_->document().scene().steps, kFigureSteps);
-    QCOMPARE(window_->document().scene().stepsWritten, 1000000);
-    QCOMPARE(window_->document().json()["steps"].get<int>(), 1000000);
+    QCOMPARE(window_->document().sampled()->scene().steps, kFigureSteps);
+    QCOMPARE(window_->document().scene().steps, 1000000);
+    QVERIFY(window_->document().text().find("\"steps\": 1000000") != std::string::npos);
   }
 
   void switchingToTheDarkThemeDarkensEveryViewEndToEnd() {
@@ -624,17 +628,17 @@ class MainWindowTest : public QObject {
     QVERIFY(window_->openScene(lesson("keyframes")));
     const std::string before = window_->document().text();
     auto& doc = window_->document();
-    doc.setKeyRotation(2, "euler:ZYX:10,20,30");
-    doc.setKeyTime(1, 0.8);
-    doc.duplicateKey(0);
-    doc.removeKey(3);
-    doc.moveKey(0, 1);
-    doc.setMethodEnabled("squad", true);
-    doc.setSteps(17);
-    doc.setArc(Arc::Shortest);
+    doc.apply(app::SetKeyRotation::fromText(2, "euler:ZYX:10,20,30"));
+    doc.apply(app::SetKeyTime{1, 0.8});
+    doc.apply(app::DuplicateKey{0});
+    doc.apply(app::RemoveKey{3});
+    doc.apply(app::MoveKey{0, 1});
+    doc.apply(app::ShowMethod{Method::parse("squad"), true});
+    doc.apply(app::SetSteps{17});
+    doc.apply(app::SetArc{Arc::Shortest});
     // Duplicated keys the long way are exact antipodes: nlerp cannot cross them, so it is refused.
-    doc.duplicateKey(0);
-    QVERIFY_EXCEPTION_THROWN(doc.setArc(Arc::Longest), InvalidInput);
+    doc.apply(app::DuplicateKey{0});
+    QVERIFY_EXCEPTION_THROWN(doc.apply(app::SetArc{Arc::Longest}), InvalidInput);
     QVERIFY(doc.text() != before);
     while (doc.undoStack()->canUndo()) doc.undoStack()->undo();
     QCOMPARE(doc.text(), before);

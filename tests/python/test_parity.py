@@ -35,7 +35,8 @@ def by_cli(cli, *args):
         return None
     assert r.returncode == 2, r.stderr
     assert r.stderr.count("\n") == 1, r.stderr
-    m = re.match(r"quatviz \w+: (--[\w\[\].]+): ", r.stderr)
+    # "--steps: must be ..." from core's check, "--t 'nan' is not finite" from reading the option.
+    m = re.match(r"quatviz \w+: (--[\w\[\].]+)[: ]", r.stderr)
     assert m, r.stderr
     return m.group(1)
 

@@ -34,6 +34,32 @@ std::string quaternionText(const Quaternion<double>& q) {
   return formatRotation(KeyRotation<double>::fromQuaternion(q), "quat");
 }
 
+ReadKeys readKeys(const std::vector<KeyInput>& keys, const std::optional<std::vector<double>>& times) {
+  ReadKeys out;
+  const std::size_t count = keys.size();
+  if (count < 2) throw InvalidInput("keys", "at least two keys are needed, got " + std::to_string(count));
+  if (count > kMaxKeys) throw InvalidInput("keys", "at most " + std::to_string(kMaxKeys) + " keys, got " + std::to_string(count));
+  for (std::size_t i = 0; i < count; ++i) {
+    try {
+      const KeyInput& given = keys[i];
+      std::string text = std::holds_alternative<std::string>(given) ? std::get<std::string>(given) : quaternionText(std::get<Quaternion<double>>(given));
+      ParsedRotation parsed = parseRotation(text);
+      for (auto& w : parsed.warnings) out.warnings.push_back(KeyWarning{i, std::move(w)});
+      out.keys.push_back(SceneKey{parsed.key, std::move(text), double(i) / double(count - 1)});
+    } catch (const InvalidInput& e) {
+      throw e.within("keys[" + std::to_string(i) + "]");
+    }
+  }
+  if (times) {
+    if (times->size() != count) {
+      throw InvalidInput("times", "has " + std::to_string(times->size()) + " values for " + std::to_string(count) + " keys");
+    }
+    if (const auto problem = findKeyTimeProblem(*times)) throw InvalidInput("times[" + std::to_string(problem->key) + "]", problem->message);
+    for (std::size_t i = 0; i < count; ++i) out.keys[i].time = (*times)[i];
+  }
+  return out;
+}
+
 KeyedScene keyedScene(const KeyedSceneRequest& request) {
   KeyedScene out;
   Scene& scene = out.scene;
@@ -43,28 +69,9 @@ KeyedScene keyedScene(const KeyedSceneRequest& request) {
   } catch (const InvalidInput& e) {
     throw e.within("method");
   }
-  const std::size_t count = request.keys.size();
-  if (count < 2) throw InvalidInput("keys", "at least two keys are needed, got " + std::to_string(count));
-  if (count > kMaxKeys) throw InvalidInput("keys", "at most " + std::to_string(kMaxKeys) + " keys, got " + std::to_string(count));
-  for (std::size_t i = 0; i < count; ++i) {
-    try {
-      const KeyInput& given = request.keys[i];
-      std::string text = std::holds_alternative<std::string>(given) ? std::get<std::string>(given) : quaternionText(std::get<Quaternion<double>>(given));
-      ParsedRotation parsed = parseRotation(text);
-      for (auto& w : parsed.warnings) out.warnings.push_back(KeyWarning{i, std::move(w)});
-      scene.keys.push_back(SceneKey{parsed.key, std::move(text), double(i) / double(count - 1)});
-    } catch (const InvalidInput& e) {
-      throw e.within("keys[" + std::to_string(i) + "]");
-    }
-  }
-  if (request.times) {
-    const std::vector<double>& times = *request.times;
-    if (times.size() != count) {
-      throw InvalidInput("times", "has " + std::to_string(times.size()) + " values for " + std::to_string(count) + " keys");
-    }
-    if (const auto problem = findKeyTimeProblem(times)) throw InvalidInput("times[" + std::to_string(problem->key) + "]", problem->message);
-    for (std::size_t i = 0; i < count; ++i) scene.keys[i].time = times[i];
-  }
+  ReadKeys read = readKeys(request.keys, request.times);
+  scene.keys = std::move(read.keys);
+  out.warnings = std::move(read.warnings);
   checkSteps(request.steps, "steps");
   scene.steps = static_cast<int>(request.steps);
   scene.arc = request.arc;

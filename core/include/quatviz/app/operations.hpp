@@ -58,6 +58,23 @@ std::string quaternionText(const Quaternion<double>& q);
 /// A key as a front-end is given it: a ROT text or a quaternion (w, x, y, z).
 using KeyInput = std::variant<std::string, Quaternion<double>>;
 
+struct KeyWarning {
+  std::size_t key = 0;
+  std::string text;
+};
+
+/// Keys read from what a front-end was given.
+struct ReadKeys {
+  std::vector<SceneKey> keys;
+  /// What the keys' reading said (a quaternion that was normalized), by key.
+  std::vector<KeyWarning> warnings;
+};
+
+/// 2 to kMaxKeys keys, each a ROT or a quaternion, at `times` (as many as keys, strictly
+/// increasing: findKeyTimeProblem), or evenly spread over [0, 1] without them. Throws InvalidInput
+/// about "keys", "keys[I]", "times" or "times[I]".
+ReadKeys readKeys(const std::vector<KeyInput>& keys, const std::optional<std::vector<double>>& times);
+
 /// A scene of keys, one method and a number of steps, as `quatviz sample --keys` and Python's
 /// sample_keys ask for it.
 struct KeyedSceneRequest {
@@ -71,20 +88,14 @@ struct KeyedSceneRequest {
   std::string name = "keys";
 };
 
-struct KeyWarning {
-  std::size_t key = 0;
-  std::string text;
-};
-
 struct KeyedScene {
   Scene scene;
   /// What the keys' reading said (a quaternion that was normalized), by key.
   std::vector<KeyWarning> warnings;
 };
 
-/// The scene of `request`: 2 to kMaxKeys keys, each a ROT or a quaternion; as many times as keys,
-/// strictly increasing (findKeyTimeProblem); 1 to kMaxSteps steps (checkSteps). Throws InvalidInput
-/// about "method", "keys", "keys[I]", "times", "times[I]" or "steps".
+/// The scene of `request`: its keys as readKeys reads them, 1 to kMaxSteps steps (checkSteps).
+/// Throws InvalidInput about "method", "keys", "keys[I]", "times", "times[I]" or "steps".
 KeyedScene keyedScene(const KeyedSceneRequest& request);
 
 // -- Curves -------------------------------------------------------------------------------------

@@ -1050,9 +1050,19 @@ std::optional<QSize> MainWindow::askSize(const QString& title, const QString& se
   const QString size = QInputDialog::getText(this, title, "Width x height:", QLineEdit::Normal, QSettings().value(setting, fallback).toString(), &ok);
   if (!ok) return std::nullopt;
   const QStringList wh = size.split('x');
-  const int w = wh.size() == 2 ? wh[0].trimmed().toInt() : 0, h = wh.size() == 2 ? wh[1].trimmed().toInt() : 0;
-  if (w < 64 || h < 64 || w > viz::kMaxImageSide || h > viz::kMaxImageSide) {
-    reportError(QString("'%1' is not a size: WIDTHxHEIGHT, each from 64 to %2").arg(size).arg(viz::kMaxImageSide));
+  bool wOk = false, hOk = false;
+  const int w = wh.size() == 2 ? wh[0].trimmed().toInt(&wOk) : 0, h = wh.size() == 2 ? wh[1].trimmed().toInt(&hOk) : 0;
+  if (!wOk || !hOk) {
+    reportError(QString("'%1' is not a size: expected WIDTHxHEIGHT, e.g. 1200x900").arg(size));
+    return std::nullopt;
+  }
+  // The figures' own limits, as every front-end checks them.
+  viz::RenderRequest request;
+  request.width = w, request.height = h;
+  try {
+    viz::validate(request);
+  } catch (const InvalidInput& e) {
+    reportError(QString("'%1': %2").arg(size, QString::fromStdString(e.problem())));
     return std::nullopt;
   }
   QSettings().setValue(setting, size);

@@ -1,6 +1,8 @@
 // The window, driven as a student would drive it, checked against core's numbers. Runs under
 // Xvfb with the xcb platform.
 #include <nlohmann/json.hpp>
+
+#include "../support/degenerate_keys.hpp"
 #include <QAction>
 #include <QComboBox>
 #include <QApplication>
@@ -774,15 +776,13 @@ class MainWindowTest : public QObject {
 
   void degenerateKeysOpenDrawAndStepTheTimeline() {
     QTemporaryDir dir;
-    const std::vector<std::vector<const char*>> keySets = {
-        {"quat:1,0,0,0", "quat:1,0,0,0"},                  {"axis-angle:1,2,3,70", "axis-angle:1,2,3,70"},
-        {"quat:1,0,0,0", "quat:1,0,0,0", "quat:1,0,0,0"},  {"quat:1,0,0,0", "axis-angle:0,0,1,180"},
-        {"quat:0.5,0.5,0.5,0.5", "quat:-0.5,-0.5,-0.5,-0.5"}, {"axis-angle:0,0,1,30", "axis-angle:0,0,1,30.000000001"}};
+    const auto& keySets = test::degenerateKeySets();
     for (const char* name : {"default", "lerp-vs-slerp", "gimbal-lock", "projections"}) {
       for (std::size_t k = 0; k < keySets.size(); ++k) {
         nlohmann::json scene = nlohmann::json::parse(readFile(lesson(name)));
         scene["keys"] = nlohmann::json::array();
-        for (std::size_t i = 0; i < keySets[k].size(); ++i) scene["keys"].push_back({{"rotation", keySets[k][i]}, {"time", double(i)}});
+        const auto& keys = keySets[k].keys;
+        for (std::size_t i = 0; i < keys.size(); ++i) scene["keys"].push_back({{"rotation", keys[i]}, {"time", double(i)}});
         scene.erase("time");
         const QString path = dir.filePath(QString("%1-%2.json").arg(name).arg(k));
         std::ofstream(path.toStdString()) << scene.dump();

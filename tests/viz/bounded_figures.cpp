@@ -31,6 +31,7 @@
 #include <unistd.h>
 #include <vector>
 
+#include "../support/degenerate_keys.hpp"
 #include "quatviz/method.hpp"
 #include "quatviz/names.hpp"
 #include "quatviz/scene.hpp"
@@ -58,23 +59,8 @@ extern "C" void onWatchdog(int) {
   _exit(1);
 }
 
-struct KeySet {
-  const char* name;
-  std::vector<const char*> keys;
-};
-
-const std::vector<KeySet>& degenerateKeySets() {
-  static const std::vector<KeySet> sets = {
-      {"identity-twice", {"quat:1,0,0,0", "quat:1,0,0,0"}},
-      {"one-key-twice", {"axis-angle:1,2,3,70", "axis-angle:1,2,3,70"}},
-      {"identity-three-times", {"quat:1,0,0,0", "quat:1,0,0,0", "quat:1,0,0,0"}},
-      {"half-turn", {"quat:1,0,0,0", "axis-angle:0,0,1,180"}},
-      {"q-and-minus-q", {"quat:0.5,0.5,0.5,0.5", "quat:-0.5,-0.5,-0.5,-0.5"}},
-      {"tiny-step", {"axis-angle:0,0,1,30", "axis-angle:0,0,1,30.000000001"}},
-      {"half-turn-and-back", {"quat:1,0,0,0", "axis-angle:1,0,0,180", "quat:1,0,0,0"}},
-  };
-  return sets;
-}
+using test::degenerateKeySets;
+using test::KeySet;
 
 std::string readFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

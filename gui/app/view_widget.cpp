@@ -88,20 +88,6 @@ void ViewWidget::setView(ViewKind view) {
   rebuild();
 }
 
-Quaternion<double> ViewWidget::turnedPole(const PoleDrag& drag, const QPointF& moved) const {
-  // Like a trackball: a drag across half the view turns S^3 by 90 degrees about the axis that is
-  // square to the drag and to the line of sight, by left multiplication (a rotation of R^4).
-  const double reach = std::max(1.0, std::min(width(), height()) / 2.0);
-  const double angle = std::hypot(moved.x(), moved.y()) / reach * (M_PI / 2);
-  const Vector3<double> right = drag.camera.viewUp.cross(drag.camera.direction).normalized();
-  const Vector3<double> up = drag.camera.direction.cross(right).normalized();
-  const Vector3<double> across = right * moved.x() - up * moved.y();
-  if (!(angle > 0) || !(across.norm() > 0)) return drag.pole;
-  const Vector3<double> axis = drag.camera.direction.cross(across).normalized();
-  const Quaternion<double> turn(std::cos(angle / 2), axis * std::sin(angle / 2));
-  return (turn * drag.pole).normalized();
-}
-
 std::optional<ViewWidget::SampleAt> ViewWidget::sampleAt(const QPointF& at) const {
   if (!renderers_.scene || figure_.samples.empty()) return std::nullopt;
   // The sample nearest the pointer on the screen, within 8 points.
@@ -198,27 +184,56 @@ void ViewWidget::resetCamera() {
   rebuild();
 }
 
-Vector3<double> ViewWidget::ballPoint(const QPointF& at) const {
-  return arcballPoint((at.x() - ball_.centre.x()) / ball_.radius, (ball_.centre.y() - at.y()) / ball_.radius);
+void ViewWidget::nudgeKey(const QKeyEvent& key) {
+  // Arrow keys nudge the selected key by 1 degree (Shift: 5) about the camera's axes.
+  const double step = (key.modifiers() & Qt::ShiftModifier ? 5.0 : 1.0) * M_PI / 180;
+  const viz::CameraSpec camera = viz::cameraSpecOf(renderers_.scene->GetActiveCamera());
+  const Vector3<double> right = camera.viewUp.cross(camera.direction).normalized();
+  const Vector3<double> up = camera.direction.cross(right).normalized();
+  Vector3<double> axis = Vector3<double>::Zero();
+  if (key.key() == Qt::Key_Left) axis = -up;
+  else if (key.key() == Qt::Key_Right) axis = up;
+  else if (key.key() == Qt::Key_Up) axis = -right;
+  else if (key.key() == Qt::Key_Down) axis = right;
+  emit arcballDragged(Quaternion<double>(std::cos(step / 2), axis * std::sin(step / 2)), true);
+}
+
+std::unique_ptr<DragGesture> ViewWidget::startDrag(const QMouseEvent& mouse) {
+  if (mouse.button() != Qt::LeftButton || !renderers_.scene) return nullptr;
+  const viz::CameraSpec camera = viz::cameraSpecOf(renderers_.scene->GetActiveCamera());
+  if (view_ == ViewKind::Body && (mouse.modifiers() & Qt::ControlModifier)) {
+    // The ball is fixed for the whole drag, even if the view is resized meanwhile.
+    return arcballDrag(*this, mouse.localPos(), QPointF(width() / 2.0, height() / 2.0), std::min(width(), height()) / 2.0, camera);
+  }
+  if (view_ == ViewKind::S3 && mouse.modifiers() == Qt::ShiftModifier) {
+    // Shift+drag turns S^3 itself in 4D: the pole moves, and with it the whole picture.
+    if (scene_->scene().projection.kind != ProjectionKind::Stereographic) {
+      emit keyDragRefused("Shift+drag turns S³ in 4D by moving the pole of the stereographic projection; this view uses another");
+      return nullptr;
+    }
+    userCamera_ = true;
+    return poleDrag(*this, mouse.localPos(), scene_->scene().projection.pole, camera, std::min(width(), height()) / 2.0);
+  }
+  if (mouse.modifiers() != Qt::NoModifier) return nullptr;
+  // A key's circle or a handle under the pointer: the drag moves it, and the camera stays.
+  const viz::PageGlyph* g = draggableAt(mouse.localPos());
+  if (!g) return nullptr;
+  userCamera_ = true;
+  // The scale of the drag is the one it was grabbed at, whatever the view does meanwhile.
+  const double pixelsPerUnit = figureView_.layout().plot.height / (2 * camera.halfHeight);
+  const Scene& scene = scene_->scene();
+  if (g->handle >= 0) return handleDrag(*this, g->handle, scene.rbf->to.at(static_cast<std::size_t>(g->handle)), mouse.localPos(), camera, pixelsPerUnit);
+  return keyDrag(*this, g->key, g->anchor, mouse.localPos(), camera, pixelsPerUnit, scene.keys.at(static_cast<std::size_t>(g->key)).rotation.quaternion(),
+                 scene.projection);
 }
 
 bool ViewWidget::eventFilter(QObject* watched, QEvent* event) {
   if (watched != embeddedOpenGLWindow()) return QVTKOpenGLStereoWidget::eventFilter(watched, event);
   const auto type = event->type();
   if (type == QEvent::KeyPress && (view_ == ViewKind::S3 || view_ == ViewKind::Body) && renderers_.scene) {
-    // Arrow keys nudge the selected key by 1 degree (Shift: 5) about the camera's axes.
     auto* key = static_cast<QKeyEvent*>(event);
-    const double step = (key->modifiers() & Qt::ShiftModifier ? 5.0 : 1.0) * M_PI / 180;
-    const viz::CameraSpec camera = viz::cameraSpecOf(renderers_.scene->GetActiveCamera());
-    const Vector3<double> right = camera.viewUp.cross(camera.direction).normalized();
-    const Vector3<double> up = camera.direction.cross(right).normalized();
-    Vector3<double> axis = Vector3<double>::Zero();
-    if (key->key() == Qt::Key_Left) axis = -up;
-    else if (key->key() == Qt::Key_Right) axis = up;
-    else if (key->key() == Qt::Key_Up) axis = -right;
-    else if (key->key() == Qt::Key_Down) axis = right;
-    else return false;
-    emit arcballDragged(Quaternion<double>(std::cos(step / 2), axis * std::sin(step / 2)), true);
+    if (key->key() != Qt::Key_Left && key->key() != Qt::Key_Right && key->key() != Qt::Key_Up && key->key() != Qt::Key_Down) return false;
+    nudgeKey(*key);
     return true;
   }
   if (type != QEvent::MouseButtonPress && type != QEvent::MouseMove && type != QEvent::MouseButtonRelease) return false;
@@ -227,104 +242,23 @@ bool ViewWidget::eventFilter(QObject* watched, QEvent* event) {
     hover(mouse->localPos());
     return false;
   }
-  // A click (press and release in one place) on a sample picks it; a drag turns the view.
+  // A click (press and release in one place) on a sample picks it; a drag moves what it holds.
   if (type == QEvent::MouseButtonPress) clickAt_ = mouse->localPos();
-  if (type == QEvent::MouseButtonRelease && clickAt_ && !keyDrag_ && !handleDrag_ && !poleDrag_ && !dragStart_ &&
-      (mouse->localPos() - *clickAt_).manhattanLength() < 4) {
+  if (type == QEvent::MouseButtonRelease && clickAt_ && !drag_ && (mouse->localPos() - *clickAt_).manhattanLength() < 4) {
     clickAt_.reset();
     pick(mouse->localPos());
     return false;
   }
   if (type == QEvent::MouseButtonPress) {
-    if (mouse->button() != Qt::LeftButton || !renderers_.scene) return false;
-    if (view_ == ViewKind::Body && (mouse->modifiers() & Qt::ControlModifier)) {
-      // The ball is fixed for the whole drag, even if the view is resized meanwhile.
-      ball_ = {QPointF(width() / 2.0, height() / 2.0), std::min(width(), height()) / 2.0};
-      dragStart_ = ballPoint(mouse->localPos());
-      return true;
-    }
-    if (view_ == ViewKind::S3 && mouse->modifiers() == Qt::ShiftModifier) {
-      // Shift+drag turns S^3 itself in 4D: the pole moves, and with it the whole picture.
-      if (scene_->scene().projection.kind != ProjectionKind::Stereographic) {
-        emit keyDragRefused("Shift+drag turns S³ in 4D by moving the pole of the stereographic projection; this view uses another");
-        return true;
-      }
-      poleDrag_ = PoleDrag{mouse->localPos(), scene_->scene().projection.pole, viz::cameraSpecOf(renderers_.scene->GetActiveCamera())};
-      userCamera_ = true;
-      return true;
-    }
-    if (mouse->modifiers() == Qt::NoModifier) {
-      // A key's circle or a handle under the pointer: the drag moves it, and the camera stays.
-      if (const viz::PageGlyph* g = draggableAt(mouse->localPos())) {
-        const viz::CameraSpec camera = viz::cameraSpecOf(renderers_.scene->GetActiveCamera());
-        // The scale of the drag is the one it was grabbed at, whatever the view does meanwhile.
-        const double pixelsPerUnit = figureView_.layout().plot.height / (2 * camera.halfHeight);
-        if (g->handle >= 0) {
-          handleDrag_ = HandleDrag{g->handle, scene_->scene().rbf->to.at(static_cast<std::size_t>(g->handle)), mouse->localPos(), camera, pixelsPerUnit};
-        } else {
-          keyDrag_ = KeyDrag{g->key, g->anchor, mouse->localPos(), camera, pixelsPerUnit,
-                             scene_->scene().keys.at(static_cast<std::size_t>(g->key)).rotation.quaternion()};
-        }
-        userCamera_ = true;
-        return true;
-      }
-    }
-    return false;
+    drag_ = startDrag(*mouse);
+    // A refused Shift+drag is taken too: VTK's camera must not turn instead.
+    return drag_ || (view_ == ViewKind::S3 && mouse->modifiers() == Qt::ShiftModifier && mouse->button() == Qt::LeftButton);
   }
+  if (!drag_) return false;
   const bool finished = type == QEvent::MouseButtonRelease;
-  if (poleDrag_) {
-    const PoleDrag drag = *poleDrag_;
-    if (finished) poleDrag_.reset();
-    emit poleDragged(turnedPole(drag, mouse->localPos() - drag.start), finished);
-    return true;
-  }
-  if (handleDrag_) {
-    const HandleDrag drag = *handleDrag_;
-    if (finished) handleDrag_.reset();
-    // In the screen plane through the handle.
-    const QPointF moved = (mouse->localPos() - drag.start) * devicePixelRatioF();
-    const Vector3<double> right = drag.camera.viewUp.cross(drag.camera.direction).normalized();
-    const Vector3<double> up = drag.camera.direction.cross(right).normalized();
-    emit handleDragged(drag.handle, drag.to + (right * moved.x() - up * moved.y()) / drag.pixelsPerUnit, finished);
-    return true;
-  }
-  if (keyDrag_) {
-    const KeyDrag drag = *keyDrag_;
-    if (finished) keyDrag_.reset();
-    // In the screen plane through the key, back to S^3 through the projection.
-    const double ratio = devicePixelRatioF();
-    const QPointF moved = (mouse->localPos() - drag.start) * ratio;
-    const double pixelsPerUnit = drag.pixelsPerUnit;
-    const Vector3<double> right = drag.camera.viewUp.cross(drag.camera.direction).normalized();
-    const Vector3<double> up = drag.camera.direction.cross(right).normalized();
-    const Vector3<double> point = drag.anchor + right * (moved.x() / pixelsPerUnit) - up * (moved.y() / pixelsPerUnit);
-    try {
-      // The Hopf view moves the key's image of the reference axis; the rest is undone exactly.
-      const Projection& projection = scene_->scene().projection;
-      emit keyDragged(drag.key, projection.kind == ProjectionKind::Hopf ? liftHopf(point, drag.before, projection) : inverseProject(point, projection),
-                      finished);
-    } catch (const InvalidInput& e) {
-      emit keyDragRefused(QString::fromStdString(e.what()));
-    }
-    return true;
-  }
-  if (!dragStart_) return false;
-  const Vector3<double> start = *dragStart_, end = ballPoint(mouse->localPos());
-  if (finished) dragStart_.reset();
-  // The ball's axes are the camera's: x right, y up, z toward the viewer.
-  vtkCamera* camera = renderers_.scene->GetActiveCamera();
-  double up[3], forward[3];
-  camera->GetViewUp(up);
-  camera->GetDirectionOfProjection(forward);
-  const Vector3<double> toViewer = -Vector3<double>(forward[0], forward[1], forward[2]).normalized();
-  const Vector3<double> upAxis = Vector3<double>(up[0], up[1], up[2]).normalized();
-  Matrix3<double> toWorld;
-  toWorld.col(0) = upAxis.cross(toViewer).normalized();
-  toWorld.col(1) = toViewer.cross(toWorld.col(0));
-  toWorld.col(2) = toViewer;
-  // The turn from where the drag started, so every step of it shows at once.
-  const Quaternion<double> local = (end - start).norm() < 1e-12 ? Quaternion<double>() : arcballRotation(start, end);
-  emit arcballDragged(Quaternion<double>(local.w(), toWorld * local.v()), finished);
+  // Released before the signal goes out: a handler that opens another scene finds no drag.
+  std::unique_ptr<DragGesture> drag = finished ? std::move(drag_) : nullptr;
+  (drag ? drag : drag_)->moveTo(mouse->localPos(), finished);
   return true;
 }
 

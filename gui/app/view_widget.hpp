@@ -13,11 +13,14 @@
 
 #include <memory>
 
+#include "drag_gestures.hpp"
 #include "quatviz/sampled_scene.hpp"
 #include "quatviz/viz/figure.hpp"
 #include "quatviz/viz/vtk_figure.hpp"
 
 class vtkCamera;
+class QKeyEvent;
+class QMouseEvent;
 class vtkGenericOpenGLRenderWindow;
 
 namespace quatviz::gui {
@@ -106,39 +109,14 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   /// the scene or the time is changing go without, and the view is drawn smooth once, when it
   /// has rested for a moment; then nothing is drawn until something changes.
   QTimer smooth_;
-  /// The arcball drag in progress: where it started on the ball.
-  std::optional<Vector3<double>> dragStart_;
-  /// The key drag in progress on the S^3 view: which key, its point, where the pointer started
-  /// and the camera it is seen through.
-  struct KeyDrag {
-    int key;
-    Vector3<double> anchor;
-    QPointF start;
-    viz::CameraSpec camera;
-    double pixelsPerUnit;
-    /// The key when the drag began (the Hopf view keeps its place on the fibre).
-    Quaternion<double> before;
-  };
-  std::optional<KeyDrag> keyDrag_;
-  /// The handle drag in progress on the rbf view: which handle, where it was moved to when the
-  /// drag began, where the pointer started and the camera it is seen through.
-  struct HandleDrag {
-    int handle;
-    Vector3<double> to;
-    QPointF start;
-    viz::CameraSpec camera;
-    double pixelsPerUnit;
-  };
-  std::optional<HandleDrag> handleDrag_;
+  /// The drag in progress (a key, a handle, the pole, the arcball), if one is.
+  std::unique_ptr<DragGesture> drag_;
+  /// The drag a press begins, if it begins one (a gesture refused is said by keyDragRefused).
+  std::unique_ptr<DragGesture> startDrag(const QMouseEvent& mouse);
+  /// An arrow key turns the selected key by a degree about the camera's axes.
+  void nudgeKey(const QKeyEvent& key);
   /// The glyph under `at` (widget coordinates) that marks a key (S^3 view) or a handle (rbf view).
   const viz::PageGlyph* draggableAt(const QPointF& at) const;
-  /// The Shift+drag in progress on the S^3 view: where it started and the pole then.
-  struct PoleDrag {
-    QPointF start;
-    Quaternion<double> pole;
-    viz::CameraSpec camera;
-  };
-  std::optional<PoleDrag> poleDrag_;
   /// Where the button went down, to tell a click from a drag.
   std::optional<QPointF> clickAt_;
   /// Emits legendClicked or samplePicked for what is under `at`, if anything.
@@ -147,14 +125,6 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   void hover(const QPointF& at);
   std::string highlight_;
   bool hovering_ = false;
-  /// The pole after a Shift+drag by `moved` (pixels) from where `drag` started.
-  Quaternion<double> turnedPole(const PoleDrag& drag, const QPointF& moved) const;
-  /// The arcball's centre and radius in the view, set when a drag starts.
-  struct Ball {
-    QPointF centre;
-    double radius = 1;
-  } ball_;
-  Vector3<double> ballPoint(const QPointF& at) const;
   viz::Figure figure_;
   /// The smoothing frame was due while the view was hidden: drawn when it shows again.
   bool smoothingDue_ = false;

@@ -434,6 +434,246 @@ std::vector<Quaternion<double>> greatCircle(const Quaternion<double>& a, const Q
   return out;
 }
 
+/// Every sample as a dot coloured by the step angle that follows it, with a colour bar.
+void addStepColours(Figure& f, const SampledScene& sampled, const Projection& projection) {
+  const auto& paths = sampled.paths();
+  double maxStep = 0;
+  for (const auto& p : paths) {
+    if (p.metrics) maxStep = std::max(maxStep, p.metrics->maxStep * 180 / M_PI);
+  }
+  if (!(maxStep > 0)) maxStep = 1;
+  for (std::size_t m = 0; m < paths.size(); ++m) {
+    if (!paths[m].metrics) continue;
+    const auto& steps = paths[m].metrics->stepAngles;
+    const ProjectedPath<double>& projected = sampled.projected(m, projection);
+    Markers dots{{}, {}, 7};
+    for (std::size_t i = 0; i < projected.points.size(); ++i) {
+      if (projected.flags[i] & kClamped || steps.empty()) continue;
+      dots.centres.push_back(projected.points[i]);
+      dots.colours.push_back(scaleColour(ColourScale::Steps, steps[std::min(i, steps.size() - 1)] * 180 / M_PI / maxStep, f.theme));
+    }
+    f.markers.push_back(std::move(dots));
+  }
+  f.colourBar = ColourBar{"step angle (° per step)", 0, maxStep, ColourScale::Steps};
+}
+
+/// Whether every path is one point: keys that are all one rotation (q and −q included) leave
+/// nothing to interpolate, said once instead of every method's coincidence with every other.
+bool allAtOnePoint(const std::vector<std::vector<std::vector<Point>>>& drawn, double r) {
+  bool standstill = !drawn.empty();
+  std::optional<Point> first;
+  for (const auto& path : drawn)
+    for (const auto& piece : path)
+      for (const auto& p : piece) {
+        if (!first) first = p;
+        standstill = standstill && (p - *first).norm() <= 1e-9 * r;
+      }
+  return standstill;
+}
+
+/// What the ticks are, or why there is nothing to see.
+std::string ticksNote(const Scene& scene, bool standstill) {
+  if (!standstill) {
+    return "ticks at equal steps in t (" + std::to_string(scene.steps) +
+           (scene.stepsWritten > 0 ? " of the scene's " + std::to_string(scene.stepsWritten) : std::string()) + " steps)";
+  }
+  // How far apart the keys are, as turns (q and -q are one turn): 0, or too little to draw.
+  double most = 0;
+  for (const auto& key : scene.keys) {
+    most = std::max(most, geodesicDistance(key.rotation.quaternion(), scene.keys.front().rotation.quaternion()) * 180 / M_PI);
+  }
+  char apart[96];
+  std::snprintf(apart, sizeof apart, "the keys are at most %.2g° apart", most);
+  return (most == 0 ? std::string("the keys are one rotation") : std::string(apart)) + ": every path is one point";
+}
+
+/// Jumps (a step of more than 30 degrees) are no motion: a faint dotted arc bowed off the paths,
+/// named; samples piled up at one point (the matrix at its collapse) are ringed and counted.
+void addJumpsAndPileUps(Figure& f, const SampledScene& sampled, const Projection& projection, const std::vector<MethodStyle>& styles,
+                        const Point& toViewer, double extent) {
+  const auto& paths = sampled.paths();
+  std::size_t namedEvents = 0;
+  for (std::size_t m = 0; m < paths.size(); ++m) {
+    const auto steps = stepsOf(paths[m]);
+    const ProjectedPath<double>& projected = sampled.projected(m, projection);
+    const std::size_t n = projected.points.size();
+    std::size_t arcs = 0;
+    for (std::size_t i = 0; i < steps.size() && i + 1 < n; ++i) {
+      if (steps[i] <= M_PI / 6 || (projected.flags[i] & kClamped) || (projected.flags[i + 1] & kClamped)) continue;
+      // A path sampled more coarsely than its keys jumps at every step: a few dozen crossings
+      // show it; thousands would only bury the figure (and the vector file).
+      if (++arcs > kMaxNamedKeys) break;
+      const Point a = projected.points[i], b = projected.points[i + 1];
+      Point bow = (b - a).cross(toViewer);
+      std::vector<Point> arc;
+      for (int k = 0; k <= 16; ++k) {
+        const double s = k / 16.0;
+        arc.push_back(a + (b - a) * s + bow * (0.35 * s * (1 - s)));
+      }
+      const Point middle = arc[8];
+      f.framing.fit.push_back(middle);
+      f.lines.push_back({std::move(arc), fade(styles[m].colour, f.theme, 0.15), 2, 1, Dash::Dotted, int(m)});
+      if (arcs <= 2 && namedEvents < 6) {
+        ++namedEvents;
+        f.labels.push_back({middle, paths[m].method.name() + " jumps, t ≈ " + detail::formatFixed((paths[m].times[i] + paths[m].times[i + 1]) / 2, 2),
+                            styles[m].colour, 20, 2});
+      }
+    }
+    // Runs of three or more samples at one point.
+    std::size_t piles = 0;
+    for (std::size_t i = 0; i < n;) {
+      std::size_t j = i + 1;
+      while (j < n && !(projected.flags[j] & kClamped) && (projected.points[j] - projected.points[i]).norm() <= extent * 1e-6) ++j;
+      if (j - i >= 3 && j - i < n && !(projected.flags[i] & kClamped) && ++piles <= kMaxNamedKeys) {
+        f.glyphs.push_back({projected.points[i], styles[m].shape, styles[m].colour, f.theme.foreground, 30, int(m)});
+        if (namedEvents < 6) {
+          ++namedEvents;
+          f.labels.push_back({projected.points[i],
+                              paths[m].method.name() + " ×" + std::to_string(j - i) + " (t " + detail::formatFixed(paths[m].times[i], 2) + "–" +
+                                  detail::formatFixed(paths[m].times[j - 1], 2) + ")",
+                              styles[m].colour, 20, 2});
+        }
+      }
+      i = j;
+    }
+  }
+}
+
+/// Gimbal lock: where an Euler or fixed method's middle angle passes ±90° (0°/180° for a proper
+/// order), marked on its path; methods on the same points share the mark.
+void addGimbalLocks(Figure& f, const SampledScene& sampled, const Projection& projection, double t0, double t1, double extent) {
+  const auto& paths = sampled.paths();
+  std::vector<Point> locks;
+  for (std::size_t m = 0; m < paths.size(); ++m) {
+    if (paths[m].method.kind != MethodKind::Euler && paths[m].method.kind != MethodKind::Fixed) continue;
+    const auto lock = gimbalLockOf(sampled, m, t0, t1);
+    if (!lock) continue;
+    const ProjectedPath<double> p = project(std::vector<Quaternion<double>>{sampled.at(m, lock->first).q.normalized()}, projection);
+    if (p.flags[0] & kClamped) continue;
+    if (std::any_of(locks.begin(), locks.end(), [&](const Point& x) { return (x - p.points[0]).norm() < extent * 1e-3; })) continue;
+    locks.push_back(p.points[0]);
+    const EulerAngles<double>& e = lock->second;
+    static const char* axes[] = {"x", "y", "z"};
+    const double degrees = e.angles[1].radians() * 180 / M_PI;
+    f.glyphs.push_back({p.points[0], MarkerShape::Diamond, okabe_ito::yellow, f.theme.foreground, 28});
+    f.labels.push_back({p.points[0], "gimbal lock: " + std::string(axes[e.order.index(1)]) + " = " + detail::formatSigned(std::round(degrees), 0) +
+                                         "°, t = " + detail::formatFixed(lock->first, 2),
+                        f.theme.foreground, 21, 4});
+  }
+
+}
+
+/// Where every method is now, in its own shape. Methods that are now at one point are drawn
+/// concentric, the first largest, so none hides another.
+void addNowMarkers(Figure& f, const SampledScene& sampled, const Projection& projection, const std::vector<MethodStyle>& styles, double now,
+                   double r) {
+  const auto& paths = sampled.paths();
+  std::vector<std::optional<Point>> nowAt(paths.size());
+  for (std::size_t m = 0; m < paths.size(); ++m) {
+    const ProjectedPath<double> x = project(std::vector<Quaternion<double>>{sampled.at(m, now).q}, projection);
+    if (!(x.flags[0] & kClamped)) nowAt[m] = x.points[0];
+  }
+  for (std::size_t m = 0; m < paths.size(); ++m) {
+    if (!nowAt[m]) continue;
+    int later = 0;
+    for (std::size_t k = m + 1; k < paths.size(); ++k) later += nowAt[k] && (*nowAt[k] - *nowAt[m]).norm() < 0.01 * r;
+    f.glyphs.push_back({*nowAt[m], styles[m].shape, styles[m].colour, f.theme.foreground, 15.0 + 8.0 * later, int(m)});
+  }
+}
+
+/// Keys: q_i where the paths use them, named -q_i where that is the antipode of the key given,
+/// with the key as given marked too. Past a few dozen keys only evenly spread ones (and the last)
+/// are named; past a few thousand, only evenly spread ones are marked, and the note returned says so.
+std::string addKeyMarks(Figure& f, const SampledScene& sampled, const Projection& projection, const ProjectedPath<double>& keys, double r) {
+  const Scene& scene = sampled.scene();
+  const std::size_t markStride = std::max<std::size_t>(1, (keys.points.size() + kMaxMarkedKeys - 1) / kMaxMarkedKeys);
+  // A multiple of the marking stride: every key named is marked.
+  const std::size_t namedEvery = std::max<std::size_t>(1, (keys.points.size() + kMaxNamedKeys - 1) / kMaxNamedKeys);
+  const std::size_t labelStride = (namedEvery + markStride - 1) / markStride * markStride;
+  for (std::size_t i = 0; i < keys.points.size(); ++i) {
+    const bool last = i + 1 == keys.points.size();
+    if (i % markStride != 0 && !last) continue;
+    const Quaternion<double> given = scene.keys[i].rotation.quaternion();
+    const bool flipped = sampled.chainedKeys()[i].dot(given) < 0;
+    const bool named = i % labelStride == 0 || last;
+    if (!(keys.flags[i] & kClamped)) {
+      f.glyphs.push_back({keys.points[i], MarkerShape::Circle, f.theme.background, f.theme.foreground, 17, -1, int(i)});
+      if (named) f.labels.push_back({keys.points[i], (flipped ? "−q" : "q") + detail::subscript(int(i)), f.theme.foreground, 23, 3});
+    }
+    if (flipped && named) {
+      const ProjectedPath<double> p = project(std::vector<Quaternion<double>>{given}, projection);
+      if (!(p.flags[0] & kClamped) && p.points[0].norm() < 3 * r) {
+        f.glyphs.push_back({p.points[0], MarkerShape::Circle, f.theme.background, f.theme.foreground, 17, -1, int(i)});
+        f.labels.push_back({p.points[0], "q" + detail::subscript(int(i)), f.theme.foreground, 23, 3});
+      }
+    }
+  }
+  if (markStride == 1) return {};
+  return "; every " + std::to_string(markStride) + "th of " + std::to_string(keys.points.size()) + " keys marked";
+}
+
+/// The two products of the first two keys, q0 q1 and q1 q0: two different rotations.
+void addProducts(Figure& f, const Scene& scene, const Projection& projection, double within) {
+  const Quaternion<double> q0 = scene.keys[0].rotation.quaternion(), q1 = scene.keys[1].rotation.quaternion();
+  const std::string n0 = "q" + detail::subscript(0), n1 = "q" + detail::subscript(1);
+  for (const auto& [q, name, colour] : {std::tuple{Quaternion<double>(q0 * q1), n0 + n1, okabe_ito::bluishGreen},
+                                        std::tuple{Quaternion<double>(q1 * q0), n1 + n0, okabe_ito::vermillion}}) {
+    const ProjectedPath<double> p = project(std::vector<Quaternion<double>>{q}, projection);
+    if ((p.flags[0] & kClamped) || p.points[0].norm() > within) continue;
+    f.glyphs.push_back({p.points[0], MarkerShape::Diamond, colour, f.theme.foreground, 17});
+    f.labels.push_back({p.points[0], name, colour, 23, 3});
+    f.framing.fit.push_back(p.points[0]);
+  }
+}
+
+/// Slerp the other way round, and the antipodal copy -q of every path, when the scene asks.
+void addExtras(Figure& f, const SampledScene& sampled, const Projection& projection, const std::vector<MethodStyle>& styles) {
+  const Scene& scene = sampled.scene();
+  const auto& paths = sampled.paths();
+  if (scene.showLongWay) {
+    const Arc other = scene.arc == Arc::Longest ? Arc::Shortest : Arc::Longest;
+    const Rgb colour = fade(methodColour(Method{MethodKind::Slerp}, f.theme), f.theme, 0.4);
+    for (auto& piece : pieces(sampled.projectedOtherArc(projection))) f.lines.push_back({std::move(piece), colour, 3, 1, Dash::Dashed});
+    f.legend.push_back({.text = other == Arc::Longest ? "slerp the long way" : "slerp the short way", .colour = colour, .dash = Dash::Dashed});
+  }
+  if (scene.showAntipodes) {
+    for (std::size_t m = 0; m < paths.size(); ++m) {
+      const Rgb colour = fade(styles[m].colour, f.theme, 0.5);
+      for (auto& piece : pieces(sampled.projected(m, projection, true))) f.lines.push_back({std::move(piece), colour, 2, 1, Dash::Dashed});
+    }
+    f.legend.push_back({.text = "−q: the same rotations", .colour = fade(f.theme.foreground, f.theme, 0.5), .dash = Dash::Dashed});
+  }
+}
+
+/// The landmarks' axes (i to −i ...) left out where a path runs on them.
+void trimAxesUnderPaths(Figure& f, const NearGrid& onPage, double overlap) {
+  std::vector<Polyline> kept;
+  for (auto& line : f.lines) {
+    if (line.method >= 0 || line.width != kAxisWidth || line.points.size() != 2) {
+      kept.push_back(std::move(line));
+      continue;
+    }
+    std::vector<Point> fine;
+    for (int k = 0; k <= 256; ++k) fine.push_back(line.points[0] + (line.points[1] - line.points[0]) * (k / 256.0));
+    for (auto& part : notDrawnYet(fine, onPage, overlap)) kept.push_back({{part.front(), part.back()}, line.colour, line.width});
+  }
+  f.lines = std::move(kept);
+}
+
+/// The great circle of the first two keys, faint and dotted where no path runs (and only near
+/// the paths, `within` of the centre): the short and the long way are its two arcs.
+void addGreatCircle(Figure& f, const SampledScene& sampled, const Projection& projection, const NearGrid& onPage, double overlap, double within) {
+  const auto circleQ = greatCircle(sampled.chainedKeys()[0], sampled.chainedKeys()[1]);
+  if (circleQ.empty()) return;
+  ProjectedPath<double> projected = project(circleQ, projection);
+  for (std::size_t i = 0; i < projected.points.size(); ++i) {
+    // Near the pole the circle runs off to infinity: only the part near the paths is drawn;
+    // where a path runs on it the path alone is drawn.
+    if (projected.points[i].norm() > within || onPage.near(projected.points[i], overlap)) projected.flags[i] |= kClamped;
+  }
+  for (auto& piece : pieces(projected)) f.lines.push_back({std::move(piece), fade(f.theme.foreground, f.theme, 0.6), 1.5, 1, Dash::Dotted});
+}
+
 }  // namespace
 
 Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
@@ -495,36 +735,10 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     }
     for (const auto& part : own[g]) onPage.add(part), shown.push_back(part);
   }
-  // The landmarks' axes (i to −i ...) left out where a path runs on them.
-  {
-    std::vector<Polyline> kept;
-    for (auto& line : f.lines) {
-      if (line.method >= 0 || line.width != kAxisWidth || line.points.size() != 2) {
-        kept.push_back(std::move(line));
-        continue;
-      }
-      std::vector<Point> fine;
-      for (int k = 0; k <= 256; ++k) fine.push_back(line.points[0] + (line.points[1] - line.points[0]) * (k / 256.0));
-      for (auto& part : notDrawnYet(fine, onPage, overlap)) kept.push_back({{part.front(), part.back()}, line.colour, line.width});
-    }
-    f.lines = std::move(kept);
-  }
+  trimAxesUnderPaths(f, onPage, overlap);
 
-  // The great circle of the first two keys, faint and dotted where no path runs: the short and
-  // the long way are its two arcs.
-  if (scene.keys.size() >= 2 && projection.kind != ProjectionKind::Hopf) {
-    const auto circleQ = greatCircle(sampled.chainedKeys()[0], sampled.chainedKeys()[1]);
-    if (!circleQ.empty()) {
-      ProjectedPath<double> projected = project(circleQ, projection);
-      for (std::size_t i = 0; i < projected.points.size(); ++i) {
-        // Near the pole the circle runs off to infinity: only the part near the paths is drawn;
-        // where a path runs on it the path alone is drawn.
-        if (projected.points[i].norm() > 2 * std::max(reach, r) || onPage.near(projected.points[i], overlap)) {
-          projected.flags[i] |= kClamped;
-        }
-      }
-      for (auto& piece : pieces(projected)) f.lines.push_back({std::move(piece), fade(f.theme.foreground, f.theme, 0.6), 1.5, 1, Dash::Dotted});
-    }
+  if (sampled.scene().keys.size() >= 2 && projection.kind != ProjectionKind::Hopf) {
+    addGreatCircle(f, sampled, projection, onPage, overlap, 2 * std::max(reach, r));
   }
 
   // Same points (lerp and nlerp: the same directions): such methods take the two sides of one
@@ -566,51 +780,9 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
       if (!(projected.flags[i] & kClamped)) f.samples.push_back({projected.points[i], int(m), paths[m].times[i]});
     }
   }
-  if (scene.showStepColours) {
-    // Optional: every sample as a dot coloured by the step angle that follows it.
-    double maxStep = 0;
-    for (const auto& p : paths) {
-      if (p.metrics) maxStep = std::max(maxStep, p.metrics->maxStep * 180 / M_PI);
-    }
-    if (!(maxStep > 0)) maxStep = 1;
-    for (std::size_t m = 0; m < paths.size(); ++m) {
-      if (!paths[m].metrics) continue;
-      const auto& steps = paths[m].metrics->stepAngles;
-      const ProjectedPath<double>& projected = sampled.projected(m, projection);
-      Markers dots{{}, {}, 7};
-      for (std::size_t i = 0; i < projected.points.size(); ++i) {
-        if (projected.flags[i] & kClamped || steps.empty()) continue;
-        dots.centres.push_back(projected.points[i]);
-        dots.colours.push_back(scaleColour(ColourScale::Steps, steps[std::min(i, steps.size() - 1)] * 180 / M_PI / maxStep, f.theme));
-      }
-      f.markers.push_back(std::move(dots));
-    }
-    f.colourBar = ColourBar{"step angle (° per step)", 0, maxStep, ColourScale::Steps};
-  }
-  // Keys that are all one rotation (q and −q included) leave nothing to interpolate: said once,
-  // instead of every method's coincidence with every other.
-  bool standstill = !drawn.empty();
-  std::optional<Point> first;
-  for (const auto& path : drawn)
-    for (const auto& piece : path)
-      for (const auto& p : piece) {
-        if (!first) first = p;
-        standstill = standstill && (p - *first).norm() <= 1e-9 * r;
-      }
-  std::string state;
-  if (standstill) {
-    // How far apart the keys are, as turns (q and -q are one turn): 0, or too little to draw.
-    double most = 0;
-    for (const auto& key : scene.keys) {
-      most = std::max(most, geodesicDistance(key.rotation.quaternion(), scene.keys.front().rotation.quaternion()) * 180 / M_PI);
-    }
-    char apart[96];
-    std::snprintf(apart, sizeof apart, "the keys are at most %.2g° apart", most);
-    state = (most == 0 ? std::string("the keys are one rotation") : std::string(apart)) + ": every path is one point";
-  } else {
-    state = "ticks at equal steps in t (" + std::to_string(scene.steps) +
-            (scene.stepsWritten > 0 ? " of the scene's " + std::to_string(scene.stepsWritten) : std::string()) + " steps)";
-  }
+  if (scene.showStepColours) addStepColours(f, sampled, projection);
+  const bool standstill = allAtOnePoint(drawn, r);
+  std::string state = ticksNote(scene, standstill);
   if (anyBand && !standstill) {
     f.legend.push_back({.text = "shared path", .colour = bandColour, .dash = Dash::Solid});
     for (const auto& same : sameNotes) {
@@ -620,144 +792,18 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     }
   }
 
-  // Jumps (a step of more than 30 degrees) are no motion: a faint dotted arc bowed off the paths,
-  // named; samples piled up at one point (the matrix at its collapse) are ringed and counted.
-  std::size_t namedEvents = 0;
-  for (std::size_t m = 0; m < paths.size() && !standstill; ++m) {
-    const auto steps = stepsOf(paths[m]);
-    const ProjectedPath<double>& projected = sampled.projected(m, projection);
-    const std::size_t n = projected.points.size();
-    std::size_t arcs = 0;
-    for (std::size_t i = 0; i < steps.size() && i + 1 < n; ++i) {
-      if (steps[i] <= M_PI / 6 || (projected.flags[i] & kClamped) || (projected.flags[i + 1] & kClamped)) continue;
-      // A path sampled more coarsely than its keys jumps at every step: a few dozen crossings
-      // show it; thousands would only bury the figure (and the vector file).
-      if (++arcs > kMaxNamedKeys) break;
-      const Point a = projected.points[i], b = projected.points[i + 1];
-      Point bow = (b - a).cross(toViewer);
-      std::vector<Point> arc;
-      for (int k = 0; k <= 16; ++k) {
-        const double s = k / 16.0;
-        arc.push_back(a + (b - a) * s + bow * (0.35 * s * (1 - s)));
-      }
-      const Point middle = arc[8];
-      f.framing.fit.push_back(middle);
-      f.lines.push_back({std::move(arc), fade(styles[m].colour, f.theme, 0.15), 2, 1, Dash::Dotted, int(m)});
-      if (arcs <= 2 && namedEvents < 6) {
-        ++namedEvents;
-        f.labels.push_back({middle, methods[m].name() + " jumps, t ≈ " + detail::formatFixed((paths[m].times[i] + paths[m].times[i + 1]) / 2, 2),
-                            styles[m].colour, 20, 2});
-      }
-    }
-    // Runs of three or more samples at one point.
-    std::size_t piles = 0;
-    for (std::size_t i = 0; i < n;) {
-      std::size_t j = i + 1;
-      while (j < n && !(projected.flags[j] & kClamped) && (projected.points[j] - projected.points[i]).norm() <= extent * 1e-6) ++j;
-      if (j - i >= 3 && j - i < n && !(projected.flags[i] & kClamped) && ++piles <= kMaxNamedKeys) {
-        f.glyphs.push_back({projected.points[i], styles[m].shape, styles[m].colour, f.theme.foreground, 30, int(m)});
-        if (namedEvents < 6) {
-          ++namedEvents;
-          f.labels.push_back({projected.points[i],
-                              methods[m].name() + " ×" + std::to_string(j - i) + " (t " + detail::formatFixed(paths[m].times[i], 2) + "–" +
-                                  detail::formatFixed(paths[m].times[j - 1], 2) + ")",
-                              styles[m].colour, 20, 2});
-        }
-      }
-      i = j;
-    }
-  }
-  // Gimbal lock: where an Euler or fixed method's middle angle passes ±90° (0°/180° for a proper
-  // order), marked on its path; methods on the same points share the mark.
-  std::vector<Point> locks;
-  for (std::size_t m = 0; m < paths.size() && !standstill; ++m) {
-    if (methods[m].kind != MethodKind::Euler && methods[m].kind != MethodKind::Fixed) continue;
-    const auto lock = gimbalLockOf(sampled, m, t0, t1);
-    if (!lock) continue;
-    const ProjectedPath<double> p = project(std::vector<Quaternion<double>>{sampled.at(m, lock->first).q.normalized()}, projection);
-    if (p.flags[0] & kClamped) continue;
-    if (std::any_of(locks.begin(), locks.end(), [&](const Point& x) { return (x - p.points[0]).norm() < extent * 1e-3; })) continue;
-    locks.push_back(p.points[0]);
-    const EulerAngles<double>& e = lock->second;
-    static const char* axes[] = {"x", "y", "z"};
-    const double degrees = e.angles[1].radians() * 180 / M_PI;
-    f.glyphs.push_back({p.points[0], MarkerShape::Diamond, okabe_ito::yellow, f.theme.foreground, 28});
-    f.labels.push_back({p.points[0], "gimbal lock: " + std::string(axes[e.order.index(1)]) + " = " + detail::formatSigned(std::round(degrees), 0) +
-                                         "°, t = " + detail::formatFixed(lock->first, 2),
-                        f.theme.foreground, 21, 4});
-  }
+  if (!standstill) addJumpsAndPileUps(f, sampled, projection, styles, toViewer, extent);
+  if (!standstill) addGimbalLocks(f, sampled, projection, t0, t1, extent);
 
-  if (scene.showLongWay) {
-    const Arc other = scene.arc == Arc::Longest ? Arc::Shortest : Arc::Longest;
-    const Rgb colour = fade(methodColour(Method{MethodKind::Slerp}, f.theme), f.theme, 0.4);
-    for (auto& piece : pieces(sampled.projectedOtherArc(projection))) f.lines.push_back({std::move(piece), colour, 3, 1, Dash::Dashed});
-    f.legend.push_back({.text = other == Arc::Longest ? "slerp the long way" : "slerp the short way", .colour = colour, .dash = Dash::Dashed});
-  }
-  if (scene.showAntipodes) {
-    for (std::size_t m = 0; m < paths.size(); ++m) {
-      const Rgb colour = fade(styles[m].colour, f.theme, 0.5);
-      for (auto& piece : pieces(sampled.projected(m, projection, true))) f.lines.push_back({std::move(piece), colour, 2, 1, Dash::Dashed});
-    }
-    f.legend.push_back({.text = "−q: the same rotations", .colour = fade(f.theme.foreground, f.theme, 0.5), .dash = Dash::Dashed});
-  }
+  addExtras(f, sampled, projection, styles);
 
-  // Keys: q_i where the paths use them, named -q_i where that is the antipode of the key given,
-  // with the key as given marked too.
-  // Past a few dozen keys only evenly spread ones (and the last) are named; past a few thousand,
-  // only evenly spread ones are marked, and the notes say so.
-  const std::size_t markStride = std::max<std::size_t>(1, (keys.points.size() + kMaxMarkedKeys - 1) / kMaxMarkedKeys);
-  // A multiple of the marking stride: every key named is marked.
-  const std::size_t namedEvery = std::max<std::size_t>(1, (keys.points.size() + kMaxNamedKeys - 1) / kMaxNamedKeys);
-  const std::size_t labelStride = (namedEvery + markStride - 1) / markStride * markStride;
-  if (markStride > 1) state += "; every " + std::to_string(markStride) + "th of " + std::to_string(keys.points.size()) + " keys marked";
-  for (std::size_t i = 0; i < keys.points.size(); ++i) {
-    const bool last = i + 1 == keys.points.size();
-    if (i % markStride != 0 && !last) continue;
-    const Quaternion<double> given = scene.keys[i].rotation.quaternion();
-    const bool flipped = sampled.chainedKeys()[i].dot(given) < 0;
-    const bool named = i % labelStride == 0 || last;
-    if (!(keys.flags[i] & kClamped)) {
-      f.glyphs.push_back({keys.points[i], MarkerShape::Circle, f.theme.background, f.theme.foreground, 17, -1, int(i)});
-      if (named) f.labels.push_back({keys.points[i], (flipped ? "−q" : "q") + detail::subscript(int(i)), f.theme.foreground, 23, 3});
-    }
-    if (flipped && named) {
-      const ProjectedPath<double> p = project(std::vector<Quaternion<double>>{given}, projection);
-      if (!(p.flags[0] & kClamped) && p.points[0].norm() < 3 * r) {
-        f.glyphs.push_back({p.points[0], MarkerShape::Circle, f.theme.background, f.theme.foreground, 17, -1, int(i)});
-        f.labels.push_back({p.points[0], "q" + detail::subscript(int(i)), f.theme.foreground, 23, 3});
-      }
-    }
-  }
+  state += addKeyMarks(f, sampled, projection, keys, r);
 
   addAntipodalKeys(f, sampled, projection, [](const Point& p) { return p; }, 3 * std::max(r, reach));
 
-  if (scene.showProducts) {
-    // The two products of the first two keys: two different rotations.
-    const Quaternion<double> q0 = scene.keys[0].rotation.quaternion(), q1 = scene.keys[1].rotation.quaternion();
-    const std::string n0 = "q" + detail::subscript(0), n1 = "q" + detail::subscript(1);
-    for (const auto& [q, name, colour] : {std::tuple{Quaternion<double>(q0 * q1), n0 + n1, okabe_ito::bluishGreen},
-                                          std::tuple{Quaternion<double>(q1 * q0), n1 + n0, okabe_ito::vermillion}}) {
-      const ProjectedPath<double> p = project(std::vector<Quaternion<double>>{q}, projection);
-      if ((p.flags[0] & kClamped) || p.points[0].norm() > 3 * std::max(r, reach)) continue;
-      f.glyphs.push_back({p.points[0], MarkerShape::Diamond, colour, f.theme.foreground, 17});
-      f.labels.push_back({p.points[0], name, colour, 23, 3});
-      f.framing.fit.push_back(p.points[0]);
-    }
-  }
+  if (scene.showProducts) addProducts(f, scene, projection, 3 * std::max(r, reach));
 
-  // Where every method is now, in its own shape. Methods that are now at one point are drawn
-  // concentric, the first largest, so none hides another.
-  std::vector<std::optional<Point>> nowAt(paths.size());
-  for (std::size_t m = 0; m < paths.size(); ++m) {
-    const ProjectedPath<double> x = project(std::vector<Quaternion<double>>{sampled.at(m, now).q}, projection);
-    if (!(x.flags[0] & kClamped)) nowAt[m] = x.points[0];
-  }
-  for (std::size_t m = 0; m < paths.size(); ++m) {
-    if (!nowAt[m]) continue;
-    int later = 0;
-    for (std::size_t k = m + 1; k < paths.size(); ++k) later += nowAt[k] && (*nowAt[k] - *nowAt[m]).norm() < 0.01 * r;
-    f.glyphs.push_back({*nowAt[m], styles[m].shape, styles[m].colour, f.theme.foreground, 15.0 + 8.0 * later, int(m)});
-  }
+  addNowMarkers(f, sampled, projection, styles, now, r);
   addProjectionLegend(f, projection);
   // The one line of notes (before the arrow, which is placed in the plot the notes leave).
   f.notes.push_back(detail::formatNow(scene, now) + ";  " + state);

@@ -566,40 +566,29 @@ std::pair<int, int> parseSize(const std::string& text) {
   return {side(w), side(h)};
 }
 
-int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err) {
-  // Everything is read and checked before the first figure is drawn: bad input writes nothing.
-  struct Job {
-    std::unique_ptr<SampledScene> scene;
-    std::string source, stem;
-    std::vector<ViewKind> views;
-  };
-  std::vector<Job> jobs;
+/// One scene of a render batch: sampled for figures, with the views to draw of it.
+struct RenderJob {
+  std::unique_ptr<SampledScene> scene;
+  std::string source, stem;
+  std::vector<ViewKind> views;
+};
+
+/// The scenes named (the default scene without any) and their views: --view V, --view all (the
+/// scene's own views, as the lesson shows them) or the scene's first view.
+std::vector<RenderJob> renderJobs(const Options& o, std::ostream& err) {
   std::vector<std::string> sources = o.positional();
   if (sources.empty()) sources.push_back("default");
   const std::string viewOption = o.get("view").value_or("");
+  std::vector<RenderJob> jobs;
   for (const auto& source : sources) {
-    Job job;
+    RenderJob job;
     Scene scene = source == "default" ? defaultScene() : loadScene(source);
     job.source = source;
     job.stem = source == "default" ? "default" : std::filesystem::path(source).stem().string();
     printWarnings(scene.warnings, err);
-    if (viewOption == "all") {
-      // The scene's own views (its "views", by default s3, body and plots), as the lesson shows them.
-      job.views = scene.views;
-    } else if (!viewOption.empty()) {
-      job.views = {viewNames().parse(viewOption)};
-      if (job.views[0] == ViewKind::Curve && !scene.curve) {
-        throw InvalidInput(source + ": the curve view needs a \"curve\" in the scene");
-      }
-      if (job.views[0] == ViewKind::Shape && !scene.shape) {
-        throw InvalidInput(source + ": the shape view needs a \"shape\" in the scene");
-      }
-      if (job.views[0] == ViewKind::Rbf && !scene.rbf) {
-        throw InvalidInput(source + ": the rbf view needs an \"rbf\" in the scene");
-      }
-    } else {
-      job.views = {scene.views.front()};
-    }
+    if (viewOption == "all") job.views = scene.views;
+    else if (!viewOption.empty()) job.views = {viewNames().parse(viewOption)};
+    else job.views = {scene.views.front()};
     try {
       // A figure draws at most kFigureSteps steps of each path, whatever the scene has.
       job.scene = std::make_unique<SampledScene>(forFigures(std::move(scene)));
@@ -608,6 +597,12 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
     }
     jobs.push_back(std::move(job));
   }
+  return jobs;
+}
+
+/// The figure options (--size, --scale, --theme, --t, --highlight), checked by viz as every
+/// front-end's are; a highlighted method must be one every scene compares.
+viz::RenderRequest renderRequest(const Options& o, const std::vector<RenderJob>& jobs) {
   viz::RenderRequest request;
   if (const auto size = o.get("size")) std::tie(request.width, request.height) = parseSize(*size);
   if (const auto scale = o.get("scale")) request.scale = parseNumber(*scale, "--scale");
@@ -636,47 +631,65 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
     request.highlight = name;
   }
   asOptions([&] { viz::validate(request); }, {{"time", "--t"}});
+  return request;
+}
 
-  const std::filesystem::path output = o.require("output");
-  std::size_t figures = 0;
-  for (const auto& j : jobs) figures += j.views.size();
-  // Several figures go into a directory, or beside a file name as NAME-VIEW.EXT (NAME-SCENE-VIEW.EXT
-  // for several scenes).
-  std::error_code statError;  // a symlink loop or a path of no permission: not a directory, and written to (and refused) as a file
-  const bool isDirectory = std::filesystem::is_directory(output, statError);
-  const bool namedFile = figures > 1 && !output.string().ends_with('/') && !isDirectory &&
-                         !output.extension().empty();
-  const bool toDirectory = !namedFile && (figures > 1 || output.string().ends_with('/') || isDirectory);
-  std::string extension;
-  if (toDirectory) {
-    const std::string format = o.get("format").value_or("png");
-    if (format != "png" && format != "svg" && format != "pdf") throw InvalidInput("--format '" + format + "' (expected png, svg or pdf)");
-    extension = "." + format;
-  } else {
-    if (o.has("format")) throw InvalidInput("--format goes with an output directory; a file's extension names its format");
-    (void)viz::formatOf(output);
-    extension = output.extension().string();
+/// Where a batch's figures go: one file; several into a directory (SCENE-VIEW.EXT, --format);
+/// or beside a file name as NAME-VIEW.EXT (NAME-SCENE-VIEW.EXT for several scenes).
+class RenderOutputs {
+ public:
+  RenderOutputs(const Options& o, const std::vector<RenderJob>& jobs) : output_(o.require("output")), scenes_(jobs.size()) {
+    std::size_t figures = 0;
+    for (const auto& j : jobs) figures += j.views.size();
+    std::error_code statError;  // a symlink loop or a path of no permission: not a directory, and written to (and refused) as a file
+    const bool isDirectory = std::filesystem::is_directory(output_, statError);
+    namedFile_ = figures > 1 && !output_.string().ends_with('/') && !isDirectory && !output_.extension().empty();
+    toDirectory_ = !namedFile_ && (figures > 1 || output_.string().ends_with('/') || isDirectory);
+    if (toDirectory_) {
+      const std::string format = o.get("format").value_or("png");
+      if (format != "png" && format != "svg" && format != "pdf") throw InvalidInput("--format '" + format + "' (expected png, svg or pdf)");
+      extension_ = "." + format;
+    } else {
+      if (o.has("format")) throw InvalidInput("--format goes with an output directory; a file's extension names its format");
+      (void)viz::formatOf(output_);
+      extension_ = output_.extension().string();
+    }
   }
-  // Only PNG needs X: SVG and PDF are drawn from the geometry with cairo.
-  const bool png = viz::formatOf("x" + extension) == viz::FigureFormat::Png;
-  if (png) viz::requireDisplay();
-  if (toDirectory) {
+  /// Only PNG needs X: SVG and PDF are drawn from the geometry with cairo.
+  bool png() const { return viz::formatOf("x" + extension_) == viz::FigureFormat::Png; }
+  /// Makes the output directory, if the figures go into one.
+  void prepare() const {
+    if (!toDirectory_) return;
     std::error_code ec;
-    std::filesystem::create_directories(output, ec);
-    if (ec || !std::filesystem::is_directory(output, ec)) throw InvalidInput(output.string() + ": cannot create the output directory");
+    std::filesystem::create_directories(output_, ec);
+    if (ec || !std::filesystem::is_directory(output_, ec)) throw InvalidInput(output_.string() + ": cannot create the output directory");
   }
-  auto fileFor = [&](const std::string& stem, ViewKind view) -> std::filesystem::path {
-    if (toDirectory) return output / (stem + "-" + viewName(view) + extension);
-    if (!namedFile) return output;
-    const std::string name = output.stem().string() + (jobs.size() > 1 ? "-" + stem : "") + "-" + viewName(view) + extension;
-    return output.parent_path() / name;
-  };
+  std::filesystem::path fileFor(const std::string& stem, ViewKind view) const {
+    if (toDirectory_) return output_ / (stem + "-" + viewName(view) + extension_);
+    if (!namedFile_) return output_;
+    return output_.parent_path() / (output_.stem().string() + (scenes_ > 1 ? "-" + stem : "") + "-" + viewName(view) + extension_);
+  }
+
+ private:
+  std::filesystem::path output_;
+  std::size_t scenes_;
+  bool namedFile_ = false, toDirectory_ = false;
+  std::string extension_;
+};
+
+int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err) {
+  // Everything is read and checked before the first figure is drawn: bad input writes nothing.
+  const std::vector<RenderJob> jobs = renderJobs(o, err);
+  viz::RenderRequest request = renderRequest(o, jobs);
+  const RenderOutputs outputs(o, jobs);
+  if (outputs.png()) viz::requireDisplay();
+  outputs.prepare();
   // Every output can be written, and every figure is built, before the first file is written: a
   // view that fails leaves nothing half done.
   std::map<std::filesystem::path, std::string> written;  // each output file, and the scene that writes it
   for (const auto& j : jobs) {
     for (ViewKind view : j.views) {
-      const std::filesystem::path file = fileFor(j.stem, view);
+      const std::filesystem::path file = outputs.fileFor(j.stem, view);
       // Two scenes of one name (a/x.json, b/x.json) would write the same file: the first figure lost.
       std::error_code ec;
       std::filesystem::path same = std::filesystem::weakly_canonical(file, ec);
@@ -695,14 +708,16 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
       try {
         viz::checkFigure(*j.scene, request);
       } catch (const InvalidInput& e) {
-        throw InvalidInput(j.source + ": the " + viewName(view) + " view: " + e.what());
+        // The view's own message names it ("the curve view needs a curve").
+        const std::string what = e.what(), named = "the " + viewName(view) + " view";
+        throw InvalidInput(j.source + ": " + (what.starts_with(named) ? what : named + ": " + what));
       }
     }
   }
   for (const auto& j : jobs) {
     for (ViewKind view : j.views) {
       request.view = view;
-      const std::filesystem::path file = fileFor(j.stem, view);
+      const std::filesystem::path file = outputs.fileFor(j.stem, view);
       viz::renderFigure(*j.scene, request, file);
       out << file.string() << '\n';
     }

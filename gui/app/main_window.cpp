@@ -756,8 +756,10 @@ void MainWindow::buildTimeline() {
   connect(play_, &QToolButton::clicked, this, [this] { guarded([this] { isPlaying() ? pause() : play(); }); });
   layout->addWidget(play_);
   auto step = [this](int direction) {
-    const auto [t0, t1] = viz::timeRange(document_.scene());
-    const double dt = (t1 - t0) / document_.scene().steps;
+    // One of the samples the views draw.
+    const Scene& drawn = document_.sampled()->scene();
+    const auto [t0, t1] = viz::timeRange(drawn);
+    const double dt = (t1 - t0) / drawn.steps;
     setTime(std::clamp(t0 + dt * (std::round((time_ - t0) / dt) + direction), t0, t1));
   };
   for (auto [text, direction] : {std::pair{"<", -1}, {">", 1}}) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <unordered_map>
 
 namespace quatviz::viz {
 
@@ -39,13 +40,22 @@ cairo_t* measuringContext() {
 }  // namespace
 
 double textWidth(const std::string& text, double size, bool bold) {
-  cairo_t* cr = measuringContext();
   // Measured at 100 px and scaled: unhinted advances grow linearly with the size, so this is the
-  // width drawn at any size.
-  selectFont(cr, 100, bold);
-  cairo_text_extents_t extents;
-  cairo_text_extents(cr, text.c_str(), &extents);
-  return extents.x_advance * size / 100;
+  // width drawn at any size. A page measures the same texts on every update (its ticks, legend,
+  // landmarks): each is measured once.
+  thread_local std::unordered_map<std::string, double> measured[2];
+  auto& widths = measured[bold ? 1 : 0];
+  auto known = widths.find(text);
+  if (known == widths.end()) {
+    cairo_t* cr = measuringContext();
+    selectFont(cr, 100, bold);
+    cairo_text_extents_t extents;
+    cairo_text_extents(cr, text.c_str(), &extents);
+    // Bounded: the texts of a session are few, those of a long one (every time readout) not.
+    if (widths.size() >= 4096) widths.clear();
+    known = widths.emplace(text, extents.x_advance).first;
+  }
+  return known->second * size / 100;
 }
 
 namespace detail {

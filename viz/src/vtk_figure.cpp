@@ -1,10 +1,10 @@
 #include "quatviz/viz/vtk_figure.hpp"
 
 #include <vtkActor.h>
-#include <vtkActor2D.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkCullerCollection.h>
 #include <vtkLight.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -15,12 +15,21 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
-#include <vtkImageData.h>
-#include <vtkImageMapper.h>
+#include <vtkObjectFactory.h>
+#include <vtkOpenGLRenderUtilities.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLShaderCache.h>
+#include <vtkOpenGLState.h>
+#include <vtkOpenGLVertexArrayObject.h>
+#include <vtkShaderProgram.h>
+#include <vtkTextureObject.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtk_glew.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 #include "paint.hpp"
 
@@ -55,42 +64,212 @@ void fillLines(vtkPolyData* data, const std::vector<std::vector<Point>>& pieces)
   data->SetLines(cells);
 }
 
-/// Paints the page's 2D layer into `image` (RGBA, straight alpha, rows from the bottom).
-void paintLayer(vtkImageData* image, const FigureLayout& layout, const Theme& theme, bool text) {
+/// @brief The page's 2D layer (title, legend, labels, glyphs, charts) drawn over the 3D scene:
+/// one texture of the page as cairo painted it, straight alpha, rows from the bottom.
+///
+/// A new page is compared with the one shown row by row: only the rows that changed are uploaded
+/// (a time step moves the time readout and the current-time glyphs, a few rows of the page), and
+/// only the tiles of kTile x kTile pixels that hold something are drawn (most of the page is the
+/// clear plot, where blending changes nothing). Every pixel comes out as the whole page blended
+/// over the scene would, by the same blending, so the images are the same. (The texture is 3D,
+/// one deep, for its sub-image upload: glTexSubImage3D comes with VTK's GLEW.)
+class PageLayer : public vtkProp {
+ public:
+  static PageLayer* New();
+  vtkTypeMacro(PageLayer, vtkProp)
+
+  static constexpr int kTile = 32;
+
+  /// Takes the page painted into `surface` (cairo's premultiplied ARGB32, rows from the top).
+  void setPage(cairo_surface_t* surface) {
+    const int w = cairo_image_surface_get_width(surface), h = cairo_image_surface_get_height(surface);
+    const unsigned char* src = cairo_image_surface_get_data(surface);
+    const int stride = cairo_image_surface_get_stride(surface);
+    if (w != width_ || h != height_) {
+      width_ = w;
+      height_ = h;
+      columns_ = (w + kTile - 1) / kTile;
+      rows_ = (h + kTile - 1) / kTile;
+      // A clear page, as a clear surface would be.
+      painted_.assign(static_cast<std::size_t>(w) * h, 0);
+      pixels_.assign(painted_.size(), 0);
+      dirty_.assign(static_cast<std::size_t>(h), 1);
+      filled_.assign(static_cast<std::size_t>(columns_) * rows_, 0);
+      spans_.clear();
+      resized_ = true;
+    }
+    const std::size_t rowBytes = static_cast<std::size_t>(w) * 4;
+    bool refill = false;
+    for (int tileRow = 0; tileRow < rows_; ++tileRow) {
+      const int r0 = tileRow * kTile, r1 = std::min(h, r0 + kTile);
+      bool changed = false;
+      // Rows from the bottom, as OpenGL has them.
+      for (int r = r0; r < r1; ++r) {
+        const auto* row = reinterpret_cast<const std::uint32_t*>(src + static_cast<std::ptrdiff_t>(h - 1 - r) * stride);
+        std::uint32_t* before = painted_.data() + static_cast<std::ptrdiff_t>(r) * w;
+        if (std::memcmp(row, before, rowBytes) == 0) continue;
+        std::memcpy(before, row, rowBytes);
+        std::uint32_t* out = pixels_.data() + static_cast<std::ptrdiff_t>(r) * w;
+        for (int x = 0; x < w; ++x) out[x] = straight(row[x]);
+        dirty_[static_cast<std::size_t>(r)] = 1;
+        changed = true;
+      }
+      if (!changed) continue;
+      for (int c = 0; c < columns_; ++c) {
+        const int x0 = c * kTile, x1 = std::min(w, x0 + kTile);
+        unsigned char any = 0;
+        for (int r = r0; r < r1 && !any; ++r) {
+          const std::uint32_t* row = painted_.data() + static_cast<std::ptrdiff_t>(r) * w;
+          for (int x = x0; x < x1; ++x) any |= (row[x] >> 24) != 0;
+        }
+        unsigned char& tile = filled_[static_cast<std::size_t>(tileRow) * columns_ + c];
+        refill |= tile != any;
+        tile = any;
+      }
+    }
+    if (refill) {
+      spans_.clear();
+      // Runs of filled tiles along each row of tiles: a quad each.
+      for (int r = 0; r < rows_; ++r) {
+        for (int c = 0; c < columns_;) {
+          if (!filled_[static_cast<std::size_t>(r) * columns_ + c]) {
+            ++c;
+            continue;
+          }
+          const int c0 = c;
+          while (c < columns_ && filled_[static_cast<std::size_t>(r) * columns_ + c]) ++c;
+          spans_.push_back({c0 * kTile, r * kTile, std::min(width_, c * kTile), std::min(height_, (r + 1) * kTile)});
+        }
+      }
+    }
+  }
+
+  int RenderOverlay(vtkViewport* viewport) override {
+    auto* window = vtkOpenGLRenderWindow::SafeDownCast(viewport->GetVTKWindow());
+    if (!window || width_ == 0 || spans_.empty()) return 0;
+    // Shown in another window now: the texture goes with the old one's context.
+    if (texture_ && texture_->GetContext() != window) texture_ = nullptr;
+    if (!texture_) {
+      texture_ = vtkSmartPointer<vtkTextureObject>::New();
+      texture_->SetContext(window);
+      texture_->SetMinificationFilter(vtkTextureObject::Nearest);
+      texture_->SetMagnificationFilter(vtkTextureObject::Nearest);
+      texture_->SetWrapS(vtkTextureObject::ClampToEdge);
+      texture_->SetWrapT(vtkTextureObject::ClampToEdge);
+      texture_->SetWrapR(vtkTextureObject::ClampToEdge);
+      resized_ = true;
+    }
+    texture_->Activate();
+    if (resized_ || texture_->GetHandle() == 0 || int(texture_->GetWidth()) != width_ || int(texture_->GetHeight()) != height_) {
+      texture_->Create3DFromRaw(static_cast<unsigned>(width_), static_cast<unsigned>(height_), 1, 4, VTK_UNSIGNED_CHAR, pixels_.data());
+      std::fill(dirty_.begin(), dirty_.end(), 0);
+      resized_ = false;
+    } else {
+      window->GetState()->vtkglPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+      // Runs of changed rows: an upload each.
+      for (int y = 0; y < height_;) {
+        if (!dirty_[static_cast<std::size_t>(y)]) {
+          ++y;
+          continue;
+        }
+        const int y0 = y;
+        while (y < height_ && dirty_[static_cast<std::size_t>(y)]) dirty_[static_cast<std::size_t>(y++)] = 0;
+        glTexSubImage3D(GL_TEXTURE_3D, 0, 0, y0, 0, width_, y - y0, 1, GL_RGBA, GL_UNSIGNED_BYTE,
+                        pixels_.data() + static_cast<std::ptrdiff_t>(y0) * width_);
+      }
+    }
+    vtkShaderProgram* program = window->GetShaderCache()->ReadyShaderProgram(kVertexShader, kFragmentShader, "");
+    if (!program) {
+      texture_->Deactivate();
+      return 0;
+    }
+    // The page's pixels on the viewport's, one to one from its bottom left corner.
+    const int* size = viewport->GetSize();
+    std::vector<float> vertices, tcoords;
+    std::vector<GLuint> indices;
+    for (const auto& s : spans_) {
+      const GLuint base = static_cast<GLuint>(vertices.size() / 3);
+      for (const auto& [x, y] : {std::pair{s[0], s[1]}, {s[2], s[1]}, {s[2], s[3]}, {s[0], s[3]}}) {
+        vertices.insert(vertices.end(), {2.0f * float(x) / float(size[0]) - 1, 2.0f * float(y) / float(size[1]) - 1, 0});
+        tcoords.insert(tcoords.end(), {float(x) / float(width_), float(y) / float(height_)});
+      }
+      indices.insert(indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    }
+    program->SetUniformi("page", texture_->GetTextureUnit());
+    vtkOpenGLState* state = window->GetState();
+    vtkOpenGLState::ScopedglEnableDisable depth(state, GL_DEPTH_TEST);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    vtkNew<vtkOpenGLVertexArrayObject> vao;
+    vtkOpenGLRenderUtilities::RenderTriangles(vertices.data(), static_cast<unsigned>(vertices.size() / 3), indices.data(),
+                                              static_cast<unsigned>(indices.size()), tcoords.data(), program, vao);
+    vao->ReleaseGraphicsResources();
+    texture_->Deactivate();
+    return 1;
+  }
+
+  void ReleaseGraphicsResources(vtkWindow* window) override {
+    if (texture_) texture_->ReleaseGraphicsResources(window);
+    texture_ = nullptr;
+    resized_ = true;
+  }
+
+ private:
+  PageLayer() = default;
+  static constexpr const char* kVertexShader = R"(//VTK::System::Dec
+in vec4 vertexMC;
+in vec2 tcoordMC;
+out vec2 tcoordVC;
+void main() {
+  tcoordVC = tcoordMC;
+  gl_Position = vertexMC;
+}
+)";
+  static constexpr const char* kFragmentShader = R"(//VTK::System::Dec
+//VTK::Output::Dec
+in vec2 tcoordVC;
+uniform sampler3D page;
+void main() { gl_FragData[0] = texture(page, vec3(tcoordVC, 0.5)); }
+)";
+  /// A pixel of cairo's (premultiplied ARGB, one word) as RGBA bytes with straight alpha.
+  static std::uint32_t straight(std::uint32_t argb) {
+    const unsigned a = argb >> 24;
+    if (a == 0) return 0;
+    if (a == 255) return ((argb >> 16) & 0xff) | (argb & 0xff00) | (argb & 0xff) << 16 | 0xff000000u;
+    const unsigned red = ((((argb >> 16) & 0xff) * 255 + a / 2) / a);
+    const unsigned green = ((((argb >> 8) & 0xff) * 255 + a / 2) / a);
+    const unsigned blue = (((argb & 0xff) * 255 + a / 2) / a);
+    return red | green << 8 | blue << 16 | a << 24;
+  }
+
+  int width_ = 0, height_ = 0, columns_ = 0, rows_ = 0;
+  /// The page as cairo painted it, rows from the bottom; and as uploaded, RGBA bytes (one word
+  /// a pixel) with straight alpha.
+  std::vector<std::uint32_t> painted_, pixels_;
+  /// Per row from the bottom: changed since the last upload. Per tile, rows of tiles from the
+  /// bottom: holding any pixel.
+  std::vector<unsigned char> dirty_, filled_;
+  /// Runs of filled tiles: x0, y0, x1, y1 in pixels from the bottom left.
+  std::vector<std::array<int, 4>> spans_;
+  bool resized_ = true;
+  vtkSmartPointer<vtkTextureObject> texture_;
+};
+vtkStandardNewMacro(PageLayer)
+
+/// The page's 2D layer painted by cairo into `surface` (made, or made anew, at the page's size).
+void paintLayer(std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>& surface, const FigureLayout& layout,
+                const Theme& theme, bool text) {
   const int w = layout.width, h = layout.height;
-  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h),
-                                                                            cairo_surface_destroy);
+  if (!surface || cairo_image_surface_get_width(surface.get()) != w || cairo_image_surface_get_height(surface.get()) != h) {
+    surface.reset(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h));
+  }
   {
     std::unique_ptr<cairo_t, decltype(&cairo_destroy)> cr(cairo_create(surface.get()), cairo_destroy);
+    cairo_set_operator(cr.get(), CAIRO_OPERATOR_CLEAR);
+    cairo_paint(cr.get());
+    cairo_set_operator(cr.get(), CAIRO_OPERATOR_OVER);
     detail::paintPage(cr.get(), layout, theme, text);
   }
   cairo_surface_flush(surface.get());
-  int* dims = image->GetDimensions();
-  if (dims[0] != w || dims[1] != h || image->GetNumberOfScalarComponents() != 4) {
-    image->SetDimensions(w, h, 1);
-    image->AllocateScalars(VTK_UNSIGNED_CHAR, 4);
-  }
-  const unsigned char* src = cairo_image_surface_get_data(surface.get());
-  const int stride = cairo_image_surface_get_stride(surface.get());
-  auto* dst = static_cast<unsigned char*>(image->GetScalarPointer());
-  for (int y = 0; y < h; ++y) {
-    const auto* row = reinterpret_cast<const std::uint32_t*>(src + static_cast<std::ptrdiff_t>(y) * stride);
-    unsigned char* out = dst + static_cast<std::ptrdiff_t>(h - 1 - y) * w * 4;
-    for (int x = 0; x < w; ++x, out += 4) {
-      const std::uint32_t argb = row[x];
-      const unsigned a = argb >> 24;
-      if (a == 0) {
-        out[0] = out[1] = out[2] = out[3] = 0;
-        continue;
-      }
-      // cairo keeps colours premultiplied by alpha.
-      out[0] = static_cast<unsigned char>((((argb >> 16) & 0xff) * 255 + a / 2) / a);
-      out[1] = static_cast<unsigned char>((((argb >> 8) & 0xff) * 255 + a / 2) / a);
-      out[2] = static_cast<unsigned char>(((argb & 0xff) * 255 + a / 2) / a);
-      out[3] = static_cast<unsigned char>(a);
-    }
-  }
-  image->Modified();
 }
 
 template <typename T>
@@ -118,8 +297,8 @@ struct FigureView::Pools {
   std::vector<Slot3D> lines, markers, meshes;
   /// The page's 2D layer (title, legend, labels, glyphs, charts) as one image drawn by cairo, the
   /// same painter as the SVG and PDF figures'.
-  vtkSmartPointer<vtkActor2D> page;
-  vtkSmartPointer<vtkImageData> pageImage;
+  vtkSmartPointer<PageLayer> page;
+  std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)> pageSurface{nullptr, cairo_surface_destroy};
   vtkSmartPointer<vtkLight> light;
 
   Slot3D& slot3D(std::vector<Slot3D>& pool, std::size_t i, vtkRenderer* renderer) {
@@ -148,6 +327,9 @@ struct FigureView::Pools {
 FigureView::FigureView()
     : renderers_{vtkSmartPointer<vtkRenderer>::New(), vtkSmartPointer<vtkRenderer>::New()}, pools_(std::make_unique<Pools>()) {
   renderers_.scene->AutomaticLightCreationOff();
+  // Nothing to cull: a figure is framed whole, and hidden slots are not drawn anyway. (The culler
+  // would ask every actor for its bounds on every frame.)
+  renderers_.scene->GetCullers()->RemoveAllItems();
   pools_->light = make<vtkLight>();
   pools_->light->SetLightTypeToHeadlight();
   renderers_.scene->AddLight(pools_->light);
@@ -309,16 +491,11 @@ void FigureView::update(const Figure& figure, int width, int height, const ViewL
 
   // The 2D layer: the page painted by cairo, straight alpha for VTK, rows from the bottom.
   if (!pools.page) {
-    pools.page = make<vtkActor2D>();
-    pools.pageImage = make<vtkImageData>();
-    auto mapper = make<vtkImageMapper>();
-    mapper->SetInputData(pools.pageImage);
-    mapper->SetColorWindow(255);
-    mapper->SetColorLevel(127.5);
-    pools.page->SetMapper(mapper);
-    overlayRenderer->AddActor2D(pools.page);
+    pools.page = make<PageLayer>();
+    overlayRenderer->AddViewProp(pools.page);
   }
-  paintLayer(pools.pageImage, layout, figure.theme, textShown_);
+  paintLayer(pools.pageSurface, layout, figure.theme, textShown_);
+  pools.page->setPage(pools.pageSurface.get());
 }
 
 void applyCamera(vtkCamera* camera, const CameraSpec& spec, const Figure& figure) {

@@ -38,7 +38,15 @@ ViewWidget::ViewWidget(ViewKind view, QWidget* parent)
   setMinimumSize(240, 180);
   vtkNew<vtkCallbackCommand> drawn;
   drawn->SetClientData(this);
-  drawn->SetCallback([](vtkObject*, unsigned long, void* self, void*) { emit static_cast<ViewWidget*>(self)->frameDrawn(); });
+  drawn->SetCallback([](vtkObject*, unsigned long, void* widget, void*) {
+    auto* self = static_cast<ViewWidget*>(widget);
+    self->drawnBuild_ = self->builds_;
+    const int* size = self->window_->GetSize();
+    self->drawnSize_[0] = size[0];
+    self->drawnSize_[1] = size[1];
+    self->drawnSmooth_ = self->renderers_.scene && self->renderers_.scene->GetUseFXAA();
+    emit self->frameDrawn();
+  });
   drawnTag_ = window_->AddObserver(vtkCommand::EndEvent, drawn);
   // Labels and glyphs are laid out through the camera: a frame whose camera the student moved
   // lays them out again before it is drawn.
@@ -278,13 +286,26 @@ void ViewWidget::resizeEvent(QResizeEvent* event) {
   rebuild(false);
 }
 
+std::pair<int, int> ViewWidget::pipelineSize() const {
+  const double ratio = devicePixelRatioF();
+  return {std::max(64, static_cast<int>(width() * ratio)), std::max(64, static_cast<int>(height() * ratio))};
+}
+
+bool ViewWidget::isDrawn() const {
+  if (!scene_ || stale_ || !isVisible() || !embeddedOpenGLWindow()->isExposed() || drawnBuild_ != builds_) return false;
+  const auto [width, height] = pipelineSize();
+  const viz::FigureLayout& shown = figureView_.layout();
+  return shown.width == width && shown.height == height && drawnSize_[0] == width && drawnSize_[1] == height;
+}
+
+bool ViewWidget::isResting() const { return isDrawn() && drawnSmooth_ && !smooth_.isActive() && !smoothingDue_; }
+
 void ViewWidget::followCamera() {
   if (!renderers_.scene || figure_.charts.size() > 0) return;
   vtkCamera* camera = renderers_.scene->GetActiveCamera();
   if (camera->GetMTime() == cameraStamp_) return;
   const double ratio = devicePixelRatioF();
-  const int width = std::max(64, static_cast<int>(this->width() * ratio));
-  const int height = std::max(64, static_cast<int>(this->height() * ratio));
+  const auto [width, height] = pipelineSize();
   figureView_.update(figure_, width, height, viz::ViewLayoutOptions{true, 11 * ratio});
   cameraStamp_ = camera->GetMTime();
 }
@@ -299,8 +320,7 @@ void ViewWidget::rebuild(bool render) {
   stale_ = false;
   // The renderers are laid out for the widget's size in device pixels.
   const double ratio = devicePixelRatioF();
-  const int width = std::max(64, static_cast<int>(this->width() * ratio));
-  const int height = std::max(64, static_cast<int>(this->height() * ratio));
+  const auto [width, height] = pipelineSize();
   viz::ViewOptions options = viz::ViewOptions::of(scene_->scene(), double(width) / height);
   options.time = time_;
   options.theme = theme_;
@@ -318,6 +338,7 @@ void ViewWidget::rebuild(bool render) {
   }
   figureView_.update(figure_, width, height, layoutOptions);
   renderers_ = figureView_.renderers();
+  ++builds_;
   cameraStamp_ = renderers_.scene->GetActiveCamera()->GetMTime();
   renderers_.scene->UseFXAAOff();
   smooth_.start();

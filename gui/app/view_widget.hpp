@@ -12,6 +12,7 @@
 #include <vtkSmartPointer.h>
 
 #include <memory>
+#include <utility>
 
 #include "drag_gestures.hpp"
 #include "quatviz/sampled_scene.hpp"
@@ -47,6 +48,13 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   viz::CameraSpec camera() const;
   /// The figure last shown.
   const viz::Figure& figure() const { return figure_; }
+  /// The view is on the screen and its last frame shows what it shows now (the scene, the time,
+  /// the camera), laid out for its present size. What waits on the view (a test, a benchmark)
+  /// waits for this, or for `isResting`, rather than for a time.
+  bool isDrawn() const;
+  /// Drawn (`isDrawn`), its smooth (anti-aliased) frame too, and nothing more to draw until
+  /// something changes.
+  bool isResting() const;
   /// Draws `method` forward and the others faded (empty: all alike).
   void setHighlight(const std::string& method);
   /// The method's sample nearest `at` (widget coordinates) within a few points, if any.
@@ -128,6 +136,12 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   viz::Figure figure_;
   /// The smoothing frame was due while the view was hidden: drawn when it shows again.
   bool smoothingDue_ = false;
+  /// Pipelines built (`rebuild`) and the one the last frame drew, at what size, smooth or not.
+  unsigned builds_ = 0, drawnBuild_ = 0;
+  int drawnSize_[2] = {0, 0};
+  bool drawnSmooth_ = false;
+  /// The pipeline's size for the widget's size: device pixels, at least 64 a side.
+  std::pair<int, int> pipelineSize() const;
   /// VTK observers that call back into this widget, removed with it.
   vtkSmartPointer<vtkObject> style_;
   unsigned long movedTag_ = 0, drawnTag_ = 0, turningTag_ = 0;

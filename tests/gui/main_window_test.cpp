@@ -10,7 +10,6 @@
 #include <QMenu>
 #include <QDockWidget>
 #include <QMenuBar>
-#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
 #include <QStandardPaths>
@@ -23,8 +22,6 @@
 #include <QTest>
 #include <QToolButton>
 #include <QWindow>
-#include <vtkCallbackCommand.h>
-#include <vtkCommand.h>
 #include <vtkImageData.h>
 #include <vtkRenderWindow.h>
 #include <vtkImageDifference.h>
@@ -71,6 +68,32 @@ double distanceToLines(const viz::Figure& f, const viz::Point& p) {
     }
   }
   return best;
+}
+
+/// Waits until each view is on the screen with its last frame showing what it shows now, at its
+/// present size (the docks settled): events, not a time.
+bool drawn(std::initializer_list<gui::ViewWidget*> views) {
+  // Whatever the last change posted (a layout, a resize, a view's first show) is handled first.
+  QCoreApplication::sendPostedEvents();
+  return QTest::qWaitFor([&] { return std::all_of(views.begin(), views.end(), [](gui::ViewWidget* v) { return v->isDrawn(); }); }, 10000);
+}
+
+/// Waits until each view rests: drawn, its smooth frame too, nothing more to draw, and handling
+/// every pending event draws nothing more.
+bool resting(std::initializer_list<gui::ViewWidget*> views) {
+  auto all = [&] { return std::all_of(views.begin(), views.end(), [](gui::ViewWidget* v) { return v->isResting(); }); };
+  for (int round = 0; round < 100; ++round) {
+    QCoreApplication::sendPostedEvents();
+    if (!QTest::qWaitFor(all, 10000)) return false;
+    int frames = 0;
+    std::vector<QMetaObject::Connection> counted;
+    for (gui::ViewWidget* v : views) counted.push_back(QObject::connect(v, &gui::ViewWidget::frameDrawn, [&frames] { ++frames; }));
+    QCoreApplication::sendPostedEvents();
+    QApplication::processEvents(QEventLoop::AllEvents, 50);
+    for (const auto& c : counted) QObject::disconnect(c);
+    if (frames == 0 && all()) return true;
+  }
+  return false;
 }
 
 std::string readFile(const QString& path) {
@@ -173,8 +196,8 @@ class MainWindowTest : public QObject {
     const Quaternion<double> before = window_->document().scene().keys[1].rotation.quaternion();
     window_->findChild<QDockWidget*>("view-body")->raise();
     gui::ViewWidget* body = window_->view(ViewKind::Body);
-    // The view is made on demand: let the docks settle to their size before dragging on it.
-    QTest::qWait(200);
+    // The view is made on demand: the docks settle to their size before it is dragged on.
+    QVERIFY(drawn({body}));
     const QPoint centre(body->width() / 2, body->height() / 2);
     const int half = std::min(body->width(), body->height()) / 4;  // half the ball's radius
     // The view draws into a native window of its own: the mouse events go there.
@@ -202,9 +225,8 @@ class MainWindowTest : public QObject {
     const std::string given = window_->document().scene().keys[1].text;
     const Quaternion<double> before = window_->document().scene().keys[1].rotation.quaternion();
     window_->findChild<QDockWidget*>("view-s3")->raise();
-    (void)window_->view(ViewKind::S3);
-    QTest::qWait(300);
     gui::ViewWidget* s3 = window_->view(ViewKind::S3);
+    QVERIFY(drawn({s3}));
     QCOMPARE(s3->view(), ViewKind::S3);
     const viz::PageGlyph* key = nullptr;
     for (const auto& g : s3->layout().glyphs) {
@@ -248,8 +270,8 @@ class MainWindowTest : public QObject {
 
   void draggingAnRbfHandleMovesItLiveAndEveryKernelFollows() {
     QVERIFY(window_->openScene(lesson("rbf-editing")));
-    QTest::qWait(300);
     gui::ViewWidget* rbf = window_->view(ViewKind::Rbf);
+    QVERIFY(drawn({rbf}));
     QCOMPARE(rbf->view(), ViewKind::Rbf);
     const viz::PageGlyph* handle = nullptr;
     for (const auto& g : rbf->layout().glyphs) {
@@ -286,8 +308,8 @@ class MainWindowTest : public QObject {
 
   void shiftDragOnS3TurnsTheWholePictureIn4D() {
     QVERIFY(window_->openScene(lesson("default")));
-    QTest::qWait(300);
     gui::ViewWidget* s3 = window_->view(ViewKind::S3);
+    QVERIFY(drawn({s3}));
     const Quaternion<double> pole = window_->document().scene().projection.pole;
     const QPoint centre(s3->width() / 2, s3->height() / 2 + 40);
     QWindow* surface = s3->embeddedOpenGLWindow();
@@ -312,21 +334,21 @@ class MainWindowTest : public QObject {
   void aViewBehindATabShowsTheTimelinesTimeWhenShown() {
     QVERIFY(window_->openScene(lesson("default")));
     window_->findChild<QDockWidget*>("view-body")->raise();
-    (void)window_->view(ViewKind::Body);
+    gui::ViewWidget* body = window_->view(ViewKind::Body);
+    QVERIFY(drawn({body}));
     window_->findChild<QDockWidget*>("view-plots")->raise();
-    QTest::qWait(100);
     window_->setTime(0.542);
     window_->findChild<QDockWidget*>("view-body")->raise();
-    QTest::qWait(200);
+    QVERIFY(drawn({body}));
     // The body view's "now" pose is at the timeline's time.
-    const auto& samples = window_->view(ViewKind::Body)->figure().samples;
+    const auto& samples = body->figure().samples;
     QVERIFY(std::any_of(samples.begin(), samples.end(), [](const viz::PickableSample& p) { return std::abs(p.t - 0.542) < 1e-12; }));
   }
 
   void clickingASampleMovesTheTimelineThereAndArrowsNudgeTheKey() {
     QVERIFY(window_->openScene(lesson("default")));
-    QTest::qWait(300);
     gui::ViewWidget* s3 = window_->view(ViewKind::S3);
+    QVERIFY(drawn({s3}));
     const SampledScene& sampled = *window_->document().sampled();
     // slerp's 10th sample, where the view shows it.
     const std::size_t slerp = 2, sample = 10;
@@ -357,11 +379,10 @@ class MainWindowTest : public QObject {
 
   void aClickOnALegendEntryHighlightsThatMethodInEveryView() {
     QVERIFY(window_->openScene(lesson("default")));
-    QTest::qWait(300);
     gui::ViewWidget* s3 = window_->view(ViewKind::S3);
     window_->findChild<QDockWidget*>("view-body")->raise();
     gui::ViewWidget* body = window_->view(ViewKind::Body);
-    QTest::qWait(200);
+    QVERIFY(drawn({s3, body}));
     const double ratio = s3->devicePixelRatioF();
     // Where the layout put the legend entry "nlerp".
     const auto& texts = s3->layout().texts;
@@ -406,7 +427,7 @@ class MainWindowTest : public QObject {
     QVERIFY(window_->openScene(lesson("default")));
     window_->findChild<QDockWidget*>("view-plots")->raise();
     gui::ViewWidget* plots = window_->view(ViewKind::Plots);
-    QTest::qWait(300);
+    QVERIFY(drawn({plots}));
     QVERIFY(!plots->layout().charts.empty());
     const viz::ChartArea& speed = plots->layout().charts.front();
     QVERIFY(speed.time.has_value());
@@ -420,8 +441,8 @@ class MainWindowTest : public QObject {
 
   void hoveringASampleSaysWhatItIs() {
     QVERIFY(window_->openScene(lesson("lerp-vs-slerp")));
-    QTest::qWait(300);
     gui::ViewWidget* main = window_->view(window_->mainView());
+    QVERIFY(drawn({main}));
     QVERIFY(!main->figure().samples.empty());
     // Each method's sample 3 on the main view (the circle), where the view shows it.
     const viz::ScreenProjection project(main->camera(), main->layout().plot);
@@ -431,8 +452,9 @@ class MainWindowTest : public QObject {
     for (const auto& s : main->figure().samples) {
       const auto p = project(s.position);
       said.clear();
+      // Said (or not) as the move is handled.
       QTest::mouseMove(main->embeddedOpenGLWindow(), QPoint(int(std::lround(p.x / ratio)), int(std::lround(p.y / ratio))));
-      QTest::qWait(20);
+      QApplication::processEvents();
       if (said.isEmpty()) continue;
       // The description is core's: the method's quaternion at that time and its angle from q0.
       QVERIFY2(said.contains(" at t = ") && said.contains("from q₀") && said.contains("step"), qPrintable(said));
@@ -530,7 +552,7 @@ class MainWindowTest : public QObject {
     for (const char* name : {"million-steps", "huge-curve", "tiny-curve", "large-curve"}) {
       const QString path = QString(QUATVIZ_TEST_DATA_DIR) + "/" + name + ".json";
       QVERIFY2(window_->openScene(path), qPrintable(window_->lastError()));
-      QTest::qWait(200);
+      QVERIFY2(drawn({window_->view(window_->mainView())}), name);
       const viz::Figure& main = window_->view(window_->mainView())->figure();
       QVERIFY2(!main.lines.empty() || !main.charts.empty(), name);
       window_->setTime(0.25);
@@ -545,14 +567,14 @@ class MainWindowTest : public QObject {
 
   void switchingToTheDarkThemeDarkensEveryViewEndToEnd() {
     QVERIFY(window_->openScene(lesson("default")));
-    QTest::qWait(300);
     QComboBox* theme = nullptr;
     for (QComboBox* box : window_->findChildren<QComboBox*>()) {
       if (box->findText("dark") >= 0) theme = box;
     }
     QVERIFY(theme);
     theme->setCurrentText("dark");
-    QTest::qWait(400);
+    gui::ViewWidget* shown[2] = {window_->view(window_->mainView()), window_->view(window_->document().scene().views[1])};
+    QVERIFY(drawn({shown[0], shown[1]}));
     const QImage shot = window_->capture();
     // Every visible view is dark at its margins and behind its text, not only in its 3D area.
     for (ViewKind kind : {window_->mainView(), window_->document().scene().views[1]}) {
@@ -564,7 +586,7 @@ class MainWindowTest : public QObject {
       }
     }
     theme->setCurrentText("light");
-    QTest::qWait(400);
+    QVERIFY(drawn({shown[0], shown[1]}));
     const QImage light = window_->capture();
     gui::ViewWidget* main = window_->view(window_->mainView());
     QVERIFY(qGray(light.pixel(main->mapTo(window_.get(), QPoint(4, 4)))) > 200);
@@ -605,12 +627,11 @@ class MainWindowTest : public QObject {
     QVERIFY(window_->openScene(lesson("default")));
     const QSize before = window_->size();
     window_->resize(1024, 640);
-    QTest::qWait(200);
-    QVERIFY(window_->width() <= 1024 && window_->height() <= 640);
+    QTRY_VERIFY(window_->width() <= 1024 && window_->height() <= 640);
     // The main view keeps a usable size.
     QVERIFY(window_->view(window_->mainView())->width() >= 240 && window_->view(window_->mainView())->height() >= 180);
     window_->resize(before);
-    QTest::qWait(100);
+    QTRY_COMPARE(window_->size(), before);
   }
 
   void eachLessonOpensOnTheViewThatTeachesIt() {
@@ -718,22 +739,26 @@ class MainWindowTest : public QObject {
 
   void aRestingViewDrawsNothing() {
     QVERIFY(window_->openScene(lesson("default")));
-    (void)window_->view(ViewKind::Body);
-    QTest::qWait(1000);  // the window just shown settles its layout, both views drawn
+    // The lesson's two views on the screen: the main view and the tab in front.
+    gui::ViewWidget* views[2] = {window_->view(window_->mainView()), window_->view(window_->document().scene().views[1])};
+    // The window just shown settles its layout, both views drawn and smoothed.
+    QVERIFY(resting({views[0], views[1]}));
     QVERIFY(window_->editKeyCell(1, 3, "0,0,1,100"));
     int frames[2] = {0, 0};
-    vtkNew<vtkCallbackCommand> counters[2];
-    ViewKind kinds[2] = {ViewKind::S3, ViewKind::Body};
-    for (int k = 0; k < 2; ++k) {
-      counters[k]->SetClientData(&frames[k]);
-      counters[k]->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
-      window_->view(kinds[k])->renderWindow()->AddObserver(vtkCommand::EndEvent, counters[k]);
+    for (int k = 0; k < 2; ++k) connect(views[k], &gui::ViewWidget::frameDrawn, this, [&frames, k] { ++frames[k]; });
+    // Once smooth (anti-aliased) after the edit, then nothing for as long as nothing changes:
+    // nothing is left to draw, and handling every pending event draws nothing more.
+    QVERIFY(resting({views[0], views[1]}));
+    const int smoothed[2] = {frames[0], frames[1]};
+    for (int round = 0; round < 5; ++round) {
+      QCoreApplication::sendPostedEvents();
+      QApplication::processEvents();
     }
-    // Once smooth (anti-aliased) after the edit, then nothing for as long as nothing changes.
-    QTest::qWait(2000);
-    for (int k = 0; k < 2; ++k) window_->view(kinds[k])->renderWindow()->RemoveObserver(counters[k]);
     for (int k = 0; k < 2; ++k) {
-      QVERIFY2(frames[k] <= 1, qPrintable(QString("view %1 drew %2 frames in 2 s of rest").arg(k).arg(frames[k])));
+      disconnect(views[k], &gui::ViewWidget::frameDrawn, this, nullptr);
+      QVERIFY2(smoothed[k] == 1, qPrintable(QString("view %1 drew %2 frames to rest after the edit").arg(k).arg(smoothed[k])));
+      QVERIFY2(frames[k] == smoothed[k], qPrintable(QString("view %1 drew %2 frames at rest").arg(k).arg(frames[k] - smoothed[k])));
+      QVERIFY(views[k]->isResting());
     }
   }
 
@@ -822,26 +847,25 @@ class MainWindowTest : public QObject {
     QVERIFY(window_->editKeyCell(1, 3, "0,1,0,45"));
   }
 
-  void playbackFollowsTheWallClockAndGoesOnFromATimeSetByHand() {
+  // How long playback takes by the wall clock is gui_bench's business (4.02-4.05 s for the 4 s
+  // motion; the first version took 8 s): here, that it plays to the end and goes on from a time
+  // set by hand.
+  void playbackGoesOnFromATimeSetByHandToTheEnd() {
     QVERIFY(window_->openScene(lesson("default")));
     window_->setTime(0);
-    QElapsedTimer clock;
-    clock.start();
     window_->play();
     QVERIFY(window_->isPlaying());
-    // Half way through the 4 s motion the student moves the slider back to the start.
-    while (clock.elapsed() < 2000) QTest::qWait(5);
-    QVERIFY(window_->time() > 0.3);
+    // Some way through the motion the student moves the slider back to the start.
+    QTRY_VERIFY_WITH_TIMEOUT(window_->time() > 0.3, 15000);
+    const double reached = window_->time();
     window_->setTime(0);
-    QElapsedTimer rest;
-    rest.start();
-    while (window_->isPlaying() && rest.elapsed() < 15000) QTest::qWait(5);
-    QVERIFY(!window_->isPlaying());
+    QCOMPARE(window_->time(), 0.0);
+    QVERIFY(window_->isPlaying());
+    // The next frames go on from there, not from where playback was.
+    QTRY_VERIFY(window_->time() > 0);
+    QVERIFY2(window_->time() < reached, qPrintable(QString("went on at t = %1 after %2").arg(window_->time()).arg(reached)));
+    QTRY_VERIFY_WITH_TIMEOUT(!window_->isPlaying(), 30000);
     QCOMPARE(window_->time(), 1.0);
-    // By the wall clock, never faster than stated; slow frames are caught up, not added (the
-    // precise duration is gui_bench's: 4.02-4.05 s). The first version took 8 s for 4.
-    const double seconds = rest.nsecsElapsed() * 1e-9;
-    QVERIFY2(seconds >= 3.9 && seconds < 5.0, qPrintable(QString("the 4 s motion played in %1 s").arg(seconds)));
   }
 
   void theLessonsMenuListsEveryLessonByName() {
@@ -880,21 +904,10 @@ class MainWindowTest : public QObject {
     QFETCH(QString, path);
     const QString stem = QFileInfo(path).completeBaseName();
     QVERIFY(window_->openScene(path));
-    // Until the views rest (their last, anti-aliased frame is drawn 250 ms after the last change):
-    // no frame for 600 ms, or 6 s at most on a busy machine.
-    int frames = 0;
-    vtkNew<vtkCallbackCommand> counter;
-    counter->SetClientData(&frames);
-    counter->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
+    // Until the views rest: drawn at their sizes, their last (anti-aliased) frame too.
     const auto& views = window_->document().scene().views;
-    std::vector<ViewKind> kinds{views.front()};
-    if (views.size() > 1) kinds.push_back(views[1]);
-    for (ViewKind k : kinds) window_->view(k)->renderWindow()->AddObserver(vtkCommand::EndEvent, counter);
-    for (int waited = 0, seen = -1; waited < 6000 && seen != frames; waited += 600) {
-      seen = frames;
-      QTest::qWait(600);
-    }
-    for (ViewKind k : kinds) window_->view(k)->renderWindow()->RemoveObserver(counter);
+    gui::ViewWidget* main = window_->view(views.front());
+    QVERIFY(views.size() > 1 ? resting({main, window_->view(views[1])}) : resting({main}));
     const QImage shot = window_->capture().convertToFormat(QImage::Format_RGB888);
     vtkNew<vtkImageData> actual;
     actual->SetDimensions(shot.width(), shot.height(), 1);

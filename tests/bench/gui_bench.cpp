@@ -3,7 +3,10 @@
 // of the whole motion at 1x by the wall clock; and, with --startup, the wall-clock time (ns
 // since the epoch) when the first frame of every visible view is drawn, for scripts/bench-gui.sh
 // to subtract the time it started the process. Run under Xvfb (scripts/bench-gui.sh).
-//   gui_bench [--startup]
+// With --samples, every measured time instead (ms), one a line after its measure's name ("step",
+// "edit", "drag"), and the playback's seconds after "playback", for scripts/bench-gui.sh to pool
+// over runs; --only step|edit|drag measures that alone and prints nothing (for a profiler).
+//   gui_bench [--startup | --samples] [--only step|edit|drag]
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QTest>
@@ -20,6 +23,7 @@
 
 #include "app/application.hpp"
 #include "app/main_window.hpp"
+#include "app/view_widget.hpp"
 #include "quatviz/viz/views.hpp"
 
 namespace {
@@ -36,7 +40,19 @@ double percentile(std::vector<double> v, double q) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool startup = argc > 1 && std::string(argv[1]) == "--startup";
+  bool startup = false, samples = false;
+  std::string only;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--startup") startup = true;
+    else if (arg == "--samples") samples = true;
+    else if (arg == "--only" && i + 1 < argc) only = argv[++i];
+    else {
+      std::cerr << "usage: gui_bench [--startup | --samples] [--only step|edit|drag]\n";
+      return 2;
+    }
+  }
+  auto measured = [&only](const char* what) { return only.empty() || only == what; };
   quatviz::gui::prepareApplication();
   QCoreApplication::setApplicationName("quatviz-bench");
   quatviz::gui::Application app(argc, argv);
@@ -63,7 +79,10 @@ int main(int argc, char** argv) {
     return 0;
   }
   window.document().openText(kScene, "bench");
-  QTest::qWait(500);
+  // Timed from the views at rest at their sizes, their smooth frames drawn.
+  auto* s3View = window.view(quatviz::ViewKind::S3);
+  auto* bodyView = window.view(quatviz::ViewKind::Body);
+  if (!QTest::qWaitFor([s3View, bodyView] { return s3View->isResting() && bodyView->isResting(); }, 10000)) return 1;
   // Count the frames VTK draws, to be sure each measured step includes its drawing.
   int frames = 0;
   vtkNew<vtkCallbackCommand> counter;
@@ -75,16 +94,16 @@ int main(int argc, char** argv) {
   constexpr int kSteps = 200, kEdits = 60;
   std::vector<double> step, edit;
   QElapsedTimer timer;
-  for (int i = 0; i < kSteps; ++i) {
+  for (int i = 0; i < kSteps && measured("step"); ++i) {
     timer.start();
     window.setTime(0.0025 + 0.005 * i);
     QApplication::processEvents();
     step.push_back(timer.nsecsElapsed() / 1e6);
   }
   const int stepFrames = frames;
-  for (int i = 0; i < kEdits; ++i) {
+  for (int i = 0; i < kEdits && measured("edit"); ++i) {
     timer.start();
-    window.document().setKeyRotation(1, "axis-angle:1,2,2," + std::to_string(120 + i));
+    window.document().apply(quatviz::app::SetKeyRotation::fromText(1, "axis-angle:1,2,2," + std::to_string(120 + i)));
     QApplication::processEvents();
     edit.push_back(timer.nsecsElapsed() / 1e6);
   }
@@ -99,7 +118,7 @@ int main(int argc, char** argv) {
     for (const auto& g : view->layout().glyphs) {
       if (g.key == 1) key = &g;
     }
-    if (key) {
+    if (key && measured("drag")) {
       const double ratio = view->devicePixelRatioF();
       const QPoint start(int(key->x / ratio), int(key->y / ratio));
       QWindow* surface = view->embeddedOpenGLWindow();
@@ -116,6 +135,11 @@ int main(int argc, char** argv) {
     }
   }
 
+  if (!only.empty()) {
+    window.document().undoStack()->setClean();
+    return 0;
+  }
+
   // Playback of the whole motion at 1x: stated as 4 s, timed by the wall clock.
   window.setTime(0);
   QElapsedTimer playback;
@@ -123,11 +147,22 @@ int main(int argc, char** argv) {
   window.play();
   while (window.isPlaying()) QApplication::processEvents(QEventLoop::WaitForMoreEvents, 5);
   const double played = playback.nsecsElapsed() * 1e-9;
+  if (samples) {
+    for (const auto& [name, times] : {std::pair{"step", &step}, {"edit", &edit}, {"drag", &drag}}) {
+      std::cout << name << '\n';
+      for (double t : *times) std::cout << t << '\n';
+    }
+    std::cout << "playback\n" << played << '\n';
+    window.document().undoStack()->setClean();
+    return 0;
+  }
 
   auto* s3 = window.view(quatviz::ViewKind::S3);
   auto* body = window.view(quatviz::ViewKind::Body);
-  std::cout << "8 methods x 256 samples, window " << window.width() << "x" << window.height() << ", S3 view " << s3->width()
-            << "x" << s3->height() << " and body view " << body->width() << "x" << body->height() << " drawn\n"
+  const int* s3Size = s3->renderWindow()->GetSize();
+  const int* bodySize = body->renderWindow()->GetSize();
+  std::cout << "8 methods x 256 samples, window " << window.width() << "x" << window.height() << ", S3 view " << s3Size[0]
+            << "x" << s3Size[1] << " and body view " << bodySize[0] << "x" << bodySize[1] << " drawn\n"
             << "frames drawn: " << stepFrames << " for " << kSteps << " time steps, " << editFrames << " for " << kEdits
             << " edits (2 views each)\n"
             << "time step -> frame: median " << percentile(step, 0.5) << " ms, 95th percentile " << percentile(step, 0.95)

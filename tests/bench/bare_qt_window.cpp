@@ -1,0 +1,125 @@
+// The frame-cost benchmark's floor: the least a Qt + VTK window can do to draw the default
+// window's two views -- two native VTK views made as the window makes them (QVTKOpenGLStereoWidget
+// with a vtkGenericOpenGLRenderWindow, QVTKOpenGLStereoWidget::defaultFormat(), no multisampling),
+// of the sizes of the default window's S^3 view (538x711) and body view (520x663), one sphere
+// each. A frame is timed as gui_bench times a time step: both views rendered, then the events
+// handled, until both have drawn. Prints the views' sizes and the median and 95th percentile;
+// with --samples, every frame's time (ms), one a line, for scripts/bench-gui.sh.
+//   bare_qt_window [--samples] [FRAMES]     (default 300 frames)
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QHBoxLayout>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <QVTKOpenGLStereoWidget.h>
+#include <QWidget>
+#include <QWindow>
+#include <vtkActor.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+/// The value below which a fraction `q` of the sorted values lie.
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * double(v.size())))];
+}
+
+struct View {
+  QVTKOpenGLStereoWidget* widget;
+  vtkGenericOpenGLRenderWindow* window;
+  vtkRenderer* renderer;
+};
+
+/// A view as the window's views are made, of `width` x `height` pixels, with one sphere.
+View makeView(QWidget* parent, int width, int height) {
+  auto* widget = new QVTKOpenGLStereoWidget(parent);
+  vtkNew<vtkGenericOpenGLRenderWindow> window;
+  widget->setRenderWindow(window);
+  window->SetMultiSamples(0);
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(32);
+  sphere->SetPhiResolution(32);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(sphere->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddActor(actor);
+  renderer->SetBackground(1, 1, 1);
+  window->AddRenderer(renderer);
+  widget->setFixedSize(width, height);
+  return {widget, window, renderer};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool samples = false;
+  int frames = 300;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--samples") samples = true;
+    else frames = std::max(1, std::atoi(argv[i]));
+  }
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QWidget top;
+  auto* layout = new QHBoxLayout(&top);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->setSpacing(0);
+  const View views[2] = {makeView(&top, 538, 711), makeView(&top, 520, 663)};
+  for (const View& v : views) layout->addWidget(v.widget, 0, Qt::AlignTop);
+  top.show();
+  if (!QTest::qWaitForWindowExposed(&top)) return 1;
+  for (const View& v : views) {
+    QWindow* surface = v.widget->embeddedOpenGLWindow();
+    if (!QTest::qWaitFor([surface] { return surface->isExposed(); })) return 1;
+  }
+  // Count the frames VTK draws, to be sure each measured frame includes both views' drawing.
+  int drawn = 0;
+  vtkNew<vtkCallbackCommand> counter;
+  counter->SetClientData(&drawn);
+  counter->SetCallback([](vtkObject*, unsigned long, void* n, void*) { ++*static_cast<int*>(n); });
+  for (const View& v : views) v.window->AddObserver(vtkCommand::EndEvent, counter);
+  auto frame = [&views] {
+    for (const View& v : views) {
+      // Something new to draw, as a time step has.
+      v.renderer->GetActiveCamera()->Azimuth(1);
+      v.window->Render();
+    }
+    QApplication::processEvents();
+  };
+  for (int i = 0; i < 20; ++i) frame();  // settled: shaders compiled, buffers made
+  const int before = drawn;
+  std::vector<double> times;
+  QElapsedTimer timer;
+  for (int i = 0; i < frames; ++i) {
+    timer.start();
+    frame();
+    times.push_back(timer.nsecsElapsed() / 1e6);
+  }
+  if (samples) {
+    for (double t : times) std::cout << t << '\n';
+    return 0;
+  }
+  std::cout << "bare Qt + VTK window: views " << views[0].window->GetSize()[0] << "x" << views[0].window->GetSize()[1] << " and "
+            << views[1].window->GetSize()[0] << "x" << views[1].window->GetSize()[1] << " drawn, " << drawn - before << " frames for "
+            << frames << " (2 views each)\n"
+            << "frame (both views drawn): median " << percentile(times, 0.5) << " ms, 95th percentile " << percentile(times, 0.95)
+            << " ms\n";
+  return 0;
+}

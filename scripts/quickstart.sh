@@ -19,7 +19,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev libglm-dev
   libvtk9-dev libvtk9-qt-dev qtbase5-dev libcairo2-dev libx11-dev fonts-dejavu-core
-  xvfb xauth poppler-utils libxml2-utils
+  xvfb xauth poppler-utils libxml2-utils libxml2-dev
   clang libclang-rt-14-dev
   python3-dev pybind11-dev python3-numpy python3-scipy python3-pytest python3-nbclient python3-nbformat python3-ipykernel
 )

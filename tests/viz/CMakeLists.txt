@@ -5,6 +5,12 @@ quatviz_gtest(viz_tests LABEL viz
           output_test.cpp figure_truth_test.cpp
   LIBS quatviz::viz)
 vtk_module_autoinit(TARGETS viz_tests MODULES ${QUATVIZ_VIZ_VTK})
+# The vector tests read the SVG as XML (libxml2) and the PDF back through poppler's tools.
+find_package(LibXml2 REQUIRED)
+find_program(PDFTOTEXT pdftotext REQUIRED)
+find_program(PDFTOCAIRO pdftocairo REQUIRED)
+target_link_libraries(viz_tests PRIVATE LibXml2::LibXml2)
+target_compile_definitions(viz_tests PRIVATE QUATVIZ_PDFTOTEXT="${PDFTOTEXT}" QUATVIZ_PDFTOCAIRO="${PDFTOCAIRO}")
 
 add_executable(render_check render_check.cpp)
 target_link_libraries(render_check PRIVATE quatviz::viz)

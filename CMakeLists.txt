@@ -33,9 +33,11 @@ if(QUATVIZ_BUILD_VIZ)
   # Debian's VTK 9.1 config refers to MPI::MPI_C, which exists only if MPI's C component was
   # found first; always name the VTK components, all in one call (a second call would replace
   # VTK_LIBRARIES).
+  # The modules the code includes and links: data objects, the renderer and its OpenGL backend,
+  # the trackball style, the sphere source, PNG reading and writing, the image difference of the
+  # regression tests, and the Ogg/Theora movie writer. Text and charts are drawn by cairo, not VTK.
   set(quatviz_vtk_components CommonCore CommonDataModel RenderingCore RenderingOpenGL2 InteractionStyle
-      RenderingFreeType RenderingAnnotation FiltersSources IOImage ChartsCore RenderingContext2D
-      RenderingContextOpenGL2 IOMovie IOOggTheora)
+      FiltersSources IOImage ImagingCore IOOggTheora)
   # The VTK modules of the viz layer (no Qt in them); the window adds GUISupportQt.
   list(TRANSFORM quatviz_vtk_components PREPEND VTK:: OUTPUT_VARIABLE QUATVIZ_VIZ_VTK)
   if(QUATVIZ_BUILD_GUI)

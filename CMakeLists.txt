@@ -22,6 +22,7 @@ option(QUATVIZ_BUILD_PYTHON "Build the Python module (needs pybind11, Python 3 a
 
 include(GNUInstallDirs)
 include(cmake/quatvizWarnings.cmake)
+include(cmake/quatvizPrecompiled.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)

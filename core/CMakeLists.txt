@@ -36,6 +36,7 @@ target_include_directories(quatviz_core PUBLIC
 target_link_libraries(quatviz_core PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 target_compile_features(quatviz_core PUBLIC cxx_std_20)
 quatviz_target_options(quatviz_core)
+quatviz_precompile_headers(quatviz_core)
 
 install(TARGETS quatviz_core EXPORT quatvizTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -23,6 +23,7 @@ quatviz_gtest(core_tests LABEL core
           core/curves_speed_test.cpp core/track_test.cpp core/atomic_file_test.cpp
           core/bad_input_test.cpp core/arcball_test.cpp core/sampled_scene_test.cpp core/spacetime_test.cpp core/rbf_test.cpp core/shape_test.cpp core/rotation_set_test.cpp core/operations_test.cpp core/scene_edit_test.cpp
   LIBS quatviz::core)
+quatviz_precompile_headers(core_tests <gtest/gtest.h> <gmock/gmock.h>)
 # Inputs at the size limits: a run far longer than the second or so each takes is a failure.
 quatviz_gtest(core_bounded_tests LABEL core TIMEOUT 20 SOURCES core/bounded_work_test.cpp LIBS quatviz::core)
 

@@ -5,6 +5,7 @@ quatviz_gtest(viz_tests LABEL viz
           output_test.cpp figure_truth_test.cpp
   LIBS quatviz::viz)
 vtk_module_autoinit(TARGETS viz_tests MODULES ${QUATVIZ_VIZ_VTK})
+quatviz_precompile_headers(viz_tests <gtest/gtest.h> <gmock/gmock.h>)
 # The vector tests read the SVG as XML (libxml2) and the PDF back through poppler's tools.
 find_package(LibXml2 REQUIRED)
 find_program(PDFTOTEXT pdftotext REQUIRED)

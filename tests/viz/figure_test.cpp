@@ -2,7 +2,6 @@
 // computes, framed so that all of it is in the picture.
 #include <gmock/gmock.h>
 #include <vtkCamera.h>
-#include <vtkMatrix4x4.h>
 #include <vtkNew.h>
 
 #include <Eigen/Eigenvalues>
@@ -10,7 +9,6 @@
 
 #include <vtkDoubleArray.h>
 #include <vtkRenderer.h>
-#include <vtkTable.h>
 
 #include "lessons.hpp"
 #include "quatviz/conversions.hpp"

@@ -80,7 +80,7 @@ bool drawn(std::initializer_list<gui::ViewWidget*> views) {
 
 /// Waits until each view rests: drawn, its smooth frame too, nothing more to draw, and handling
 /// every pending event draws nothing more.
-bool resting(std::initializer_list<gui::ViewWidget*> views) {
+bool resting(const std::vector<gui::ViewWidget*>& views) {
   auto all = [&] { return std::all_of(views.begin(), views.end(), [](gui::ViewWidget* v) { return v->isResting(); }); };
   for (int round = 0; round < 100; ++round) {
     QCoreApplication::sendPostedEvents();
@@ -904,10 +904,15 @@ class MainWindowTest : public QObject {
     QFETCH(QString, path);
     const QString stem = QFileInfo(path).completeBaseName();
     QVERIFY(window_->openScene(path));
-    // Until the views rest: drawn at their sizes, their last (anti-aliased) frame too.
+    // Until every view in the window rests: drawn at its size, its last (anti-aliased) frame too.
     const auto& views = window_->document().scene().views;
-    gui::ViewWidget* main = window_->view(views.front());
-    QVERIFY(views.size() > 1 ? resting({main, window_->view(views[1])}) : resting({main}));
+    (void)window_->view(views.front());
+    if (views.size() > 1) (void)window_->view(views[1]);
+    std::vector<gui::ViewWidget*> shown;
+    for (gui::ViewWidget* v : window_->findChildren<gui::ViewWidget*>()) {
+      if (v->isVisible()) shown.push_back(v);
+    }
+    QVERIFY(resting(shown));
     const QImage shot = window_->capture().convertToFormat(QImage::Format_RGB888);
     vtkNew<vtkImageData> actual;
     actual->SetDimensions(shot.width(), shot.height(), 1);

@@ -455,6 +455,8 @@ ViewWidget* MainWindow::view(ViewKind kind) {
   // draws as it is made.
   if (dock->widget()->isVisible()) view->setVisible(true);
   views_[kind] = view;
+  // Behind another tab the view draws nothing (Qt keeps it visible, off the screen).
+  connect(dock, &QDockWidget::visibilityChanged, view, &ViewWidget::setOnScreen);
   connectView(view);
   view->setHighlight(highlight_.toStdString());
   view->show(document_.sampled(), time_, theme_);

@@ -60,7 +60,7 @@ ViewWidget::ViewWidget(ViewKind view, QWidget* parent)
   smooth_.setInterval(250);
   connect(&smooth_, &QTimer::timeout, this, [this] {
     if (!renderers_.scene) return;
-    if (!isVisible()) {
+    if (!isOnScreen()) {
       smoothingDue_ = true;
       return;
     }
@@ -270,6 +270,17 @@ bool ViewWidget::eventFilter(QObject* watched, QEvent* event) {
   return true;
 }
 
+void ViewWidget::setOnScreen(bool onScreen) {
+  if (onScreen_ == onScreen) return;
+  onScreen_ = onScreen;
+  if (!onScreen) return;
+  // Back on the screen: up to date once the tab has been laid out.
+  QTimer::singleShot(0, this, [this] {
+    if (stale_) rebuild();
+    else if (smoothingDue_) smooth_.start();
+  });
+}
+
 void ViewWidget::showEvent(QShowEvent* event) {
   QVTKOpenGLStereoWidget::showEvent(event);
   // While it is being shown the view may not have a visible region yet: brought up to date just
@@ -292,7 +303,7 @@ std::pair<int, int> ViewWidget::pipelineSize() const {
 }
 
 bool ViewWidget::isDrawn() const {
-  if (!scene_ || stale_ || !isVisible() || !embeddedOpenGLWindow()->isExposed() || drawnBuild_ != builds_) return false;
+  if (!scene_ || stale_ || !isOnScreen() || !embeddedOpenGLWindow()->isExposed() || drawnBuild_ != builds_) return false;
   const auto [width, height] = pipelineSize();
   const viz::FigureLayout& shown = figureView_.layout();
   return shown.width == width && shown.height == height && drawnSize_[0] == width && drawnSize_[1] == height;
@@ -313,7 +324,7 @@ void ViewWidget::followCamera() {
 void ViewWidget::rebuild(bool render) {
   if (!scene_) return;
   // A view behind another tab is brought up to date when it is shown.
-  if (!isVisible()) {
+  if (!isOnScreen()) {
     stale_ = true;
     return;
   }

@@ -55,6 +55,11 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   /// Drawn (`isDrawn`), its smooth (anti-aliased) frame too, and nothing more to draw until
   /// something changes.
   bool isResting() const;
+  /// Whether the view can be seen: false while its dock is behind another tab, where Qt keeps it
+  /// visible, only off the screen. A view off the screen draws nothing; it is brought up to date
+  /// when it is back.
+  bool isOnScreen() const { return isVisible() && onScreen_; }
+  void setOnScreen(bool onScreen);
   /// Draws `method` forward and the others faded (empty: all alike).
   void setHighlight(const std::string& method);
   /// The method's sample nearest `at` (widget coordinates) within a few points, if any.
@@ -113,6 +118,8 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   viz::FigureRenderers renderers_;
   /// Set when the scene or time changed while the view was hidden (a tab behind another).
   bool stale_ = false;
+  /// Cleared while the view's dock is behind another tab (setOnScreen).
+  bool onScreen_ = true;
   /// Anti-aliasing (FXAA) costs as much as the frame in software rendering: frames drawn while
   /// the scene or the time is changing go without, and the view is drawn smooth once, when it
   /// has rested for a moment; then nothing is drawn until something changes.

@@ -910,7 +910,7 @@ class MainWindowTest : public QObject {
     if (views.size() > 1) (void)window_->view(views[1]);
     std::vector<gui::ViewWidget*> shown;
     for (gui::ViewWidget* v : window_->findChildren<gui::ViewWidget*>()) {
-      if (v->isVisible()) shown.push_back(v);
+      if (v->isOnScreen()) shown.push_back(v);
     }
     QVERIFY(resting(shown));
     const QImage shot = window_->capture().convertToFormat(QImage::Format_RGB888);

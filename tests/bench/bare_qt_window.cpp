@@ -6,6 +6,7 @@
 // handled, until both have drawn. Prints the views' sizes and the median and 95th percentile;
 // with --samples, every frame's time (ms), one a line, for scripts/bench-gui.sh.
 //   bare_qt_window [--samples] [FRAMES]     (default 300 frames)
+#include "sphere_renderer.hpp"
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QHBoxLayout>
@@ -14,15 +15,12 @@
 #include <QVTKOpenGLStereoWidget.h>
 #include <QWidget>
 #include <QWindow>
-#include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
-#include <vtkPolyDataMapper.h>
 #include <vtkRenderer.h>
-#include <vtkSphereSource.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -50,16 +48,7 @@ View makeView(QWidget* parent, int width, int height) {
   vtkNew<vtkGenericOpenGLRenderWindow> window;
   widget->setRenderWindow(window);
   window->SetMultiSamples(0);
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetThetaResolution(32);
-  sphere->SetPhiResolution(32);
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(sphere->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddActor(actor);
-  renderer->SetBackground(1, 1, 1);
+  vtkSmartPointer<vtkRenderer> renderer = sphereRenderer(32);
   window->AddRenderer(renderer);
   widget->setFixedSize(width, height);
   return {widget, window, renderer};

@@ -2,25 +2,16 @@
 // screen -- open one window and draw one sphere. Prints the wall-clock time (ns since the epoch)
 // when the frame is drawn, so that the caller can subtract the time it started the process.
 //   bare_window
-#include <vtkActor.h>
+#include "sphere_renderer.hpp"
 #include <vtkNew.h>
-#include <vtkPolyDataMapper.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkSphereSource.h>
 
 #include <chrono>
 #include <iostream>
 
 int main() {
-  vtkNew<vtkSphereSource> sphere;
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(sphere->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  vtkNew<vtkRenderer> renderer;
-  renderer->AddActor(actor);
-  renderer->SetBackground(1, 1, 1);
+  vtkSmartPointer<vtkRenderer> renderer = sphereRenderer();
   vtkNew<vtkRenderWindow> window;
   window->AddRenderer(renderer);
   window->SetSize(1500, 950);

@@ -34,74 +34,14 @@
 
 #include "app/application.hpp"
 #include "app/main_window.hpp"
+#include "window_support.hpp"
 #include "quatviz/metrics.hpp"
 #include "quatviz/rotation_set.hpp"
 #include "quatviz/viz/plots.hpp"
 #include "quatviz/viz/render.hpp"
 
 using namespace quatviz;
-
-namespace {
-
-QString lesson(const char* name) { return QString(QUATVIZ_SCENE_DIR) + "/" + name + ".json"; }
-
-/// The points the S3 view drew in a method's colour (its path lines).
-/// The points of a method's path lines (not its ticks) in an S3 figure.
-/// Where the figure draws method m's samples (its pickable samples, looked up by method).
-std::vector<viz::Point> drawnSamples(const viz::Figure& f, const Method& m) {
-  std::vector<viz::Point> points;
-  const auto index = std::find(f.methods.begin(), f.methods.end(), m.name()) - f.methods.begin();
-  for (const auto& s : f.samples) {
-    if (s.method == int(index)) points.push_back(s.position);
-  }
-  return points;
-}
-
-/// The distance from p to the nearest line the figure draws.
-double distanceToLines(const viz::Figure& f, const viz::Point& p) {
-  double best = 1e300;
-  for (const auto& line : f.lines) {
-    for (std::size_t i = 0; i + 1 < line.points.size(); ++i) {
-      const viz::Point d = line.points[i + 1] - line.points[i];
-      const double s = d.squaredNorm() > 0 ? std::clamp((p - line.points[i]).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-      best = std::min(best, (line.points[i] + d * s - p).norm());
-    }
-  }
-  return best;
-}
-
-/// Waits until each view is on the screen with its last frame showing what it shows now, at its
-/// present size (the docks settled): events, not a time.
-bool drawn(std::initializer_list<gui::ViewWidget*> views) {
-  // Whatever the last change posted (a layout, a resize, a view's first show) is handled first.
-  QCoreApplication::sendPostedEvents();
-  return QTest::qWaitFor([&] { return std::all_of(views.begin(), views.end(), [](gui::ViewWidget* v) { return v->isDrawn(); }); }, 10000);
-}
-
-/// Waits until each view rests: drawn, its smooth frame too, nothing more to draw, and handling
-/// every pending event draws nothing more.
-bool resting(const std::vector<gui::ViewWidget*>& views) {
-  auto all = [&] { return std::all_of(views.begin(), views.end(), [](gui::ViewWidget* v) { return v->isResting(); }); };
-  for (int round = 0; round < 100; ++round) {
-    QCoreApplication::sendPostedEvents();
-    if (!QTest::qWaitFor(all, 10000)) return false;
-    int frames = 0;
-    std::vector<QMetaObject::Connection> counted;
-    for (gui::ViewWidget* v : views) counted.push_back(QObject::connect(v, &gui::ViewWidget::frameDrawn, [&frames] { ++frames; }));
-    QCoreApplication::sendPostedEvents();
-    QApplication::processEvents(QEventLoop::AllEvents, 50);
-    for (const auto& c : counted) QObject::disconnect(c);
-    if (frames == 0 && all()) return true;
-  }
-  return false;
-}
-
-std::string readFile(const QString& path) {
-  std::ifstream in(path.toStdString(), std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-}  // namespace
+using namespace quatviz::gui_test;
 
 class MainWindowTest : public QObject {
   Q_OBJECT
@@ -963,13 +903,6 @@ class MainWindowTest : public QObject {
   std::unique_ptr<gui::MainWindow> window_;
 };
 
-int main(int argc, char** argv) {
-  gui::prepareApplication();
-  QStandardPaths::setTestModeEnabled(true);  // settings of its own, never the user's
-  QCoreApplication::setApplicationName("quatviz-test");
-  gui::Application app(argc, argv);
-  MainWindowTest test;
-  return QTest::qExec(&test, argc, argv);
-}
+QUATVIZ_GUI_TEST(MainWindowTest)
 
 #include "main_window_test.moc"

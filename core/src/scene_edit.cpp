@@ -5,6 +5,7 @@
 
 #include "quatviz/app/caption.hpp"
 #include "quatviz/app/new_key.hpp"
+#include "quatviz/conversions.hpp"
 #include "quatviz/easing_text.hpp"
 #include "quatviz/text_format.hpp"
 
@@ -34,6 +35,20 @@ void checkKeyTime(const std::vector<SceneKey>& keys, std::size_t i) {
 }
 
 std::string keyName(std::size_t key) { return "q" + subscript(int(key)); }
+
+/// The unit vector along `v` that reads back as itself: the reader turns the numbers written into
+/// the unit vector along them, which for some 5% of unit vectors is a neighbour a rounding away.
+/// Such a vector is moved by less than 1e-12 (far below a pixel) to one the reader keeps.
+Vector3<double> readableDirection(const Vector3<double>& v) {
+  const Vector3<double> unit = unitDirection<double>(v);
+  for (int k = 0; k < 256; ++k) {
+    const double reach = 1e-15 * std::pow(1.03, k);
+    const Vector3<double> nudged(std::sin(1.1 * k), std::sin(2.3 * k + 1), std::sin(3.7 * k + 2));
+    const Vector3<double> candidate = k == 0 ? unit : unitDirection<double>(Vector3<double>(unit + reach * nudged));
+    if (unitDirection<double>(candidate) == candidate) return candidate;
+  }
+  return unit;
+}
 
 struct Apply {
   Scene& scene;
@@ -127,6 +142,10 @@ struct Apply {
     for (int a = 0; a < 3; ++a) to[a] = std::round(e.to[a] * 1e6) / 1e6;
     scene.rbf->to[e.handle] = to;
   }
+  void operator()(const SetVector& e) const {
+    if (!e.to.allFinite() || (e.to.array() == 0.0).all()) throw InvalidInput("vector", "must be a finite, non-zero vector");
+    scene.vector = readableDirection(e.to);
+  }
   void operator()(const ShowExtra& e) const {
     switch (e.extra) {
       case Extra::Antipodes: scene.showAntipodes = e.shown; break;
@@ -152,6 +171,7 @@ struct Describe {
   std::string operator()(const SetPole&) const { return "Choose the pole"; }
   std::string operator()(const SetCurveEasing&) const { return "Choose the easing"; }
   std::string operator()(const MoveRbfHandle& e) const { return "Move handle h" + std::to_string(e.handle); }
+  std::string operator()(const SetVector&) const { return "Move v"; }
   std::string operator()(const ShowExtra& e) const {
     static const char* names[] = {"the antipodes", "the long way", "the step colours", "the products"};
     return (e.shown ? "Show " : "Hide ") + std::string(names[static_cast<int>(e.extra)]);

@@ -5,6 +5,7 @@
 
 #include <gmock/gmock.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "quatviz/app/scene_writer.hpp"
@@ -144,6 +145,25 @@ TEST(SceneEdit, EachEditChangesItsFieldAndReadsBack) {
   EXPECT_EQ(s.rbf->to[1], Vector3<double>(0.123457, 0.5, -0.25));
   const Scene curve = lesson("ease-in-out");
   EXPECT_EQ(checkedEdit(curve, SetCurveEasing{"parabolic:0.2,0.6"}).curve->easingName, "parabolic:0.2,0.6");
+  // v is kept as the unit vector along what was given.
+  s = checkedEdit(lesson("quaternion"), SetVector{Vector3<double>(0, 3, 4)});
+  EXPECT_LT((s.vector - Vector3<double>(0, 0.6, 0.8)).norm(), 1e-12);
+}
+
+TEST(SceneEdit, AVectorDraggedAnywhereOnTheSphereReadsBackBitForBit) {
+  const Scene scene = lesson("quaternion");
+  for (int i = 0; i < 500; ++i) {
+    // Points all over the sphere, and vectors far from unit length.
+    const double a = 0.7 * i, z = std::cos(1.3 * i + 0.2);
+    const double scale = std::pow(10.0, (i % 13) - 6);
+    const Vector3<double> to = scale * Vector3<double>(std::sqrt(1 - z * z) * std::cos(a), std::sqrt(1 - z * z) * std::sin(a), z);
+    const Scene s = edited(scene, SetVector{to});
+    // Within a nudge far below a pixel of the unit vector along it.
+    EXPECT_LT((s.vector - to.normalized()).norm(), 1e-12) << i;
+    const Scene again = parseScene(sceneText(s), "edited");
+    ASSERT_EQ(again.vector, s.vector) << i;
+    EXPECT_EQ(sceneText(again), sceneText(s)) << i;
+  }
 }
 
 TEST(SceneEdit, ABadEditIsRefusedNamingTheFieldAndTheSceneStays) {
@@ -159,6 +179,9 @@ TEST(SceneEdit, ABadEditIsRefusedNamingTheFieldAndTheSceneStays) {
   EXPECT_THAT(refusal(scene, SetCurveEasing{"sine:0.3,0.7"}), HasSubstr("curve | "));
   EXPECT_THAT(refusal(lesson("rbf-editing"), MoveRbfHandle{1, Vector3<double>(11, 0, 0)}), HasSubstr("rbf.handles[1].to | must lie within 10"));
   EXPECT_THAT(refusal(lesson("ease-in-out"), SetCurveEasing{"sine:0.9,0.1"}), HasSubstr("curve.easing | "));
+  EXPECT_THAT(refusal(scene, SetVector{Vector3<double>::Zero()}), HasSubstr("vector | must be a finite, non-zero vector"));
+  EXPECT_THAT(refusal(scene, SetVector{Vector3<double>(std::nan(""), 0, 1)}), HasSubstr("vector | "));
+  EXPECT_THAT(refusal(scene, SetVector{Vector3<double>(INFINITY, 0, 1)}), HasSubstr("vector | "));
   try {
     (void)SetKeyRotation::fromText(2, "quat:0,0,0,0");
     ADD_FAILURE() << "a zero quaternion was accepted";

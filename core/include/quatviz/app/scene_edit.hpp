@@ -80,6 +80,11 @@ struct MoveRbfHandle {
   std::size_t handle = 0;
   Vector3<double> to = Vector3<double>::Zero();
 };
+/// The direction of the vector v the rotate view turns (q v q⁻¹): any finite, non-zero vector,
+/// kept as the unit vector along it (the reader's own, so the file reads back as the same v).
+struct SetVector {
+  Vector3<double> to = Vector3<double>::UnitX();
+};
 /// The S^3 view's extras.
 enum class Extra { Antipodes, LongWay, StepColours, Products };
 struct ShowExtra {
@@ -88,7 +93,7 @@ struct ShowExtra {
 };
 
 using SceneEdit = std::variant<SetKeyRotation, SetKeyTime, InsertKey, AppendKey, DuplicateKey, RemoveKey, MoveKey, ShowMethod,
-                               SetSteps, SetArc, SetProjection, SetPole, SetCurveEasing, MoveRbfHandle, ShowExtra>;
+                               SetSteps, SetArc, SetProjection, SetPole, SetCurveEasing, MoveRbfHandle, SetVector, ShowExtra>;
 
 /// `scene` with `edit` applied, checked as the reader checks a file. Throws InvalidInput naming
 /// the field ("keys[2].time", "methods", "rbf.handles[1].to") and leaves `scene` as it was.

@@ -143,8 +143,12 @@ std::string quoted(std::string_view text) {
 }
 
 std::string formatNumber(double value) {
+  // The fewest digits that read back to the same double (0.7, not 0.69999999999999996).
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value + 0.0);
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, value + 0.0);
+    if (digits == 17 || std::strtod(buffer, nullptr) == value || !std::isfinite(value)) break;
+  }
   return buffer;
 }
 

@@ -197,19 +197,10 @@ SetKeyRotation SetKeyRotation::fromQuaternion(std::size_t key, const Quaternion<
 Scene edited(const Scene& scene, const SceneEdit& edit) {
   Scene result = scene;
   std::visit(Apply{result}, edit);
-  // The captions' quantities must still be there ("{key_angle:2}" needs a third key).
-  try {
-    checkCaption(result.caption, result);
-  } catch (const InvalidInput& e) {
-    throw e.within("caption");
-  }
-  for (const auto& [view, text] : result.viewCaptions) {
-    try {
-      checkCaption(text, result);
-    } catch (const InvalidInput& e) {
-      throw e.within("caption." + viewName(view));
-    }
-  }
+  // The written captions describe the scene as written: an edited scene is described as it now is.
+  result.caption = describedCaption(result);
+  result.viewCaptions.clear();
+  checkCaption(result.caption, result);
   return result;
 }
 

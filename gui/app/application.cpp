@@ -1,6 +1,9 @@
 #include "application.hpp"
 
+#include <QAbstractSlider>
+#include <QAbstractSpinBox>
 #include <QApplication>
+#include <QComboBox>
 #include <QSurfaceFormat>
 #include <QVTKOpenGLStereoWidget.h>
 
@@ -16,7 +19,25 @@ namespace quatviz::gui {
 
 Application::Application(int& argc, char** argv) : QApplication(argc, argv) {}
 
+namespace {
+/// A value the wheel would change: a combo box, a spin box, a slider.
+bool wheelChangesValue(const QObject* object) {
+  return qobject_cast<const QComboBox*>(object) || qobject_cast<const QAbstractSpinBox*>(object) || qobject_cast<const QAbstractSlider*>(object);
+}
+}  // namespace
+
 bool Application::notify(QObject* receiver, QEvent* event) {
+  // The wheel scrolls the panel under it; it changes a value only in a control the student has
+  // clicked or tabbed into (no projection switched by scrolling past it). Such controls take
+  // focus by click or tab, never by the wheel.
+  if (event->type() == QEvent::Polish && wheelChangesValue(receiver)) {
+    auto* widget = static_cast<QWidget*>(receiver);
+    if (widget->focusPolicy() == Qt::WheelFocus) widget->setFocusPolicy(Qt::StrongFocus);
+  }
+  if (event->type() == QEvent::Wheel && wheelChangesValue(receiver) && !static_cast<QWidget*>(receiver)->hasFocus()) {
+    QWidget* parent = static_cast<QWidget*>(receiver)->parentWidget();
+    return parent ? notify(parent, event) : true;
+  }
   QString message;
   try {
     return QApplication::notify(receiver, event);

@@ -1,6 +1,8 @@
 #include "main_window.hpp"
 
+#include "animation_dialog.hpp"
 #include "application.hpp"
+#include "explorer_panel.hpp"
 #include "quatviz/app/operations.hpp"
 #include "quatviz/text_format.hpp"
 #include <QRegularExpression>
@@ -25,6 +27,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPainter>
+#include <QProxyStyle>
 #include <QScopedValueRollback>
 #include <QProgressDialog>
 #include <QPushButton>
@@ -37,6 +40,7 @@
 #include <QStyledItemDelegate>
 #include <QRegularExpression>
 #include <QStatusBar>
+#include <QStyle>
 #include <QTableWidget>
 #include <QToolButton>
 #include <QToolTip>
@@ -107,10 +111,60 @@ QString tooltipFor(const Method& m) {
   return {};
 }
 
-QPixmap swatch(const viz::Rgb& c) {
-  QPixmap p(14, 14);
-  p.fill(QColor::fromRgbF(c.r, c.g, c.b));
+/// A view's name on its tab and in the View menu.
+QString viewTitle(ViewKind kind) {
+  if (kind == ViewKind::S3) return "S³";
+  if (kind == ViewKind::Rbf) return "RBF";
+  QString name = QString::fromStdString(viewName(kind));
+  name[0] = name[0].toUpper();
+  return name;
+}
+
+/// A method's look as the figures draw it: a short line in its colour and pattern through its
+/// marker.
+QPixmap swatch(const viz::MethodStyle& style, const viz::Theme& theme) {
+  constexpr int w = 28, h = 14;
+  QPixmap p(w, h);
+  p.fill(Qt::transparent);
+  QPainter painter(&p);
+  painter.setRenderHint(QPainter::Antialiasing);
+  const QColor colour = QColor::fromRgbF(style.colour.r, style.colour.g, style.colour.b);
+  QPen pen(colour, 2.2);
+  static const std::map<viz::Dash, Qt::PenStyle> patterns{
+      {viz::Dash::Solid, Qt::SolidLine}, {viz::Dash::Dashed, Qt::DashLine}, {viz::Dash::Dotted, Qt::DotLine}, {viz::Dash::DashDot, Qt::DashDotLine}};
+  pen.setStyle(patterns.at(style.dash));
+  painter.setPen(pen);
+  painter.drawLine(QPointF(1, h / 2.0), QPointF(w - 1, h / 2.0));
+  painter.setPen(QPen(QColor::fromRgbF(theme.background.r, theme.background.g, theme.background.b), 1));
+  painter.setBrush(colour);
+  const QPointF c(w / 2.0, h / 2.0);
+  const double r = 4.5;
+  switch (style.shape) {
+    case viz::MarkerShape::Circle: painter.drawEllipse(c, r, r); break;
+    case viz::MarkerShape::Square: painter.drawRect(QRectF(c.x() - r * 0.85, c.y() - r * 0.85, r * 1.7, r * 1.7)); break;
+    case viz::MarkerShape::Diamond: painter.drawPolygon(QPolygonF({c + QPointF(0, -r), c + QPointF(r, 0), c + QPointF(0, r), c + QPointF(-r, 0)})); break;
+    case viz::MarkerShape::TriangleUp: painter.drawPolygon(QPolygonF({c + QPointF(0, -r), c + QPointF(r, r * 0.8), c + QPointF(-r, r * 0.8)})); break;
+    case viz::MarkerShape::TriangleDown: painter.drawPolygon(QPolygonF({c + QPointF(0, r), c + QPointF(r, -r * 0.8), c + QPointF(-r, -r * 0.8)})); break;
+  }
   return p;
+}
+
+/// An interpolated matrix squashed flat (det M near 0): no rotation is near it.
+bool flattened(const SceneSample& s) { return s.determinant && !(std::abs(*s.determinant) > 1e-6); }
+
+/// Widens the columns whose text no longer fits, never narrows one: numbers are not cut short,
+/// and the columns do not jump on every edit.
+void growColumnsToFit(QTableWidget* table) {
+  for (int c = 0; c < table->columnCount(); ++c) {
+    if (table->horizontalHeader()->stretchLastSection() && c == table->columnCount() - 1) continue;
+    const int needed = std::max(static_cast<QAbstractItemView*>(table)->sizeHintForColumn(c), table->horizontalHeader()->sectionSizeHint(c));
+    if (needed > table->columnWidth(c)) table->setColumnWidth(c, needed);
+  }
+}
+
+/// The text a style is remembered by: an icon is set again only when it changes.
+QString styleKey(const viz::MethodStyle& style) {
+  return QString::fromStdString(viz::hex(style.colour)) + QString(" %1 %2").arg(int(style.dash)).arg(int(style.shape));
 }
 
 }  // namespace
@@ -137,9 +191,35 @@ class RoundedNumbers : public QStyledItemDelegate {
   }
 };
 
+/// The window's style, with check boxes and radio buttons outlined in the text's colour: on the
+/// dark background the standard outline (darker than the window) leaves an unchecked box unseen.
+class OutlinedIndicators : public QProxyStyle {
+ public:
+  using QProxyStyle::QProxyStyle;
+  void drawPrimitive(PrimitiveElement element, const QStyleOption* option, QPainter* painter, const QWidget* widget) const override {
+    QProxyStyle::drawPrimitive(element, option, painter, widget);
+    if (element != PE_IndicatorCheckBox && element != PE_IndicatorRadioButton) return;
+    QColor outline = option->palette.color(QPalette::WindowText);
+    outline.setAlphaF(option->state & State_Enabled ? 0.55 : 0.3);
+    painter->save();
+    painter->setRenderHint(QPainter::Antialiasing);
+    painter->setPen(QPen(outline, 1));
+    painter->setBrush(Qt::NoBrush);
+    const QRectF box = QRectF(option->rect).adjusted(0.5, 0.5, -0.5, -0.5);
+    if (element == PE_IndicatorRadioButton) painter->drawEllipse(box);
+    else painter->drawRoundedRect(box, 1.5, 1.5);
+    painter->restore();
+  }
+};
+
 /// The window's own colours follow the figures' theme: the dark theme is dark end to end.
 void applyWindowTheme(const viz::Theme& theme) {
   static const QPalette standard = QApplication::palette();
+  static const bool styled = [] {
+    QApplication::setStyle(new OutlinedIndicators(QApplication::style()->objectName()));
+    return true;
+  }();
+  (void)styled;
   if (theme.kind != ThemeKind::Dark) {
     QApplication::setPalette(standard);
     return;
@@ -227,6 +307,23 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   buildTimeline();
   buildReadouts();
   buildMenus();
+  // The quaternion explorer, in front of the methods for the lessons with the rotate view.
+  {
+    explorer_ = new ExplorerPanel(this);
+    auto* dock = new QDockWidget("Explorer", this);
+    dock->setObjectName("explorer");
+    dock->setWidget(scrolling(explorer_));
+    addDockWidget(Qt::LeftDockWidgetArea, dock);
+    tabifyDockWidget(findChild<QDockWidget*>("methods"), dock);
+    connect(explorer_, &ExplorerPanel::keyDragged, this,
+            [this](int key, const Quaternion<double>& q, bool finished) { dragKey(key, q, finished, "Turn key " + keyName(key)); });
+    connect(explorer_, &ExplorerPanel::vectorDragged, this, &MainWindow::dragVector);
+    connect(keyTable_, &QTableWidget::currentCellChanged, this, [this] { explorer_->refresh(document_.scene(), keyTable_->currentRow()); });
+    connect(&document_, &SceneDocument::replaced, this, [this, dock] {
+      dock->setVisible(ExplorerPanel::explores(document_.scene()));
+      if (dock->isVisible()) dock->raise();
+    });
+  }
   connect(&document_, &SceneDocument::changed, this, &MainWindow::refresh);
   connect(&document_, &SceneDocument::replaced, this, [this] {
     sizeKeyColumns_ = true;
@@ -251,8 +348,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     keyTable_->setCurrentCell(document_.scene().keys.size() > 1 ? 1 : 0, 0);
     // Each lesson opens on the view that teaches it, its second view in front of the tabs.
     const auto& views = document_.scene().views;
+    arrangedByHand_ = false;
     setMainView(views.front());
-    if (views.size() > 1 && views[1] != centralKind_) dockOf(views[1])->raise();
   });
   connect(document_.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::refreshTitle);
   // After an undo or redo the message about a refused entry no longer applies.
@@ -265,16 +362,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   readoutTimer_.setInterval(100);
   connect(&readoutTimer_, &QTimer::timeout, this, &MainWindow::refreshReadouts);
   resize(1500, 950);
-  // A first layout that gives the keys room and the docked views a third of the width.
-  auto dock = [&](const char* name) { return findChild<QDockWidget*>(name); };
-  resizeDocks({dock("keys"), dock("methods")}, {450, 270}, Qt::Vertical);
-  resizeDocks({dock("keys"), dock("view-body")}, {430, 520}, Qt::Horizontal);
-  // The readouts show six methods before they scroll.
-  resizeDocks({dock("readouts")}, {190}, Qt::Vertical);
+  // The keys above the methods; the widths follow the window (fitLayout).
+  resizeDocks({findChild<QDockWidget*>("keys"), findChild<QDockWidget*>("methods")}, {450, 270}, Qt::Vertical);
   initialLayout_ = saveState();
   restoreGeometry(settings.value("geometry").toByteArray());
-  restoreState(settings.value("layout").toByteArray());
-  dockOf(centralKind_)->hide();
+  // There from the start: the first message does not push the window up under the pointer.
+  statusBar()->showMessage("Drag a key on S³, scrub the timeline, or open a lesson from File > Lessons");
 }
 
 MainWindow::~MainWindow() {
@@ -294,9 +387,8 @@ void MainWindow::buildViews() {
       for (ViewKind kind : std::exchange(pendingViews_, {})) guarded([this, kind] { (void)view(kind); });
     });
   });
-  QDockWidget* first = nullptr;
   for (ViewKind kind : viewNames().values()) {
-    auto* dock = new QDockWidget(QString::fromStdString(viewName(kind)), this);
+    auto* dock = new QDockWidget(viewTitle(kind), this);
     dock->setObjectName(QString::fromStdString("view-" + viewName(kind)));
     // The view itself (a native window with a GL context of its own, some 40 ms to make) is made
     // when its dock is first shown: views behind other tabs cost nothing until looked at.
@@ -311,12 +403,69 @@ void MainWindow::buildViews() {
       else pendingViews_.push_back(kind);
     });
     addDockWidget(Qt::RightDockWidgetArea, dock);
-    if (first) tabifyDockWidget(first, dock);
-    else first = dock;
+    // Only the scene's own views are shown (arrangeViews); the others wait in the View menu.
+    dock->hide();
   }
-  dockOf(ViewKind::S3)->hide();  // shown in the centre
   dockOf(ViewKind::S3)->toggleViewAction()->setEnabled(false);
-  dockOf(ViewKind::Body)->raise();
+}
+
+void MainWindow::arrangeViews() {
+  const auto& views = document_.scene().views;
+  std::vector<QDockWidget*> shown;
+  for (ViewKind kind : views) {
+    if (kind != centralKind_) shown.push_back(dockOf(kind));
+  }
+  for (ViewKind kind : viewNames().values()) {
+    QDockWidget* dock = dockOf(kind);
+    if (std::find(shown.begin(), shown.end(), dock) == shown.end()) dock->hide();
+  }
+  // The scene's other views side by side in one column, tabbed when there are more than two.
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    if (dockWidgetArea(shown[i]) != Qt::RightDockWidgetArea || i == 0) addDockWidget(Qt::RightDockWidgetArea, shown[i]);
+    if (i > 0) tabifyDockWidget(shown[0], shown[i]);
+    shown[i]->show();
+  }
+  if (!shown.empty()) shown.front()->raise();
+  fitLayout();
+}
+
+void MainWindow::fitLayout() {
+  // The teaching view in the centre gets the largest share at every window size: the keys and
+  // methods a quarter of the width, the scene's other views under a third, the readouts as tall
+  // as their rows.
+  const int w = width();
+  const int side = std::clamp(w / 4, 250, 440);
+  std::vector<QDockWidget*> right;
+  for (ViewKind kind : viewNames().values()) {
+    QDockWidget* dock = dockOf(kind);
+    if (dock->isVisibleTo(this) && dockWidgetArea(dock) == Qt::RightDockWidgetArea) right.push_back(dock);
+  }
+  QList<QDockWidget*> docks{findChild<QDockWidget*>("keys")};
+  QList<int> widths{side};
+  if (!right.empty()) {
+    docks << right.front();
+    widths << std::clamp(w * 3 / 10, 220, w - 2 * side - 40);
+  }
+  resizeDocks(docks, widths, Qt::Horizontal);
+  // Up to six methods before the readouts scroll.
+  QDockWidget* readoutsDock = findChild<QDockWidget*>("readouts");
+  const int rows = std::clamp(static_cast<int>(document_.scene().methods.size()), 1, 6);
+  const int title = readoutsDock->style()->pixelMetric(QStyle::PM_TitleBarHeight, nullptr, readoutsDock);
+  const int table = readouts_->horizontalHeader()->sizeHint().height() + rows * readouts_->verticalHeader()->defaultSectionSize() +
+                    2 * readouts_->frameWidth() + 2;
+  resizeDocks({readoutsDock}, {title + table}, Qt::Vertical);
+}
+
+bool MainWindow::event(QEvent* event) {
+  // The window's own mouse events are its dividers' drags: once the student has moved one, the
+  // layout stays as arranged while the window is resized.
+  if (event->type() == QEvent::MouseButtonRelease) arrangedByHand_ = true;
+  return QMainWindow::event(event);
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+  QMainWindow::resizeEvent(event);
+  if (!arrangedByHand_) fitLayout();
 }
 
 QDockWidget* MainWindow::dockOf(ViewKind kind) const {
@@ -336,20 +485,20 @@ void MainWindow::setMainView(ViewKind kind) {
     const ViewKind old = centralKind_;
     centralKind_ = kind;
     central_->setView(kind);
-    // The view now in the centre leaves its tab; the one it replaces takes a tab. The View menu
-    // cannot show the centre's view a second time.
-    dockOf(kind)->hide();
+    // The View menu cannot show the centre's view a second time.
     dockOf(kind)->toggleViewAction()->setEnabled(false);
-    QDockWidget* back = dockOf(old);
-    back->toggleViewAction()->setEnabled(true);
-    back->show();
-    if (QDockWidget* neighbour = dockOf(kind == ViewKind::Body ? ViewKind::Gimbal : ViewKind::Body); neighbour && neighbour != back) {
-      tabifyDockWidget(neighbour, back);
-    }
+    dockOf(old)->toggleViewAction()->setEnabled(true);
   }
+  arrangeViews();
+}
+
+void MainWindow::dragVector(const Vector3<double>& v, bool finished) {
+  tryEdit([&] { document_.preview(app::SetVector{v}); });
+  if (finished) document_.commitPreview(QString::fromStdString(app::describe(app::SetVector{v})));
 }
 
 void MainWindow::connectView(ViewWidget* view) {
+  connect(view, &ViewWidget::vectorDragged, this, &MainWindow::dragVector);
   connect(view, &ViewWidget::arcballDragged, this, [this](const Quaternion<double>& turn, bool finished) {
     const int row = std::max(0, keyTable_->currentRow());
     if (!gestureKey_) gestureKey_ = document_.scene().keys.at(static_cast<std::size_t>(row)).rotation.quaternion();
@@ -502,8 +651,14 @@ void MainWindow::buildKeyEditor() {
   button("Add", [this] { document_.apply(app::AppendKey{}); });
   button("Duplicate", [this, row] { document_.apply(app::DuplicateKey{row()}); });
   button("Delete", [this, row] { document_.apply(app::RemoveKey{row()}); });
-  button("Up", [this, row] { document_.apply(app::MoveKey{row(), -1}); });
-  button("Down", [this, row] { document_.apply(app::MoveKey{row(), +1}); });
+  // The moved key stays selected.
+  auto move = [this, row](int by) {
+    const std::size_t from = row();
+    document_.apply(app::MoveKey{from, by});
+    keyTable_->setCurrentCell(static_cast<int>(from) + by, std::max(0, keyTable_->currentColumn()));
+  };
+  button("Up", [move] { move(-1); });
+  button("Down", [move] { move(+1); });
   layout->addLayout(buttons);
   buildKeySliders(layout);
   connect(keyTable_, &QTableWidget::cellChanged, this, [this](int r, int c) {
@@ -651,7 +806,7 @@ bool MainWindow::editKeyCell(int row, int column, const QString& typed) {
       if (column >= 2 && !text.contains(':')) rot = format + ":" + text;
       document_.apply(app::SetKeyRotation::fromText(static_cast<std::size_t>(row), rot.toStdString()));
     }
-    keyError_->clear();
+    clearRefusal();
   } catch (const InvalidInput& e) {
     ok = false;
     keyError_->setText(QString("Key %1: %2").arg(keyName(row)).arg(QString::fromStdString(e.problem())));
@@ -860,42 +1015,18 @@ void MainWindow::buildMenus() {
   }, QKeySequence::SaveAs);
   file->addSeparator();
   QMenu* figure = file->addMenu("Export &Figure");
-  QMenu* animation = file->addMenu("Export &Animation");
   for (ViewKind kind : viewNames().values()) {
     const QString name = QString::fromStdString(viewName(kind));
     figure->addAction(name + "...", this, [this, kind, name] {
-      const QString path = QFileDialog::getSaveFileName(this, "Export the " + name + " view", QSettings().value("lastDir").toString(),
+      const QString path = QFileDialog::getSaveFileName(this, "Export the " + name + " view", QDir(exportFolder()).filePath(sceneStem() + "-" + name + ".png"),
                                                         "PNG (*.png);;SVG (*.svg);;PDF (*.pdf)");
       if (path.isEmpty()) return;
       // PNG at a chosen size in pixels; SVG and PDF pages in points.
       if (const auto size = askSize("Figure size", "figureSize", "1200x900")) exportFigure(kind, path, *size);
     });
-    animation->addAction(name + "...", this, [this, kind, name] {
-      // How many frames, how large, and where: a folder of PNG frames or an Ogg video.
-      bool ok = false;
-      const int frames = QInputDialog::getInt(this, "Animation", "Frames over the motion:", QSettings().value("animationFrames", 48).toInt(), 2,
-                                              10000, 1, &ok);
-      if (!ok) return;
-      const auto size = askSize("Frame size", "animationSize", "960x720");
-      if (!size) return;
-      QMessageBox choose(QMessageBox::Question, "Animation", "Write the frames as PNG files into a folder, or as one Ogg Theora video?",
-                         QMessageBox::Cancel, this);
-      QPushButton* folder = choose.addButton("PNG frames into a folder...", QMessageBox::AcceptRole);
-      QPushButton* video = choose.addButton("Ogg video (.ogv)...", QMessageBox::AcceptRole);
-      choose.exec();
-      QString path;
-      if (choose.clickedButton() == folder) {
-        path = QFileDialog::getExistingDirectory(this, "Folder for the frames of the " + name + " view", saveFolder());
-      } else if (choose.clickedButton() == video) {
-        path = QFileDialog::getSaveFileName(this, "Video of the " + name + " view", QDir(saveFolder()).filePath(name + ".ogv"), "Ogg Theora (*.ogv)");
-      }
-      if (path.isEmpty()) return;
-      QSettings().setValue("animationFrames", frames);
-      exportAnimation(kind, path, frames, *size);
-    });
   }
   file->addAction("Export &Samples (CSV)...", this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, "Export samples", QSettings().value("lastDir").toString(), "CSV (*.csv)");
+    const QString path = QFileDialog::getSaveFileName(this, "Export samples", QDir(exportFolder()).filePath(sceneStem() + "-samples.csv"), "CSV (*.csv)");
     if (!path.isEmpty()) exportSamples(path);
   });
   file->addSeparator();
@@ -915,7 +1046,8 @@ void MainWindow::buildMenus() {
   });
   viewMenu->addAction("Reset &layout", this, [this] {
     restoreState(initialLayout_);
-    dockOf(centralKind_)->hide();
+    arrangedByHand_ = false;
+    arrangeViews();
   });
   viewMenu->addSeparator();
   for (QDockWidget* dock : findChildren<QDockWidget*>()) viewMenu->addAction(dock->toggleViewAction());
@@ -943,7 +1075,6 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   }
   QSettings settings;
   settings.setValue("geometry", saveGeometry());
-  settings.setValue("layout", saveState());
   event->accept();
 }
 
@@ -1024,10 +1155,15 @@ QString MainWindow::refusal(const InvalidInput& e) {
   return e.field().empty() ? problem : fieldInWords(e.field()) + ": " + problem;
 }
 
+void MainWindow::clearRefusal() {
+  keyError_->clear();
+  if (statusBar()->currentMessage().startsWith("Refused:")) statusBar()->clearMessage();
+}
+
 void MainWindow::tryEdit(const std::function<void()>& edit) {
   try {
     edit();
-    keyError_->clear();
+    clearRefusal();
   } catch (const InvalidInput& e) {
     // A refused edit is said once, in the status bar; the scene stays as it was.
     lastError_ = refusal(e);
@@ -1073,10 +1209,18 @@ std::optional<QSize> MainWindow::askSize(const QString& title, const QString& se
   return QSize(w, h);
 }
 
-QString MainWindow::askSavePath() {
+QString MainWindow::exportFolder() const {
+  const QString last = QSettings().value("exportDir").toString();
+  return !last.isEmpty() && QDir(last).exists() ? last : saveFolder();
+}
+
+QString MainWindow::sceneStem() const {
   const QString stem = document_.path().isEmpty() ? QFileInfo(document_.source()).completeBaseName() : QFileInfo(document_.path()).completeBaseName();
-  return QFileDialog::getSaveFileName(this, "Save scene", QDir(saveFolder()).filePath((stem.isEmpty() ? QString("scene") : stem) + ".json"),
-                                      "Scenes (*.json)");
+  return stem.isEmpty() || stem == "default scene" ? QString("scene") : stem;
+}
+
+QString MainWindow::askSavePath() {
+  return QFileDialog::getSaveFileName(this, "Save scene", QDir(saveFolder()).filePath(sceneStem() + ".json"), "Scenes (*.json)");
 }
 
 bool MainWindow::openScene(const QString& path) {
@@ -1102,6 +1246,8 @@ void MainWindow::openDefaultScene() { document_.openText(defaultSceneJson(), "de
 bool MainWindow::saveScene(const QString& path) {
   try {
     document_.save(path);
+    // Save and Open start in the folder used last.
+    QSettings().setValue("lastDir", QFileInfo(path).absolutePath());
     addRecent(path);
     refreshTitle();
     return true;
@@ -1139,6 +1285,7 @@ bool MainWindow::exportFigure(ViewKind view, const QString& path, QSize size) {
     request.time = time_;
     request.theme = theme_.kind;
     viz::renderFigure(*document_.sampled(), request, path.toStdString());
+    QSettings().setValue("exportDir", QFileInfo(path).absolutePath());
     statusBar()->showMessage("Wrote " + path, 5000);
     return true;
   } catch (const std::exception& e) {
@@ -1147,29 +1294,30 @@ bool MainWindow::exportFigure(ViewKind view, const QString& path, QSize size) {
   }
 }
 
-bool MainWindow::exportAnimation(ViewKind view, const QString& path, int frames, QSize size) {
+bool MainWindow::exportAnimation(ViewKind view, const QString& path, int frames, QSize size,
+                                 const std::function<bool(int done, int total)>& progress) {
   try {
     viz::RenderRequest request;
     request.view = view;
     request.width = size.width();
     request.height = size.height();
     request.theme = theme_.kind;
-    // Frames take a while: the window says how far it is and can be told to stop.
-    QProgressDialog progress(QString("Writing %1 frames...").arg(frames), "Cancel", 0, frames, this);
-    progress.setWindowModality(Qt::WindowModal);
-    progress.setMinimumDuration(300);
-    const bool done = viz::renderAnimation(*document_.sampled(), request, frames, path.toStdString(), [&](int k, int) {
-      progress.setValue(k);
-      QCoreApplication::processEvents();
-      return !progress.wasCanceled();
-    });
-    progress.setValue(frames);
+    const bool done = viz::renderAnimation(*document_.sampled(), request, frames, path.toStdString(), progress);
     statusBar()->showMessage(done ? QString("Wrote %1 frames to %2").arg(frames).arg(path) : QString("Animation cancelled; nothing kept"), 5000);
     return done;
   } catch (const std::exception& e) {
     reportError(QString("Cannot export the animation: %1").arg(e.what()));
     return false;
   }
+}
+
+AnimationDialog* MainWindow::askAnimation() {
+  auto* dialog = new AnimationDialog(centralKind_, exportFolder(), [this](const AnimationDialog::Choice& c, const auto& progress) {
+    return exportAnimation(c.view, c.path, c.frames, c.size, progress);
+  }, this);
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  dialog->open();
+  return dialog;
 }
 
 bool MainWindow::exportSamples(const QString& path) {
@@ -1182,6 +1330,7 @@ bool MainWindow::exportSamples(const QString& path) {
       writeSceneSamplesCsv(*document_.sampled(), csv);
     }
     writeFileAtomically(path.toStdString(), csv.str());
+    QSettings().setValue("exportDir", QFileInfo(path).absolutePath());
     return true;
   } catch (const std::exception& e) {
     reportError(QString("Cannot export the samples: %1").arg(e.what()));
@@ -1213,6 +1362,7 @@ void MainWindow::setTime(double t) {
 
 void MainWindow::refresh() {
   refreshTitle();
+  if (explorer_) explorer_->refresh(document_.scene(), keyTable_->currentRow());
   refreshKeyTable();
   refreshMethods();
   setTime(time_);
@@ -1222,7 +1372,9 @@ void MainWindow::refresh() {
   std::vector<std::string> methods;
   for (const Method& m : document_.scene().methods) methods.push_back(m.name());
   if (methods != readoutMethods_) {
+    readouts_->setIconSize(QSize(28, 14));
     readouts_->resizeColumnsToContents();
+    fitLayout();
     readoutMethods_ = std::move(methods);
   }
 }
@@ -1261,6 +1413,7 @@ void MainWindow::refreshKeyTable() {
   }
   // Sized to the keys when a scene is opened, not after every edit (columns would jump).
   if (sizeKeyColumns_) keyTable_->resizeColumnsToContents();
+  else growColumnsToFit(keyTable_);
   sizeKeyColumns_ = false;
   refreshing_ = false;
 }
@@ -1273,6 +1426,7 @@ void MainWindow::refreshMethods() {
   for (const auto& m : scene.methods) {
     if (std::find(names.begin(), names.end(), m.name()) == names.end()) names.push_back(m.name());
   }
+  const std::vector<viz::MethodStyle> styles = viz::methodStyles(scene.methods, theme_);
   for (const auto& name : names) {
     QCheckBox*& box = methodChecks_[name];
     const Method m = Method::parse(name);
@@ -1287,12 +1441,16 @@ void MainWindow::refreshMethods() {
       while (methodBoxes_->itemAtPosition(n / 2, n % 2)) ++n;
       methodBoxes_->addWidget(box, n / 2, n % 2);
     }
-    // The swatch follows the theme; an icon set again would repaint the box on every edit.
-    if (box->property("theme").toInt() != int(theme_.kind) + 1) {
-      box->setIcon(swatch(viz::methodColour(m, theme_)));
-      box->setProperty("theme", int(theme_.kind) + 1);
+    // A method of the scene looks as every view draws it (two Euler orders apart); the others as
+    // they would when checked alone. An icon set again would repaint the box on every edit.
+    const auto shownAt = std::find(scene.methods.begin(), scene.methods.end(), m);
+    const bool checked = shownAt != scene.methods.end();
+    const viz::MethodStyle style = checked ? styles[static_cast<std::size_t>(shownAt - scene.methods.begin())] : viz::methodStyles({m}, theme_).front();
+    if (box->property("style").toString() != styleKey(style)) {
+      box->setIcon(swatch(style, theme_));
+      box->setIconSize(QSize(28, 14));
+      box->setProperty("style", styleKey(style));
     }
-    const bool checked = std::find(scene.methods.begin(), scene.methods.end(), m) != scene.methods.end();
     if (box->isChecked() != checked) box->setChecked(checked);
   }
   longWay_->setChecked(scene.arc == Arc::Longest);
@@ -1323,12 +1481,15 @@ void MainWindow::fillReadouts() {
   const auto [t0, t1] = viz::timeRange(scene);
   const double dt = (t1 - t0) / scene.steps;
   const Quaternion<double> first = scene.keys.front().rotation.quaternion();
+  // The figures' styles: each method looks the same here as in every view.
+  const std::vector<viz::MethodStyle> styles = viz::methodStyles(scene.methods, theme_);
   for (int r = 0; r < static_cast<int>(scene.methods.size()); ++r) {
     const auto index = static_cast<std::size_t>(r);
     const Method& m = scene.methods[index];
     const double a = std::max(t0, time_ - dt / 2), b = std::min(t1, time_ + dt / 2);
-    const Quaternion<double> q = sampled.at(index, time_).q;
-    const double step = rotationDistance(sampled.at(index, a).q.normalized(), sampled.at(index, b).q.normalized()).degrees();
+    const SceneSample now = sampled.at(index, time_), before = sampled.at(index, a), after = sampled.at(index, b);
+    const Quaternion<double> q = now.q;
+    const double step = rotationDistance(before.q.normalized(), after.q.normalized()).degrees();
     auto set = [&](int c, const QString& text) {
       auto* item = readouts_->item(r, c);
       if (!item) readouts_->setItem(r, c, item = new QTableWidgetItem);
@@ -1336,15 +1497,28 @@ void MainWindow::fillReadouts() {
       item->setText(text);
       return true;
     };
-    if (set(0, QString::fromStdString(m.name())) || readouts_->item(r, 0)->icon().isNull() || readoutTheme_ != theme_.kind) {
-      readouts_->item(r, 0)->setIcon(swatch(viz::methodColour(m, theme_)));
+    set(0, QString::fromStdString(m.name()));
+    if (QTableWidgetItem* name = readouts_->item(r, 0); name->data(Qt::UserRole).toString() != styleKey(styles[index])) {
+      name->setIcon(swatch(styles[index], theme_));
+      name->setData(Qt::UserRole, styleKey(styles[index]));
     }
-    set(1, QString("%1, %2, %3, %4").arg(q.w(), 0, 'f', 4).arg(q.x(), 0, 'f', 4).arg(q.y(), 0, 'f', 4).arg(q.z(), 0, 'f', 4));
+    const QString quaternion = QString("%1, %2, %3, %4").arg(q.w(), 0, 'f', 4).arg(q.x(), 0, 'f', 4).arg(q.y(), 0, 'f', 4).arg(q.z(), 0, 'f', 4);
+    // An interpolated matrix that is no rotation is said so: at det M = 0 it has no nearest
+    // rotation to speak of, elsewhere the quaternion shown is only its nearest rotation's.
+    if (flattened(now) || flattened(before) || flattened(after)) {
+      set(1, flattened(now) ? QString("none: M is not a rotation (det M = %1)").arg(*now.determinant, 0, 'f', 3) : "≈ " + quaternion + " (nearest rotation)");
+      set(2, flattened(now) ? QString("—") : QString("%1 deg").arg(rotationDistance(first, q.normalized()).degrees(), 0, 'f', 2));
+      set(3, "—");
+      set(4, "—");
+      continue;
+    }
+    const bool rotation = !now.orthogonalityError || *now.orthogonalityError < 1e-9;
+    set(1, rotation ? quaternion : QString("≈ %1 (nearest rotation; det M = %2)").arg(quaternion).arg(*now.determinant, 0, 'f', 3));
     set(2, QString("%1 deg").arg(rotationDistance(first, q.normalized()).degrees(), 0, 'f', 2));
     set(3, QString("%1 deg").arg(step * (dt / std::max(b - a, 1e-300)), 0, 'f', 3));
     set(4, QString("%1 deg/unit t").arg(step / std::max(b - a, 1e-300), 0, 'f', 2));
   }
-  readoutTheme_ = theme_.kind;
+  growColumnsToFit(readouts_);
 }
 
 QImage MainWindow::capture() {

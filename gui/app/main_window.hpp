@@ -27,6 +27,9 @@ class QVBoxLayout;
 
 namespace quatviz::gui {
 
+class AnimationDialog;
+class ExplorerPanel;
+
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
@@ -42,8 +45,11 @@ class MainWindow : public QMainWindow {
   /// Writes the figure of `view` (format from the extension), the same code as quatviz render.
   bool exportFigure(ViewKind view, const QString& path, QSize size = {1200, 900});
   /// Writes `frames` PNGs DIR/frame-0000.png ... of `view` over the key times, and a video if the
-  /// path ends in .ogv.
-  bool exportAnimation(ViewKind view, const QString& path, int frames = 48, QSize size = {960, 720});
+  /// path ends in .ogv; `progress` is told after each frame (false cancels, nothing kept).
+  bool exportAnimation(ViewKind view, const QString& path, int frames = 48, QSize size = {960, 720},
+                       const std::function<bool(int done, int total)>& progress = {});
+  /// The animation dialog (File > Export Animation), open and not modal to the application.
+  AnimationDialog* askAnimation();
   bool exportSamples(const QString& path);
 
   double time() const { return time_; }
@@ -71,6 +77,8 @@ class MainWindow : public QMainWindow {
   QImage capture();
   /// Where Save first looks: the last folder used unless it is the lessons', else Documents.
   QString saveFolder() const;
+  /// Where exports first look: the folder of the last export, else saveFolder().
+  QString exportFolder() const;
   /// The view shown in the centre (the scene's first view).
   ViewKind mainView() const { return centralKind_; }
   /// Draws `method` forward in every view, the others faded (empty: all alike).
@@ -81,6 +89,8 @@ class MainWindow : public QMainWindow {
 
  protected:
   void closeEvent(QCloseEvent* event) override;
+  bool event(QEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   void buildViews();
@@ -99,20 +109,28 @@ class MainWindow : public QMainWindow {
   /// A refused edit's message, its field named as the window names it ("q₁ time: ...").
   static QString refusal(const InvalidInput& e);
   void tryEdit(const std::function<void()>& edit);
+  /// A valid edit took the place of a refused one: its message goes.
+  void clearRefusal();
   void addRecent(const QString& path);
   void rebuildRecentMenu();
   bool confirmDiscard();
   QString keyColumnFormat(int column) const;
   /// Asks for an image size (kept in `setting`); nothing when cancelled or not a size (said why).
   std::optional<QSize> askSize(const QString& title, const QString& setting, const QString& fallback);
+  /// The scene's file name without its folder and extension, for the names exports suggest.
+  QString sceneStem() const;
   /// Asks where to save the scene (a file name in saveFolder()); empty when cancelled.
   QString askSavePath();
 
   QDockWidget* dockOf(ViewKind kind) const;
   /// The main view and every docked view made so far.
   std::vector<ViewWidget*> allViews() const;
-  /// Shows `kind` in the centre, and the view it replaces in a tab.
+  /// Shows `kind` in the centre and the scene's other views beside it.
   void setMainView(ViewKind kind);
+  /// Docks the scene's views but the centre's, and hides the others (the View menu has them).
+  void arrangeViews();
+  /// Shares the width out (the centre the most) and sizes the readouts to their rows.
+  void fitLayout();
   void connectView(ViewWidget* view);
   /// One step of a drag of a key (a move on S^3 or an arcball turn), live; `finished` ends it.
   void dragKey(int key, const Quaternion<double>& q, bool finished, const QString& what);
@@ -125,6 +143,10 @@ class MainWindow : public QMainWindow {
   void keySlid(int group, bool finished);
 
   SceneDocument document_;
+  /// The quaternion explorer (a dock shown for the lessons with the rotate view), and one step of
+  /// a drag of v (its sliders or the rotate view), live; `finished` makes the drag one step of undo.
+  ExplorerPanel* explorer_ = nullptr;
+  void dragVector(const Vector3<double>& v, bool finished);
   ViewWidget* central_ = nullptr;
   /// The docks as first laid out, for View > Reset layout.
   QByteArray initialLayout_;
@@ -163,7 +185,6 @@ class MainWindow : public QMainWindow {
   QMenu* recentMenu_ = nullptr;
   QTimer playTimer_;
   QTimer readoutTimer_;
-  ThemeKind readoutTheme_ = ThemeKind::Light;
   std::vector<std::string> readoutMethods_;
   QElapsedTimer playClock_;
   double playFrom_ = 0;
@@ -173,6 +194,8 @@ class MainWindow : public QMainWindow {
   QString highlight_;
   bool refreshing_ = false;
   bool sizeKeyColumns_ = true;
+  /// The student has moved a divider: the layout is no longer fitted to the window.
+  bool arrangedByHand_ = false;
 };
 
 /// A key's name as the figures write it: q₀, q₁, …

@@ -142,8 +142,10 @@ TEST(RotationText, EveryFormatReadsBackAsTheSameRotation) {
   EXPECT_THROW(formatRotation(KeyRotation<double>(), "polar"), InvalidInput);
 }
 
-TEST(RotationText, NumbersPrintWithSeventeenDigits) {
-  EXPECT_EQ(formatNumber(0.1), "0.10000000000000001");
+TEST(RotationText, NumbersPrintInTheFewestDigitsThatReadBack) {
+  EXPECT_EQ(formatNumber(0.1), "0.1");
+  EXPECT_EQ(formatNumber(0.7), "0.7");
+  EXPECT_EQ(formatNumber(0.1 + 0.2), "0.30000000000000004");
   EXPECT_EQ(formatNumber(-0.0), "0");
   EXPECT_EQ(formatNumber(1.0), "1");
   for (int n = 0; n < 100; ++n) {

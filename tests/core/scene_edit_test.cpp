@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "quatviz/app/caption.hpp"
 #include "quatviz/app/scene_writer.hpp"
 #include "test_support.hpp"
 
@@ -196,10 +197,24 @@ TEST(SceneEdit, ABadEditIsRefusedNamingTheFieldAndTheSceneStays) {
   EXPECT_EQ(sceneText(scene), before);
 }
 
-TEST(SceneEdit, ACaptionThatNeedsAKeyKeepsIt) {
-  Scene scene = parseScene(R"({"keys": [{"rotation": "quat:1,0,0,0"}, {"rotation": "axis-angle:0,0,1,90"},
-                                        {"rotation": "axis-angle:0,0,1,180"}], "caption": "{key_angle:1}"})", "s");
-  EXPECT_THAT(refusal(scene, RemoveKey{2}), HasSubstr("caption | "));
+TEST(SceneEdit, AnEditedSceneIsDescribedAsItNowIs) {
+  const Scene scene = parseScene(R"({"keys": [{"rotation": "quat:1,0,0,0"}, {"rotation": "axis-angle:0,0,1,90"},
+                                              {"rotation": "axis-angle:0,0,1,180"}], "methods": ["slerp", "squad"],
+                                     "caption": "Two turns of {key_angle:1}", "views": ["s3", "body"]})", "s");
+  // The written caption needed key 2; without it the scene is described anew, never refused.
+  const Scene fewer = edited(scene, RemoveKey{2});
+  EXPECT_TRUE(fewer.viewCaptions.empty());
+  EXPECT_EQ(fewer.caption, "As edited: slerp and squad from q₀ to q₁, {key_angle} apart.");
+  EXPECT_EQ(expandCaption(fewer.caption, SampledScene(fewer)).text, "As edited: slerp and squad from q₀ to q₁, 90° apart.");
+  const Scene moved = edited(scene, SetKeyRotation::fromText(2, "axis-angle:0,0,1,150"));
+  EXPECT_EQ(expandCaption(moved.caption, SampledScene(moved)).text,
+            "As edited: slerp and squad through 3 keys; the turns from key to key: 90° and 60°.");
+  // Each lesson's edited caption expands: every quantity it names is there.
+  for (const auto& file : lessonFiles()) {
+    const Scene lessonScene = loadScene(file);
+    const Scene e = edited(lessonScene, SetSteps{lessonScene.steps + 1});
+    EXPECT_NO_THROW((void)expandCaption(e.caption, SampledScene(forFigures(e)))) << file;
+  }
 }
 
 TEST(SceneEdit, EditsAndSamplingReadNoJson) {

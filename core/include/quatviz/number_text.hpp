@@ -19,7 +19,8 @@ std::vector<std::string> splitFields(std::string_view text, char separator);
 /// characters with the whole length said, so that every message stays one short line.
 std::string quoted(std::string_view text);
 
-/// A number with 17 significant digits (reads back to the same double); -0 prints as 0.
+/// A number in the fewest significant digits (15 to 17) that read back to the same double: 0.7,
+/// 0.1 + 0.2 = 0.30000000000000004; -0 prints as 0.
 std::string formatNumber(double value);
 
 }  // namespace quatviz

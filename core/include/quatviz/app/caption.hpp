@@ -38,6 +38,10 @@ ExpandedCaption expandCaption(const std::string& text, const SampledScene& scene
 /// The caption of `view` (its own, else the scene's caption for every view), expanded.
 ExpandedCaption viewCaption(const SampledScene& scene, ViewKind view);
 
+/// The caption of a scene once it is edited: what it now compares (its methods, its keys and the
+/// turns between them, the long way, the RBF handles), its numbers as quantities; the written
+/// captions describe the scene as written and give way to this one at the first edit.
+std::string describedCaption(const Scene& scene);
 /// The Euler or fixed order a scene's gimbal uses: its "gimbal", else its first euler: or fixed:
 /// method, else euler:ZYX.
 Method gimbalMethod(const Scene& scene);

@@ -634,6 +634,7 @@ void MainWindow::buildKeyEditor() {
                               keyTable_->horizontalScrollBar()->sizeHint().height() + 4);
   layout->addWidget(keyTable_);
   keyError_ = new QLabel(panel);
+  keyError_->setObjectName("key-error");
   keyError_->setStyleSheet("color: #d55e00");
   keyError_->setWordWrap(true);
   layout->addWidget(keyError_);
@@ -844,6 +845,7 @@ void MainWindow::buildMethodsPanel() {
   });
   form->addRow(longWay_);
   steps_ = new QSpinBox(panel);
+  steps_->setObjectName("steps");
   steps_->setRange(1, kMaxSteps);
   steps_->setToolTip(QString("Samples per path. The views draw at most %1 of them; CSV export writes them all.").arg(kFigureSteps));
   connect(steps_, &QSpinBox::editingFinished, this, [this] {
@@ -853,6 +855,7 @@ void MainWindow::buildMethodsPanel() {
   });
   form->addRow("steps", steps_);
   projection_ = new QComboBox(panel);
+  projection_->setObjectName("projection");
   for (const std::string& p : projectionNames().names()) projection_->addItem(QString::fromStdString(p));
   connect(projection_, &QComboBox::currentTextChanged, this, [this](const QString& p) {
     if (!refreshing_) tryEdit([this, p] { document_.apply(app::SetProjection{projectionNames().parse(p.toStdString())}); });
@@ -963,6 +966,7 @@ void MainWindow::buildTimeline() {
 
 void MainWindow::buildReadouts() {
   readouts_ = new QTableWidget(0, 5, this);
+  readouts_->setObjectName("readouts-table");
   readouts_->setHorizontalHeaderLabels({"method", "quaternion (w, x, y, z)", "angle from key 0", "step angle", "angular speed"});
   readouts_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   readouts_->horizontalHeader()->setStretchLastSection(true);

@@ -4,6 +4,17 @@
 
 #include "../support/degenerate_keys.hpp"
 #include <QAction>
+#include <QCheckBox>
+#include <QDialogButtonBox>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPointer>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStyleOptionButton>
+#include <QWheelEvent>
 #include <QComboBox>
 #include <QApplication>
 #include <QDir>
@@ -32,6 +43,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "app/animation_dialog.hpp"
 #include "app/application.hpp"
 #include "app/main_window.hpp"
 #include "window_support.hpp"
@@ -572,6 +584,267 @@ class MainWindowTest : public QObject {
     QVERIFY(window_->view(window_->mainView())->width() >= 240 && window_->view(window_->mainView())->height() >= 180);
     window_->resize(before);
     QTRY_COMPARE(window_->size(), before);
+  }
+
+  // The scene's first view in the centre with the largest area, its other views docked beside it
+  // and no others, at every window size a student meets.
+  void theTeachingViewHasTheLargestAreaAndOnlyTheScenesViewsAreDocked_data() {
+    QTest::addColumn<QString>("path");
+    QTest::addColumn<QSize>("size");
+    for (const char* name : {"quaternion", "matrix-collapse", "rbf-editing", "keyframed-tracks", "default"}) {
+      for (QSize size : {QSize(1024, 640), QSize(1600, 1000), QSize(3840, 2160)}) {
+        QTest::newRow(qPrintable(QString("%1 %2x%3").arg(name).arg(size.width()).arg(size.height()))) << lesson(name) << size;
+      }
+    }
+  }
+  void theTeachingViewHasTheLargestAreaAndOnlyTheScenesViewsAreDocked() {
+    QFETCH(QString, path);
+    QFETCH(QSize, size);
+    window_->resize(size);
+    QVERIFY(window_->openScene(path));
+    QCoreApplication::sendPostedEvents();
+    QApplication::processEvents();
+    const auto& views = window_->document().scene().views;
+    QCOMPARE(window_->mainView(), views.front());
+    QStringList docked, expected;
+    for (QDockWidget* dock : window_->findChildren<QDockWidget*>()) {
+      if (dock->objectName().startsWith("view-") && dock->isVisibleTo(window_.get())) docked << dock->objectName();
+    }
+    for (std::size_t i = 1; i < views.size(); ++i) expected << QString::fromStdString("view-" + viewName(views[i]));
+    docked.sort();
+    expected.sort();
+    QCOMPARE(docked, expected);
+    gui::ViewWidget* main = window_->view(views.front());
+    const int mainArea = main->width() * main->height();
+    for (std::size_t i = 1; i < views.size(); ++i) {
+      QWidget* holder = window_->findChild<QDockWidget*>(QString::fromStdString("view-" + viewName(views[i])))->widget();
+      QVERIFY2(holder->width() * holder->height() < mainArea, qPrintable(QString::fromStdString(viewName(views[i]))));
+      QVERIFY(holder->width() < main->width());
+    }
+    for (const char* panel : {"keys", "methods"}) QVERIFY(window_->findChild<QDockWidget*>(panel)->width() < main->width());
+    // The readouts as tall as their rows (at most six), not a third of the window.
+    QTableWidget* readouts = window_->findChild<QTableWidget*>("readouts-table");
+    const int rows = std::min<int>(6, static_cast<int>(window_->document().scene().methods.size()));
+    QVERIFY(readouts->height() <= readouts->horizontalHeader()->height() + (rows + 1) * readouts->verticalHeader()->defaultSectionSize() + 12);
+    QVERIFY(readouts->height() >= readouts->horizontalHeader()->height() + rows * readouts->verticalHeader()->defaultSectionSize());
+  }
+
+  // A method looks the same in every view, the Methods panel and the readouts, also where two
+  // methods would share a colour and the views set one apart.
+  void eachMethodHasOneStyleInTheViewsThePanelAndTheReadouts() {
+    QVERIFY(window_->openScene(lesson("euler-vs-fixed")));
+    window_->document().apply(app::ShowMethod{Method::parse("euler:ZXZ"), true});
+    gui::ViewWidget* s3 = window_->view(ViewKind::S3);
+    QVERIFY(drawn({s3}));
+    const viz::Figure& figure = s3->figure();
+    auto pixelAtMarker = [](const QIcon& icon) { return icon.pixmap(QSize(28, 14)).toImage().pixelColor(14, 7); };
+    QTableWidget* readouts = window_->findChild<QTableWidget*>("readouts-table");
+    int compared = 0;
+    for (const viz::LegendEntry& entry : figure.legend) {
+      if (entry.method < 0) continue;
+      const QString method = QString::fromStdString(figure.methods[static_cast<std::size_t>(entry.method)]);
+      const QColor drawnColour = QColor::fromRgbF(entry.colour.r, entry.colour.g, entry.colour.b);
+      QCheckBox* box = nullptr;
+      for (QCheckBox* b : window_->findChildren<QCheckBox*>()) {
+        if (b->text() == method) box = b;
+      }
+      QVERIFY2(box, qPrintable(method));
+      QCOMPARE(pixelAtMarker(box->icon()).name(), drawnColour.name());
+      const auto row = readouts->findItems(method, Qt::MatchExactly);
+      QCOMPARE(row.size(), 1);
+      QCOMPARE(pixelAtMarker(row.front()->icon()).name(), drawnColour.name());
+      ++compared;
+    }
+    QCOMPARE(compared, 4);
+  }
+
+  // Scrolling past a control does not change it: the wheel changes a combo box, spin box or
+  // slider only once the student has clicked or tabbed into it.
+  void theWheelChangesOnlyAFocusedControl() {
+    QVERIFY(window_->openScene(lesson("projections")));
+    auto* projection = window_->findChild<QComboBox*>("projection");
+    auto* steps = window_->findChild<QSpinBox*>("steps");
+    QVERIFY(projection && steps);
+    window_->activateWindow();
+    auto wheel = [](QWidget* w) {
+      const QPointF at(w->width() / 2.0, w->height() / 2.0);
+      QWheelEvent event(at, w->mapToGlobal(at.toPoint()), QPoint(), QPoint(0, -120), Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+      QApplication::sendEvent(w, &event);
+    };
+    const QString before = projection->currentText();
+    const int stepsBefore = steps->value(), undoBefore = window_->document().undoStack()->count();
+    window_->keyTable()->setFocus();
+    wheel(projection);
+    wheel(steps);
+    QCOMPARE(projection->currentText(), before);
+    QCOMPARE(steps->value(), stepsBefore);
+    QCOMPARE(window_->document().undoStack()->count(), undoBefore);
+    QVERIFY(projection->focusPolicy() != Qt::WheelFocus);
+    // Focused, the wheel turns it as usual.
+    projection->setFocus();
+    QTRY_VERIFY(projection->hasFocus());
+    wheel(projection);
+    QVERIFY(projection->currentText() != before);
+  }
+
+  // Times and numbers in the fewest digits that are exact, never cut to "0.…".
+  void keyNumbersAreShortExactAndNeverCut() {
+    QVERIFY(window_->openScene(lesson("default")));
+    QVERIFY(window_->editKeyCell(1, 0, "0.7"));
+    QCOMPARE(window_->keyTable()->item(1, 0)->text(), QString("0.7"));
+    QVERIFY(window_->editKeyCell(1, 1, "quat:0.123456789,-0.987654321,0.555555555,-0.333333333"));
+    QTableWidget* table = window_->keyTable();
+    for (QTableWidget* t : {table, window_->findChild<QTableWidget*>("readouts-table")}) {
+      for (int c = 0; c + 1 < t->columnCount(); ++c) {
+        QVERIFY2(t->columnWidth(c) >= static_cast<QAbstractItemView*>(t)->sizeHintForColumn(c), qPrintable(QString("column %1").arg(c)));
+      }
+    }
+  }
+
+  // A key time past the limit is refused as the file reader refuses it; the next valid edit
+  // takes the message away.
+  void aHugeKeyTimeIsRefusedAndAValidEditClearsTheMessage() {
+    QVERIFY(window_->openScene(lesson("gimbal-lock")));
+    QVERIFY(!window_->editKeyCell(1, 0, "1e308"));
+    QVERIFY(window_->lastError().contains("q₁"));
+    QCOMPARE(window_->document().undoStack()->count(), 0);
+    auto* error = window_->findChild<QLabel*>("key-error");
+    QVERIFY(error && !error->text().isEmpty());
+    QVERIFY(window_->editKeyCell(1, 0, "2"));
+    QVERIFY(error->text().isEmpty());
+    QVERIFY(!window_->statusBar()->currentMessage().startsWith("Refused"));
+  }
+
+  void upAndDownKeepTheMovedKeySelected() {
+    QVERIFY(window_->openScene(lesson("keyframes")));
+    QTableWidget* table = window_->keyTable();
+    table->setCurrentCell(1, 1);
+    const std::string moved = window_->document().scene().keys[1].text;
+    QToolButton* down = nullptr;
+    for (QToolButton* b : window_->findChildren<QToolButton*>()) {
+      if (b->text() == "Down") down = b;
+    }
+    QVERIFY(down);
+    down->click();
+    QCOMPARE(window_->document().scene().keys[2].text, moved);
+    QCOMPARE(table->currentRow(), 2);
+  }
+
+  // The status bar is there from the start: the first message moves nothing.
+  void theFirstMessageMovesNothing() {
+    QVERIFY(window_->openScene(lesson("default")));
+    QVERIFY(window_->statusBar()->isVisible());
+    gui::ViewWidget* main = window_->view(window_->mainView());
+    QVERIFY(drawn({main}));
+    const QRect before = main->geometry();
+    window_->statusBar()->showMessage("a message");
+    QApplication::processEvents();
+    QCOMPARE(main->geometry(), before);
+  }
+
+  // Save, Open and the exports start in the folder used last.
+  void dialogsStartInTheFolderUsedLast() {
+    QVERIFY(window_->openScene(lesson("default")));
+    QTemporaryDir scenes, figures;
+    QVERIFY(window_->saveScene(scenes.filePath("mine.json")));
+    QCOMPARE(QDir(window_->saveFolder()).canonicalPath(), QDir(scenes.path()).canonicalPath());
+    QVERIFY(window_->exportFigure(ViewKind::S3, figures.filePath("s3.svg"), {400, 300}));
+    QCOMPARE(QDir(window_->exportFolder()).canonicalPath(), QDir(figures.path()).canonicalPath());
+    QVERIFY(window_->exportSamples(scenes.filePath("samples.csv")));
+    QCOMPARE(QDir(window_->exportFolder()).canonicalPath(), QDir(scenes.path()).canonicalPath());
+  }
+
+  // In the dark theme an unchecked box stands out from the panel behind it.
+  void anUncheckedBoxIsVisibleInTheDarkTheme() {
+    QVERIFY(window_->openScene(lesson("default")));
+    QComboBox* theme = nullptr;
+    for (QComboBox* c : window_->findChildren<QComboBox*>()) {
+      if (c->findText("dark") >= 0) theme = c;
+    }
+    QVERIFY(theme);
+    theme->setCurrentText("dark");
+    QCheckBox* box = nullptr;
+    for (QCheckBox* b : window_->findChildren<QCheckBox*>()) {
+      if (!b->isChecked() && b->isVisible()) box = b;
+    }
+    QVERIFY(box);
+    const QImage image = box->grab().toImage();
+    QStyleOptionButton option;
+    option.initFrom(box);
+    const QRect indicator = box->style()->subElementRect(QStyle::SE_CheckBoxIndicator, &option, box);
+    const QColor behind = image.pixelColor(image.width() - 2, image.height() / 2);
+    double most = 0;
+    for (int x = indicator.left(); x <= indicator.right(); ++x) {
+      for (int y = indicator.top(); y <= indicator.bottom(); ++y) {
+        const QColor c = image.pixelColor(x, y);
+        most = std::max(most, std::abs(c.lightnessF() - behind.lightnessF()));
+      }
+    }
+    theme->setCurrentText("light");
+    QVERIFY2(most > 0.3, qPrintable(QString("the box differs from the panel by %1 in lightness").arg(most)));
+  }
+
+  // At det M = 0 the interpolated matrix is no rotation, and the readouts do not call it one.
+  void theReadoutsDoNotCallAFlattenedMatrixARotation() {
+    QVERIFY(window_->openScene(lesson("matrix-collapse")));
+    window_->setTime(0.5);
+    QTableWidget* readouts = window_->findChild<QTableWidget*>("readouts-table");
+    QTRY_VERIFY(!readouts->findItems("matrix", Qt::MatchExactly).isEmpty());
+    const int row = readouts->findItems("matrix", Qt::MatchExactly).front()->row();
+    QTRY_VERIFY(readouts->item(row, 1)->text().contains("not a rotation"));
+    QVERIFY(!readouts->item(row, 1)->text().contains("1.0000, 0.0000"));
+    QCOMPARE(readouts->item(row, 3)->text(), QString("—"));
+    // A quarter of the way the matrix is squashed but not flat: its nearest rotation, said so.
+    window_->setTime(0.25);
+    QTRY_VERIFY(readouts->item(row, 1)->text().contains("nearest rotation"));
+  }
+
+  // One dialog asks everything, shows the progress and cancels in place; a cancelled export
+  // leaves nothing and a finished one writes every frame.
+  void oneDialogExportsAnAnimationAndCancelsInPlace() {
+    QVERIFY(window_->openScene(lesson("default")));
+    QTemporaryDir out;
+    gui::AnimationDialog* dialog = window_->askAnimation();
+    QVERIFY(dialog->isVisible());
+    dialog->framesBox()->setValue(6);
+    dialog->sizeEdit()->setText("160x120");
+    dialog->formatBox()->setCurrentIndex(0);
+    dialog->destinationEdit()->setText(out.filePath("frames"));
+    // Cancel pressed while the third frame is written.
+    QMetaObject::Connection cancel = connect(dialog->progressBar(), &QProgressBar::valueChanged, dialog, [dialog](int v) {
+      if (v == 2) dialog->buttons()->button(QDialogButtonBox::Cancel)->click();
+    });
+    dialog->start();
+    QVERIFY(dialog->isVisible());
+    QVERIFY(!dialog->isExporting());
+    QVERIFY(QDir(out.filePath("frames")).entryList({"*.png"}, QDir::Files).isEmpty());
+    disconnect(cancel);
+    dialog->sizeEdit()->setText("160 by 120");
+    dialog->start();
+    QVERIFY(dialog->isVisible());  // said why, nothing written
+    dialog->sizeEdit()->setText("160x120");
+    QPointer<gui::AnimationDialog> open(dialog);
+    dialog->start();
+    QCOMPARE(QDir(out.filePath("frames")).entryList({"*.png"}, QDir::Files).size(), 6);
+    QTRY_VERIFY(!open || !open->isVisible());
+  }
+
+  // The caption under a view is the scene's while the scene is as written; edited, the views
+  // describe the scene as it now is, with its numbers computed; undone, the caption is back.
+  void theCaptionFollowsEdits() {
+    QVERIFY(window_->openScene(lesson("long-way")));
+    gui::ViewWidget* main = window_->view(window_->mainView());
+    QVERIFY(drawn({main}));
+    const std::string written = main->figure().caption;
+    window_->document().apply(app::SetKeyRotation::fromText(0, "quat:1,0,0,0"));
+    window_->document().apply(app::SetKeyRotation::fromText(1, "axis-angle:0,0,1,40"));
+    QVERIFY(drawn({main}));
+    QVERIFY(main->figure().caption != written);
+    QVERIFY2(main->figure().caption.find("320° where the short way is 40°") != std::string::npos, main->figure().caption.c_str());
+    window_->document().undoStack()->undo();
+    window_->document().undoStack()->undo();
+    QVERIFY(drawn({main}));
+    QCOMPARE(main->figure().caption, written);
   }
 
   void eachLessonOpensOnTheViewThatTeachesIt() {

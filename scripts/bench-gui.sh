@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Window benchmarks (not tests), the default window (1500x950: S3 view 538x711, body view 520x663)
-# with 8 methods x 256 samples, under Mesa llvmpipe (Xvfb when there is no display).
+# Window benchmarks (not tests), the default window (1500x950: the S3 view in the centre, the body
+# view docked) with 8 methods x 256 samples, under Mesa llvmpipe (Xvfb when there is no display).
 #
 # Frame cost: gui_bench's time step (the slider moved), key edit (a key's rotation set) and key
 # drag (a pointer move on the S3 view's key), each timed until both views have drawn, against the
-# floor: bare_qt_window, the same two native views (same widget class, surface format and no
+# floor: bare_qt_window, two native views of the same sizes (same widget class, surface format and no
 # multisampling) with one sphere each, a frame timed the same way (both views rendered, until
 # both have drawn). The two programs run alternately RUNS times each; the times of every run are
 # pooled: median and 95th percentile of each, and each as a ratio to the bare frame's median.
@@ -35,8 +35,11 @@ percentile() { sort -g | awk -v q="$1" '{ v[NR] = $1 } END { i = int(q * NR) + 1
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%.2f", a / b }'; }
 ms() { awk -v a="$1" 'BEGIN { printf "%.1f", a }'; }
 
+# The floor's two views are as large as the window's.
+sizes=$("$bench/gui_bench" --view-sizes 2>/dev/null)
+echo "the window's two views: ${sizes/,/ and } (the bare window's the same)"
 for ((i = 0; i < runs; i++)); do
-  "$bench/bare_qt_window" --samples 300 2>/dev/null >"$tmp/bare.$i"
+  "$bench/bare_qt_window" --samples --sizes "$sizes" 300 2>/dev/null >"$tmp/bare.$i"
   "$bench/gui_bench" --samples 2>/dev/null | awk -v out="$tmp" -v run="$i" '
     /^[a-z]+$/ { name = $1; next }
     { print > (out "/" name "." run) }'

@@ -1,12 +1,13 @@
 // The frame-cost benchmark's floor: the least a Qt + VTK window can do to draw the default
 // window's two views -- two native VTK views made as the window makes them (QVTKOpenGLStereoWidget
 // with a vtkGenericOpenGLRenderWindow, QVTKOpenGLStereoWidget::defaultFormat(), no multisampling),
-// of the sizes of the default window's S^3 view (538x711) and body view (520x663), one sphere
-// each. A frame is timed as gui_bench times a time step: both views rendered, then the events
+// of the sizes of the window's two views (--sizes, from gui_bench --view-sizes; by default the
+// 538x711 and 520x663 of an earlier layout), one sphere each. A frame is timed as gui_bench times a time step: both views rendered, then the events
 // handled, until both have drawn. Prints the views' sizes and the median and 95th percentile;
 // with --samples, every frame's time (ms), one a line, for scripts/bench-gui.sh.
-//   bare_qt_window [--samples] [FRAMES]     (default 300 frames)
+//   bare_qt_window [--samples] [--sizes W1xH1,W2xH2] [FRAMES]     (default 300 frames)
 #include "sphere_renderer.hpp"
+#include <cstdio>
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QHBoxLayout>
@@ -59,10 +60,14 @@ View makeView(QWidget* parent, int width, int height) {
 int main(int argc, char** argv) {
   bool samples = false;
   int frames = 300;
+  int sizes[2][2] = {{538, 711}, {520, 663}};
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--samples") samples = true;
-    else frames = std::max(1, std::atoi(argv[i]));
+    else if (arg == "--sizes" && i + 1 < argc) {
+      // The window's two views as gui_bench --view-sizes measures them: W1xH1,W2xH2.
+      if (std::sscanf(argv[++i], "%dx%d,%dx%d", &sizes[0][0], &sizes[0][1], &sizes[1][0], &sizes[1][1]) != 4) return 2;
+    } else frames = std::max(1, std::atoi(argv[i]));
   }
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
   QApplication app(argc, argv);
@@ -70,7 +75,7 @@ int main(int argc, char** argv) {
   auto* layout = new QHBoxLayout(&top);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(0);
-  const View views[2] = {makeView(&top, 538, 711), makeView(&top, 520, 663)};
+  const View views[2] = {makeView(&top, sizes[0][0], sizes[0][1]), makeView(&top, sizes[1][0], sizes[1][1])};
   for (const View& v : views) layout->addWidget(v.widget, 0, Qt::AlignTop);
   top.show();
   if (!QTest::qWaitForWindowExposed(&top)) return 1;

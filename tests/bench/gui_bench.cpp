@@ -40,15 +40,16 @@ double percentile(std::vector<double> v, double q) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool startup = false, samples = false;
+  bool startup = false, samples = false, viewSizes = false;
   std::string only;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--startup") startup = true;
     else if (arg == "--samples") samples = true;
+    else if (arg == "--view-sizes") viewSizes = true;
     else if (arg == "--only" && i + 1 < argc) only = argv[++i];
     else {
-      std::cerr << "usage: gui_bench [--startup | --samples] [--only step|edit|drag]\n";
+      std::cerr << "usage: gui_bench [--startup | --samples | --view-sizes] [--only step|edit|drag]\n";
       return 2;
     }
   }
@@ -68,8 +69,9 @@ int main(int argc, char** argv) {
   QWindow* mainSurface = window.view(quatviz::ViewKind::S3)->embeddedOpenGLWindow();
   if (!QTest::qWaitFor([mainSurface] { return mainSurface->isExposed(); })) return 1;
   const long long firstFrame = epochNs();
-  // (Made now if its turn has not come yet; a visible view draws as it is made.)
-  QWindow* bodySurface = window.view(quatviz::ViewKind::Body)->embeddedOpenGLWindow();
+  // The scene's second view, in front of the docks. (Made now if its turn has not come yet; a
+  // visible view draws as it is made.)
+  QWindow* bodySurface = window.view(window.document().scene().views.at(1))->embeddedOpenGLWindow();
   if (!QTest::qWaitFor([bodySurface] { return bodySurface->isExposed(); })) return 1;
   const long long everyView = epochNs();
   if (startup) {
@@ -83,6 +85,14 @@ int main(int argc, char** argv) {
   auto* s3View = window.view(quatviz::ViewKind::S3);
   auto* bodyView = window.view(quatviz::ViewKind::Body);
   if (!QTest::qWaitFor([s3View, bodyView] { return s3View->isResting() && bodyView->isResting(); }, 10000)) return 1;
+  if (viewSizes) {
+    // The sizes the floor's bare window gives its two views.
+    const int* a = s3View->renderWindow()->GetSize();
+    const int* b = bodyView->renderWindow()->GetSize();
+    std::cout << a[0] << 'x' << a[1] << ',' << b[0] << 'x' << b[1] << '\n';
+    window.document().undoStack()->setClean();
+    return 0;
+  }
   // Count the frames VTK draws, to be sure each measured step includes its drawing.
   int frames = 0;
   vtkNew<vtkCallbackCommand> counter;

@@ -1108,14 +1108,23 @@ class MainWindowTest : public QObject {
 
   void eachLessonsWindowLooksAsItDid_data() {
     QTest::addColumn<QString>("path");
-    for (const QString& path : gui::lessonFiles()) QTest::newRow(qPrintable(QFileInfo(path).completeBaseName())) << path;
+    QTest::addColumn<QSize>("size");
+    for (const QString& path : gui::lessonFiles()) {
+      // A laptop's window and the smallest screen the window is made for.
+      for (QSize size : {QSize(1600, 1000), QSize(1024, 640)}) {
+        QTest::newRow(qPrintable(QString("%1-%2x%3").arg(QFileInfo(path).completeBaseName()).arg(size.width()).arg(size.height()))) << path << size;
+      }
+    }
   }
 
   // The whole window on every lesson: its teaching view in the centre, the panels set from the
   // scene, as a student first sees it.
   void eachLessonsWindowLooksAsItDid() {
     QFETCH(QString, path);
-    const QString stem = QFileInfo(path).completeBaseName();
+    QFETCH(QSize, size);
+    const QString stem = QString("%1-%2x%3").arg(QFileInfo(path).completeBaseName()).arg(size.width()).arg(size.height());
+    window_->resize(size);
+    QTRY_COMPARE(window_->size(), size);
     QVERIFY(window_->openScene(path));
     // Until every view in the window rests: drawn at its size, its last (anti-aliased) frame too.
     const auto& views = window_->document().scene().views;

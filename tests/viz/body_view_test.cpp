@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <string>
 
 #include "lessons.hpp"
 #include "quatviz/conversions.hpp"
@@ -260,6 +262,270 @@ TEST(BodyView, BodyAxesUseTheAxisColoursAndNoMethodColour) {
     }
     EXPECT_GT(axes, 0);
   }
+}
+
+/// The pages a figure is drawn on: slides from 640 x 480 to 3840 x 2160, and the window's docks
+/// (wide, tall, square) with its least text size of 11 pixels.
+struct Page {
+  int width, height;
+  double minText;
+};
+constexpr Page kPages[] = {{640, 480, 0},  {1024, 768, 0}, {1600, 1200, 0}, {3840, 2160, 0}, {540, 500, 11},
+                           {420, 700, 11}, {900, 380, 11}, {700, 560, 11},  {1100, 620, 11}};
+
+ViewOptions optionsFor(const Scene& scene, const Page& page) {
+  ViewOptions o = ViewOptions::of(scene, double(page.width) / page.height);
+  o.pageHeight = page.height, o.minTextPixels = page.minText;
+  return o;
+}
+
+FigureLayout layoutFor(const Figure& f, const Page& page) {
+  LayoutOptions options;
+  options.minTextPixels = page.minText;
+  return layoutFigure(f, page.width, page.height, options);
+}
+
+std::string pageName(const Page& p) { return std::to_string(p.width) + "x" + std::to_string(p.height) + (p.minText > 0 ? " (window)" : ""); }
+
+TEST(BodyView, FillsThePageAndNoTextOverlapsOnEveryPageAndDock) {
+  int checked = 0;
+  for (const auto& file : test::lessons()) {
+    const Scene scene = loadScene(file);
+    if (!listsBody(scene)) continue;
+    const SampledScene sampled(scene);
+    for (const Page& page : kPages) {
+      const Figure f = buildBodyFigure(sampled, optionsFor(scene, page));
+      const FigureLayout layout = layoutFor(f, page);
+      // Every text in its own place on the page, none left out, none overlapping another.
+      EXPECT_THAT(layoutProblems(f, layout), testing::IsEmpty()) << file.stem() << " at " << pageName(page);
+      EXPECT_THAT(layout.dropped, testing::IsEmpty()) << file.stem() << " at " << pageName(page);
+      // Each body as large as its cell allows: 60 % of its smaller side on a slide; in the window's
+      // docks, where text of 11 pixels takes more of the cell (seven methods in a 420 x 700 dock), 35 %.
+      const double share = page.minText > 0 ? 0.35 : 0.6;
+      const ScreenProjection project(layout.camera, layout.plot);
+      const auto all = bodies(f);
+      const auto [cw, ch] = cellSize(all, project);
+      const double side = std::min(cw, ch);
+      for (const auto& b : all) {
+        if (!drawnAtFullSize(f, b)) continue;
+        const auto [w, h] = projectedSize(b, project);
+        EXPECT_GE(std::max(w, h), share * side) << file.stem() << " at " << pageName(page) << ": the body at t = " << b.t << " is "
+                                              << std::max(w, h) << " px in a cell of " << cw << " x " << ch;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 400);
+}
+
+/// The page texts whose centres lie within `dy` of height y.
+std::vector<const PageText*> textsLevelWith(const FigureLayout& layout, double y, double dy) {
+  std::vector<const PageText*> out;
+  for (const auto& t : layout.texts) {
+    if (std::abs(t.box.y + t.box.height / 2 - y) < dy) out.push_back(&t);
+  }
+  return out;
+}
+
+const PageText* textCalled(const FigureLayout& layout, const std::string& text) {
+  for (const auto& t : layout.texts)
+    if (t.text == text) return &t;
+  return nullptr;
+}
+
+TEST(BodyView, TracksHaveNamedStripsAndTheirNumbersAreTheTracksValuesAtEachColumn) {
+  const Scene scene = lesson("keyframed-tracks");
+  const SampledScene sampled(scene);
+  for (const Page& page : {kPages[1], kPages[4], kPages[6]}) {
+    const Figure f = buildBodyFigure(sampled, optionsFor(scene, page));
+    const FigureLayout layout = layoutFor(f, page);
+    const ScreenProjection project(layout.camera, layout.plot);
+    // The columns: where the bodies are across the page, and their times.
+    std::vector<std::pair<double, double>> columns;  // {x, t}
+    double lowest = 0;
+    for (const auto& b : bodies(f)) {
+      const auto p = project(b.centre);
+      lowest = std::max(lowest, p.y);
+      if (std::none_of(columns.begin(), columns.end(), [&](const auto& c) { return std::abs(c.first - p.x) < 2; })) columns.push_back({p.x, b.t});
+    }
+    ASSERT_EQ(columns.size(), 4u) << pageName(page);
+    const PageText* colour = textCalled(layout, "colour");
+    const PageText* light = textCalled(layout, "light");
+    const PageText* zoom = textCalled(layout, "zoom");
+    ASSERT_TRUE(colour && light && zoom) << pageName(page);
+    // The strips under the bodies, in that order.
+    EXPECT_GT(colour->box.y, lowest);
+    EXPECT_LT(colour->box.bottom(), light->box.y);
+    EXPECT_LT(light->box.bottom(), zoom->box.y);
+    // The numbers of a strip: under its name's band, one under each column, each the track's
+    // value at the column's time to the digits written.
+    auto numbersOf = [&](const PageText* name, double below) {
+      std::vector<const PageText*> out;
+      for (const auto& t : layout.texts) {
+        if (t.box.y > name->box.y && t.box.bottom() < below && t.box.x > name->box.right()) out.push_back(&t);
+      }
+      return out;
+    };
+    auto check = [&](const std::vector<const PageText*>& numbers, const std::function<double(double)>& value, const std::string& prefix) {
+      ASSERT_EQ(numbers.size(), columns.size()) << pageName(page);
+      for (const auto& [x, t] : columns) {
+        const auto n = std::find_if(numbers.begin(), numbers.end(), [&](const PageText* p) { return std::abs(p->box.x + p->box.width / 2 - x) < 2; });
+        ASSERT_NE(n, numbers.end()) << "no number under the column at t = " << t;
+        ASSERT_EQ((*n)->text.rfind(prefix, 0), 0u) << (*n)->text;
+        const std::string digits = (*n)->text.substr(prefix.size());
+        const auto dot = digits.find('.');
+        const double written = std::stod(digits), half = 0.5 * std::pow(10.0, -(dot == std::string::npos ? 0.0 : double(digits.size() - dot - 1)));
+        EXPECT_LE(std::abs(written - value(t)), half + 1e-9) << "'" << (*n)->text << "' at t = " << t << " for " << value(t);
+      }
+    };
+    check(numbersOf(light, zoom->box.y), [&](double t) { return sampled.lightTrack()->value(t); }, "");
+    check(numbersOf(zoom, layout.plot.bottom() + 1), [&](double t) { return sampled.zoomAt(t); }, "×");
+    // The zoom halfway is 1.41 (log space), written under the key at t = 1.
+    EXPECT_TRUE(std::any_of(layout.texts.begin(), layout.texts.end(), [](const PageText& t) { return t.text == "×1.41"; }));
+    // The colour strip painted in the track's colours, from the first to the last.
+    auto painted = [&](double t) {
+      const auto v = sampled.colourTrack()->value(t);
+      return std::any_of(f.lines.begin(), f.lines.end(), [&](const Polyline& l) {
+        return l.width >= 10 && std::abs(l.colour.r - v.x()) < 0.03 && std::abs(l.colour.g - v.y()) < 0.03 && std::abs(l.colour.b - v.z()) < 0.03;
+      });
+    };
+    EXPECT_TRUE(painted(0.005));
+    EXPECT_TRUE(painted(1.0));
+    EXPECT_TRUE(painted(1.995));
+    // Now marked on each strip: a line across the bands at now's place between the columns.
+    std::vector<std::pair<double, double>> byTime = columns;
+    std::sort(byTime.begin(), byTime.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    const double nowX = byTime[2].first;  // t = 1.4 is a column
+    int marks = 0;
+    for (const auto& l : f.lines) {
+      if (l.points.size() != 2 || !(l.colour == f.theme.foreground)) continue;
+      const auto a = project(l.points[0]), b = project(l.points[1]);
+      if (std::abs(a.x - nowX) < 1 && std::abs(b.x - nowX) < 1 && a.y > lowest && b.y > lowest) ++marks;
+    }
+    EXPECT_EQ(marks, 3) << pageName(page);
+  }
+}
+
+TEST(BodyView, BarsSayWhatTheyMeasure) {
+  for (const auto& file : test::lessons()) {
+    const Scene scene = loadScene(file);
+    if (!listsBody(scene)) continue;
+    const SampledScene sampled(scene);
+    const Figure f = buildBodyFigure(sampled, ViewOptions::of(scene, 4.0 / 3.0));
+    const FigureLayout layout = layoutFigure(f, 1200, 900);
+    const PageText* said = textCalled(layout, "turned so far");
+    ASSERT_NE(said, nullptr) << file.stem();
+    // Beside the bars, left of the bodies, with the full scale under it.
+    const auto level = textsLevelWith(layout, said->box.y + said->box.height * 1.8, said->box.height);
+    EXPECT_TRUE(std::any_of(level.begin(), level.end(), [](const PageText* t) { return t->text.rfind("of ", 0) == 0 && t->text.ends_with("°"); }))
+        << file.stem();
+  }
+}
+
+TEST(BodyView, SingularMatrixIsSaidToFlattenTheBodyAndHasNoTurnBar) {
+  const Scene scene = lesson("matrix-collapse");  // at t = 0.5 M = diag(0, 0, 1)
+  const SampledScene sampled(scene);
+  const Figure f = buildBodyFigure(sampled, ViewOptions::of(scene, 4.0 / 3.0));
+  const FigureLayout layout = layoutFigure(f, 1200, 900);
+  const ScreenProjection project(layout.camera, layout.plot);
+  const auto matrix = std::find(f.methods.begin(), f.methods.end(), "matrix") - f.methods.begin();
+  bool seen = false;
+  for (const auto& b : bodies(f)) {
+    if (b.method != matrix || std::abs(b.t - 0.5) > 1e-9) continue;
+    seen = true;
+    // Under it, in its column: det M 0 and what that does to the body; no angle turned.
+    const auto p = project(b.centre);
+    std::vector<std::string> under;
+    for (const auto& t : layout.texts) {
+      if (std::abs(t.box.x + t.box.width / 2 - p.x) < 2 && t.box.y > p.y && t.box.y < p.y + 200) under.push_back(t.text);
+    }
+    EXPECT_THAT(under, testing::Contains("det M 0"));
+    EXPECT_THAT(under, testing::Contains("flattened"));
+  }
+  EXPECT_TRUE(seen);
+  for (const auto& l : f.labels) {
+    EXPECT_EQ(l.text.find("identity"), std::string::npos) << l.text;
+    EXPECT_EQ(l.text.find("rotation"), std::string::npos) << l.text;
+  }
+}
+
+/// The centre lines of a gimbal figure's rings (tori of 72 x 8 vertices), projected on the page.
+std::vector<std::vector<std::pair<double, double>>> projectedRings(const Figure& f, const ScreenProjection& project) {
+  std::vector<std::vector<std::pair<double, double>>> rings;
+  for (const auto& m : f.meshes) {
+    if (m.vertices.size() != 72 * 8) continue;
+    std::vector<std::pair<double, double>> ring;
+    for (std::size_t i = 0; i < 72; ++i) {
+      Point centre = Point::Zero();
+      for (std::size_t j = 0; j < 8; ++j) centre += m.vertices[i * 8 + j] / 8.0;
+      const auto p = project(centre);
+      ring.push_back({p.x, p.y});
+    }
+    ring.push_back(ring.front());
+    rings.push_back(std::move(ring));
+  }
+  return rings;
+}
+
+/// Whether the segment from a to b passes through the rectangle r.
+bool crosses(const Rect& r, std::pair<double, double> a, std::pair<double, double> b) {
+  for (int k = 0; k <= 32; ++k) {
+    const double s = k / 32.0, x = a.first + (b.first - a.first) * s, y = a.second + (b.second - a.second) * s;
+    if (x >= r.x && x <= r.right() && y >= r.y && y <= r.bottom()) return true;
+  }
+  return false;
+}
+
+TEST(GimbalView, NoLabelLiesOnARing) {
+  int rings = 0;
+  for (const std::string name : {"gimbal-lock", "euler-vs-fixed", "default"}) {
+    const Scene scene = lesson(name);
+    const SampledScene sampled(scene);
+    for (const Page& page : kPages) {
+      const Figure f = buildGimbalFigure(sampled, optionsFor(scene, page));
+      const FigureLayout layout = layoutFor(f, page);
+      EXPECT_THAT(layoutProblems(f, layout), testing::IsEmpty()) << name << " at " << pageName(page);
+      EXPECT_THAT(layout.dropped, testing::IsEmpty()) << name << " at " << pageName(page);
+      const ScreenProjection project(layout.camera, layout.plot);
+      const auto all = projectedRings(f, project);
+      // The gimbals as large as the page allows: the outer rings a good part of their share.
+      double tallest = 0;
+      for (const auto& ring : all) {
+        double y0 = 1e300, y1 = -1e300, x0 = 1e300, x1 = -1e300;
+        for (const auto& [x, y] : ring) y0 = std::min(y0, y), y1 = std::max(y1, y), x0 = std::min(x0, x), x1 = std::max(x1, x);
+        tallest = std::max(tallest, std::max(y1 - y0, x1 - x0));
+      }
+      const double gimbals = double(all.size()) / 3;
+      EXPECT_GT(tallest, 0.3 * std::min(layout.plot.width / gimbals, layout.plot.height)) << name << " at " << pageName(page);
+      for (const auto& ring : all) {
+        ++rings;
+        for (const auto& t : layout.texts) {
+          if (!t.box.inside(layout.plot)) continue;  // the title, notes, legend and caption
+          for (std::size_t i = 0; i + 1 < ring.size(); ++i) {
+            if (crosses(t.box, ring[i], ring[i + 1])) {
+              ADD_FAILURE() << name << " at " << pageName(page) << ": '" << t.text << "' lies on a ring";
+              break;
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(rings, 100);
+}
+
+TEST(GimbalView, ALockOnTheLastKeyHasNoAfterTheSameAsAtTheLock) {
+  Scene scene = parseScene(R"({"keys": [{"rotation": "fixed:XYZ:0,30,0"}, {"rotation": "fixed:XYZ:40,90,0"}],
+                              "methods": ["fixed:XYZ"], "gimbal": "fixed:XYZ", "views": ["gimbal"], "time": 0.5})",
+                           "lock on the last key");
+  const SampledScene sampled(scene);
+  const Figure f = buildGimbalFigure(sampled, ViewOptions::of(scene, 4.0 / 3.0));
+  std::vector<std::string> captions;
+  for (const auto& l : f.labels) {
+    if (l.text.find("t = ") != std::string::npos) captions.push_back(l.text);
+  }
+  EXPECT_THAT(captions, testing::ElementsAre(testing::StartsWith("before, t = 0.75"), testing::StartsWith("at the lock, t = 1")));
+  EXPECT_THAT(f.notes, testing::Contains(testing::HasSubstr("the last key")));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 
 #include "quatviz/app/caption.hpp"
 #include "quatviz/conversions.hpp"
@@ -65,7 +66,14 @@ constexpr double kPi = 3.14159265358979323846;
 /// Text sizes (pixels of the 1200 x 900 canvas) and the space a line of them takes.
 constexpr double kHeaderSize = 18, kReadoutSize = 18, kRowLabelSize = 22, kLine = 1.4, kReadoutLine = 1.32;
 /// The room left around the drawing of a body in its cell, as a share of the drawing's height.
-constexpr double kGap = 0.02;
+constexpr double kGap = 0.01;
+/// The clear room (reference pixels) between a text's slot and anything drawn beside it: the
+/// layout puts a label on its anchor only where it covers nothing drawn.
+constexpr double kClear = 10;
+/// From the bottom of a body's drawing to the top of its readout: the bar, then clear room.
+constexpr double kReadoutTop = 5.5 + 7;
+/// A track's strip: its band's height and the height of its numbers' line (reference pixels).
+constexpr double kBand = 16;
 
 /// One row: a method (or slerp the other way round) and how it turns the body.
 struct Lane {
@@ -161,11 +169,13 @@ struct Plane {
 struct Grid {
   int rows = 1, columns = 1;
   double labelWidth = 0, headerHeight = 0, cellWidth = 1, cellHeight = 1, readoutHeight = 0;
+  /// Under the cells: the tracks' strips.
+  double footerHeight = 0;
   double scale = 1;  ///< reference pixels per world unit
   /// How far the drawing of a body reaches above its centre (the cell's top is that and a gap).
   double up = 1;
   double width() const { return labelWidth + columns * cellWidth; }
-  double height() const { return headerHeight + rows * cellHeight; }
+  double height() const { return headerHeight + rows * cellHeight + footerHeight; }
   /// The body's centre in cell (row, column).
   std::pair<double, double> centre(int row, int column) const {
     return {labelWidth + (column + 0.5) * cellWidth, -(headerHeight + row * cellHeight + up)};
@@ -185,15 +195,16 @@ struct Reach {
 /// (reference pixels): the label column, header band and readout band are text of known size in
 /// pixels.
 Grid fitGrid(int rows, int columns, const Reach& reach, std::pair<double, double> area, double labelPixels, double headerPixels,
-             double readoutPixels, double cellTextPixels) {
+             double readoutPixels, double cellTextPixels, double footerPixels) {
   const double gap = kGap * (reach.up + reach.down);
   const double w = 0.96 * area.first, h = 0.95 * area.second, d = reach.up + reach.down + 2 * gap, across = 2 * (reach.side + gap);
-  const double byHeight = (h - headerPixels - rows * readoutPixels) / (rows * d);
+  const double byHeight = (h - headerPixels - footerPixels - rows * readoutPixels) / (rows * d);
   const double byWidth = (w - labelPixels) / (columns * std::max(across, 1e-9));
   Grid g;
   g.rows = rows, g.columns = columns, g.up = reach.up + gap;
   g.scale = std::max(std::min(byHeight, byWidth), 1e-6);
   g.labelWidth = labelPixels / g.scale, g.headerHeight = headerPixels / g.scale, g.readoutHeight = readoutPixels / g.scale;
+  g.footerHeight = footerPixels / g.scale;
   // Cells are as wide as a body or their text, a little wider where the page has room; they are
   // as high as a body and its readout.
   const double needed = std::max(across, cellTextPixels / g.scale);
@@ -229,6 +240,9 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   const double span = std::max(t1 - t0, 1e-12);
   const double now = std::clamp(options.time, t0, t1);
   const bool multiKey = scene.keys.size() > 2;
+  // Text as large as the layout will draw it on this page: the cells and slots are made for it.
+  const detail::PagePlan page = detail::pagePlan(options);
+  auto px = [&page](double size) { return page.text(size); };
 
   // The rows: every method, those that turn the body alike at every time in one row.
   std::vector<Method> methods;
@@ -270,7 +284,11 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     lanes.push_back(std::move(lane));
   }
   double mostTurned = 1e-9;
-  for (auto& lane : lanes) measureTurn(lane, t0, t1), mostTurned = std::max(mostTurned, lane.turned.back());
+  // (Matrix interpolation turns no rotation: its bodies have no bar; det M says what they do.)
+  for (auto& lane : lanes) {
+    measureTurn(lane, t0, t1);
+    if (lane.kind.kind != MethodKind::Matrix) mostTurned = std::max(mostTurned, lane.turned.back());
+  }
 
   // The columns: the keys, the lesson's events and now, then evenly spaced times between them.
   std::vector<Pose> poses;
@@ -358,7 +376,11 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
       for (int a = 0; a < 3; ++a) text += std::string(a ? ", " : "") + axisLetter(gimbal.order[a]) + " " + degrees(e.angles[static_cast<std::size_t>(a)].radians());
       return text;
     }
-    if (s.matrix) return "det M " + detail::formatFixed(s.matrix->determinant(), 2);
+    if (s.matrix) {
+      // Singular: no rotation at all, the body flattened (drawn as the line it lies on).
+      const double det = s.matrix->determinant();
+      return std::abs(det) < 0.005 ? std::string("det M 0\nflattened") : "det M " + detail::formatFixed(det, 2);
+    }
     if (multiKey) {
       const double in = angularVelocity(lane, t, -1, t0, t1).norm() * 180 / kPi, out = angularVelocity(lane, t, 1, t0, t1).norm() * 180 / kPi;
       if (t > t0 && t < t1 && std::abs(in - out) > 0.1 * std::max(in, out)) return "ω " + detail::formatFixed(in, 0) + " → " + detail::formatFixed(out, 0);
@@ -374,10 +396,6 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     std::string roles;
     for (const auto& r : p.roles) roles += (roles.empty() ? "" : ", ") + r;
     if (!roles.empty()) lines.push_back(roles);
-    std::string tracks;
-    if (scene.lightTrack) tracks += "light " + detail::formatFixed(sampled.lightTrack()->value(p.t), 2);
-    if (scene.zoomTrack) tracks += (tracks.empty() ? "" : ", ") + std::string("zoom ×") + detail::formatFixed(sampled.zoomAt(p.t), 2);
-    if (!tracks.empty()) lines.push_back(tracks);
     return lines;
   };
 
@@ -390,7 +408,7 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     const std::string bar = "bar: the angle turned, of " + detail::formatFixed(mostTurned, 0) + "°";
     const std::string under = angles ? "Under each body its " + gimbal.name() + " angles; " + bar + "."
                               : scene.showProducts ? "Under each body the angle θ of q and its axis n (dashed); " + bar + "."
-                              : multiKey ? "Arrows: angular velocity ω after (solid) and before (dashed) each pose, in °/unit of t."
+                              : multiKey ? "Arrows: angular velocity ω after (solid) and before (dashed) each pose, in °/unit of t; " + bar + "."
                                          : "Under each body the angle turned so far; " + bar + "." +
                                                (std::any_of(lanes.begin(), lanes.end(), [](const Lane& l) { return l.kind.kind == MethodKind::Matrix; })
                                                     ? " Matrix: det M, and the axes M x, M y, M z squashed with the body."
@@ -398,7 +416,8 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     f.notes.push_back(axes + under);
   }
   if (scene.colourTrack || scene.lightTrack || scene.zoomTrack) {
-    f.notes.push_back("Each body has the colour and the light (its shading) of its time; the corner marks: the camera's frame at its zoom.");
+    f.notes.push_back("Each body has the colour and the light (its shading) of its time; the corner marks: the camera's frame at its zoom. "
+                      "Strips: the tracks over t through the columns' times, now marked.");
   }
 
   // The grid in the screen plane of an oblique camera, so every body is seen from one direction.
@@ -451,9 +470,9 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     if (products) readouts.push_back("q₀q₁: q₁, then q₀");
     for (const auto& r : readouts) {
       const auto lines = splitLines(r);
-      readoutWidth = std::max(readoutWidth, widest(lines, kReadoutSize)), readoutLines = std::max(readoutLines, double(lines.size()));
+      readoutWidth = std::max(readoutWidth, widest(lines, px(kReadoutSize))), readoutLines = std::max(readoutLines, double(lines.size()));
     }
-    readoutPixels = 8 + readoutLines * kReadoutSize * kReadoutLine + 1;
+    readoutPixels = kReadoutTop + readoutLines * px(kReadoutSize) * kReadoutLine + 3;
   };
   // How far the drawing of a body reaches, over every pose it may be drawn in: the cells fit it.
   const double zoomLeast = scene.zoomTrack ? std::min(sampled.zoomAt(t0), sampled.zoomAt(t1)) : 1;
@@ -485,7 +504,6 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
       const AxisAngle<double> aa = axisAngleFromQuaternion(lane->sample(t).q.normalized());
       r.add(aa.axis * 1.2 * radius, plane), r.add(-aa.axis * 1.2 * radius, plane);
     }
-    if (scene.zoomTrack) r.add((plane.right + plane.up) * radius, plane), r.add(-(plane.right + plane.up) * radius, plane);
     return r;
   };
   Reach reach;
@@ -503,18 +521,47 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     for (const auto& [q, text] : productCells) include(bodyReach(nullptr, t0, matrixFromQuaternion(q.normalized()), standard));
   }
   const double underBody = reach.down + kGap * (reach.up + reach.down);
-  const auto area = detail::pagePlotArea(f, options.aspect);
+  const auto area = detail::pagePlotArea(f, options);
+  // What the bars under the bodies measure, said beside them in the label column.
+  const bool anyBars = std::any_of(lanes.begin(), lanes.end(), [](const Lane& l) { return l.kind.kind != MethodKind::Matrix; });
+  const std::vector<std::string> barText = {"turned so far", "of " + detail::formatFixed(mostTurned, 0) + "°"};
+  // The tracks' strips under the cells, a row each: its name, its band, its numbers (not for
+  // the colour, which its band shows).
+  struct Strip {
+    std::string name;
+    std::function<double(double)> value;  ///< light or zoom at t (unused for the colour)
+    bool numbers = true;
+  };
+  std::vector<Strip> strips;
+  if (scene.colourTrack) strips.push_back({"colour", {}, false});
+  if (scene.lightTrack) strips.push_back({"light", [&sampled](double t) { return sampled.lightTrack()->value(t); }});
+  if (scene.zoomTrack) strips.push_back({"zoom", [&sampled](double t) { return sampled.zoomAt(t); }});
+  auto stripNumber = [&](const Strip& strip, double t) {
+    return strip.name == "zoom" ? "×" + detail::formatFixed(strip.value(t), 2) : detail::formatFixed(strip.value(t), 2);
+  };
+  auto stripPixels = [&](const Strip& strip) {
+    return kClear + kBand + (strip.numbers ? kClear + 4 + px(kReadoutSize) * kReadoutLine : 0) + 0.5 * kClear;
+  };
+  double footerPixels = 0;
+  for (const auto& strip : strips) footerPixels += stripPixels(strip);
+  // On a narrow page: what the bars measure said once under the grid, and the readouts' parts on
+  // lines of their own.
+  bool barsSaidBelow = false, stackAll = false;
   // A row per lane and a column per pose, or (many lanes, few poses) the other way round.
   auto layoutFor = [&](bool transposed) {
     poseHeaders = headersOf(poses);
-    measureReadouts(transposed);
+    measureReadouts(transposed || stackAll);
     const std::vector<Lines>& side = transposed ? poseHeaders : laneNames;
     const std::vector<Lines>& top = transposed ? laneNames : poseHeaders;
-    const double sideSize = transposed ? kHeaderSize : kRowLabelSize, topSize = kHeaderSize;
-    const double labelPixels = widestLine(side, sideSize) + 28, headerPixels = tallest(top) * topSize * kLine + 14;
-    const double cellText = std::max(readoutWidth, widestLine(top, topSize)) + 12;
+    const double sideSize = px(transposed ? kHeaderSize : kRowLabelSize), topSize = px(kHeaderSize);
+    double labelText = widestLine(side, sideSize);
+    if (anyBars && !barsSaidBelow) labelText = std::max(labelText, widest(barText, px(kReadoutSize)));
+    for (const auto& strip : strips) labelText = std::max(labelText, textWidth(strip.name, px(kHeaderSize)));
+    const double labelPixels = labelText + 28, headerPixels = tallest(top) * topSize * kLine + kClear + 8;
+    const double cellText = std::max(readoutWidth, widestLine(top, topSize)) + 14;
     return fitGrid(int(transposed ? poses.size() : laneNames.size()), int(transposed ? laneNames.size() : poses.size()), reach, area,
-                   labelPixels, headerPixels, readoutPixels, cellText);
+                   labelPixels, headerPixels, readoutPixels, cellText,
+                   footerPixels + (barsSaidBelow ? kClear + px(kReadoutSize) * kReadoutLine : 0.0));
   };
   // Fewer evenly spaced columns while their text does not fit across the page.
   auto fits = [&](const Grid& g) { return g.width() * g.scale <= 0.965 * area.first; };
@@ -536,6 +583,8 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   const std::vector<Pose> allPoses = poses;
   Grid grid = layoutFor(false);
   while (!fits(grid) && dropFill()) grid = layoutFor(false);
+  if (!fits(grid) && anyBars) barsSaidBelow = true, grid = layoutFor(false);
+  if (!fits(grid)) stackAll = true, grid = layoutFor(false);
   const std::vector<Pose> rowPoses = poses;
   poses = allPoses;
   Grid turned = layoutFor(true);
@@ -548,25 +597,61 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     turned = fewer, kept = poses;
   }
   const std::vector<Pose> columnPoses = poses;
-  // Lanes read across time, left to right; only many of them go across the page instead.
-  const bool transposed = !products && laneNames.size() > 4 && turned.scale > 1.15 * grid.scale && fits(turned);
+  // Lanes read across time, left to right; they go across the page instead where that makes the
+  // bodies much larger (many lanes, a tall page) or only that fits. The tracks' strips run
+  // across time, left to right.
+  bool transposed = !products && laneNames.size() > 4 && turned.scale > 1.15 * grid.scale && fits(turned);
   poses = transposed ? columnPoses : rowPoses;
+  if (!transposed && !products && strips.empty()) {
+    // The same columns turned down the page, where that makes the bodies much larger (a tall
+    // page) or only that fits.
+    const Grid same = layoutFor(true);
+    transposed = fits(same) && (same.scale > 1.15 * grid.scale || (!fits(grid) && same.scale >= grid.scale));
+  }
   grid = layoutFor(transposed);
+  // What the bars measure, beside a row's bars under its name where the row has room for it.
+  auto barLabel = [&](int gridRow) -> std::optional<double> {
+    if (!anyBars) return std::nullopt;
+    if (!transposed && (std::size_t(gridRow) >= lanes.size() || lanes[static_cast<std::size_t>(gridRow)].kind.kind == MethodKind::Matrix)) return std::nullopt;
+    if (transposed && gridRow != 0) return std::nullopt;
+    auto nameOf = [&](int row) -> const Lines& {
+      return transposed ? poseHeaders[static_cast<std::size_t>(row)] : laneNames[static_cast<std::size_t>(row)];
+    };
+    const double nameSize = px(transposed ? kHeaderSize : kRowLabelSize), size = px(kReadoutSize);
+    auto nameHalf = [&](int row) { return (0.5 * double(nameOf(row).size() - 1) * nameSize * kLine + 0.6 * nameSize) / grid.scale; };
+    const double centre = grid.centre(gridRow, 0).second;
+    const double barY = centre - underBody - 3 / grid.scale;
+    const double first = std::min(barY, centre - nameHalf(gridRow) - (4 + 0.6 * size) / grid.scale);
+    const double bottom = first - (double(barText.size() - 1) * size * kReadoutLine + 0.6 * size) / grid.scale;
+    const double limit = gridRow + 1 < grid.rows ? grid.centre(gridRow + 1, 0).second + nameHalf(gridRow + 1) + 4 / grid.scale
+                                                 : -(grid.headerHeight + grid.rows * grid.cellHeight);
+    if (bottom < limit) return std::nullopt;
+    return first;
+  };
+  // Where no row has that room, it is said once under the grid.
+  if (anyBars && !barsSaidBelow) {
+    bool beside = false;
+    for (int r = 0; r < grid.rows; ++r) beside = beside || barLabel(r).has_value();
+    if (!beside) {
+      barsSaidBelow = true;
+      grid = layoutFor(transposed);
+    }
+  }
   auto cellOf = [&](int lane, int pose) { return transposed ? std::pair{pose, lane} : std::pair{lane, pose}; };
 
   // The labels: the lanes' names (rows down the left, or over the columns) and the poses' headers.
   auto sideLabel = [&](int gridRow, const Lines& lines, double size) {
-    const double centre = grid.centre(gridRow, 0).second, step = size * kLine / grid.scale;
+    const double centre = grid.centre(gridRow, 0).second, step = px(size) * kLine / grid.scale;
     for (std::size_t n = 0; n < lines.size(); ++n) {
       const double y = centre + (0.5 * double(lines.size() - 1) - double(n)) * step;
       f.labels.push_back({plane.at(grid.labelWidth / 2, y), lines[n].first, lines[n].second, size, 5, true});
     }
   };
   auto topLabel = [&](int gridColumn, const Lines& lines, double size) {
-    const double x = grid.labelWidth + (double(gridColumn) + 0.5) * grid.cellWidth, step = size * kLine / grid.scale;
-    // The last line just over the cell, the others above it.
+    const double x = grid.labelWidth + (double(gridColumn) + 0.5) * grid.cellWidth, step = px(size) * kLine / grid.scale;
+    // The last line just over the cell (clear of the tallest body), the others above it.
     for (std::size_t n = 0; n < lines.size(); ++n) {
-      const double y = -grid.headerHeight + (double(lines.size() - 1 - n) + 0.5) * step + 2 / grid.scale;
+      const double y = -grid.headerHeight + (kClear + 0.6 * px(size)) / grid.scale + double(lines.size() - 1 - n) * step;
       f.labels.push_back({plane.at(x, y), lines[n].first, lines[n].second, size, 4, true});
     }
   };
@@ -577,6 +662,18 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   for (std::size_t k = 0; k < poses.size(); ++k) {
     if (transposed) sideLabel(int(k), poseHeaders[k], kHeaderSize);
     else topLabel(int(k), poseHeaders[k], kHeaderSize);
+  }
+  // Beside each row of bars, what they measure: under the row's name, level with its bars.
+  for (int gridRow = 0; gridRow < grid.rows && !barsSaidBelow; ++gridRow) {
+    const auto first = barLabel(gridRow);
+    const double step = px(kReadoutSize) * kReadoutLine / grid.scale;
+    for (std::size_t n = 0; first && n < barText.size(); ++n) {
+      f.labels.push_back({plane.at(grid.labelWidth / 2, *first - double(n) * step), barText[n], muted, kReadoutSize, 5, true});
+    }
+  }
+  if (barsSaidBelow) {
+    const double y = -grid.height() + (0.5 * px(kReadoutSize) * kReadoutLine + 2) / grid.scale;
+    f.labels.push_back({plane.at(grid.labelWidth + 0.5 * grid.columns * grid.cellWidth, y), "bars: " + barText[0] + ", " + barText[1], muted, kReadoutSize, 5, true});
   }
 
   // The bodies.
@@ -601,7 +698,7 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   auto addReadout = [&](double x, double y, const std::string& text) {
     const auto lines = splitLines(text);
     for (std::size_t n = 0; n < lines.size(); ++n) {
-      const double below = 8 + (double(n) + 0.5) * kReadoutSize * kReadoutLine;
+      const double below = kReadoutTop + (double(n) + 0.5) * px(kReadoutSize) * kReadoutLine;
       f.labels.push_back({plane.at(x, y - underBody - below / grid.scale), lines[n], f.theme.foreground, kReadoutSize, 2, true});
     }
   };
@@ -645,7 +742,7 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
       }
       f.samples.push_back({at, lane.method < 0 ? 0 : lane.method, t});
       // How far it has turned, on one scale for every row.
-      const double barY = y - underBody - 4 / grid.scale, half = 0.42 * std::min(grid.cellWidth, 2 * (reach.side + reach.up));
+      const double barY = y - underBody - 3 / grid.scale, half = 0.42 * std::min(grid.cellWidth, 2 * (reach.side + reach.up));
       const double done = tableAt(lane.times, lane.turned, t) / mostTurned;
       // (Not for matrix interpolation: what it turns is no rotation; det M says what it does.)
       if (!s.matrix) f.lines.push_back({{plane.at(x - half, barY), plane.at(x + half, barY)}, f.theme.faint, 5, 1});
@@ -664,11 +761,14 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
         f.lines.push_back({{at - aa.axis * 1.2 * radius, at + aa.axis * 1.2 * radius}, fade(f.theme.foreground, f.theme, 0.35), 2, 1, Dash::Dashed});
       }
       if (scene.zoomTrack) {
-        // The camera's frame at that zoom: the cell at the least zoom, smaller as it zooms in.
-        const double a = radius * zoomLeast / sampled.zoomAt(t), b = 0.3 * a;
+        // The camera's frame at that zoom: the body's room in the cell at the least zoom, smaller
+        // as it zooms in.
+        // Round the body's own centre (a little inside the room's height, which the body may
+        // sit off-centre in).
+        const double k = zoomLeast / sampled.zoomAt(t), a = reach.side * k, h = 0.85 * reach.up * k, b = 0.3 * std::min(a, h);
         const Rgb frame = fade(f.theme.foreground, f.theme, 0.25);
         for (const auto& [sx, sy] : {std::pair{1.0, 1.0}, {1.0, -1.0}, {-1.0, 1.0}, {-1.0, -1.0}}) {
-          f.lines.push_back({{plane.at(x + sx * a, y + sy * (a - b)), plane.at(x + sx * a, y + sy * a), plane.at(x + sx * (a - b), y + sy * a)}, frame, 2.5, 1});
+          f.lines.push_back({{at + plane.at(sx * a, sy * (h - b)), at + plane.at(sx * a, sy * h), at + plane.at(sx * (a - b), sy * h)}, frame, 2.5, 1});
         }
       }
     }
@@ -687,6 +787,71 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
       if (drawAxes) detail::addTriad(f, m, at, triad, 2, 1);
       f.samples.push_back({at, -1, t0});
       addReadout(x, y, cells[c].second);
+    }
+  }
+
+  // The tracks' strips: each over the whole time range, running through the columns' times (the
+  // numbers under a column are the track's value at its time), now marked.
+  if (!strips.empty() && !transposed) {
+    std::vector<double> columnTimes, columnX;
+    for (std::size_t c = 0; c < poses.size(); ++c) {
+      columnTimes.push_back(poses[c].t), columnX.push_back(grid.labelWidth + (double(c) + 0.5) * grid.cellWidth);
+    }
+    auto xAt = [&](double t) { return tableAt(columnTimes, columnX, t); };
+    const double tFirst = columnTimes.front(), tLast = columnTimes.back(), nowX = xAt(now);
+    constexpr int kPieces = 120;
+    double top = -(grid.headerHeight + grid.rows * grid.cellHeight);
+    for (const auto& strip : strips) {
+      const double bandTop = top - kClear / grid.scale, bandBottom = bandTop - kBand / grid.scale, middle = (bandTop + bandBottom) / 2;
+      f.labels.push_back({plane.at(grid.labelWidth / 2, middle), strip.name, f.theme.foreground, kHeaderSize, 5, true});
+      double least = 1e300, most = -1e300;
+      for (int k = 0; k <= kPieces && strip.name == "zoom"; ++k) {
+        const double z = std::log(std::max(strip.value(tFirst + (tLast - tFirst) * k / kPieces), 1e-9));
+        least = std::min(least, z), most = std::max(most, z);
+      }
+      std::vector<Point> curve;
+      for (int k = 0; k < kPieces; ++k) {
+        const double ta = tFirst + (tLast - tFirst) * k / kPieces, tb = tFirst + (tLast - tFirst) * (k + 1) / kPieces, tm = (ta + tb) / 2;
+        Rgb colour = f.theme.faint;
+        if (strip.name == "colour") {
+          const auto v = sampled.colourTrack()->value(tm);
+          colour = {std::clamp(v.x(), 0.0, 1.0), std::clamp(v.y(), 0.0, 1.0), std::clamp(v.z(), 0.0, 1.0)};
+        } else if (strip.name == "light") {
+          const double light = std::clamp(strip.value(tm), 0.0, 1.0);
+          colour = {light, light, light};
+        }
+        // Each piece a little over the next, so that no seam shows between them.
+        const double tEnd = std::min(tLast, tb + 0.3 * (tb - ta));
+        f.lines.push_back({{plane.at(xAt(ta), middle), plane.at(xAt(tEnd), middle)}, colour, kBand, 1});
+        if (strip.name == "zoom") {
+          // The zoom drawn over its band on a log scale, least at the bottom.
+          const double z = std::log(std::max(strip.value(ta), 1e-9)), share = most - least > 1e-12 ? (z - least) / (most - least) : 0.5;
+          curve.push_back(plane.at(xAt(ta), bandBottom + (2 + share * (kBand - 4)) / grid.scale) + toViewer);
+        }
+      }
+      if (!curve.empty()) {
+        const double z = std::log(std::max(strip.value(tLast), 1e-9)), share = most - least > 1e-12 ? (z - least) / (most - least) : 0.5;
+        curve.push_back(plane.at(xAt(tLast), bandBottom + (2 + share * (kBand - 4)) / grid.scale) + toViewer);
+        f.lines.push_back({curve, f.theme.foreground, 2.5, 1});
+      }
+      if (strip.name == "light") {
+        // Edges, so that full light shows on a white page.
+        for (double edge : {bandTop, bandBottom}) {
+          f.lines.push_back({{plane.at(xAt(tFirst), edge), plane.at(xAt(tLast), edge)}, fade(f.theme.foreground, f.theme, 0.6), 1.5, 1});
+        }
+      }
+      // Now, across the band on a halo of the background.
+      const std::vector<Point> halo = {plane.at(nowX, bandTop + 5 / grid.scale) + 2.0 * toViewer, plane.at(nowX, bandBottom - 5 / grid.scale) + 2.0 * toViewer};
+      const std::vector<Point> mark = {plane.at(nowX, bandTop + 4 / grid.scale) + 4.0 * toViewer, plane.at(nowX, bandBottom - 4 / grid.scale) + 4.0 * toViewer};
+      f.lines.push_back({halo, f.theme.background, 7, 1});
+      f.lines.push_back({mark, f.theme.foreground, 3, 1});
+      if (strip.numbers) {
+        const double y = bandBottom - (kClear + 4 + 0.5 * px(kReadoutSize) * kReadoutLine) / grid.scale;
+        for (std::size_t c = 0; c < poses.size(); ++c) {
+          f.labels.push_back({plane.at(columnX[c], y), stripNumber(strip, poses[c].t), f.theme.foreground, kReadoutSize, 2, true});
+        }
+      }
+      top -= stripPixels(strip) / grid.scale;
     }
   }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "quatviz/conversions.hpp"
+#include "quatviz/viz/layout.hpp"
 #include "view_support.hpp"
 
 namespace quatviz::viz {
@@ -30,8 +31,40 @@ bool locked(const EulerAngles<double>& triad) {
 constexpr const char* kAxisNames[3] = {"X", "Y", "Z"};
 constexpr Dash kRingDashes[3] = {Dash::Solid, Dash::Dashed, Dash::DashDot};
 
-/// One gimbal at `centre`, its rings named with their angles when `named`.
-void addGimbal(Figure& f, const EulerAngles<double>& triad, const Point& centre, const std::string& caption, bool named) {
+/// How far a gimbal's drawing reaches from its centre (its pivots, past the outer ring).
+constexpr double kGimbalReach = 2.6;
+/// Text sizes (reference pixels) under a gimbal: its caption, then a line per ring.
+constexpr double kCaptionSize = 22, kRingSize = 20, kTextLine = 1.45, kClear = 12;
+
+/// A line of text under a gimbal.
+struct GimbalLine {
+  std::string text;
+  Rgb colour;
+  double size;
+};
+
+/// One gimbal to draw: its triad and what is written under it.
+struct Gimbal {
+  EulerAngles<double> triad;
+  std::vector<GimbalLine> lines;
+};
+
+/// The caption and the rings' names and angles, outer to inner, each in its ring's colour: under
+/// the gimbal, where no ring runs.
+Gimbal describeGimbal(const EulerAngles<double>& triad, const std::string& caption, const Theme& theme) {
+  const EulerAngles<double> euler = asEulerConvention(triad);
+  const char* names[3] = {"outer", "middle", "inner"};
+  Gimbal g{triad, {{caption + (locked(triad) ? ": locked" : ""), theme.foreground, kCaptionSize}}};
+  for (int k = 0; k < 3; ++k) {
+    const int axis = static_cast<int>(euler.order[k]);
+    g.lines.push_back({std::string(names[k]) + " " + kAxisNames[axis] + " " + detail::formatSigned(euler.angles[k].degrees(), 1) + "°",
+                       axisColour(axis, theme), kRingSize});
+  }
+  return g;
+}
+
+/// One gimbal's rings, pivots and body at `centre`.
+void addGimbal(Figure& f, const EulerAngles<double>& triad, const Point& centre) {
   // A fixed triad ABC (a, b, c) is the Euler triad CBA (c, b, a): the outer ring turns last-named.
   const EulerAngles<double> euler = asEulerConvention(triad);
   const AxisOrder& order = euler.order;
@@ -42,7 +75,6 @@ void addGimbal(Figure& f, const EulerAngles<double>& triad, const Point& centre,
     frames[k] = g;
   }
   const double radii[3] = {2.2, 1.8, 1.4};
-  const char* names[3] = {"outer", "middle", "inner"};
   const int axisIndex[3] = {static_cast<int>(order[0]), static_cast<int>(order[1]), static_cast<int>(order[2])};
   const bool isLocked = locked(triad);
   for (int k = 0; k < 3; ++k) {
@@ -63,16 +95,56 @@ void addGimbal(Figure& f, const EulerAngles<double>& triad, const Point& centre,
     const bool aligned = isLocked && k != 1;
     f.lines.push_back({{centre - pivot * (radii[k] + 0.35), centre + pivot * (radii[k] + 0.35)}, colour, aligned ? 4.5 : 2.5, 1,
                        kRingDashes[k]});
-    if (named) {
-      const std::string angle = detail::formatSigned(euler.angles[k].degrees(), 1);
-      // Beyond the outer ring, where no ring runs under the text; coloured like its ring.
-      f.labels.push_back({centre + pivot * (radii[0] + 0.75), std::string(names[k]) + " " + kAxisNames[axisIndex[k]] + " " + angle + "°",
-                          colour, 20, 2});
-    }
   }
   // The body in a neutral grey: the rings' colours are the axes', and the body is no method's.
   detail::addAircraft(f, frames[2], centre, fade(f.theme.foreground, f.theme, 0.45), f.theme.ink, 1, 0.75);
-  f.labels.push_back({centre + Point(0, 0, -2.75), caption + (isLocked ? ": locked" : ""), f.theme.foreground, 22, 3, true});
+}
+
+/// The gimbals side by side, each with its text under it in lines of their own, spaced and framed
+/// for the page the figure is drawn on (its text as large as the layout will make it).
+void placeGimbals(Figure& f, const std::vector<Gimbal>& gimbals, const ViewOptions& options) {
+  const Point toViewer = f.framing.direction.normalized();
+  const Point right = Point::UnitZ().cross(toViewer).normalized(), up = toViewer.cross(right).normalized();
+  const detail::PagePlan page = detail::pagePlan(options);
+  const auto [areaWidth, areaHeight] = detail::pagePlotArea(f, options);
+  double textHeight = kClear, widest = 0;
+  for (const auto& line : gimbals.front().lines) textHeight += page.text(line.size) * kTextLine;
+  for (const auto& g : gimbals)
+    for (const auto& line : g.lines) widest = std::max(widest, textWidth(line.text, page.text(line.size)));
+  const double n = double(gimbals.size()), margin = f.framing.margin;
+  // Pixels per scene unit: the row of gimbals as wide as the page allows and, under them, their
+  // text; the gimbals at least as far apart as their widest text.
+  // The page width the row takes at `s` pixels per unit grows with s: the largest s that fits is
+  // found by halving.
+  auto rowWidth = [&](double s) { return (n - 1) * std::max(7.2 * s, widest + 24) + 2 * std::max(kGimbalReach * s, 0.5 * (widest + 8)); };
+  const double byHeight = std::max((areaHeight / (1 + margin) - textHeight) / (2 * kGimbalReach), 1e-6);
+  double lo = 1e-6, hi = byHeight;
+  if (rowWidth(hi) * (1 + margin) <= areaWidth) lo = hi;
+  for (int i = 0; i < 60 && lo < hi; ++i) {
+    const double mid = (lo + hi) / 2;
+    (rowWidth(mid) * (1 + margin) <= areaWidth ? lo : hi) = mid;
+  }
+  const double byRow = rowWidth(1e-6) * (1 + margin) <= areaWidth ? lo : 0;
+  // On a tall page (or one too narrow for their text side by side) the gimbals go down the page.
+  const double byColumn = std::min((areaHeight / (1 + margin) - n * textHeight - (n - 1) * kClear) / (n * 2 * kGimbalReach),
+                                   areaWidth / (1 + margin) / (2 * kGimbalReach));
+  const bool column = n > 1 && byColumn > byRow;
+  const double scale = std::max(column ? byColumn : byRow, 1e-6);
+  const double half = std::max(kGimbalReach, 0.5 * (widest + 8) / scale);
+  const double spacing = column ? 2 * kGimbalReach + (textHeight + kClear) / scale : std::max(7.2, (widest + 24) / scale);
+  f.framing.fit.clear();
+  for (std::size_t i = 0; i < gimbals.size(); ++i) {
+    const Point centre = (column ? -up : right) * (spacing * double(i));
+    addGimbal(f, gimbals[i].triad, centre);
+    double below = kGimbalReach + kClear / scale;
+    for (const auto& line : gimbals[i].lines) {
+      const double size = page.text(line.size) * kTextLine / scale;
+      f.labels.push_back({centre - up * (below + 0.5 * size), line.text, line.colour, line.size, 3, true});
+      below += size;
+    }
+    f.framing.fit.push_back(centre - right * half + up * kGimbalReach);
+    f.framing.fit.push_back(centre + right * half - up * below);
+  }
 }
 
 }  // namespace
@@ -95,8 +167,8 @@ Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options
   // The gimbals' places: side by side, seen by the one camera. The column runs along the screen's
   // right.
   f.framing = framingFrom(scene.camera.azimuth + 35, scene.camera.elevation + 20, scene.camera.zoom);
-  const Point right = Point::UnitZ().cross(f.framing.direction).normalized();
-  auto place = [&](std::size_t i) { return right * (7.2 * double(i)); };
+  f.framing.margin = 0.02;
+  std::vector<Gimbal> gimbals;
 
   bool interpolated = false;
   bool anyLocked = false;
@@ -115,17 +187,24 @@ Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options
     if (best > std::sin(0.5 * M_PI / 180)) lockTime.reset();
   }
   if (lockTime) {
-    // Before, at and after the lock.
+    // Before, at and after the lock; a lock on the first or the last key has no before or after.
     detail::addSceneText(f, sampled, ViewKind::Gimbal, "gimbal lock, " + main.name());
-    const double step = 0.25 * (t1 - t0);
-    const double times[3] = {std::max(t0, *lockTime - step), *lockTime, std::min(t1, *lockTime + step)};
-    const char* names[3] = {"before", "at the lock", "after"};
-    for (std::size_t i = 0; i < 3; ++i) {
-      const EulerAngles<double> triad = triadAt(sampled, main, times[i], &interpolated);
-      addGimbal(f, triad, place(i), std::string(names[i]) + ", " + detail::formatTime(times[i]), true);
+    const double step = 0.25 * (t1 - t0), apart = 1e-6 * (t1 - t0);
+    const bool before = *lockTime - t0 > apart, after = t1 - *lockTime > apart;
+    const std::vector<std::pair<double, std::string>> shown = [&] {
+      std::vector<std::pair<double, std::string>> v;
+      if (before) v.push_back({std::max(t0, *lockTime - step), "before"});
+      v.push_back({*lockTime, "at the lock"});
+      if (after) v.push_back({std::min(t1, *lockTime + step), "after"});
+      return v;
+    }();
+    for (const auto& [t, name] : shown) {
+      gimbals.push_back(describeGimbal(triadAt(sampled, main, t, &interpolated), name + ", " + detail::formatTime(t), f.theme));
     }
     anyLocked = true;
-    f.notes.push_back("Before, at and after the lock at " + detail::formatTime(*lockTime) + "; " + main.name() +
+    const std::string which = before && after ? "Before, at and after" : before ? "Before and at" : after ? "At and after" : "At";
+    const std::string onKey = !after ? " (the last key)" : !before ? " (the first key)" : "";
+    f.notes.push_back(which + " the lock at " + detail::formatTime(*lockTime) + onKey + "; " + main.name() +
                       (interpolated ? " angles interpolated" : " angles of the slerp orientation"));
   } else if (triads.size() >= 2) {
     // One gimbal per triad of the scene, at the same time: the same orientation, other rings.
@@ -133,17 +212,17 @@ Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options
     for (std::size_t i = 0; i < triads.size(); ++i) {
       const EulerAngles<double> triad = triadAt(sampled, triads[i], now, &interpolated);
       anyLocked = anyLocked || locked(triad);
-      addGimbal(f, triad, place(i), triads[i].name(), true);
+      gimbals.push_back(describeGimbal(triad, triads[i].name(), f.theme));
     }
     f.notes.push_back(detail::formatNow(scene, now) + ";  each gimbal turned by its own interpolated angles");
   } else {
     detail::addSceneText(f, sampled, ViewKind::Gimbal, "gimbal, " + main.name());
     const EulerAngles<double> triad = triadAt(sampled, main, now, &interpolated);
     anyLocked = locked(triad);
-    addGimbal(f, triad, place(0), detail::formatTime(now), true);
+    gimbals.push_back(describeGimbal(triad, detail::formatTime(now), f.theme));
     f.notes.push_back(detail::formatNow(scene, now) + "; " + main.name() + (interpolated ? " angles interpolated" : " angles of the slerp orientation"));
   }
-  f.legendBelow = f.meshes.size() > 5;
+  f.legendBelow = gimbals.size() > 1;
   for (int k = 0; k < 3; ++k) {
     f.legend.push_back({.text = std::string("ring about ") + kAxisNames[k], .colour = axisColour(k, f.theme)});
   }
@@ -156,6 +235,8 @@ Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options
                       "the same axis — one degree of freedom is lost.");
   }
   if (scene.lightTrack) f.lightIntensity = sampled.lightTrack()->value(now);
+  // Last: the gimbals are sized to the page the title, notes, legend and caption leave.
+  placeGimbals(f, gimbals, options);
   return f;
 }
 

@@ -124,3 +124,30 @@ std::pair<double, double> pagePlotArea(const Figure& figure, double aspect) {
 }
 
 }  // namespace quatviz::viz::detail
+
+namespace quatviz::viz::detail {
+
+PagePlan pagePlan(const ViewOptions& options) {
+  const double aspect = options.aspect > 0 ? options.aspect : 4.0 / 3.0;
+  PagePlan plan;
+  plan.height = options.pageHeight > 0 ? options.pageHeight : aspect >= 4.0 / 3.0 ? 900 : 1200 / aspect;
+  plan.width = plan.height * aspect;
+  // As layoutFigure: its unit, and text no smaller than 1.8 % of the page height (and a hair).
+  plan.unit = std::min(plan.height, 0.75 * plan.width) / 900;
+  plan.leastText = std::max(options.minTextPixels, 0.018 * plan.height * 1.001);
+  return plan;
+}
+
+std::pair<double, double> pagePlotArea(const Figure& figure, const ViewOptions& options) {
+  const PagePlan plan = pagePlan(options);
+  Figure text;
+  text.title = figure.title, text.caption = figure.caption, text.notes = figure.notes, text.legend = figure.legend;
+  text.legendBelow = figure.legendBelow, text.colourBar = figure.colourBar;
+  LayoutOptions layoutOptions;
+  layoutOptions.minTextPixels = options.minTextPixels;
+  const FigureLayout layout =
+      layoutFigure(text, static_cast<int>(std::lround(plan.width)), static_cast<int>(std::lround(plan.height)), layoutOptions);
+  return {layout.plot.width / layout.unit, layout.plot.height / layout.unit};
+}
+
+}  // namespace quatviz::viz::detail

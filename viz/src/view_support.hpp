@@ -1,5 +1,6 @@
 #pragma once
 // Shared pieces of the scene builders.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -62,4 +63,20 @@ namespace quatviz::viz::detail {
 /// at other shapes): {width, height}, from the title, notes, caption and legend the figure has so
 /// far. For views that size their cells to the page.
 std::pair<double, double> pagePlotArea(const Figure& figure, double aspect);
+}  // namespace quatviz::viz::detail
+
+namespace quatviz::viz::detail {
+/// The page a builder plans its text for: ViewOptions' aspect, and its height and least text size
+/// when the front-end knows them (else a page of that aspect at the reference size).
+struct PagePlan {
+  double width = 1200, height = 900;  ///< pixels
+  double unit = 1;                    ///< layoutFigure's unit on that page
+  double leastText = 0;               ///< the least text size there, in pixels
+  /// The size, in pixels of the reference canvas, that text of reference size `size` comes out
+  /// at: larger than asked where the page's least text size is larger.
+  double text(double size) const { return std::max(size, leastText / unit); }
+};
+PagePlan pagePlan(const ViewOptions& options);
+/// pagePlotArea on the page of `options`, its text as large as the layout will make it.
+std::pair<double, double> pagePlotArea(const Figure& figure, const ViewOptions& options);
 }  // namespace quatviz::viz::detail

@@ -103,6 +103,24 @@ TEST(SlideFit, TextScalesWithTheCanvas) {
   for (std::size_t i = 0; i < small.texts.size(); ++i) EXPECT_NEAR(large.texts[i].size / small.texts[i].size, 6.0, 1e-9);
 }
 
+TEST(SlideFit, AGivenTextSizeIsKeptAtEveryCanvasSize) {
+  // The window's views: the body text the window's size (here 13 px), the title a little larger,
+  // whether the view is small or large.
+  Figure f = goodFigure();
+  f.notes = {"a note"};
+  LayoutOptions window;
+  window.textPixels = 13;
+  const FigureLayout small = layoutFigure(f, 500, 400, window), large = layoutFigure(f, 1500, 1200, window);
+  ASSERT_EQ(small.texts.size(), large.texts.size());
+  for (std::size_t i = 0; i < small.texts.size(); ++i) {
+    EXPECT_DOUBLE_EQ(small.texts[i].size, large.texts[i].size) << small.texts[i].text;
+    EXPECT_GE(small.texts[i].size, 12) << small.texts[i].text;
+    EXPECT_LE(small.texts[i].size, 13 * 1.3 + 1e-9) << small.texts[i].text;
+  }
+  // Unset, as for a file: a share of the canvas.
+  EXPECT_GT(layoutFigure(f, 1500, 1200).texts.front().size, 2.5 * layoutFigure(f, 500, 400).texts.front().size);
+}
+
 TEST(Styles, NoTwoMethodsOfAFigureLookAlike) {
   std::vector<Method> all = Method::all();
   for (const char* order : {"euler:XYZ", "euler:ZYX", "euler:ZXZ", "fixed:XYZ", "fixed:ZYX", "fixed:YXY"}) all.push_back(Method::parse(order));

@@ -163,9 +163,12 @@ TEST(S3View, LandmarksAreColourCodedAndMinusOneIsAnArrowAtTheEdge) {
     const std::pair<const char*, Rgb> expected[] = {{"1", theme.foreground}, {"i", axisColour(0, theme)},  {"−i", axisColour(0, theme)},
                                                     {"j", axisColour(1, theme)}, {"−j", axisColour(1, theme)}, {"k", axisColour(2, theme)},
                                                     {"−k", axisColour(2, theme)}};
+    // Those in the frame (the rest are off the page, so not drawn): 1 at the origin and i.
+    ASSERT_NE(label("1"), nullptr);
+    ASSERT_NE(label("i"), nullptr);
     for (const auto& [text, colour] : expected) {
       const Label* l = label(text);
-      ASSERT_NE(l, nullptr) << text;
+      if (!l) continue;
       EXPECT_EQ(l->colour, colour) << text;
       // Its dot in the same colour.
       EXPECT_TRUE(std::any_of(f.glyphs.begin(), f.glyphs.end(), [&](const Glyph& g) { return (g.position - l->position).norm() < 1e-12 && g.fill == colour; }))
@@ -286,6 +289,122 @@ TEST(S3View, TheStereographicStretchIsSaid) {
   const Scene scene = lesson("default");
   const Figure f = buildS3Figure(SampledScene(scene), ViewOptions::of(scene, 4.0 / 3.0));
   EXPECT_TRUE(std::any_of(f.legend.begin(), f.legend.end(), [](const LegendEntry& e) { return e.text.find("far from 1") != std::string::npos; }));
+}
+
+/// Every point the figure draws in 3D: its lines' points, its glyphs and its labels' anchors.
+std::vector<Point> drawnPoints(const Figure& f) {
+  std::vector<Point> points;
+  for (const auto& l : f.lines) points.insert(points.end(), l.points.begin(), l.points.end());
+  for (const auto& m : f.markers) points.insert(points.end(), m.centres.begin(), m.centres.end());
+  for (const auto& g : f.glyphs) points.push_back(g.position);
+  for (const auto& l : f.labels) points.push_back(l.position);
+  return points;
+}
+
+TEST(S3View, EveryProjectionsFramingHoldsEverythingDrawn) {
+  for (const auto& [name, lessonScene] : s3Lessons()) {
+    for (const ProjectionKind kind : {ProjectionKind::Stereographic, ProjectionKind::LogBall, ProjectionKind::Hemisphere, ProjectionKind::Hopf}) {
+      for (const Arc arc : {Arc::Shortest, Arc::Longest}) {
+        Scene scene = lessonScene;
+        scene.projection.kind = kind;
+        scene.arc = arc;
+        const SampledScene sampled(scene);
+        for (const auto& [w, h] : {std::pair{1200, 900}, {500, 400}, {1600, 700}}) {
+          const Figure f = buildFigure(sampled, ViewKind::S3, ViewOptions::of(scene, double(w) / h));
+          const FigureLayout layout = layoutFigure(f, w, h);
+          const ScreenProjection project(layout.camera, layout.plot);
+          const Rect& plot = layout.plot;
+          int outside = 0;
+          for (const Point& p : drawnPoints(f)) {
+            const auto s = project(p);
+            outside += !(s.x >= plot.x - 0.5 && s.x <= plot.right() + 0.5 && s.y >= plot.y - 0.5 && s.y <= plot.bottom() + 0.5);
+          }
+          EXPECT_EQ(outside, 0) << name << " " << projectionNames().name(kind) << (arc == Arc::Longest ? " the long way" : "") << " at " << w << "x" << h;
+        }
+      }
+    }
+  }
+}
+
+TEST(S3View, TheHopfSphereIsDrawnWhole) {
+  Scene scene = lesson("lerp-vs-slerp");
+  scene.projection.kind = ProjectionKind::Hopf;
+  const Figure f = buildFigure(SampledScene(scene), ViewKind::S3, ViewOptions::of(scene, 4.0 / 3.0));
+  // The globe's equator: every one of its points drawn, none cut at the edge of the frame.
+  const auto equator = std::find_if(f.lines.begin(), f.lines.end(), [](const Polyline& l) { return l.method < 0 && l.width == 1.5 && l.points.size() > 90; });
+  ASSERT_NE(equator, f.lines.end());
+  for (const auto& p : equator->points) EXPECT_NEAR(p.norm(), 1, 1e-9);
+  EXPECT_EQ((equator->points.front() - equator->points.back()).norm(), 0);
+}
+
+/// The labels that name a key (q₀, −q₁, ...), by text.
+bool namesAKey(const std::string& text) { return text.starts_with("q") || text.starts_with("−q"); }
+
+TEST(S3View, EachKeyPointHasOneLabelTheKeyAsGivenAndItsAntipodeAsUsed) {
+  for (const auto& [name, lessonScene] : s3Lessons()) {
+    for (const Arc arc : {Arc::Shortest, Arc::Longest}) {
+      Scene scene = lessonScene;
+      scene.arc = arc;
+      const SampledScene sampled(scene);
+      for (const ViewKind view : {ViewKind::S3, ViewKind::Circle}) {
+        if (view == ViewKind::Circle && scene.keys.size() < 2) continue;
+        Figure f;
+        try {
+          f = buildFigure(sampled, view, ViewOptions::of(scene, 4.0 / 3.0));
+        } catch (const InvalidInput&) {
+          continue;  // equal keys: no circle
+        }
+        const std::string where = name + " " + viewName(view) + (arc == Arc::Longest ? " the long way" : "");
+        std::vector<const Label*> keyLabels;
+        for (const auto& l : f.labels) {
+          if (namesAKey(l.text)) keyLabels.push_back(&l);
+        }
+        for (std::size_t a = 0; a < keyLabels.size(); ++a) {
+          for (std::size_t b = a + 1; b < keyLabels.size(); ++b) {
+            EXPECT_NE(keyLabels[a]->text, keyLabels[b]->text) << where;
+            EXPECT_GT((keyLabels[a]->position - keyLabels[b]->position).norm(), 1e-9) << where << ": " << keyLabels[a]->text << " and " << keyLabels[b]->text;
+          }
+        }
+      }
+    }
+  }
+  // The long way: q₁ as given and −q₁ as the paths use it, once each, and no point named twice.
+  const Scene scene = lesson("long-way");
+  const SampledScene sampled(scene);
+  for (const ViewKind view : {ViewKind::S3, ViewKind::Circle}) {
+    const Figure f = buildFigure(sampled, view, ViewOptions::of(scene, 4.0 / 3.0));
+    std::map<std::string, int> texts;
+    for (const auto& l : f.labels) ++texts[l.text];
+    for (const auto& [text, count] : texts) EXPECT_EQ(count, 1) << viewName(view) << ": " << text;
+    EXPECT_EQ(texts.count("−q₁"), 1u) << viewName(view);
+    for (std::size_t a = 0; a < f.labels.size(); ++a) {
+      for (std::size_t b = a + 1; b < f.labels.size(); ++b) {
+        EXPECT_GT((f.labels[a].position - f.labels[b].position).norm(), 1e-9) << viewName(view) << ": " << f.labels[a].text << " and " << f.labels[b].text;
+      }
+    }
+  }
+}
+
+TEST(S3View, AfterATurnIn4DTheArrowNamesThePoleAtInfinity) {
+  Scene scene = lesson("default");
+  // The pole (−1 at first) turned by 30° in the plane of 1 and i.
+  const double half = 15 * M_PI / 180;
+  scene.projection.pole = (Quaternion<double>(std::cos(half), std::sin(half), 0, 0) * scene.projection.pole).normalized();
+  const Figure f = buildFigure(SampledScene(scene), ViewKind::S3, ViewOptions::of(scene, 4.0 / 3.0));
+  std::vector<std::string> atInfinity;
+  for (const auto& l : f.labels) {
+    if (l.text.find("∞") != std::string::npos) atInfinity.push_back(l.text);
+  }
+  ASSERT_EQ(atInfinity.size(), 1u);
+  EXPECT_THAT(atInfinity[0], testing::Not(testing::HasSubstr("−1 (at ∞)")));
+  // The pole itself is what goes to infinity: −cos 15° − sin 15° i.
+  EXPECT_THAT(atInfinity[0], testing::HasSubstr("−0.97"));
+  EXPECT_THAT(atInfinity[0], testing::HasSubstr("0.26i"));
+  for (const auto& note : f.notes) EXPECT_THAT(note, testing::Not(testing::HasSubstr("−1")));
+  // Unturned, the pole is the landmark −1 and is named so.
+  const Scene plain = lesson("default");
+  const Figure g = buildFigure(SampledScene(plain), ViewKind::S3, ViewOptions::of(plain, 4.0 / 3.0));
+  EXPECT_TRUE(std::any_of(g.labels.begin(), g.labels.end(), [](const Label& l) { return l.text == "−1 (at ∞)"; }));
 }
 
 TEST(ProjectionsView, FourLargeBallsEachWithItsLandmarks) {

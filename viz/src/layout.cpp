@@ -17,14 +17,18 @@ constexpr double kTitleSize = 36, kBodySize = 22, kLegendSize = 21, kTickSize = 
 constexpr double kMinTextShare = 0.018;
 /// The largest share of the page height the notes under the title take.
 constexpr double kMaxNotesShare = 0.25;
+/// With a text size given (the window's), the title is this much larger than the body text.
+constexpr double kTitleOverBody = 1.3;
 
 /// The layout's running state: the page, its unit and the text placed so far.
 struct Page {
   FigureLayout out;
-  double u = 1, minText = 0, margin = 0;
+  /// Pixels per reference pixel of the drawing (`u`) and of the text and the room around it (`tu`):
+  /// the same for a figure on its own page, the window's text size in a view.
+  double u = 1, tu = 1, minText = 0, margin = 0;
   const Theme* theme = nullptr;
 
-  double size(double reference) const { return std::max(reference * u, minText); }
+  double size(double reference) const { return std::max(reference * tu, minText); }
 
   PageText text(double x, double y, const std::string& s, double size, const Rgb& colour, bool bold = false,
                 Anchor anchor = Anchor::Left, bool backed = false) const {
@@ -107,7 +111,7 @@ std::string tickText(double v, double step) {
 void addSwatch(Page& page, double x, double y, double length, const LegendEntry& e) {
   const double u = page.u;
   page.line({{{x, y}}, {{x + length, y}}}, e.colour, 3 * u, e.dash, std::nullopt, -1, e.opacity);
-  if (e.shape) page.out.glyphs.push_back({x + length / 2, y, *e.shape, e.colour, page.theme->foreground, 12 * u, 1.2 * u});
+  if (e.shape) page.out.glyphs.push_back({x + length / 2, y, *e.shape, e.colour, page.theme->foreground, 12 * page.tu, 1.2 * u});
 }
 
 struct LegendBlock {
@@ -116,7 +120,7 @@ struct LegendBlock {
 
 /// The legend as one column at (x, top); returns its size. With `draw` false it only measures.
 LegendBlock legendColumn(Page& page, const Figure& f, double x, double top, bool draw) {
-  const double size = page.size(kLegendSize), swatch = 42 * page.u, gap = 10 * page.u;
+  const double size = page.size(kLegendSize), swatch = 42 * page.tu, gap = 10 * page.tu;
   LegendBlock block;
   double y = top + 0.93 * size;
   for (const auto& e : f.legend) {
@@ -135,7 +139,7 @@ LegendBlock legendColumn(Page& page, const Figure& f, double x, double top, bool
 
 /// The legend as rows at the bottom, entries side by side; returns its height.
 double legendRows(Page& page, const Figure& f, double left, double right, double bottom, bool draw) {
-  const double size = page.size(kLegendSize), swatch = 42 * page.u, gap = 10 * page.u, spacing = 28 * page.u;
+  const double size = page.size(kLegendSize), swatch = 42 * page.tu, gap = 10 * page.tu, spacing = 28 * page.tu;
   std::vector<std::vector<std::size_t>> rows(1);
   double x = left;
   for (std::size_t i = 0; i < f.legend.size(); ++i) {
@@ -200,7 +204,7 @@ void layoutCharts(Page& page, const Figure& f) {
     const Chart& c = f.charts[k];
     const double cw = area.width / columns, ch = area.height / rows;
     const Rect cell{area.x + cw * double(k % static_cast<std::size_t>(columns)), area.y + ch * double(k / static_cast<std::size_t>(columns)), cw, ch};
-    const double pad = 14 * u;
+    const double pad = 14 * page.tu;
     double top = cell.y;
     for (const auto& line : wrap(c.title, titleSize, cell.width - 2 * pad, true)) {
       top += titleSize * 1.2;
@@ -257,8 +261,8 @@ void layoutCharts(Page& page, const Figure& f) {
     for (const auto& [v, s] : yTicks) yTickWidth = std::max(yTickWidth, textWidth(s, tick));
     top += tick * 1.5;
     const double yLabelBaseline = top;
-    const Rect box{cell.x + pad + yTickWidth + 10 * u, top + 0.6 * tick,
-                   std::max(cell.right() - pad - (cell.x + pad + yTickWidth + 10 * u) - 0.5 * textWidth(xTicks.empty() ? "" : xTicks.back().second, tick), 10.0),
+    const Rect box{cell.x + pad + yTickWidth + 10 * page.tu, top + 0.6 * tick,
+                   std::max(cell.right() - pad - (cell.x + pad + yTickWidth + 10 * page.tu) - 0.5 * textWidth(xTicks.empty() ? "" : xTicks.back().second, tick), 10.0),
                    0};
     Rect data = box;
     data.height = std::max(cell.bottom() - pad - tick * 3.4 - data.y, 10.0);
@@ -279,7 +283,7 @@ void layoutCharts(Page& page, const Figure& f) {
     };
     for (const auto& [v, s] : yTicks) {
       page.line({{{data.x, Y(v)}}, {{data.right(), Y(v)}}}, f.theme.faint, 1 * u);
-      page.add(page.text(data.x - 8 * u, Y(v) + 0.3 * tick, s, tick, fg, false, Anchor::Right));
+      page.add(page.text(data.x - 8 * page.tu, Y(v) + 0.3 * tick, s, tick, fg, false, Anchor::Right));
     }
     for (const auto& [v, s] : xTicks) {
       page.line({{{X(v), data.y}}, {{X(v), data.bottom()}}}, f.theme.faint, 1 * u);
@@ -494,11 +498,11 @@ void layout3D(Page& page, const Figure& f, const LayoutOptions& options) {
     const auto anchor = project(label.position);
     const double size = page.size(label.size), w = textWidth(label.text, size);
     std::vector<std::pair<double, double>> centres;  // candidate centres of the text box
-    const double dx = w / 2 + 9 * u, dy = 0.6 * size + 9 * u;
+    const double dx = w / 2 + 9 * page.tu, dy = 0.6 * size + 9 * page.tu;
     if (label.centred) centres.push_back({anchor.x, anchor.y});
     for (double reach : {1.0, 1.8, 2.8}) {
       for (auto [sx, sy] : {std::pair{1.0, -1.0}, {1.0, 1.0}, {-1.0, -1.0}, {-1.0, 1.0}, {0.0, -1.0}, {0.0, 1.0}, {1.0, 0.0}, {-1.0, 0.0}}) {
-        centres.push_back({anchor.x + sx * (dx + (reach - 1) * 14 * u), anchor.y + sy * dy * reach});
+        centres.push_back({anchor.x + sx * (dx + (reach - 1) * 14 * page.tu), anchor.y + sy * dy * reach});
       }
     }
     double bestCost = 1e300;
@@ -547,17 +551,21 @@ FigureLayout layoutFigure(const Figure& f, int width, int height, const LayoutOp
   page.out.width = width, page.out.height = height;
   const double W = width, H = height;
   page.u = std::min(H, 0.75 * W) / 900;
-  page.minText = std::max(options.minTextPixels, kMinTextShare * H * 1.001);
+  // A page's text is a share of its height (a slide read from the back of the room); a view in
+  // the window has the window's text size, at any size of the view.
+  page.tu = options.textPixels ? *options.textPixels / kBodySize : page.u;
+  page.minText = options.textPixels ? options.minTextPixels : std::max(options.minTextPixels, kMinTextShare * H * 1.001);
   page.out.unit = page.u;
+  page.out.textUnit = page.tu;
   page.theme = &f.theme;
-  const double u = page.u, margin = 18 * u;
+  const double u = page.u, margin = 18 * page.tu;
   page.margin = margin;
   const Rgb& fg = f.theme.foreground;
   const Rgb muted = fade(fg, f.theme, 0.3);
 
   double top = margin;
   if (!f.title.empty()) {
-    const double size = page.size(kTitleSize);
+    const double size = options.textPixels ? std::max(kTitleOverBody * *options.textPixels, page.minText) : page.size(kTitleSize);
     for (const auto& line : wrap(f.title, size, W - 2 * margin, true)) {
       top += size * (top == margin ? 0.8 : 1.25);
       page.add(page.text(margin, top, line, size, fg, true));
@@ -611,7 +619,7 @@ FigureLayout layoutFigure(const Figure& f, int width, int height, const LayoutOp
       double y = top;
       if (besides) {
         legendColumn(page, f, x0, top, true);
-        y += column.height + 24 * u;
+        y += column.height + 24 * page.tu;
       }
       if (f.colourBar) columnWidth = std::max(columnWidth, colourBar(page, f, x0, y, bottom - y, W - margin - x0));
       right = x0 - margin;

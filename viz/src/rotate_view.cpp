@@ -2,7 +2,9 @@
 // sin θ/2 n] into q v q⁻¹, along the circle about n; with the scene's "products", v is turned by
 // q₁ and then q₀ -- which is q₀q₁ -- and the other way round, to two different ends: the product
 // composes rotations and does not commute. The scene's methods carry v from q₀ v q₀⁻¹ to
-// q₁ v q₁⁻¹ over time.
+// q₁ v q₁⁻¹ over time. Beside the sphere the aircraft is turned by q₁ itself, about q₁'s axis:
+// the key the window's explorer opens on, so a student moving q₁ sees its point on S³, q₁ v q₁⁻¹
+// and the body turn together. The notes read each key as q and −q, one rotation.
 #include <algorithm>
 #include <cmath>
 
@@ -24,16 +26,26 @@ std::vector<Point> turning(const Point& v, const Point& n, double angle, int seg
 }
 
 std::string formatQuaternion(const Quaternion<double>& q) {
-  return "(" + detail::formatFixed(q.w(), 3) + ", " + detail::formatFixed(q.x(), 3) + ", " + detail::formatFixed(q.y(), 3) + ", " +
-         detail::formatFixed(q.z(), 3) + ")";
+  return "(" + detail::formatSigned(q.w(), 3) + ", " + detail::formatSigned(q.x(), 3) + ", " + detail::formatSigned(q.y(), 3) + ", " +
+         detail::formatSigned(q.z(), 3) + ")";
 }
 
+/// The rotation q (and −q) makes, the short way: at most 180° about its axis.
 std::string formatTurn(const Quaternion<double>& q) {
-  const AxisAngle<double> aa = axisAngleFromQuaternion(q);
+  const AxisAngle<double> aa = axisAngleFromQuaternion(q.w() < 0 ? -q : q);
   if (aa.angle.degrees() < 1e-9) return "no turn";
-  return detail::formatFixed(aa.angle.degrees(), 1) + "° about (" + detail::formatFixed(aa.axis.x(), 2) + ", " +
-         detail::formatFixed(aa.axis.y(), 2) + ", " + detail::formatFixed(aa.axis.z(), 2) + ")";
+  return detail::formatFixed(aa.angle.degrees(), 1) + "° about (" + detail::formatSigned(aa.axis.x(), 2) + ", " +
+         detail::formatSigned(aa.axis.y(), 2) + ", " + detail::formatSigned(aa.axis.z(), 2) + ")";
 }
+
+/// "q₁ = (…), −q₁ = (…): both 90° about (1, 0, 0)": a key and its antipode, one rotation.
+std::string formatKey(const std::string& name, const Quaternion<double>& q) {
+  return name + " = " + formatQuaternion(q) + ", −" + name + " = " + formatQuaternion(-q) + ": both " + formatTurn(q);
+}
+
+/// The aircraft's size beside the sphere, and how far from the sphere's centre it sits (scene
+/// units, the sphere's radius is 1).
+constexpr double kBodySize = 0.6, kBodyOffset = 2.35;
 
 }  // namespace
 
@@ -87,7 +99,32 @@ Figure buildRotateFigure(const SampledScene& sampled, const ViewOptions& options
   const Point v0 = turn(v, q0, first, Dash::Solid), v1 = turn(v, q1, second, Dash::Solid);
   arrow(v0, first, n0 + " v " + n0 + "⁻¹", 4);
   arrow(v1, second, n1 + " v " + n1 + "⁻¹", 4);
-  f.notes.push_back(n0 + " = " + formatQuaternion(q0) + ": " + formatTurn(q0) + ";  " + n1 + " = " + formatQuaternion(q1) + ": " + formatTurn(q1));
+  f.notes.push_back(formatKey(n0, q0));
+  f.notes.push_back(formatKey(n1, q1) + ", the aircraft's turn");
+
+  // The aircraft beside the sphere (to the right as first seen), turned by q₁ about q₁'s axis,
+  // with its body axes. Framed the same whatever q₁ and v are: the view holds still while they move.
+  const Point right = f.framing.viewUp.cross(f.framing.direction).normalized();
+  const Point up = f.framing.direction.cross(right).normalized();
+  const Point centre = right * kBodyOffset;
+  const Matrix3<double> turned = matrixFromQuaternion(q1);
+  detail::addAircraft(f, turned, centre, fade(second, f.theme, 0.35), fg, 1, kBodySize);
+  // The world's axes faint and the body's bold: q₁ turns the one into the other.
+  detail::addTriad(f, Matrix3<double>::Identity(), centre, 1.5 * kBodySize, 1.2, 0.35);
+  detail::addTriad(f, turned, centre, 1.5 * kBodySize, 2.5, 1);
+  if (const AxisAngle<double> aa = axisAngleFromQuaternion(q1); aa.angle.degrees() >= 1e-9) {
+    f.lines.push_back({{centre - aa.axis * 1.6 * kBodySize, centre + aa.axis * 1.6 * kBodySize}, fade(second, f.theme, 0.2), 1.5, 1, Dash::DashDot});
+  }
+  f.labels.push_back({centre - up * 1.8 * kBodySize, "the aircraft turned by " + n1, second, 19, 2, true});
+  // The outlines, as first seen, of the sphere with its axes and of a ball the aircraft turns in.
+  std::vector<Point> fit;
+  for (int i = 0; i < 16; ++i) {
+    const double a = 2 * M_PI * i / 16;
+    const Point around = right * std::cos(a) + up * std::sin(a);
+    fit.push_back(around * 1.25);
+    fit.push_back(centre + around * 1.6 * kBodySize);
+  }
+  f.framing.fit = fit;
 
   if (scene.showProducts) {
     // q₀q₁ turns by q₁ first, then by q₀; q₁q₀ the other way round.
@@ -95,8 +132,8 @@ Figure buildRotateFigure(const SampledScene& sampled, const ViewOptions& options
     arrow(v01, second, n0 + n1 + " v (" + n0 + n1 + ")⁻¹", 3);
     arrow(v10, first, n1 + n0 + " v (" + n1 + n0 + ")⁻¹", 3);
     const Quaternion<double> p01 = q0 * q1, p10 = q1 * q0;
-    f.notes.push_back(n0 + n1 + " = " + formatQuaternion(p01) + ": " + formatTurn(p01) + ";  " + n1 + n0 + " = " + formatQuaternion(p10) + ": " +
-                      formatTurn(p10));
+    f.notes.push_back(n0 + n1 + " = " + formatQuaternion(p01) + ": " + formatTurn(p01));
+    f.notes.push_back(n1 + n0 + " = " + formatQuaternion(p10) + ": " + formatTurn(p10));
     f.legend.push_back({.text = n0 + " first (solid), then " + n1 + " (dashed): the product " + n1 + n0, .colour = first, .dash = Dash::Solid});
     f.legend.push_back({.text = n1 + " first (solid), then " + n0 + " (dashed): the product " + n0 + n1, .colour = second, .dash = Dash::Solid});
   } else {
@@ -121,8 +158,8 @@ Figure buildRotateFigure(const SampledScene& sampled, const ViewOptions& options
     f.legend.push_back({path.method.name() + " carries v from " + n0 + " v " + n0 + "⁻¹ to " + n1 + " v " + n1 + "⁻¹", styles[m].colour, styles[m].dash,
                         styles[m].shape, 1, int(m)});
   }
-  f.notes.push_back(detail::formatNow(scene, now) + ";  v = (" + detail::formatFixed(v.x(), 2) + ", " + detail::formatFixed(v.y(), 2) + ", " +
-                    detail::formatFixed(v.z(), 2) + ") on the unit sphere");
+  f.notes.push_back(detail::formatNow(scene, now) + ";  v = (" + detail::formatSigned(v.x(), 2) + ", " + detail::formatSigned(v.y(), 2) + ", " +
+                    detail::formatSigned(v.z(), 2) + ") on the unit sphere");
   return f;
 }
 

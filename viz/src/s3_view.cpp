@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <set>
 #include <unordered_map>
 
 #include "quatviz/app/caption.hpp"
@@ -71,25 +72,34 @@ std::vector<std::vector<Point>> pieces(const ProjectedPath<double>& path, const 
 /// A path's step angles (none when it has no metrics).
 std::vector<double> stepsOf(const MethodPath& path) { return path.metrics ? path.metrics->stepAngles : std::vector<double>{}; }
 
+/// The key points already marked: key i as given (false) or its antipode (true), each marked and
+/// named once, at its own point.
+using MarkedKeys = std::set<std::pair<std::size_t, bool>>;
+
+/// The name of key i's point q: "qᵢ" for the key as given, "−qᵢ" for its antipode.
+std::string keyPointName(std::size_t i, bool antipode) { return (antipode ? "−q" : "q") + detail::subscript(int(i)); }
+
 /// Where a method reaches the antipode of a key as it is used (Euler angles, axis-angle and the
-/// matrix give a quaternion of either sign): "−qᵢ" marked there.
+/// matrix give a quaternion of either sign): that point named as the key as given or as its
+/// antipode, unless `marked` says it is named already.
 void addAntipodalKeys(Figure& f, const SampledScene& sampled, const Projection& projection, const std::function<Point(const Point&)>& place,
-                      double reach) {
+                      double reach, MarkedKeys marked = {}) {
   const Scene& scene = sampled.scene();
-  std::vector<Point> marked;
+  std::size_t added = 0;
   for (std::size_t i = 0; i < scene.keys.size(); ++i) {
     for (std::size_t m = 0; m < sampled.paths().size(); ++m) {
       const Quaternion<double> q = sampled.at(m, scene.keys[i].time).q.normalized();
       if (q.dot(sampled.chainedKeys()[i]) > -0.5) continue;
+      const bool antipode = q.dot(scene.keys[i].rotation.quaternion()) < 0;
+      if (marked.count({i, antipode})) continue;
       const ProjectedPath<double> p = project(std::vector<Quaternion<double>>{q}, projection);
       if ((p.flags[0] & kClamped) || p.points[0].norm() > reach) continue;
-      const Point at = place(p.points[0]);
-      if (std::any_of(marked.begin(), marked.end(), [&](const Point& x) { return (x - at).norm() < 1e-9; })) continue;
       // As many as can be named on a page.
-      if (marked.size() >= kMaxNamedKeys) return;
-      marked.push_back(at);
+      if (added++ >= kMaxNamedKeys) return;
+      marked.insert({i, antipode});
+      const Point at = place(p.points[0]);
       f.glyphs.push_back({at, MarkerShape::Circle, f.theme.background, f.theme.foreground, 15});
-      f.labels.push_back({at, "−q" + detail::subscript(int(i)), f.theme.foreground, 22, 3});
+      f.labels.push_back({at, keyPointName(i, antipode), f.theme.foreground, 22, 3});
     }
   }
 }
@@ -584,7 +594,8 @@ void addNowMarkers(Figure& f, const SampledScene& sampled, const Projection& pro
 /// Keys: q_i where the paths use them, named -q_i where that is the antipode of the key given,
 /// with the key as given marked too. Past a few dozen keys only evenly spread ones (and the last)
 /// are named; past a few thousand, only evenly spread ones are marked, and the note returned says so.
-std::string addKeyMarks(Figure& f, const SampledScene& sampled, const Projection& projection, const ProjectedPath<double>& keys, double r) {
+std::string addKeyMarks(Figure& f, const SampledScene& sampled, const Projection& projection, const ProjectedPath<double>& keys, double r,
+                        MarkedKeys& marked) {
   const Scene& scene = sampled.scene();
   const std::size_t markStride = std::max<std::size_t>(1, (keys.points.size() + kMaxMarkedKeys - 1) / kMaxMarkedKeys);
   // A multiple of the marking stride: every key named is marked.
@@ -598,13 +609,14 @@ std::string addKeyMarks(Figure& f, const SampledScene& sampled, const Projection
     const bool named = i % labelStride == 0 || last;
     if (!(keys.flags[i] & kClamped)) {
       f.glyphs.push_back({keys.points[i], MarkerShape::Circle, f.theme.background, f.theme.foreground, 17, -1, int(i)});
-      if (named) f.labels.push_back({keys.points[i], (flipped ? "−q" : "q") + detail::subscript(int(i)), f.theme.foreground, 23, 3});
+      if (named) f.labels.push_back({keys.points[i], keyPointName(i, flipped), f.theme.foreground, 23, 3}), marked.insert({i, flipped});
     }
     if (flipped && named) {
       const ProjectedPath<double> p = project(std::vector<Quaternion<double>>{given}, projection);
       if (!(p.flags[0] & kClamped) && p.points[0].norm() < 3 * r) {
         f.glyphs.push_back({p.points[0], MarkerShape::Circle, f.theme.background, f.theme.foreground, 17, -1, int(i)});
-        f.labels.push_back({p.points[0], "q" + detail::subscript(int(i)), f.theme.foreground, 23, 3});
+        f.labels.push_back({p.points[0], keyPointName(i, false), f.theme.foreground, 23, 3});
+        marked.insert({i, false});
       }
     }
   }
@@ -674,6 +686,123 @@ void addGreatCircle(Figure& f, const SampledScene& sampled, const Projection& pr
   for (auto& piece : pieces(projected)) f.lines.push_back({std::move(piece), fade(f.theme.foreground, f.theme, 0.6), 1.5, 1, Dash::Dotted});
 }
 
+/// What the stereographic projection sends to infinity: its pole, by the landmark's name when it
+/// is one (−1 at first), else as a quaternion ("−0.97 − 0.26i" once S³ is turned in 4D).
+std::string poleName(const Quaternion<double>& pole) {
+  const std::pair<Quaternion<double>, const char*> landmarks[] = {{{1, 0, 0, 0}, "1"}, {{-1, 0, 0, 0}, "−1"}, {{0, 1, 0, 0}, "i"}, {{0, -1, 0, 0}, "−i"},
+                                                                  {{0, 0, 1, 0}, "j"}, {{0, 0, -1, 0}, "−j"}, {{0, 0, 0, 1}, "k"}, {{0, 0, 0, -1}, "−k"}};
+  const Quaternion<double> p = pole.normalized();
+  for (const auto& [q, name] : landmarks) {
+    if ((q.coeffs() - p.coeffs()).norm() < 1e-9) return name;
+  }
+  const double parts[] = {p.w(), p.x(), p.y(), p.z()};
+  const char* units[] = {"", "i", "j", "k"};
+  std::string text;
+  for (int k = 0; k < 4; ++k) {
+    if (std::abs(parts[k]) < 0.005) continue;
+    const bool negative = parts[k] < 0;
+    text += text.empty() ? (negative ? "−" : "") : (negative ? " − " : " + ");
+    text += detail::formatFixed(std::abs(parts[k]), 2) + units[k];
+  }
+  return text;
+}
+
+/// Everything drawn cut to the frame the figure's fit gives on a page of `aspect`, and that frame
+/// made the fit: framed afresh (a new projection or arc, the window's Reset) the figure shows all
+/// it draws, and draws nothing past the edge of its plot. Lines are cut at the edge; the first
+/// `globeLines` (the globe) where they cross it on their sphere of `globeRadius` about the origin.
+void cropToFrame(Figure& f, double aspect, std::size_t globeLines, double globeRadius) {
+  const auto [plotWidth, plotHeight] = detail::pagePlotArea(f, aspect);
+  const CameraSpec camera = frameCamera(f.framing.fit, f.framing, plotWidth / plotHeight);
+  const Point toViewer = camera.direction.normalized();
+  const Point right = camera.viewUp.cross(toViewer).normalized(), up = toViewer.cross(right);
+  const double hh = camera.halfHeight, hw = camera.halfHeight * plotWidth / plotHeight;
+  auto screen = [&](const Point& p) {
+    const Point d = p - camera.focalPoint;
+    return std::pair{d.dot(right), d.dot(up)};
+  };
+  auto inside = [&](const Point& p) {
+    const auto [x, y] = screen(p);
+    return std::abs(x) <= hw && std::abs(y) <= hh;
+  };
+  // The part [t0, t1] of the segment from a to b inside the frame (Liang-Barsky), if any.
+  auto clip = [&](const Point& a, const Point& b) -> std::optional<std::pair<double, double>> {
+    const auto [ax, ay] = screen(a);
+    const auto [bx, by] = screen(b);
+    const double dx = bx - ax, dy = by - ay;
+    double t0 = 0, t1 = 1;
+    for (const auto& [p, q] : {std::pair{-dx, ax + hw}, {dx, hw - ax}, {-dy, ay + hh}, {dy, hh - ay}}) {
+      if (p == 0) {
+        if (q < 0) return std::nullopt;
+        continue;
+      }
+      const double t = q / p;
+      if (p < 0) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+    }
+    if (t0 > t1) return std::nullopt;
+    return std::pair{t0, t1};
+  };
+  std::vector<Polyline> lines;
+  for (std::size_t l = 0; l < f.lines.size(); ++l) {
+    const Polyline& line = f.lines[l];
+    // Where the segment from a to b leaves the frame at `t` along it; a globe line's segment is
+    // its sphere's arc (the chord pushed out onto the sphere), followed to the edge.
+    auto edge = [&](const Point& a, const Point& b, double t, double inner) {
+      if (l >= globeLines) return Point(a + (b - a) * t);
+      auto arc = [&](double s) {
+        const Point p = a + (b - a) * s;
+        return p.norm() > 0 ? Point(p * (globeRadius / p.norm())) : p;
+      };
+      double in = inner, out = t;
+      if (!inside(arc(in))) return Point(a + (b - a) * t);
+      for (int halving = 0; halving < 48; ++halving) {
+        const double mid = (in + out) / 2;
+        (inside(arc(mid)) ? in : out) = mid;
+      }
+      return arc(in);
+    };
+    std::vector<Point> piece;
+    auto flush = [&] {
+      if (piece.size() >= 2) {
+        Polyline part = line;
+        part.points = std::move(piece);
+        lines.push_back(std::move(part));
+      }
+      piece.clear();
+    };
+    for (std::size_t i = 0; i + 1 < line.points.size(); ++i) {
+      const Point& a = line.points[i];
+      const Point& b = line.points[i + 1];
+      const auto in = clip(a, b);
+      if (!in) {
+        flush();
+        continue;
+      }
+      const double middle = (in->first + in->second) / 2;
+      if (piece.empty()) piece.push_back(in->first > 0 ? edge(a, b, in->first, middle) : a);
+      piece.push_back(in->second < 1 ? edge(a, b, in->second, middle) : b);
+      if (in->second < 1) flush();
+    }
+    flush();
+  }
+  f.lines = std::move(lines);
+  std::erase_if(f.glyphs, [&](const Glyph& g) { return !inside(g.position); });
+  std::erase_if(f.labels, [&](const Label& l) { return !inside(l.position); });
+  for (Markers& m : f.markers) {
+    Markers kept{{}, {}, m.size, m.opacity};
+    for (std::size_t i = 0; i < m.centres.size(); ++i) {
+      if (inside(m.centres[i])) kept.centres.push_back(m.centres[i]), kept.colours.push_back(m.colours[i]);
+    }
+    m = std::move(kept);
+  }
+  f.framing.fit.clear();
+  for (const double x : {-hw, hw})
+    for (const double y : {-hh, hh}) f.framing.fit.push_back(camera.focalPoint + right * x + up * y);
+  f.framing.direction = toViewer, f.framing.viewUp = up;
+  f.framing.margin = 0, f.framing.zoom = 1, f.framing.minimumHalfHeight = 0;
+}
+
 }  // namespace
 
 Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
@@ -689,6 +818,8 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   f.framing = framingFrom(scene.camera.azimuth + 35, scene.camera.elevation + 22, scene.camera.zoom);
   const Point toViewer = f.framing.direction;
   addReferenceSurface(f, projection);
+  // The globe's lines come first, and stay first.
+  const std::size_t globeLines = f.lines.size();
 
   const auto& paths = sampled.paths();
   std::vector<Method> methods;
@@ -712,6 +843,11 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
     if (!(keys.flags[i] & kClamped)) include(keys.points[i]);
   }
   if (f.framing.fit.empty()) f.framing.fit = corners({Point::Constant(-r), Point::Constant(r)}), lo = -Point::Constant(r), hi = Point::Constant(r);
+  if (projection.kind == ProjectionKind::Hopf) {
+    // The Hopf picture is the sphere: framed whole, however little of it the paths cover.
+    const Point right = f.framing.viewUp.cross(f.framing.direction).normalized(), up = f.framing.direction.cross(right);
+    for (const Point& p : {Point(right * r), Point(-right * r), Point(up * r), Point(-up * r)}) f.framing.fit.push_back(p);
+  }
   // Room for the labels beside the paths, no more: the paths take most of the plot.
   f.framing.margin = 0.12;
   // Equal keys, or keys a rounding apart: the neighbourhood of the point on S³, landmarks in sight,
@@ -797,9 +933,10 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
 
   addExtras(f, sampled, projection, styles);
 
-  state += addKeyMarks(f, sampled, projection, keys, r);
+  MarkedKeys markedKeys;
+  state += addKeyMarks(f, sampled, projection, keys, r, markedKeys);
 
-  addAntipodalKeys(f, sampled, projection, [](const Point& p) { return p; }, 3 * std::max(r, reach));
+  addAntipodalKeys(f, sampled, projection, [](const Point& p) { return p; }, 3 * std::max(r, reach), markedKeys);
 
   if (scene.showProducts) addProducts(f, scene, projection, 3 * std::max(r, reach));
 
@@ -807,13 +944,14 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   addProjectionLegend(f, projection);
   // The one line of notes (before the arrow, which is placed in the plot the notes leave).
   f.notes.push_back(detail::formatNow(scene, now) + ";  " + state);
+  cropToFrame(f, options.aspect, globeLines, r);
   // The stereographic pole is at infinity: an arrow at the edge of the plot points to it.
-  if (projection.kind == ProjectionKind::Stereographic && !landmarks.atInfinity.empty()) {
+  if (projection.kind == ProjectionKind::Stereographic) {
     std::vector<Point> avoid;
     for (const auto& piece : shown)
       for (std::size_t i = 0; i < piece.size(); i += std::max<std::size_t>(1, piece.size() / 64)) avoid.push_back(piece[i]);
     for (std::size_t i = 0; i < keys.points.size(); i += std::max<std::size_t>(1, keys.points.size() / 64)) avoid.push_back(keys.points[i]);
-    addInfinityArrow(f, detail::joinedNames(landmarks.atInfinity), avoid, options.aspect, f.caption);
+    addInfinityArrow(f, poleName(projection.pole), avoid, options.aspect, f.caption);
   }
   if (scene.lightTrack) f.lightIntensity = sampled.lightTrack()->value(now);
   return f;

@@ -345,6 +345,7 @@ void FigureView::update(const Figure& figure, int width, int height, const ViewL
   vtkRenderer* overlayRenderer = renderers_.overlay;
   LayoutOptions layoutOptions;
   layoutOptions.minTextPixels = options.minTextPixels;
+  layoutOptions.textPixels = options.textPixels;
   if (options.keepCamera) layoutOptions.camera = cameraSpecOf(scene->GetActiveCamera());
   layout_ = layoutFigure(figure, width, height, layoutOptions);
   const FigureLayout& layout = layout_;
@@ -488,6 +489,7 @@ void FigureView::update(const Figure& figure, int width, int height, const ViewL
 
   pools.light->SetIntensity(figure.lightIntensity);
   if (!options.keepCamera) applyCamera(scene->GetActiveCamera(), layout.camera, figure);
+  else holdAllInDepth(scene->GetActiveCamera(), figure);
 
   // The 2D layer: the page painted by cairo, straight alpha for VTK, rows from the bottom.
   if (!pools.page) {
@@ -510,6 +512,21 @@ void applyCamera(vtkCamera* camera, const CameraSpec& spec, const Figure& figure
   camera->SetParallelScale(spec.halfHeight);
   // Everything lies within the bounding sphere, so this range never clips.
   const Point centre = (lo + hi) / 2;
+  const double depth = (eye - centre).dot(spec.direction);
+  camera->SetClippingRange(std::max(depth - radius * 1.1, distance * 1e-3), depth + radius * 1.1);
+}
+
+void holdAllInDepth(vtkCamera* camera, const Figure& figure) {
+  const CameraSpec spec = cameraSpecOf(camera);
+  const auto [lo, hi] = figureBounds(figure);
+  const Point centre = (lo + hi) / 2;
+  const double radius = std::max((hi - lo).norm() / 2, 1e-6);
+  // In a parallel projection the distance along the line of sight changes nothing seen: the eye
+  // goes back behind the figure's bounding sphere, and the range holds the whole sphere.
+  const double ahead = (centre - spec.focalPoint).dot(spec.direction);
+  const double distance = camera->GetDistance() > ahead + radius * 1.5 ? camera->GetDistance() : ahead + radius * 4 + spec.halfHeight;
+  const Point eye = spec.focalPoint + spec.direction * distance;
+  camera->SetPosition(eye.x(), eye.y(), eye.z());
   const double depth = (eye - centre).dot(spec.direction);
   camera->SetClippingRange(std::max(depth - radius * 1.1, distance * 1e-3), depth + radius * 1.1);
 }

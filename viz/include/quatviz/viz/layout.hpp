@@ -103,6 +103,8 @@ struct FigureLayout {
   int width = 0, height = 0;
   /// Page pixels per pixel of the 1200 x 900 reference canvas.
   double unit = 1;
+  /// The same for the text: `unit` on a page of its own, the window's text size in a view.
+  double textUnit = 1;
   /// Where the 3D content (or the charts) go.
   Rect plot;
   CameraSpec camera;
@@ -120,6 +122,10 @@ struct FigureLayout {
 struct LayoutOptions {
   /// Smallest text in pixels (the window keeps text readable in a small view).
   double minTextPixels = 0;
+  /// The body text's size in pixels (the window's font), the other texts in proportion and the
+  /// title somewhat larger, whatever the size of the canvas; unset, the text is a share of the
+  /// canvas, as a figure exported to a file has it.
+  std::optional<double> textPixels = std::nullopt;
   /// The camera to project through instead of the figure's framing (the window's, once moved).
   std::optional<CameraSpec> camera;
 };

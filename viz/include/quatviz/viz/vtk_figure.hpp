@@ -6,6 +6,7 @@
 #include <vtkSmartPointer.h>
 
 #include <memory>
+#include <optional>
 
 #include "quatviz/viz/layout.hpp"
 
@@ -17,6 +18,10 @@ namespace quatviz::viz {
 
 /// Points `camera` as `spec` says, with a clipping range that holds everything in `figure`.
 void applyCamera(vtkCamera* camera, const CameraSpec& spec, const Figure& figure);
+/// Keeps the way `camera` looks (its direction, focal point, up and scale) and moves it back along
+/// its line of sight until everything in `figure` is in front of it, within its clipping range:
+/// a kept camera never cuts a figure that has grown (another projection, the long way).
+void holdAllInDepth(vtkCamera* camera, const Figure& figure);
 /// The camera's pose and parallel scale.
 CameraSpec cameraSpecOf(vtkCamera* camera);
 
@@ -25,6 +30,9 @@ struct ViewLayoutOptions {
   bool keepCamera = false;
   /// Smallest text in pixels.
   double minTextPixels = 0;
+  /// The body text's size in pixels (the window's), whatever the size of the view; unset: a
+  /// share of the canvas, as on a page of its own.
+  std::optional<double> textPixels = std::nullopt;
 };
 
 /// The two renderers of a figure drawn into a window of `width` x `height` pixels.

@@ -50,6 +50,8 @@ if(QUATVIZ_BUILD_VIZ)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(Cairo REQUIRED IMPORTED_TARGET cairo cairo-svg cairo-pdf)
   find_package(X11 REQUIRED)
+  # The page layer uploads the rows that changed itself (glTexSubImage2D).
+  find_package(OpenGL REQUIRED)
 endif()
 
 if(QUATVIZ_BUILD_PYTHON)

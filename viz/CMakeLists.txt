@@ -21,6 +21,6 @@ add_library(quatviz_viz
   src/vtk_figure.cpp)
 add_library(quatviz::viz ALIAS quatviz_viz)
 target_include_directories(quatviz_viz PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(quatviz_viz PUBLIC quatviz::core ${QUATVIZ_VIZ_VTK} PRIVATE PkgConfig::Cairo X11::X11)
+target_link_libraries(quatviz_viz PUBLIC quatviz::core ${QUATVIZ_VIZ_VTK} PRIVATE PkgConfig::Cairo X11::X11 OpenGL::GL)
 quatviz_target_options(quatviz_viz)
 vtk_module_autoinit(TARGETS quatviz_viz MODULES ${QUATVIZ_VIZ_VTK})

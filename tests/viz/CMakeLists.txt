@@ -196,6 +196,10 @@ foreach(scene_file ${lesson_scenes})
   set_tests_properties(output.png_text.${stem} PROPERTIES LABELS render TIMEOUT 300)
 endforeach()
 
+quatviz_xvfb_command(xvfb)
+add_test(NAME output.png_text_4k COMMAND ${xvfb} -s "-screen 0 1280x1024x24" $<TARGET_FILE:viz_tests> --gtest_filter=PngText.A4kPageDrawsItsTextNotBlocks)
+set_tests_properties(output.png_text_4k PROPERTIES LABELS render TIMEOUT 300)
+
 # Every lesson's every view as SVG and PDF at a slide's and a 4K screen's size: at most 1 MB each.
 foreach(size 1024x768 3840x2160)
   add_test(NAME vector.size.${size} COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:quatviz> -DSCENES=${PROJECT_SOURCE_DIR}/data/scenes

@@ -87,6 +87,36 @@ TEST_P(PngText, PixelsInsideTheLayoutsBoxes) {
   }
 }
 
+// Wider than 2048 pixels (a 3D texture's limit in llvmpipe) the page still draws its text: of
+// the title's box only the glyphs' pixels change, as at a small size, not the whole box.
+TEST(PngText, A4kPageDrawsItsTextNotBlocks) {
+  if (const char* display = std::getenv("DISPLAY"); !display || !*display) GTEST_SKIP() << "PNG needs an X display (ctest runs it under Xvfb)";
+  const SampledScene scene(forFigures(loadScene(test::lessons().front())));
+  const ViewKind view = scene.scene().views.front();
+  for (const auto& [w, h] : {std::pair{1024, 768}, {3840, 2160}}) {
+    RenderRequest request;
+    request.view = view;
+    request.width = w;
+    request.height = h;
+    const Image with = renderImage(scene, request);
+    request.text = false;
+    const Image without = renderImage(scene, request);
+    const FigureLayout layout = layoutFigure(buildFigure(scene, view, ViewOptions::of(scene.scene(), double(w) / h)), w, h);
+    ASSERT_FALSE(layout.texts.empty());
+    const auto& title = layout.texts.front();
+    long changed = 0, all = 0;
+    for (int y = int(title.box.y); y < int(title.box.bottom()); ++y) {
+      for (int x = int(title.box.x); x < int(title.box.right()); ++x) {
+        const std::size_t i = (static_cast<std::size_t>(y) * w + x) * 3;
+        changed += !std::equal(with.rgb.begin() + i, with.rgb.begin() + i + 3, without.rgb.begin() + i);
+        ++all;
+      }
+    }
+    EXPECT_GT(changed, 0) << w << "x" << h;
+    EXPECT_LT(double(changed) / all, 0.6) << "'" << title.text << "' at " << w << "x" << h << ": " << changed << " of " << all << " pixels";
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Lessons, PngText, ::testing::ValuesIn(test::lessons()), [](const ::testing::TestParamInfo<std::filesystem::path>& param) {
   std::string name = stemOf(param.param);
   for (char& c : name) {

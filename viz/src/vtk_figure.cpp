@@ -71,8 +71,8 @@ void fillLines(vtkPolyData* data, const std::vector<std::vector<Point>>& pieces)
 /// (a time step moves the time readout and the current-time glyphs, a few rows of the page), and
 /// only the tiles of kTile x kTile pixels that hold something are drawn (most of the page is the
 /// clear plot, where blending changes nothing). Every pixel comes out as the whole page blended
-/// over the scene would, by the same blending, so the images are the same. (The texture is 3D,
-/// one deep, for its sub-image upload: glTexSubImage3D comes with VTK's GLEW.)
+/// over the scene would, by the same blending, so the images are the same. (A 2D texture: a 3D
+/// one may be no wider than 2048 pixels in Mesa's llvmpipe, less than a 4K page.)
 class PageLayer : public vtkProp {
  public:
   static PageLayer* New();
@@ -156,12 +156,11 @@ class PageLayer : public vtkProp {
       texture_->SetMagnificationFilter(vtkTextureObject::Nearest);
       texture_->SetWrapS(vtkTextureObject::ClampToEdge);
       texture_->SetWrapT(vtkTextureObject::ClampToEdge);
-      texture_->SetWrapR(vtkTextureObject::ClampToEdge);
       resized_ = true;
     }
     texture_->Activate();
     if (resized_ || texture_->GetHandle() == 0 || int(texture_->GetWidth()) != width_ || int(texture_->GetHeight()) != height_) {
-      texture_->Create3DFromRaw(static_cast<unsigned>(width_), static_cast<unsigned>(height_), 1, 4, VTK_UNSIGNED_CHAR, pixels_.data());
+      texture_->Create2DFromRaw(static_cast<unsigned>(width_), static_cast<unsigned>(height_), 4, VTK_UNSIGNED_CHAR, pixels_.data());
       std::fill(dirty_.begin(), dirty_.end(), 0);
       resized_ = false;
     } else {
@@ -174,7 +173,7 @@ class PageLayer : public vtkProp {
         }
         const int y0 = y;
         while (y < height_ && dirty_[static_cast<std::size_t>(y)]) dirty_[static_cast<std::size_t>(y++)] = 0;
-        glTexSubImage3D(GL_TEXTURE_3D, 0, 0, y0, 0, width_, y - y0, 1, GL_RGBA, GL_UNSIGNED_BYTE,
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, y0, width_, y - y0, GL_RGBA, GL_UNSIGNED_BYTE,
                         pixels_.data() + static_cast<std::ptrdiff_t>(y0) * width_);
       }
     }
@@ -227,8 +226,8 @@ void main() {
   static constexpr const char* kFragmentShader = R"(//VTK::System::Dec
 //VTK::Output::Dec
 in vec2 tcoordVC;
-uniform sampler3D page;
-void main() { gl_FragData[0] = texture(page, vec3(tcoordVC, 0.5)); }
+uniform sampler2D page;
+void main() { gl_FragData[0] = texture(page, tcoordVC); }
 )";
   /// A pixel of cairo's (premultiplied ARGB, one word) as RGBA bytes with straight alpha.
   static std::uint32_t straight(std::uint32_t argb) {

@@ -9,6 +9,18 @@ namespace quatviz::gui {
 
 namespace {
 
+/// While a drag's signal is out: the edits it makes are shown through the camera it began with.
+class ShowingDrag {
+ public:
+  explicit ShowingDrag(ViewWidget& view) : view_(view) { view_.setShowingDrag(true); }
+  ~ShowingDrag() { view_.setShowingDrag(false); }
+  ShowingDrag(const ShowingDrag&) = delete;
+  ShowingDrag& operator=(const ShowingDrag&) = delete;
+
+ private:
+  ViewWidget& view_;
+};
+
 /// The camera's right and up in world axes.
 std::pair<Vector3<double>, Vector3<double>> screenAxes(const viz::CameraSpec& camera) {
   const Vector3<double> right = camera.viewUp.cross(camera.direction).normalized();
@@ -28,6 +40,7 @@ class ArcballDrag final : public DragGesture {
     const Vector3<double> end = ballPoint(at);
     // The turn from where the drag started, so every step of it shows at once.
     const Quaternion<double> local = (end - start_).norm() < 1e-12 ? Quaternion<double>() : arcballRotation(start_, end);
+    const ShowingDrag showing(view_);
     emit view_.arcballDragged(Quaternion<double>(local.w(), toWorld_ * local.v()), finished);
   }
 
@@ -58,6 +71,7 @@ class PoleDrag final : public DragGesture {
       const Vector3<double> axis = camera_.direction.cross(across).normalized();
       pole = (Quaternion<double>(std::cos(angle / 2), axis * std::sin(angle / 2)) * pole_).normalized();
     }
+    const ShowingDrag showing(view_);
     emit view_.poleDragged(pole, finished);
   }
 
@@ -80,6 +94,7 @@ class PlaneDrag : public DragGesture {
     const auto [right, up] = screenAxes(camera_);
     return (right * moved.x() - up * moved.y()) / pixelsPerUnit_;
   }
+  const viz::CameraSpec& camera() const { return camera_; }
   ViewWidget& view_;
 
  private:
@@ -92,11 +107,13 @@ class KeyDrag final : public PlaneDrag {
  public:
   KeyDrag(ViewWidget& view, int key, const Vector3<double>& anchor, const QPointF& start, const viz::CameraSpec& camera, double pixelsPerUnit,
           const Quaternion<double>& before, const Projection& projection)
-      : PlaneDrag(view, start, camera, pixelsPerUnit), key_(key), anchor_(anchor), before_(before), projection_(projection) {}
+      : PlaneDrag(view, start, camera, pixelsPerUnit), key_(key), anchor_(anchor), before_(before), projection_(projection),
+        nearSide_(anchor.dot(camera.direction) >= 0) {}
   void moveTo(const QPointF& at, bool finished) override {
     const Vector3<double> point = anchor_ + offset(at);
+    const ShowingDrag showing(view_);
     try {
-      emit view_.keyDragged(key_, projection_.kind == ProjectionKind::Hopf ? liftHopf(point, before_, projection_) : inverseProject(point, projection_),
+      emit view_.keyDragged(key_, projection_.kind == ProjectionKind::Hopf ? liftHopf(onHopfSphere(point), before_, projection_) : inverseProject(point, projection_),
                             finished);
     } catch (const InvalidInput& e) {
       emit view_.keyDragRefused(QString::fromStdString(e.what()));
@@ -104,17 +121,37 @@ class KeyDrag final : public PlaneDrag {
   }
 
  private:
+  /// The Hopf map puts every rotation on the unit sphere (where it takes the reference axis): the
+  /// point under the pointer is where the line of sight through `point` meets the sphere, on the
+  /// side the key was grabbed on, so the key stays under the pointer. A line of sight that misses
+  /// the sphere (the pointer outside its outline) meets no rotation.
+  Vector3<double> onHopfSphere(const Vector3<double>& point) const {
+    const Vector3<double> toViewer = camera().direction.normalized();
+    const Vector3<double> across = point - toViewer * point.dot(toViewer);
+    const double depth2 = 1 - across.squaredNorm();
+    if (depth2 < 0) {
+      throw InvalidInput("outside the sphere: the Hopf map puts every rotation on the sphere (where it takes the reference axis), so a point off its outline is no rotation");
+    }
+    return across + toViewer * ((nearSide_ ? 1 : -1) * std::sqrt(depth2));
+  }
+
+ private:
   int key_;
   Vector3<double> anchor_;
   Quaternion<double> before_;
   Projection projection_;
+  /// The key was grabbed on the half of the Hopf sphere facing the viewer.
+  bool nearSide_;
 };
 
 class HandleDrag final : public PlaneDrag {
  public:
   HandleDrag(ViewWidget& view, int handle, const Vector3<double>& to, const QPointF& start, const viz::CameraSpec& camera, double pixelsPerUnit)
       : PlaneDrag(view, start, camera, pixelsPerUnit), handle_(handle), to_(to) {}
-  void moveTo(const QPointF& at, bool finished) override { emit view_.handleDragged(handle_, to_ + offset(at), finished); }
+  void moveTo(const QPointF& at, bool finished) override {
+    const ShowingDrag showing(view_);
+    emit view_.handleDragged(handle_, to_ + offset(at), finished);
+  }
 
  private:
   int handle_;

@@ -32,9 +32,10 @@ std::unique_ptr<DragGesture> poleDrag(ViewWidget& view, const QPointF& start, co
                                       double reach);
 
 /// A key's circle dragged on the S^3 view: moved in the screen plane through the key's `anchor`
-/// and mapped back to S^3 through `projection` (the Hopf view moves the key's image of its axis,
-/// keeping its place on the fibre from `before`). Emits keyDragged, or keyDragRefused where a point
-/// cannot be mapped back.
+/// and mapped back to S^3 through `projection` (the Hopf view moves the key's image of its axis to
+/// where the line of sight through the pointer meets the sphere, keeping its place on the fibre
+/// from `before`). Emits keyDragged, or keyDragRefused where a point cannot be mapped back (in the
+/// Hopf view: off the sphere's outline).
 std::unique_ptr<DragGesture> keyDrag(ViewWidget& view, int key, const Vector3<double>& anchor, const QPointF& start, const viz::CameraSpec& camera,
                                      double pixelsPerUnit, const Quaternion<double>& before, const Projection& projection);
 

@@ -8,14 +8,27 @@
 #include <vtkRenderer.h>
 #include <vtkRendererCollection.h>
 
+#include <QFontInfo>
 #include <QKeyEvent>
 #include <QMouseEvent>
 
 #include "quatviz/arcball.hpp"
 #include "quatviz/projection.hpp"
 #include "quatviz/viz/views.hpp"
+#include "vector_drag.hpp"
 
 namespace quatviz::gui {
+
+namespace {
+
+/// The window's text size in device pixels: its font at the screen's resolution.
+double windowTextPixels(const QWidget& widget) {
+  const QFontInfo font(widget.font());
+  const double pixels = font.pixelSize() > 0 ? font.pixelSize() : widget.font().pointSizeF() * widget.logicalDpiY() / 72.0;
+  return pixels * widget.devicePixelRatioF();
+}
+
+}  // namespace
 
 ViewWidget::ViewWidget(ViewKind view, QWidget* parent)
     : QVTKOpenGLStereoWidget(parent), view_(view), window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New()) {
@@ -31,9 +44,9 @@ ViewWidget::ViewWidget(ViewKind view, QWidget* parent)
     moved->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<ViewWidget*>(self)->userCamera_ = true; });
     movedTag_ = style->AddObserver(vtkCommand::EndInteractionEvent, moved);
     style_ = style.Get();
-    // The charts are not turned.
-    if (view_ != ViewKind::Plots) interactor()->SetInteractorStyle(style);
-    else interactor()->SetInteractorStyle(nullptr);
+    // No style until there is a renderer for it to turn (rebuild gives it one): a style without
+    // one has VTK warn that there is no current renderer.
+    interactor()->SetInteractorStyle(nullptr);
   }
   setMinimumSize(240, 180);
   vtkNew<vtkCallbackCommand> drawn;
@@ -79,6 +92,9 @@ ViewWidget::~ViewWidget() {
 }
 
 void ViewWidget::show(std::shared_ptr<const SampledScene> scene, double t, const viz::Theme& theme) {
+  // Another scene (a projection, the arc, a key changed) is framed afresh, unless the student
+  // moved the camera or it is the drag's own edit.
+  if (scene != scene_ && !showingDrag_) dragHoldsCamera_ = false;
   scene_ = std::move(scene);
   time_ = t;
   theme_ = theme;
@@ -88,11 +104,10 @@ void ViewWidget::show(std::shared_ptr<const SampledScene> scene, double t, const
 void ViewWidget::setView(ViewKind view) {
   if (view == view_) return;
   view_ = view;
-  interactor()->SetInteractorStyle(view_ == ViewKind::Plots ? nullptr : vtkInteractorObserver::SafeDownCast(style_));
   setToolTip(view_ == ViewKind::Body ? "Ctrl+drag turns the key selected in the Keys table (Shoemake's arcball)"
              : view_ == ViewKind::S3 ? "Drag a key's circle to move the key; Shift+drag to turn S³ in 4D (the pole moves); drag elsewhere to turn the view"
                                      : "");
-  userCamera_ = false;
+  userCamera_ = dragHoldsCamera_ = false;
   rebuild();
 }
 
@@ -188,7 +203,7 @@ viz::CameraSpec ViewWidget::camera() const {
 }
 
 void ViewWidget::resetCamera() {
-  userCamera_ = false;
+  userCamera_ = dragHoldsCamera_ = false;
   rebuild();
 }
 
@@ -219,14 +234,22 @@ std::unique_ptr<DragGesture> ViewWidget::startDrag(const QMouseEvent& mouse) {
       emit keyDragRefused("Shift+drag turns S³ in 4D by moving the pole of the stereographic projection; this view uses another");
       return nullptr;
     }
-    userCamera_ = true;
+    dragHoldsCamera_ = true;
     return poleDrag(*this, mouse.localPos(), scene_->scene().projection.pole, camera, std::min(width(), height()) / 2.0);
   }
   if (mouse.modifiers() != Qt::NoModifier) return nullptr;
+  // v (its point or its label) on the rotate view: moved on its sphere under the pointer.
+  if (view_ == ViewKind::Rotate) {
+    const double ratio = devicePixelRatioF();
+    const QPointF at = mouse.localPos() * ratio;
+    if (!grabsVector(figureView_.layout(), scene_->scene().vector.normalized(), "v", at.x(), at.y(), 4 * ratio)) return nullptr;
+    userCamera_ = true;
+    return vectorDrag(*this, mouse.localPos(), camera, figureView_.layout().plot);
+  }
   // A key's circle or a handle under the pointer: the drag moves it, and the camera stays.
   const viz::PageGlyph* g = draggableAt(mouse.localPos());
   if (!g) return nullptr;
-  userCamera_ = true;
+  dragHoldsCamera_ = true;
   // The scale of the drag is the one it was grabbed at, whatever the view does meanwhile.
   const double pixelsPerUnit = figureView_.layout().plot.height / (2 * camera.halfHeight);
   const Scene& scene = scene_->scene();
@@ -317,7 +340,7 @@ void ViewWidget::followCamera() {
   if (camera->GetMTime() == cameraStamp_) return;
   const double ratio = devicePixelRatioF();
   const auto [width, height] = pipelineSize();
-  figureView_.update(figure_, width, height, viz::ViewLayoutOptions{true, 11 * ratio});
+  figureView_.update(figure_, width, height, viz::ViewLayoutOptions{true, 11 * ratio, windowTextPixels(*this)});
   cameraStamp_ = camera->GetMTime();
 }
 
@@ -336,8 +359,8 @@ void ViewWidget::rebuild(bool render) {
   options.time = time_;
   options.theme = theme_;
   options.highlight = highlight_;
-  // Text no smaller than 11 points on the screen, however small the view.
-  const viz::ViewLayoutOptions layoutOptions{userCamera_, 11 * ratio};
+  // The window's text size, however large or small the view; never under 11 points.
+  const viz::ViewLayoutOptions layoutOptions{userCamera_ || dragHoldsCamera_, 11 * ratio, windowTextPixels(*this)};
   try {
     figure_ = viz::buildFigure(*scene_, view_, options);
   } catch (const InvalidInput& e) {
@@ -354,6 +377,10 @@ void ViewWidget::rebuild(bool render) {
   renderers_.scene->UseFXAAOff();
   smooth_.start();
   viz::showRenderers(window_, renderers_);
+  // The camera's style, now that there is a renderer for it to turn (the charts are not turned).
+  if (auto* style = vtkInteractorStyle::SafeDownCast(style_)) style->SetDefaultRenderer(renderers_.scene);
+  vtkInteractorObserver* wanted = view_ == ViewKind::Plots ? nullptr : vtkInteractorObserver::SafeDownCast(style_);
+  if (interactor()->GetInteractorStyle() != wanted) interactor()->SetInteractorStyle(wanted);
   // New data needs an explicit render: Qt's paint only re-blits VTK's framebuffer.
   if (render) renderWindow()->Render();
 }

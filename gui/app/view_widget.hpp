@@ -41,7 +41,10 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   /// Back to the view's own framing, now.
   void resetCamera();
   /// Back to the view's own framing the next time the view is drawn.
-  void forgetCamera() { userCamera_ = false; }
+  void forgetCamera() { userCamera_ = dragHoldsCamera_ = false; }
+  /// Set by a drag around the signals it sends: the scenes its edits make are shown through the
+  /// camera it was grabbed with (a scene changed otherwise is framed afresh).
+  void setShowingDrag(bool showing) { showingDrag_ = showing; }
   /// The page last laid out (where its glyphs and texts are, in device pixels).
   const viz::FigureLayout& layout() const { return figureView_.layout(); }
   /// The camera the 3D content is seen through.
@@ -98,6 +101,8 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   void legendClicked(const QString& method);
   /// The point dragged to cannot be mapped back (the Hopf view).
   void keyDragRefused(const QString& reason);
+  /// v dragged on the rotate view: the point of its unit sphere under the pointer, at every step.
+  void vectorDragged(const quatviz::Vector3<double>& v, bool finished);
 
  protected:
   void resizeEvent(QResizeEvent* event) override;
@@ -154,7 +159,10 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   unsigned long movedTag_ = 0, drawnTag_ = 0, turningTag_ = 0;
   /// The camera's modification time when the labels were last laid out.
   vtkMTimeType cameraStamp_ = 0;
+  /// The student turned, zoomed or moved the camera: it is kept until Reset camera.
   bool userCamera_ = false;
+  /// A drag (a key, the pole) holds the camera it began with until the scene changes otherwise.
+  bool dragHoldsCamera_ = false, showingDrag_ = false;
   std::shared_ptr<const SampledScene> scene_;
   double time_ = 0;
   viz::Theme theme_ = viz::Theme::light();

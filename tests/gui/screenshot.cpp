@@ -1,11 +1,19 @@
 // Writes a screenshot of the main window on a scene (the README's pictures):
 //   gui_screenshot SCENE OUT.png [WIDTHxHEIGHT] [--drag-key K DX DY] [--drag-handle H DX DY] [--highlight METHOD]
-//                  [--switch-theme light|dark]
+//                  [--switch-theme light|dark] [STEP...]
+// STEPs, done in order once the window is up, as a student would through the panels:
+//   --time T  --key ROW TEXT (the key's "as given" cell)  --key-time ROW T  --show METHOD
+//   --hide METHOD  --projection NAME  --long-way  --undo  --main VIEW (its dock tab in front)
+//   --explorer w|x|y|z|azimuth|elevation VALUE (the explorer's slider, tenths as the slider shows)
 // --drag-key presses on key K's circle on the S3 view (--drag-handle: on RBF handle H in the first
 // panel of the rbf view), moves the pointer by (DX, DY) points and takes the picture with the
 // button still down: the window in the middle of a drag.
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
+#include <QDockWidget>
+#include <QSlider>
+#include <QUndoStack>
 #include <QSettings>
 #include <QTemporaryDir>
 #include <QTest>
@@ -14,6 +22,7 @@
 #include <cmath>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "app/application.hpp"
 #include "app/main_window.hpp"
@@ -34,6 +43,7 @@ int main(int argc, char** argv) {
   int width = 1600, height = 1000;
   int dragKey = -1, dragHandle = -1, dx = 0, dy = 0;
   QString highlight, switchTheme;
+  std::vector<std::vector<QString>> steps;
   for (int i = 3; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--drag-key" && i + 3 < argc) {
@@ -46,6 +56,14 @@ int main(int argc, char** argv) {
       switchTheme = argv[++i];
     } else if (a == "--highlight" && i + 1 < argc) {
       highlight = argv[++i];
+    } else if ((a == "--time" || a == "--show" || a == "--hide" || a == "--projection" || a == "--main") && i + 1 < argc) {
+      steps.push_back({QString::fromStdString(a), argv[i + 1]});
+      ++i;
+    } else if ((a == "--key" || a == "--key-time" || a == "--explorer") && i + 2 < argc) {
+      steps.push_back({QString::fromStdString(a), argv[i + 1], argv[i + 2]});
+      i += 2;
+    } else if (a == "--long-way" || a == "--undo") {
+      steps.push_back({QString::fromStdString(a)});
     } else if (std::sscanf(argv[i], "%dx%d", &width, &height) != 2) {
       std::cerr << "gui_screenshot: unknown argument " << a << '\n';
       return 2;
@@ -65,6 +83,32 @@ int main(int argc, char** argv) {
     for (QComboBox* box : window.findChildren<QComboBox*>()) {
       if (box->findText("dark") >= 0 && box->findText("light") >= 0) box->setCurrentText(switchTheme);
     }
+  }
+  for (const auto& step : steps) {
+    const QString& what = step[0];
+    if (what == "--time") window.setTime(step[1].toDouble());
+    else if (what == "--key") window.editKeyCell(step[1].toInt(), 1, step[2]);
+    else if (what == "--key-time") window.editKeyCell(step[1].toInt(), 0, step[2]);
+    else if (what == "--undo") window.document().undoStack()->undo();
+    else if (what == "--show" || what == "--hide" || what == "--long-way") {
+      const QString name = what == "--long-way" ? QString("take the long way (-q)") : step[1];
+      for (QCheckBox* box : window.findChildren<QCheckBox*>()) {
+        if (box->text() == name) box->setChecked(what != "--hide");
+      }
+    } else if (what == "--projection") {
+      if (auto* box = window.findChild<QComboBox*>("projection")) box->setCurrentText(step[1]);
+    } else if (what == "--main") {
+      if (auto* dock = window.findChild<QDockWidget*>("view-" + step[1])) {
+        dock->show();
+        dock->raise();
+      }
+    } else if (what == "--explorer") {
+      for (QSlider* slider : window.findChildren<QSlider*>()) {
+        if (slider->objectName() == "explorer-" + step[1]) slider->setValue(step[2].toInt());
+      }
+    }
+    if (!window.lastError().isEmpty()) std::cerr << "gui_screenshot: " << window.lastError().toStdString() << '\n';
+    QTest::qWait(100);
   }
   if (dragKey >= 0 || dragHandle >= 0) {
     const bool key = dragKey >= 0;

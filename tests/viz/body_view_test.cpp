@@ -300,8 +300,8 @@ TEST(BodyView, FillsThePageAndNoTextOverlapsOnEveryPageAndDock) {
       EXPECT_THAT(layoutProblems(f, layout), testing::IsEmpty()) << file.stem() << " at " << pageName(page);
       EXPECT_THAT(layout.dropped, testing::IsEmpty()) << file.stem() << " at " << pageName(page);
       // Each body as large as its cell allows: 60 % of its smaller side on a slide; in the window's
-      // docks, where text of 11 pixels takes more of the cell (seven methods in a 420 x 700 dock), 35 %.
-      const double share = page.minText > 0 ? 0.35 : 0.6;
+      // docks, where text of 11 pixels takes more of each cell, half (a third with seven methods).
+      const double share = page.minText == 0 ? 0.6 : scene.methods.size() > 4 ? 0.35 : 0.5;
       const ScreenProjection project(layout.camera, layout.plot);
       const auto all = bodies(f);
       const auto [cw, ch] = cellSize(all, project);

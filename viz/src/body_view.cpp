@@ -168,6 +168,9 @@ struct Plane {
 /// The grid's measures in world units: a column of labels, a band of headers, cells.
 struct Grid {
   int rows = 1, columns = 1;
+  /// The columns wrapped into bands down the page (a tall page), each with its header and a row
+  /// per lane.
+  int bands = 1;
   double labelWidth = 0, headerHeight = 0, cellWidth = 1, cellHeight = 1, readoutHeight = 0;
   /// Under the cells: the tracks' strips.
   double footerHeight = 0;
@@ -175,10 +178,15 @@ struct Grid {
   /// How far the drawing of a body reaches above its centre (the cell's top is that and a gap).
   double up = 1;
   double width() const { return labelWidth + columns * cellWidth; }
-  double height() const { return headerHeight + rows * cellHeight + footerHeight; }
+  double height() const { return bands * headerHeight + rows * cellHeight + footerHeight; }
+  int rowsPerBand() const { return rows / bands; }
+  int bandOf(int row) const { return row / rowsPerBand(); }
+  /// The top of a band (its header's) and its bottom (its last row's).
+  double bandTop(int band) const { return -band * (headerHeight + rowsPerBand() * cellHeight); }
+  double bandBottom(int band) const { return bandTop(band + 1); }
   /// The body's centre in cell (row, column).
   std::pair<double, double> centre(int row, int column) const {
-    return {labelWidth + (column + 0.5) * cellWidth, -(headerHeight + row * cellHeight + up)};
+    return {labelWidth + (column + 0.5) * cellWidth, -((bandOf(row) + 1) * headerHeight + row * cellHeight + up)};
   }
 };
 
@@ -195,13 +203,13 @@ struct Reach {
 /// (reference pixels): the label column, header band and readout band are text of known size in
 /// pixels.
 Grid fitGrid(int rows, int columns, const Reach& reach, std::pair<double, double> area, double labelPixels, double headerPixels,
-             double readoutPixels, double cellTextPixels, double footerPixels) {
+             double readoutPixels, double cellTextPixels, double footerPixels, int bands) {
   const double gap = kGap * (reach.up + reach.down);
   const double w = 0.96 * area.first, h = 0.95 * area.second, d = reach.up + reach.down + 2 * gap, across = 2 * (reach.side + gap);
-  const double byHeight = (h - headerPixels - footerPixels - rows * readoutPixels) / (rows * d);
+  const double byHeight = (h - bands * headerPixels - footerPixels - rows * readoutPixels) / (rows * d);
   const double byWidth = (w - labelPixels) / (columns * std::max(across, 1e-9));
   Grid g;
-  g.rows = rows, g.columns = columns, g.up = reach.up + gap;
+  g.rows = rows, g.columns = columns, g.bands = bands, g.up = reach.up + gap;
   g.scale = std::max(std::min(byHeight, byWidth), 1e-6);
   g.labelWidth = labelPixels / g.scale, g.headerHeight = headerPixels / g.scale, g.readoutHeight = readoutPixels / g.scale;
   g.footerHeight = footerPixels / g.scale;
@@ -547,6 +555,7 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   // On a narrow page: what the bars measure said once under the grid, and the readouts' parts on
   // lines of their own.
   bool barsSaidBelow = false, stackAll = false;
+  int bands = 1;
   // A row per lane and a column per pose, or (many lanes, few poses) the other way round.
   auto layoutFor = [&](bool transposed) {
     poseHeaders = headersOf(poses);
@@ -559,9 +568,10 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     for (const auto& strip : strips) labelText = std::max(labelText, textWidth(strip.name, px(kHeaderSize)));
     const double labelPixels = labelText + 28, headerPixels = tallest(top) * topSize * kLine + kClear + 8;
     const double cellText = std::max(readoutWidth, widestLine(top, topSize)) + 14;
-    return fitGrid(int(transposed ? poses.size() : laneNames.size()), int(transposed ? laneNames.size() : poses.size()), reach, area,
-                   labelPixels, headerPixels, readoutPixels, cellText,
-                   footerPixels + (barsSaidBelow ? kClear + px(kReadoutSize) * kReadoutLine : 0.0));
+    const int b = transposed ? 1 : bands, perBand = (int(poses.size()) + b - 1) / b;
+    return fitGrid(int(transposed ? poses.size() : laneNames.size() * std::size_t(b)), int(transposed ? laneNames.size() : std::size_t(perBand)),
+                   reach, area, labelPixels, headerPixels, readoutPixels, cellText,
+                   footerPixels + (barsSaidBelow ? kClear + px(kReadoutSize) * kReadoutLine : 0.0), b);
   };
   // Fewer evenly spaced columns while their text does not fit across the page.
   auto fits = [&](const Grid& g) { return g.width() * g.scale <= 0.965 * area.first; };
@@ -609,22 +619,40 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     transposed = fits(same) && (same.scale > 1.15 * grid.scale || (!fits(grid) && same.scale >= grid.scale));
   }
   grid = layoutFor(transposed);
+  if (!transposed && !products && strips.empty()) {
+    // On a tall page the columns wrapped into bands, each under its own header, where that makes
+    // the bodies much larger: every column the page can take.
+    const std::vector<Pose> kept = poses;
+    poses = allPoses;
+    int best = 1;
+    Grid widest = grid;
+    for (bands = 2; bands <= std::min<int>(4, int(poses.size())); ++bands) {
+      const Grid wrapped = layoutFor(false);
+      if (fits(wrapped) && wrapped.scale > 1.1 * widest.scale) best = bands, widest = wrapped;
+    }
+    bands = best;
+    if (best == 1) poses = kept;
+    grid = layoutFor(false);
+  }
+  const int laneRows = int(laneNames.size());
   // What the bars measure, beside a row's bars under its name where the row has room for it.
   auto barLabel = [&](int gridRow) -> std::optional<double> {
     if (!anyBars) return std::nullopt;
-    if (!transposed && (std::size_t(gridRow) >= lanes.size() || lanes[static_cast<std::size_t>(gridRow)].kind.kind == MethodKind::Matrix)) return std::nullopt;
+    const int laneIndex = gridRow % laneRows;
+    if (!transposed && (std::size_t(laneIndex) >= lanes.size() || lanes[static_cast<std::size_t>(laneIndex)].kind.kind == MethodKind::Matrix)) return std::nullopt;
     if (transposed && gridRow != 0) return std::nullopt;
     auto nameOf = [&](int row) -> const Lines& {
-      return transposed ? poseHeaders[static_cast<std::size_t>(row)] : laneNames[static_cast<std::size_t>(row)];
+      return transposed ? poseHeaders[static_cast<std::size_t>(row)] : laneNames[static_cast<std::size_t>(row % laneRows)];
     };
     const double nameSize = px(transposed ? kHeaderSize : kRowLabelSize), size = px(kReadoutSize);
     auto nameHalf = [&](int row) { return (0.5 * double(nameOf(row).size() - 1) * nameSize * kLine + 0.6 * nameSize) / grid.scale; };
     const double centre = grid.centre(gridRow, 0).second;
     const double barY = centre - underBody - 3 / grid.scale;
-    const double first = std::min(barY, centre - nameHalf(gridRow) - (4 + 0.6 * size) / grid.scale);
+    // Its two lines either side of the bars, below the row's name.
+    const double first = std::min(barY + 0.5 * size * kReadoutLine / grid.scale, centre - nameHalf(gridRow) - (4 + 0.6 * size) / grid.scale);
     const double bottom = first - (double(barText.size() - 1) * size * kReadoutLine + 0.6 * size) / grid.scale;
-    const double limit = gridRow + 1 < grid.rows ? grid.centre(gridRow + 1, 0).second + nameHalf(gridRow + 1) + 4 / grid.scale
-                                                 : -(grid.headerHeight + grid.rows * grid.cellHeight);
+    const bool lastOfBand = gridRow + 1 >= grid.rows || grid.bandOf(gridRow + 1) != grid.bandOf(gridRow);
+    const double limit = !lastOfBand ? grid.centre(gridRow + 1, 0).second + nameHalf(gridRow + 1) + 4 / grid.scale : grid.bandBottom(grid.bandOf(gridRow));
     if (bottom < limit) return std::nullopt;
     return first;
   };
@@ -637,7 +665,9 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
       grid = layoutFor(transposed);
     }
   }
-  auto cellOf = [&](int lane, int pose) { return transposed ? std::pair{pose, lane} : std::pair{lane, pose}; };
+  auto cellOf = [&](int lane, int pose) {
+    return transposed ? std::pair{pose, lane} : std::pair{(pose / grid.columns) * laneRows + lane, pose % grid.columns};
+  };
 
   // The labels: the lanes' names (rows down the left, or over the columns) and the poses' headers.
   auto sideLabel = [&](int gridRow, const Lines& lines, double size) {
@@ -647,21 +677,22 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
       f.labels.push_back({plane.at(grid.labelWidth / 2, y), lines[n].first, lines[n].second, size, 5, true});
     }
   };
-  auto topLabel = [&](int gridColumn, const Lines& lines, double size) {
+  auto topLabel = [&](int gridColumn, const Lines& lines, double size, int band) {
     const double x = grid.labelWidth + (double(gridColumn) + 0.5) * grid.cellWidth, step = px(size) * kLine / grid.scale;
     // The last line just over the cell (clear of the tallest body), the others above it.
     for (std::size_t n = 0; n < lines.size(); ++n) {
-      const double y = -grid.headerHeight + (kClear + 0.6 * px(size)) / grid.scale + double(lines.size() - 1 - n) * step;
+      const double y = grid.bandTop(band) - grid.headerHeight + (kClear + 0.6 * px(size)) / grid.scale + double(lines.size() - 1 - n) * step;
       f.labels.push_back({plane.at(x, y), lines[n].first, lines[n].second, size, 4, true});
     }
   };
   for (std::size_t k = 0; k < laneNames.size(); ++k) {
-    if (transposed) topLabel(int(k), laneNames[k], kHeaderSize);
-    else sideLabel(int(k), laneNames[k], kRowLabelSize);
+    if (transposed) topLabel(int(k), laneNames[k], kHeaderSize, 0);
+    else
+      for (int band = 0; band < grid.bands; ++band) sideLabel(band * laneRows + int(k), laneNames[k], kRowLabelSize);
   }
   for (std::size_t k = 0; k < poses.size(); ++k) {
     if (transposed) sideLabel(int(k), poseHeaders[k], kHeaderSize);
-    else topLabel(int(k), poseHeaders[k], kHeaderSize);
+    else topLabel(int(k) % grid.columns, poseHeaders[k], kHeaderSize, int(k) / grid.columns);
   }
   // Beside each row of bars, what they measure: under the row's name, level with its bars.
   for (int gridRow = 0; gridRow < grid.rows && !barsSaidBelow; ++gridRow) {

@@ -167,7 +167,9 @@ class MainWindowTest : public QObject {
 
   void draggingAKeyOnS3MovesItThroughTheInverseProjectionLive_data() {
     QTest::addColumn<QString>("projection");
-    for (const char* p : {"stereographic", "log-ball", "hemisphere", "hopf"}) QTest::newRow(p) << p;
+    // The Hopf view maps the pointer through the sphere it draws: ViewTest's
+    // aKeyDraggedInTheHopfViewStaysUnderThePointer.
+    for (const char* p : {"stereographic", "log-ball", "hemisphere"}) QTest::newRow(p) << p;
   }
 
   void draggingAKeyOnS3MovesItThroughTheInverseProjectionLive() {
@@ -175,7 +177,6 @@ class MainWindowTest : public QObject {
     QVERIFY(window_->openScene(lesson("lerp-vs-slerp")));
     window_->document().apply(app::SetProjection{projectionNames().parse(projection.toStdString())});
     const std::string given = window_->document().scene().keys[1].text;
-    const Quaternion<double> before = window_->document().scene().keys[1].rotation.quaternion();
     window_->findChild<QDockWidget*>("view-s3")->raise();
     gui::ViewWidget* s3 = window_->view(ViewKind::S3);
     QVERIFY(drawn({s3}));
@@ -207,9 +208,7 @@ class MainWindowTest : public QObject {
     const Vector3<double> right = camera.viewUp.cross(camera.direction).normalized();
     const Vector3<double> up = camera.direction.cross(right).normalized();
     const Vector3<double> point = grabbed.anchor + right * (40 * ratio / pixelsPerUnit) + up * (25 * ratio / pixelsPerUnit);
-    const Projection& shown = window_->document().scene().projection;
-    // The Hopf view moves where the key takes the reference axis, the shortest way.
-    const Quaternion<double> expected = shown.kind == ProjectionKind::Hopf ? liftHopf(point, before, shown) : inverseProject(point, shown);
+    const Quaternion<double> expected = inverseProject(point, window_->document().scene().projection);
     const Quaternion<double> moved = window_->document().scene().keys[1].rotation.quaternion();
     QVERIFY2(std::min((moved - expected).norm(), (moved + expected).norm()) < 1e-9, qPrintable(QString::fromStdString(window_->document().scene().keys[1].text)));
     // The camera did not move, and the whole drag is one step of undo.

@@ -269,23 +269,41 @@ TEST(BodyView, BodyAxesUseTheAxisColoursAndNoMethodColour) {
 struct Page {
   int width, height;
   double minText;
+  /// The window's font in pixels (its text that size whatever the dock's), or 0.
+  double textPixels = 0;
 };
-constexpr Page kPages[] = {{640, 480, 0},  {1024, 768, 0}, {1600, 1200, 0}, {3840, 2160, 0}, {540, 500, 11},
-                           {420, 700, 11}, {900, 380, 11}, {700, 560, 11},  {1100, 620, 11}};
+constexpr Page kPages[] = {{640, 480, 0},        {1024, 768, 0},       {1600, 1200, 0},      {3840, 2160, 0},
+                           {540, 500, 11},       {420, 700, 11},       {900, 380, 11},       {700, 560, 11},
+                           {1100, 620, 11},      {540, 500, 11, 12},   {420, 700, 11, 12},   {900, 380, 11, 12},
+                           {700, 790, 11, 12},   {1100, 620, 11, 12},  {760, 900, 11, 13.3}};
 
 ViewOptions optionsFor(const Scene& scene, const Page& page) {
   ViewOptions o = ViewOptions::of(scene, double(page.width) / page.height);
   o.pageHeight = page.height, o.minTextPixels = page.minText;
+  if (page.textPixels > 0) o.textPixels = page.textPixels;
   return o;
 }
 
 FigureLayout layoutFor(const Figure& f, const Page& page) {
   LayoutOptions options;
   options.minTextPixels = page.minText;
+  if (page.textPixels > 0) options.textPixels = page.textPixels;
   return layoutFigure(f, page.width, page.height, options);
 }
 
-std::string pageName(const Page& p) { return std::to_string(p.width) + "x" + std::to_string(p.height) + (p.minText > 0 ? " (window)" : ""); }
+/// What makes the laid-out figure unfit, but for text smaller than a share of the page: the window
+/// draws its text at its font's size whatever the size of the dock.
+std::vector<std::string> problems(const Figure& f, const FigureLayout& layout, const Page& page) {
+  std::vector<std::string> out;
+  for (auto& p : layoutProblems(f, layout)) {
+    if (page.textPixels == 0 || p.find("under 1.8 %") == std::string::npos) out.push_back(std::move(p));
+  }
+  return out;
+}
+
+std::string pageName(const Page& p) {
+  return std::to_string(p.width) + "x" + std::to_string(p.height) + (p.textPixels > 0 ? " (window, its font)" : p.minText > 0 ? " (window)" : "");
+}
 
 TEST(BodyView, FillsThePageAndNoTextOverlapsOnEveryPageAndDock) {
   int checked = 0;
@@ -297,7 +315,7 @@ TEST(BodyView, FillsThePageAndNoTextOverlapsOnEveryPageAndDock) {
       const Figure f = buildBodyFigure(sampled, optionsFor(scene, page));
       const FigureLayout layout = layoutFor(f, page);
       // Every text in its own place on the page, none left out, none overlapping another.
-      EXPECT_THAT(layoutProblems(f, layout), testing::IsEmpty()) << file.stem() << " at " << pageName(page);
+      EXPECT_THAT(problems(f, layout, page), testing::IsEmpty()) << file.stem() << " at " << pageName(page);
       EXPECT_THAT(layout.dropped, testing::IsEmpty()) << file.stem() << " at " << pageName(page);
       // Each body as large as its cell allows: 60 % of its smaller side on a slide; in the window's
       // docks, where text of 11 pixels takes more of each cell, half (a third with seven methods).
@@ -484,7 +502,7 @@ TEST(GimbalView, NoLabelLiesOnARing) {
     for (const Page& page : kPages) {
       const Figure f = buildGimbalFigure(sampled, optionsFor(scene, page));
       const FigureLayout layout = layoutFor(f, page);
-      EXPECT_THAT(layoutProblems(f, layout), testing::IsEmpty()) << name << " at " << pageName(page);
+      EXPECT_THAT(problems(f, layout, page), testing::IsEmpty()) << name << " at " << pageName(page);
       EXPECT_THAT(layout.dropped, testing::IsEmpty()) << name << " at " << pageName(page);
       const ScreenProjection project(layout.camera, layout.plot);
       const auto all = projectedRings(f, project);

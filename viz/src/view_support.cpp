@@ -135,6 +135,11 @@ PagePlan pagePlan(const ViewOptions& options) {
   // As layoutFigure: its unit, and text no smaller than 1.8 % of the page height (and a hair).
   plan.unit = std::min(plan.height, 0.75 * plan.width) / 900;
   plan.leastText = std::max(options.minTextPixels, 0.018 * plan.height * 1.001);
+  if (options.textPixels) {
+    // The window's text size: the body text (22 reference pixels) at it, the rest in proportion.
+    plan.textUnit = *options.textPixels / 22;
+    plan.leastText = options.minTextPixels;
+  }
   return plan;
 }
 
@@ -145,6 +150,7 @@ std::pair<double, double> pagePlotArea(const Figure& figure, const ViewOptions& 
   text.legendBelow = figure.legendBelow, text.colourBar = figure.colourBar;
   LayoutOptions layoutOptions;
   layoutOptions.minTextPixels = options.minTextPixels;
+  layoutOptions.textPixels = options.textPixels;
   const FigureLayout layout =
       layoutFigure(text, static_cast<int>(std::lround(plan.width)), static_cast<int>(std::lround(plan.height)), layoutOptions);
   return {layout.plot.width / layout.unit, layout.plot.height / layout.unit};

@@ -72,9 +72,12 @@ struct PagePlan {
   double width = 1200, height = 900;  ///< pixels
   double unit = 1;                    ///< layoutFigure's unit on that page
   double leastText = 0;               ///< the least text size there, in pixels
+  /// Text pixels per reference pixel where the text has the window's size whatever the page's
+  /// (LayoutOptions::textPixels), else 0: text in proportion to the page.
+  double textUnit = 0;
   /// The size, in pixels of the reference canvas, that text of reference size `size` comes out
   /// at: larger than asked where the page's least text size is larger.
-  double text(double size) const { return std::max(size, leastText / unit); }
+  double text(double size) const { return textUnit > 0 ? std::max(size * textUnit, leastText) / unit : std::max(size, leastText / unit); }
 };
 PagePlan pagePlan(const ViewOptions& options);
 /// pagePlotArea on the page of `options`, its text as large as the layout will make it.

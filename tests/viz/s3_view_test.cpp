@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "lessons.hpp"
 #include "quatviz/viz/layout.hpp"
@@ -309,9 +310,16 @@ TEST(S3View, EveryProjectionsFramingHoldsEverythingDrawn) {
         scene.projection.kind = kind;
         scene.arc = arc;
         const SampledScene sampled(scene);
-        for (const auto& [w, h] : {std::pair{1200, 900}, {500, 400}, {1600, 700}}) {
-          const Figure f = buildFigure(sampled, ViewKind::S3, ViewOptions::of(scene, double(w) / h));
-          const FigureLayout layout = layoutFigure(f, w, h);
+        for (const auto& [w, h, window] : {std::tuple{1200, 900, false}, {500, 400, false}, {1600, 700, false}, {420, 640, true}, {1500, 2000, true}}) {
+          // On a page of its own, and in the window (its text size whatever the view's).
+          ViewOptions options = ViewOptions::of(scene, double(w) / h);
+          LayoutOptions layoutOptions;
+          if (window) {
+            options.pageHeight = h, options.minTextPixels = layoutOptions.minTextPixels = 11;
+            options.textPixels = layoutOptions.textPixels = 12;
+          }
+          const Figure f = buildFigure(sampled, ViewKind::S3, options);
+          const FigureLayout layout = layoutFigure(f, w, h, layoutOptions);
           const ScreenProjection project(layout.camera, layout.plot);
           const Rect& plot = layout.plot;
           int outside = 0;
@@ -319,7 +327,7 @@ TEST(S3View, EveryProjectionsFramingHoldsEverythingDrawn) {
             const auto s = project(p);
             outside += !(s.x >= plot.x - 0.5 && s.x <= plot.right() + 0.5 && s.y >= plot.y - 0.5 && s.y <= plot.bottom() + 0.5);
           }
-          EXPECT_EQ(outside, 0) << name << " " << projectionNames().name(kind) << (arc == Arc::Longest ? " the long way" : "") << " at " << w << "x" << h;
+          EXPECT_EQ(outside, 0) << name << " " << projectionNames().name(kind) << (arc == Arc::Longest ? " the long way" : "") << " at " << w << "x" << h << (window ? " in the window" : "");
         }
       }
     }

@@ -179,20 +179,18 @@ void drawLandmarks(Figure& f, const Landmarks& landmarks, const std::function<Po
 
 /// The arrow at the edge of the plot that points off the page toward the stereographic pole,
 /// named "−1 (at ∞)": every ray from the image of the pole's antipode (the origin) runs there.
-/// The plot is the one `f` is laid out in at `aspect`; the arrow ends a little inside its edge,
+/// The plot is the one `f` is laid out in on the page `options` describe; the arrow ends a little inside its edge,
 /// away from the corners, on the ray whose end is farthest from `avoid`.
-void addInfinityArrow(Figure& f, const std::string& names, const std::vector<Point>& avoid, double aspect, const std::string& caption) {
+void addInfinityArrow(Figure& f, const std::string& names, const std::vector<Point>& avoid, const ViewOptions& options) {
   if (f.framing.fit.empty()) return;
-  // Laid out with the caption buildFigure gives it.
-  Figure probeFigure = f;
-  probeFigure.caption = caption;
-  const FigureLayout probe = layoutFigure(probeFigure, int(std::lround(900 * std::clamp(aspect, 0.2, 5.0))), 900);
-  const CameraSpec& camera = probe.camera;
+  // The plot as the layout will leave it (on a page of its own, or at the window's text size).
+  const auto [plotWidth, plotHeight] = detail::pagePlotArea(f, options);
+  const CameraSpec camera = frameCamera(f.framing.fit, f.framing, plotWidth / plotHeight);
   const Point toViewer = camera.direction.normalized();
   const Point right = camera.viewUp.cross(toViewer).normalized();
   const Point up = toViewer.cross(right);
   // The plot a little inside its edge, in scene units about the focal point.
-  const double hh = camera.halfHeight * 0.93, hw = camera.halfHeight * probe.plot.width / probe.plot.height - camera.halfHeight * 0.07;
+  const double hh = camera.halfHeight * 0.93, hw = camera.halfHeight * plotWidth / plotHeight - camera.halfHeight * 0.07;
   const Point focal = camera.focalPoint;
   auto screen = [&](const Point& p) { return std::pair{(p - focal).dot(right), (p - focal).dot(up)}; };
   auto [ox, oy] = screen(Point::Zero());
@@ -707,12 +705,13 @@ std::string poleName(const Quaternion<double>& pole) {
   return text;
 }
 
-/// Everything drawn cut to the frame the figure's fit gives on a page of `aspect`, and that frame
+/// Everything drawn cut to the frame the figure's fit gives on the page `options` describe, and that frame
 /// made the fit: framed afresh (a new projection or arc, the window's Reset) the figure shows all
 /// it draws, and draws nothing past the edge of its plot. Lines are cut at the edge; the first
 /// `globeLines` (the globe) where they cross it on their sphere of `globeRadius` about the origin.
-void cropToFrame(Figure& f, double aspect, std::size_t globeLines, double globeRadius) {
-  const auto [plotWidth, plotHeight] = detail::pagePlotArea(f, aspect);
+void cropToFrame(Figure& f, const ViewOptions& options, std::size_t globeLines, double globeRadius) {
+  // The plot as the layout will leave it: on a page of its own, or at the window's text size.
+  const auto [plotWidth, plotHeight] = detail::pagePlotArea(f, options);
   const CameraSpec camera = frameCamera(f.framing.fit, f.framing, plotWidth / plotHeight);
   const Point toViewer = camera.direction.normalized();
   const Point right = camera.viewUp.cross(toViewer).normalized(), up = toViewer.cross(right);
@@ -944,14 +943,14 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   addProjectionLegend(f, projection);
   // The one line of notes (before the arrow, which is placed in the plot the notes leave).
   f.notes.push_back(detail::formatNow(scene, now) + ";  " + state);
-  cropToFrame(f, options.aspect, globeLines, r);
+  cropToFrame(f, options, globeLines, r);
   // The stereographic pole is at infinity: an arrow at the edge of the plot points to it.
   if (projection.kind == ProjectionKind::Stereographic) {
     std::vector<Point> avoid;
     for (const auto& piece : shown)
       for (std::size_t i = 0; i < piece.size(); i += std::max<std::size_t>(1, piece.size() / 64)) avoid.push_back(piece[i]);
     for (std::size_t i = 0; i < keys.points.size(); i += std::max<std::size_t>(1, keys.points.size() / 64)) avoid.push_back(keys.points[i]);
-    addInfinityArrow(f, poleName(projection.pole), avoid, options.aspect, f.caption);
+    addInfinityArrow(f, poleName(projection.pole), avoid, options);
   }
   if (scene.lightTrack) f.lightIntensity = sampled.lightTrack()->value(now);
   return f;

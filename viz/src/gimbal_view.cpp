@@ -125,17 +125,40 @@ void placeGimbals(Figure& f, const std::vector<Gimbal>& gimbals, const ViewOptio
     (rowWidth(mid) * (1 + margin) <= areaWidth ? lo : hi) = mid;
   }
   const double byRow = rowWidth(1e-6) * (1 + margin) <= areaWidth ? lo : 0;
-  // On a tall page (or one too narrow for their text side by side) the gimbals go down the page.
-  const double byColumn = std::min((areaHeight / (1 + margin) - n * textHeight - (n - 1) * kClear) / (n * 2 * kGimbalReach),
-                                   areaWidth / (1 + margin) / (2 * kGimbalReach));
-  const bool column = n > 1 && byColumn > byRow;
-  const double scale = std::max(column ? byColumn : byRow, 1e-6);
+  // On a tall page (or one too narrow for their text side by side) the gimbals go down the page,
+  // their text under them or, where that leaves them larger, beside them.
+  const double lines = textHeight - kClear, reachPixels = 2 * kGimbalReach;
+  const double byColumn = std::min((areaHeight / (1 + margin) - n * textHeight - (n - 1) * kClear) / (n * reachPixels),
+                                   areaWidth / (1 + margin) / reachPixels);
+  double byBeside = std::min((areaWidth / (1 + margin) - widest - 2 * kClear) / reachPixels,
+                             (areaHeight / (1 + margin) - (n - 1) * kClear) / (n * reachPixels));
+  if (byBeside * reachPixels < lines) byBeside = 0;  // the text taller than its gimbal: under it
+  enum class Arrangement { Row, Column, Beside } arrangement = Arrangement::Row;
+  double scale = byRow;
+  if (n > 1 && byColumn > scale) arrangement = Arrangement::Column, scale = byColumn;
+  if (n > 1 && byBeside > scale) arrangement = Arrangement::Beside, scale = byBeside;
+  scale = std::max(scale, 1e-6);
   const double half = std::max(kGimbalReach, 0.5 * (widest + 8) / scale);
-  const double spacing = column ? 2 * kGimbalReach + (textHeight + kClear) / scale : std::max(7.2, (widest + 24) / scale);
+  const double spacing = arrangement == Arrangement::Row      ? std::max(7.2, (widest + 24) / scale)
+                         : arrangement == Arrangement::Column ? 2 * kGimbalReach + (textHeight + kClear) / scale
+                                                              : 2 * kGimbalReach + kClear / scale;
   f.framing.fit.clear();
   for (std::size_t i = 0; i < gimbals.size(); ++i) {
-    const Point centre = (column ? -up : right) * (spacing * double(i));
+    const Point centre = (arrangement == Arrangement::Row ? right : -up) * (spacing * double(i));
     addGimbal(f, gimbals[i].triad, centre);
+    if (arrangement == Arrangement::Beside) {
+      // A column of text right of the gimbal, centred on it.
+      const Point column = centre + right * (kGimbalReach + (kClear + 0.5 * (widest + 8)) / scale);
+      double from = 0.5 * lines / scale;
+      for (const auto& line : gimbals[i].lines) {
+        const double size = page.text(line.size) * kTextLine / scale;
+        f.labels.push_back({column + up * (from - 0.5 * size), line.text, line.colour, line.size, 3, true});
+        from -= size;
+      }
+      f.framing.fit.push_back(centre - right * kGimbalReach + up * kGimbalReach);
+      f.framing.fit.push_back(centre + right * (kGimbalReach + (kClear + widest + 8) / scale) - up * kGimbalReach);
+      continue;
+    }
     double below = kGimbalReach + kClear / scale;
     for (const auto& line : gimbals[i].lines) {
       const double size = page.text(line.size) * kTextLine / scale;

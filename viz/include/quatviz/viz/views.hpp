@@ -3,6 +3,8 @@
 /// @brief The scene builders: a sampled scene and the current time in, a Figure out. The S^3 view, the
 /// body view, the gimbal view and the curve view are Figures; the plots are VTK charts (plots.hpp).
 
+#include <optional>
+
 #include "quatviz/app/caption.hpp"
 #include "quatviz/sampled_scene.hpp"
 #include "quatviz/viz/figure.hpp"
@@ -15,6 +17,12 @@ struct ViewOptions {
   Theme theme = Theme::light();
   /// Width / height of the image, for framing.
   double aspect = 4.0 / 3.0;
+  /// The page's height in pixels and the layout's least text size (LayoutOptions::minTextPixels)
+  /// when they are known (the window): a view that sizes its cells to its text plans for the text
+  /// as large as the layout will make it. 0: a page of `aspect` with no least text size.
+  double pageHeight = 0, minTextPixels = 0;
+  /// The window's body text size in pixels (LayoutOptions::textPixels), when it sets one.
+  std::optional<double> textPixels = std::nullopt;
   /// A method brought forward, the others faded (highlightMethod); empty for none.
   std::string highlight;
 

@@ -51,7 +51,10 @@ class VectorDrag final : public DragGesture {
     if (!moved_) return;
     // The page is laid out in device pixels.
     const double ratio = view_.devicePixelRatioF();
+    // The drag's own edits are shown through the camera it began with.
+    view_.setShowingDrag(true);
     emit view_.vectorDragged(spherePointUnder(pointerRay(camera_, plot_, at.x() * ratio, at.y() * ratio)), finished);
+    view_.setShowingDrag(false);
   }
 
  private:

@@ -243,7 +243,7 @@ std::unique_ptr<DragGesture> ViewWidget::startDrag(const QMouseEvent& mouse) {
     const double ratio = devicePixelRatioF();
     const QPointF at = mouse.localPos() * ratio;
     if (!grabsVector(figureView_.layout(), scene_->scene().vector.normalized(), "v", at.x(), at.y(), 4 * ratio)) return nullptr;
-    userCamera_ = true;
+    dragHoldsCamera_ = true;
     return vectorDrag(*this, mouse.localPos(), camera, figureView_.layout().plot);
   }
   // A key's circle or a handle under the pointer: the drag moves it, and the camera stays.
@@ -338,10 +338,31 @@ void ViewWidget::followCamera() {
   if (!renderers_.scene || figure_.charts.size() > 0) return;
   vtkCamera* camera = renderers_.scene->GetActiveCamera();
   if (camera->GetMTime() == cameraStamp_) return;
-  const double ratio = devicePixelRatioF();
   const auto [width, height] = pipelineSize();
-  figureView_.update(figure_, width, height, viz::ViewLayoutOptions{true, 11 * ratio, windowTextPixels(*this)});
+  // Through the camera the student is turning.
+  viz::ViewLayoutOptions page = pageOptions();
+  page.keepCamera = true;
+  figureView_.update(figure_, width, height, page);
   cameraStamp_ = camera->GetMTime();
+}
+
+viz::ViewLayoutOptions ViewWidget::pageOptions() const {
+  // The window's text size, however large or small the view; never under 11 points.
+  return viz::ViewLayoutOptions{userCamera_ || dragHoldsCamera_, 11 * devicePixelRatioF(), windowTextPixels(*this)};
+}
+
+viz::ViewOptions ViewWidget::figureOptions() const {
+  const auto [width, height] = pipelineSize();
+  viz::ViewOptions options = viz::ViewOptions::of(scene_->scene(), double(width) / height);
+  options.time = time_;
+  options.theme = theme_;
+  options.highlight = highlight_;
+  // The figure is framed for the plot the window's text leaves it.
+  const viz::ViewLayoutOptions page = pageOptions();
+  options.pageHeight = height;
+  options.minTextPixels = page.minTextPixels;
+  options.textPixels = page.textPixels;
+  return options;
 }
 
 void ViewWidget::rebuild(bool render) {
@@ -353,14 +374,9 @@ void ViewWidget::rebuild(bool render) {
   }
   stale_ = false;
   // The renderers are laid out for the widget's size in device pixels.
-  const double ratio = devicePixelRatioF();
   const auto [width, height] = pipelineSize();
-  viz::ViewOptions options = viz::ViewOptions::of(scene_->scene(), double(width) / height);
-  options.time = time_;
-  options.theme = theme_;
-  options.highlight = highlight_;
-  // The window's text size, however large or small the view; never under 11 points.
-  const viz::ViewLayoutOptions layoutOptions{userCamera_ || dragHoldsCamera_, 11 * ratio, windowTextPixels(*this)};
+  const viz::ViewOptions options = figureOptions();
+  const viz::ViewLayoutOptions layoutOptions = pageOptions();
   try {
     figure_ = viz::buildFigure(*scene_, view_, options);
   } catch (const InvalidInput& e) {

@@ -17,6 +17,7 @@
 #include "drag_gestures.hpp"
 #include "quatviz/sampled_scene.hpp"
 #include "quatviz/viz/figure.hpp"
+#include "quatviz/viz/views.hpp"
 #include "quatviz/viz/vtk_figure.hpp"
 
 class vtkCamera;
@@ -51,6 +52,9 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   viz::CameraSpec camera() const;
   /// The figure last shown.
   const viz::Figure& figure() const { return figure_; }
+  /// What the view builds its figure with now: the time, theme, highlight and its page's shape
+  /// and text sizes (a scene must be shown).
+  viz::ViewOptions figureOptions() const;
   /// The view is on the screen and its last frame shows what it shows now (the scene, the time,
   /// the camera), laid out for its present size. What waits on the view (a test, a benchmark)
   /// waits for this, or for `isResting`, rather than for a time.
@@ -113,6 +117,8 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
  private:
   /// Updates the pipeline for the scene, time and size, and draws it unless a paint will.
   void rebuild(bool render = true);
+  /// How the page is laid out: the camera kept or framed afresh, the window's text sizes.
+  viz::ViewLayoutOptions pageOptions() const;
   /// Lays the labels out again through the camera the student is turning.
   void followCamera();
 

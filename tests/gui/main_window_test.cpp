@@ -346,11 +346,10 @@ class MainWindowTest : public QObject {
     for (gui::ViewWidget* view : {s3, body}) {
       const viz::Figure& f = view->figure();
       const int nlerp = int(std::find(f.methods.begin(), f.methods.end(), "nlerp") - f.methods.begin());
-      // The same figure without the highlight: built for the view's own shape, as the view builds it.
-      const double aspect = double(view->width()) / view->height();
+      // The same figure without the highlight, built as the view builds it.
       viz::Figure plain = viz::buildFigure(*window_->document().sampled(), view->view(), [&] {
-        auto o = viz::ViewOptions::of(window_->document().scene(), aspect);
-        o.time = window_->time();
+        viz::ViewOptions o = view->figureOptions();
+        o.highlight.clear();
         return o;
       }());
       QVERIFY2(f.lines.size() == plain.lines.size(), qPrintable(QString::fromStdString(viewName(view->view()) + ": " + (f.notes.empty() ? "" : f.notes[0]))));

@@ -343,18 +343,27 @@ std::string describedCaption(const Scene& scene) {
   std::vector<std::string> methods;
   for (const Method& m : scene.methods) methods.push_back(m.name());
   const std::size_t keys = scene.keys.size();
-  const bool longWay = scene.arc == Arc::Longest;
   std::string text = "As edited: " + joinedNames(methods) + (keys == 2 ? " from q₀ to q₁" : " through " + std::to_string(keys) + " keys");
-  if (longWay) text += " the long way round";
   // The turns from key to key, computed from the keys as they are now (no more than four named).
   if (keys == 2) {
-    text += longWay ? ", {long_angle} where the short way is {key_angle}" : ", {key_angle} apart";
+    text += ", {key_angle} apart";
   } else if (keys <= 5) {
     std::vector<std::string> turns;
     for (std::size_t i = 0; i + 1 < keys; ++i) turns.push_back("{key_angle:" + std::to_string(i) + "}");
     text += "; the turns from key to key: " + joinedNames(turns);
   }
   text += ".";
+  // The long way is taken only by the methods that see the quaternion's sign.
+  if (scene.arc == Arc::Longest) {
+    std::vector<std::string> longWay;
+    for (const Method& m : scene.methods) {
+      if (m.usesQuaternionSign() || m.isCurve()) longWay.push_back(m.name());
+    }
+    if (!longWay.empty()) {
+      text += " " + joinedNames(longWay) + (longWay.size() == 1 ? " takes" : " take") + " the long way round (−q)";
+      text += keys == 2 ? ", {long_angle}." : ".";
+    }
+  }
   if (scene.rbf) text += " The RBF edit has {handle_count} handles, {pinned_count} of them pinned.";
   return text;
 }

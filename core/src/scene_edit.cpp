@@ -156,6 +156,23 @@ struct Apply {
   }
 };
 
+/// Whether an edit changes what a scene's captions speak of: its keys, its methods, its arc.
+struct ChangesWhatCaptionsDescribe {
+  bool operator()(const SetKeyRotation&) const { return true; }
+  bool operator()(const SetKeyTime&) const { return true; }
+  bool operator()(const InsertKey&) const { return true; }
+  bool operator()(const AppendKey&) const { return true; }
+  bool operator()(const DuplicateKey&) const { return true; }
+  bool operator()(const RemoveKey&) const { return true; }
+  bool operator()(const MoveKey&) const { return true; }
+  bool operator()(const ShowMethod&) const { return true; }
+  bool operator()(const SetArc&) const { return true; }
+  template <typename Other>
+  bool operator()(const Other&) const {
+    return false;
+  }
+};
+
 struct Describe {
   std::string operator()(const SetKeyRotation& e) const { return "Edit key " + keyName(e.key); }
   std::string operator()(const SetKeyTime& e) const { return "Set the time of key " + keyName(e.key); }
@@ -197,10 +214,25 @@ SetKeyRotation SetKeyRotation::fromQuaternion(std::size_t key, const Quaternion<
 Scene edited(const Scene& scene, const SceneEdit& edit) {
   Scene result = scene;
   std::visit(Apply{result}, edit);
-  // The written captions describe the scene as written: an edited scene is described as it now is.
-  result.caption = describedCaption(result);
-  result.viewCaptions.clear();
-  checkCaption(result.caption, result);
+  // The written captions describe the scene's keys, methods and arc: once one of those is edited
+  // the scene is described as it now is. Other edits (the projection, v, a handle) keep them.
+  if (std::visit(ChangesWhatCaptionsDescribe{}, edit)) {
+    result.caption = describedCaption(result);
+    result.viewCaptions.clear();
+  }
+  // The captions' quantities must still be there.
+  try {
+    checkCaption(result.caption, result);
+  } catch (const InvalidInput& e) {
+    throw e.within("caption");
+  }
+  for (const auto& [view, text] : result.viewCaptions) {
+    try {
+      checkCaption(text, result);
+    } catch (const InvalidInput& e) {
+      throw e.within("caption." + viewName(view));
+    }
+  }
   return result;
 }
 

@@ -447,12 +447,15 @@ void MainWindow::fitLayout() {
     widths << std::clamp(w * 3 / 10, 220, w - 2 * side - 40);
   }
   resizeDocks(docks, widths, Qt::Horizontal);
-  // Up to six methods before the readouts scroll.
+  // A row per method before the readouts scroll, as long as they take under a quarter of the
+  // window's height (two rows at least).
   QDockWidget* readoutsDock = findChild<QDockWidget*>("readouts");
-  const int rows = std::clamp(static_cast<int>(document_.scene().methods.size()), 1, 6);
   const int title = readoutsDock->style()->pixelMetric(QStyle::PM_TitleBarHeight, nullptr, readoutsDock);
-  const int table = readouts_->horizontalHeader()->sizeHint().height() + rows * readouts_->verticalHeader()->defaultSectionSize() +
-                    2 * readouts_->frameWidth() + 2;
+  const int header = readouts_->horizontalHeader()->sizeHint().height() + 2 * readouts_->frameWidth() + 2;
+  const int rowHeight = readouts_->verticalHeader()->defaultSectionSize();
+  const int most = std::max(2, (height() / 4 - title - header) / rowHeight);
+  const int rows = std::clamp(static_cast<int>(document_.scene().methods.size()), 1, most);
+  const int table = header + rows * rowHeight;
   resizeDocks({readoutsDock}, {title + table}, Qt::Vertical);
 }
 

@@ -209,10 +209,20 @@ TEST(SceneEdit, AnEditedSceneIsDescribedAsItNowIs) {
   const Scene moved = edited(scene, SetKeyRotation::fromText(2, "axis-angle:0,0,1,150"));
   EXPECT_EQ(expandCaption(moved.caption, SampledScene(moved)).text,
             "As edited: slerp and squad through 3 keys; the turns from key to key: 90° and 60°.");
+  // The long way is said of the methods that take it: Euler angles do not see q's sign.
+  Scene withEuler = edited(scene, ShowMethod{Method::parse("euler:XYZ"), true});
+  withEuler = edited(edited(withEuler, RemoveKey{2}), SetArc{Arc::Longest});
+  EXPECT_EQ(expandCaption(withEuler.caption, SampledScene(withEuler)).text,
+            "As edited: slerp, squad and euler:XYZ from q₀ to q₁, 90° apart. slerp and squad take the long way round (−q), 270°.");
+  // What the captions do not speak of keeps them: the projection, the pole, v, the samples.
+  for (const SceneEdit& e : std::vector<SceneEdit>{SetProjection{ProjectionKind::Hopf}, SetVector{Vector3<double>(1, 0, 0)},
+                                                   SetSteps{scene.steps + 1}}) {
+    EXPECT_EQ(edited(scene, e).caption, scene.caption) << describe(e);
+  }
   // Each lesson's edited caption expands: every quantity it names is there.
   for (const auto& file : lessonFiles()) {
     const Scene lessonScene = loadScene(file);
-    const Scene e = edited(lessonScene, SetSteps{lessonScene.steps + 1});
+    const Scene e = edited(lessonScene, ShowMethod{Method::parse("slerp"), true});
     EXPECT_NO_THROW((void)expandCaption(e.caption, SampledScene(forFigures(e)))) << file;
   }
 }

@@ -620,9 +620,11 @@ class MainWindowTest : public QObject {
       QVERIFY(holder->width() < main->width());
     }
     for (const char* panel : {"keys", "methods"}) QVERIFY(window_->findChild<QDockWidget*>(panel)->width() < main->width());
-    // The readouts as tall as their rows (at most six), not a third of the window.
+    // The readouts as tall as their rows, under a quarter of the window.
     QTableWidget* readouts = window_->findChild<QTableWidget*>("readouts-table");
-    const int rows = std::min<int>(6, static_cast<int>(window_->document().scene().methods.size()));
+    QVERIFY(readouts->height() < window_->height() / 4);
+    const int most = std::max(2, (window_->height() / 4 - readouts->horizontalHeader()->height() - 30) / readouts->verticalHeader()->defaultSectionSize());
+    const int rows = std::min<int>(most, static_cast<int>(window_->document().scene().methods.size()));
     QVERIFY(readouts->height() <= readouts->horizontalHeader()->height() + (rows + 1) * readouts->verticalHeader()->defaultSectionSize() + 12);
     QVERIFY(readouts->height() >= readouts->horizontalHeader()->height() + rows * readouts->verticalHeader()->defaultSectionSize());
   }
@@ -834,11 +836,16 @@ class MainWindowTest : public QObject {
     gui::ViewWidget* main = window_->view(window_->mainView());
     QVERIFY(drawn({main}));
     const std::string written = main->figure().caption;
+    // The projection is not what the caption speaks of: it stays.
+    window_->document().apply(app::SetProjection{ProjectionKind::Hopf});
+    QVERIFY(drawn({main}));
+    QCOMPARE(main->figure().caption, written);
+    window_->document().undoStack()->undo();
     window_->document().apply(app::SetKeyRotation::fromText(0, "quat:1,0,0,0"));
     window_->document().apply(app::SetKeyRotation::fromText(1, "axis-angle:0,0,1,40"));
     QVERIFY(drawn({main}));
     QVERIFY(main->figure().caption != written);
-    QVERIFY2(main->figure().caption.find("320° where the short way is 40°") != std::string::npos, main->figure().caption.c_str());
+    QVERIFY2(main->figure().caption.find("40° apart. slerp, nlerp and lerp take the long way round (−q), 320°.") != std::string::npos, main->figure().caption.c_str());
     window_->document().undoStack()->undo();
     window_->document().undoStack()->undo();
     QVERIFY(drawn({main}));

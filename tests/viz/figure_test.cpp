@@ -580,5 +580,34 @@ TEST(Dashes, FollowThePattern) {
   EXPECT_EQ(dashes.size(), 4u);
 }
 
+// Every kind of method has a look of its own (no two share a colour with their pattern or their
+// marker: lerp and squad were both orange squares), and keeps it in every figure whatever else
+// the figure shows.
+TEST(Styles, EachMethodKeepsALookOfItsOwnInEveryFigure) {
+  const std::vector<Method> all = Method::all();
+  for (const Theme& theme : {Theme::light(), Theme::dark()}) {
+    std::vector<MethodStyle> own;
+    for (const Method& m : all) own.push_back(methodStyles({m}, theme).front());
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      for (std::size_t j = i + 1; j < all.size(); ++j) {
+        const bool alike = own[i].colour == own[j].colour && (own[i].dash == own[j].dash || own[i].shape == own[j].shape);
+        EXPECT_FALSE(alike) << all[i].name() << " and " << all[j].name();
+      }
+    }
+    // Every subset of the kinds (by a fixed pseudo-random choice): each method as alone.
+    unsigned state = 12345;
+    for (int trial = 0; trial < 200; ++trial) {
+      std::vector<Method> some;
+      std::vector<std::size_t> which;
+      for (std::size_t i = 0; i < all.size(); ++i) {
+        state = state * 1103515245u + 12345u;
+        if ((state >> 16) % 3 == 0) some.push_back(all[i]), which.push_back(i);
+      }
+      const auto styles = methodStyles(some, theme);
+      for (std::size_t k = 0; k < some.size(); ++k) EXPECT_EQ(styles[k], own[which[k]]) << some[k].name() << " in figure " << trial;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace quatviz::viz

@@ -31,27 +31,30 @@ Rgb onBackground(const Rgb& c, const Theme& theme) {
   return c;
 }
 
-/// Each kind's own look: colour, pattern and shape together, so a method is told apart by any one.
+/// Each kind's own look: colour, pattern and shape together, so a method is told apart by any
+/// one. No two kinds share a colour with either their pattern or their marker, so every method
+/// keeps its look in every figure, whatever else is shown (only two Euler or fixed orders of one
+/// figure are set apart by methodStyles).
 MethodStyle ownStyle(const Method& method, const Theme& theme) {
   using namespace okabe_ito;
+  // Okabe-Ito yellow is too pale on white, and darkened it is taken for orange by protanopes:
+  // a mid grey in the light theme.
+  const Rgb matrixColour = theme.kind == ThemeKind::Light ? Rgb{0.45, 0.45, 0.45} : yellow;
   switch (method.kind) {
     case MethodKind::Slerp: return {blue, Dash::Solid, MarkerShape::Circle};
+    case MethodKind::PiecewiseSlerp: return {blue, Dash::DashDot, MarkerShape::TriangleUp};
     case MethodKind::SlerpPower: return {skyBlue, Dash::Dashed, MarkerShape::Diamond};
+    case MethodKind::Incremental: return {skyBlue, Dash::Dotted, MarkerShape::Square};
     case MethodKind::Lerp: return {vermillion, Dash::Solid, MarkerShape::Square};
+    case MethodKind::Squad: return {vermillion, Dash::Dashed, MarkerShape::Diamond};
     case MethodKind::Nlerp: return {orange, Dash::Dashed, MarkerShape::TriangleUp};
+    case MethodKind::Bezier: return {orange, Dash::DashDot, MarkerShape::Diamond};
     case MethodKind::AxisAngle: return {bluishGreen, Dash::DashDot, MarkerShape::Diamond};
     case MethodKind::Euler: return {reddishPurple, Dash::Solid, MarkerShape::TriangleDown};
+    case MethodKind::BSpline: return {reddishPurple, Dash::Dotted, MarkerShape::Circle};
     case MethodKind::Fixed: return {theme.ink, Dash::Dashed, MarkerShape::Square};
-    // Okabe-Ito yellow is too pale on white, and darkened it is taken for orange by protanopes:
-    // a mid grey in the light theme.
-    case MethodKind::Matrix:
-      return {theme.kind == ThemeKind::Light ? Rgb{0.45, 0.45, 0.45} : yellow, Dash::Dotted, MarkerShape::Circle};
-    case MethodKind::Incremental: return {bluishGreen, Dash::Dashed, MarkerShape::Square};
-    case MethodKind::PiecewiseSlerp: return {blue, Dash::Solid, MarkerShape::Circle};
-    case MethodKind::Squad: return {vermillion, Dash::Dashed, MarkerShape::Square};
-    case MethodKind::Bezier: return {bluishGreen, Dash::DashDot, MarkerShape::Diamond};
-    case MethodKind::BSpline: return {reddishPurple, Dash::Dotted, MarkerShape::TriangleDown};
     case MethodKind::SpaceTime: return {theme.ink, Dash::Solid, MarkerShape::TriangleUp};
+    case MethodKind::Matrix: return {matrixColour, Dash::Dotted, MarkerShape::Circle};
   }
   return {theme.ink};
 }
@@ -75,15 +78,16 @@ std::vector<MethodStyle> methodStyles(const std::vector<Method>& methods, const 
   constexpr MarkerShape shapes[] = {MarkerShape::Circle, MarkerShape::Square, MarkerShape::Diamond, MarkerShape::TriangleUp,
                                     MarkerShape::TriangleDown};
   std::vector<MethodStyle> styles;
-  auto looksTaken = [&](const Rgb& c, Dash d) {
-    return std::any_of(styles.begin(), styles.end(), [&](const MethodStyle& s) { return s.colour == c && s.dash == d; });
+  // Alike: the same colour with the same pattern or the same marker.
+  auto looksTaken = [&](const Rgb& c, Dash d, MarkerShape m) {
+    return std::any_of(styles.begin(), styles.end(), [&](const MethodStyle& s) { return s.colour == c && (s.dash == d || s.shape == m); });
   };
   auto colourTaken = [&](const Rgb& c) {
     return std::any_of(styles.begin(), styles.end(), [&](const MethodStyle& s) { return s.colour == c; });
   };
   for (std::size_t i = 0; i < methods.size(); ++i) {
     MethodStyle style = themedStyle(methods[i], theme);
-    if (looksTaken(style.colour, style.dash)) {
+    if (looksTaken(style.colour, style.dash, style.shape)) {
       // A colour no other method of the figure has, with the method's own pattern; else any
       // colour and pattern pair that is free.
       auto free = std::find_if(colours.begin(), colours.end(), [&](const Rgb& c) { return !colourTaken(c); });
@@ -92,12 +96,13 @@ std::vector<MethodStyle> methodStyles(const std::vector<Method>& methods, const 
       } else {
         bool found = false;
         for (Dash d : dashes) {
-          for (const Rgb& c : colours) {
-            if (!found && !looksTaken(c, d)) style.colour = c, style.dash = d, found = true;
+          for (MarkerShape m : shapes) {
+            for (const Rgb& c : colours) {
+              if (!found && !looksTaken(c, d, m)) style.colour = c, style.dash = d, style.shape = m, found = true;
+            }
           }
         }
       }
-      style.shape = shapes[(static_cast<std::size_t>(style.shape) + i) % std::size(shapes)];
     }
     styles.push_back(style);
   }

@@ -169,11 +169,12 @@ QString styleKey(const viz::MethodStyle& style) {
 
 }  // namespace
 
-/// Shows the numbers of the key table to 6 significant digits; editing a cell starts from the
-/// full value it holds.
+/// Shows the numbers of the key table to 6 significant digits (in the "as given" column only
+/// those a drag wrote, of more than 12 digits: what was typed shows as typed); editing a cell
+/// starts from the full value it holds.
 class RoundedNumbers : public QStyledItemDelegate {
  public:
-  using QStyledItemDelegate::QStyledItemDelegate;
+  explicit RoundedNumbers(QObject* parent, int longerThan = 0) : QStyledItemDelegate(parent), longerThan_(longerThan) {}
   QString displayText(const QVariant& value, const QLocale& locale) const override {
     const QString text = value.toString();
     static const QRegularExpression number(R"([-+]?(\d+\.\d*|\.\d+|\d+)([eE][-+]?\d+)?)");
@@ -183,12 +184,20 @@ class RoundedNumbers : public QStyledItemDelegate {
       const auto m = it.next();
       out += text.mid(last, m.capturedStart() - last);
       const double v = m.captured().toDouble();
-      out += std::abs(v) < 1e-12 ? QString("0") : QString::number(v, 'g', 6);
+      // Significant digits: the mantissa's, its leading zeros left out.
+      QString mantissa = m.captured(1);
+      mantissa.remove('.').remove(QRegularExpression("^0+"));
+      const int digits = int(mantissa.size());
+      if (digits <= longerThan_) out += m.captured();
+      else out += std::abs(v) < 1e-12 ? QString("0") : QString::number(v, 'g', 6);
       last = m.capturedEnd();
     }
     out += text.mid(last);
     return QStyledItemDelegate::displayText(out, locale);
   }
+
+ private:
+  int longerThan_;
 };
 
 /// The window's style, with check boxes and radio buttons outlined in the text's colour: on the
@@ -630,6 +639,7 @@ void MainWindow::buildKeyEditor() {
   keyTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
   // The computed forms rounded for reading; the key as given is shown as typed.
   for (int c = 2; c < 7; ++c) keyTable_->setItemDelegateForColumn(c, new RoundedNumbers(keyTable_));
+  keyTable_->setItemDelegateForColumn(1, new RoundedNumbers(keyTable_, 12));
   keyTable_->setToolTip("Edit a key in any representation: the others follow. Entries that are not valid are refused "
                         "with the reason below, and the key keeps its value.");
   // Room for three keys before it scrolls.

@@ -27,6 +27,7 @@
 #include <QSlider>
 #include <QStatusBar>
 #include <QStyle>
+#include <QStyledItemDelegate>
 #include <QStyleOptionSlider>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -694,6 +695,12 @@ class MainWindowTest : public QObject {
     QCOMPARE(window_->keyTable()->item(1, 0)->text(), QString("0.7"));
     QVERIFY(window_->editKeyCell(1, 1, "quat:0.123456789,-0.987654321,0.555555555,-0.333333333"));
     QTableWidget* table = window_->keyTable();
+    // As typed, the key shows as typed; as a drag wrote it (17 digits), rounded for reading.
+    auto* asGiven = static_cast<QStyledItemDelegate*>(table->itemDelegateForColumn(1));
+    QCOMPARE(asGiven->displayText(table->item(1, 1)->text(), QLocale()), QString("quat:0.123456789,-0.987654321,0.555555555,-0.333333333"));
+    window_->document().apply(app::SetKeyRotation::fromQuaternion(1, Quaternion<double>(0.3728005020323569, 0.1, 0.2, 0.3)));
+    QVERIFY(table->item(1, 1)->text().size() > 40);
+    QCOMPARE(asGiven->displayText(table->item(1, 1)->text(), QLocale()), QString("quat:0.705813,0.189327,0.378655,0.567982"));
     for (QTableWidget* t : {table, window_->findChild<QTableWidget*>("readouts-table")}) {
       for (int c = 0; c + 1 < t->columnCount(); ++c) {
         QVERIFY2(t->columnWidth(c) >= static_cast<QAbstractItemView*>(t)->sizeHintForColumn(c), qPrintable(QString("column %1").arg(c)));

@@ -25,10 +25,13 @@ The checks are core's, the same as the CLI's: this package converts arguments an
 """
 
 import collections
+import functools
+import inspect
 import json
 import os
 import sys
 import tempfile
+import warnings
 
 try:
     import numpy as np
@@ -45,7 +48,7 @@ from . import _core
 from ._core import InvalidInput, IoError, Unavailable, __version__, easings, formats, methods
 
 __all__ = [
-    "InvalidInput", "IoError", "Unavailable", "LIMITS", "Samples", "Scene", "Figure",
+    "InvalidInput", "IoError", "Unavailable", "QuatvizWarning", "LIMITS", "Samples", "Scene", "Figure",
     "rotation", "convert", "formats", "methods", "sample", "sample_keys", "sample_at",
     "multiply", "conjugate", "inverse", "normalize", "exp", "log", "rotate",
     "as_matrix", "from_matrix", "as_rotvec", "from_rotvec", "magnitude", "identity", "as_euler", "from_euler", "scipy_sequence", "from_scipy_sequence",
@@ -62,16 +65,78 @@ Samples.__doc__ = "Samples of a path: times t (N,) and unit quaternions q (N, 4)
 _ORDERS = ("wxyz", "xyzw")
 
 
+class QuatvizWarning(UserWarning):
+    """What the CLI says as a warning: a ROT normalized, a gimbal lock met (``warnings.warn``)."""
+
+
+def _keyword_options(function):
+    """The options after a function's data are keyword-only. Given by position (scipy's habit,
+    ``from_euler(angles, "xyz", "xyzw")``) they are a TypeError naming the keyword meant, never
+    silently taken for another option."""
+    parameters = inspect.signature(function).parameters.values()
+    positional = [p.name for p in parameters if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)]
+    options = [p.name for p in parameters if p.kind == p.KEYWORD_ONLY]
+
+    def meant(value, index):
+        if "order" in options and isinstance(value, str) and value in _ORDERS:
+            return "order"
+        if "degrees" in options and isinstance(value, (bool, np.bool_)):
+            return "degrees"
+        return options[index] if index < len(options) else "?"
+
+    @functools.wraps(function)
+    def checked(*args, **kwargs):
+        if len(args) > len(positional):
+            extra = args[len(positional):]
+            named = ", ".join(f"{meant(v, i)}={v!r}" for i, v in enumerate(extra))
+            raise TypeError(f"{function.__name__}() takes {len(positional)} positional arguments ({', '.join(positional)}); "
+                            f"its options are keyword-only: {function.__name__}(..., {named})")
+        return function(*args, **kwargs)
+
+    return checked
+
+
+def _flag(value, name):
+    """A bool option (degrees=, long_path=): anything else is a TypeError, not a truth value."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False, got {value!r}")
+    return bool(value)
+
+
 def _check_order(order):
     if order not in _ORDERS:
         raise InvalidInput(f"order {order!r}: expected 'wxyz' or 'xyzw'")
 
 
+def _rot(text, name="rot"):
+    """The unit quaternion (w, x, y, z) of a ROT text; the CLI's warnings (a quaternion normalized)
+    as QuatvizWarning."""
+    # A lone ROT is reported in the CLI's words; one of a list by its place in it.
+    try:
+        q = _core.rotation(text)
+    except InvalidInput as e:
+        if name == "rot":
+            raise
+        raise InvalidInput(f"{name}: {e}") from None
+    for message in _core.rotation_warnings(text):
+        warnings.warn((message if name == "rot" else f"{name}: {message.removeprefix('warning: ')}"), QuatvizWarning, stacklevel=3)
+    return q
+
+
+def _is_rotation_object(q):
+    return hasattr(q, "as_quat") and hasattr(q, "as_matrix")
+
+
 def _in(q, order, name="q"):
-    """A quaternion array in the library's (w, x, y, z) layout (a scipy Rotation is taken as it is)."""
+    """A quaternion array in the library's (w, x, y, z) layout: quaternions in `order`, ROT text
+    (one, or a list of them), or a scipy Rotation (taken as it is)."""
     _check_order(order)
-    if hasattr(q, "as_quat") and hasattr(q, "as_matrix"):
+    if _is_rotation_object(q):
         return np.roll(np.asarray(q.as_quat(), dtype=float), 1, axis=-1)
+    if isinstance(q, str):
+        return _rot(q, name)
+    if isinstance(q, (list, tuple)) and len(q) > 0 and all(isinstance(r, str) for r in q):
+        return np.array([_rot(r, f"{name}[{i}]") for i, r in enumerate(q)])
     try:
         a = np.asarray(q, dtype=float)
     except (TypeError, ValueError):
@@ -149,26 +214,31 @@ def _one(result, single):
 # -- Rotations -------------------------------------------------------------------------------
 
 
-def rotation(rot, order="wxyz"):
-    """The unit quaternion of a ROT text, e.g. rotation("axis-angle:0,0,1,90")."""
+@_keyword_options
+def rotation(rot, *, order="wxyz"):
+    """The unit quaternion of a ROT text, e.g. rotation("axis-angle:0,0,1,90"). A quaternion that
+    is not of unit length is normalized with a QuatvizWarning, as the CLI warns."""
     if not isinstance(rot, str):
         raise InvalidInput(f"a ROT is text such as 'axis-angle:0,0,1,90', got {type(rot).__name__}")
-    return _out(_core.rotation(rot), order)
+    return _out(_rot(rot), order)
 
 
-def convert(rot, to, order="wxyz"):
+@_keyword_options
+def convert(rot, to, *, order="wxyz"):
     """The ROT text of a rotation (a ROT or a quaternion) in another format: quat, matrix,
     axis-angle, euler:ORDER, fixed:ORDER, scipy:SEQ."""
     return _core.convert(_key(rot, order, "rot"), to)
 
 
-def identity(count=None, order="wxyz"):
+@_keyword_options
+def identity(count=None, *, order="wxyz"):
     """The identity rotation (4,), or count of them (count, 4)."""
     q = np.array([1.0, 0, 0, 0]) if count is None else np.tile([1.0, 0, 0, 0], (_count(count, "count", 10**9), 1))
     return _out(q, order)
 
 
-def multiply(a, b, order="wxyz"):
+@_keyword_options
+def multiply(a, b, *, order="wxyz"):
     """The Hamilton product a b, row by row (a single row broadcasts)."""
     x, y, single = _pair(a, b, order)
     return _out(_one(_core.multiply(x, y), single), order)
@@ -179,68 +249,87 @@ def _each(function, q, order):
     return _out(_same_shape(function(a), a), order)
 
 
-def conjugate(q, order="wxyz"):
+@_keyword_options
+def conjugate(q, *, order="wxyz"):
     """[w, -v] for each row: the inverse rotation of a unit quaternion."""
     return _each(_core.conjugate, q, order)
 
 
-def inverse(q, order="wxyz"):
+@_keyword_options
+def inverse(q, *, order="wxyz"):
     """q^-1 = conj(q) / |q|^2 for each row; a zero quaternion is refused."""
     return _each(_core.inverse, q, order)
 
 
-def normalize(q, order="wxyz"):
+@_keyword_options
+def normalize(q, *, order="wxyz"):
     """q / |q| for each row; a zero quaternion is refused."""
     return _each(_core.normalize, q, order)
 
 
-def exp(q, order="wxyz"):
+@_keyword_options
+def exp(q, *, order="wxyz"):
     """The quaternion exponential e^w [cos|v|, v/|v| sin|v|] of each row."""
     return _each(_core.exp, q, order)
 
 
-def log(q, order="wxyz"):
+@_keyword_options
+def log(q, *, order="wxyz"):
     """The quaternion logarithm [ln|q|, v/|v| atan2(|v|, w)] of each row, of the quaternion as
     given: for w < 0 (the long way round to the rotation) it is longer than half the rotation
     vector. as_rotvec gives the rotation's own, the short way."""
     return _each(_core.log, q, order)
 
 
-def as_rotvec(q, order="wxyz"):
-    """Rotation vectors (axis times angle in radians, angle in [0, pi]) of the rotations, as scipy's as_rotvec."""
+@_keyword_options
+def as_rotvec(q, *, degrees=False, order="wxyz"):
+    """Rotation vectors (axis times angle, in radians or with degrees=True in degrees; the angle in
+    [0, pi]) of the rotations, as scipy's as_rotvec."""
+    degrees = _flag(degrees, "degrees")
     a = _in(q, order)
     unit = np.atleast_2d(_core.normalize(a))
     unit = unit * np.where(unit[:, :1] < 0, -1.0, 1.0)
-    return _same_shape(2 * np.atleast_2d(_core.log(unit))[:, 1:], a)
+    v = _same_shape(2 * np.atleast_2d(_core.log(unit))[:, 1:], a)
+    return np.degrees(v) if degrees else v
 
 
-def from_rotvec(v, order="wxyz"):
-    """Unit quaternions of rotation vectors (axis times angle in radians)."""
+@_keyword_options
+def from_rotvec(v, *, degrees=False, order="wxyz"):
+    """Unit quaternions of rotation vectors (axis times angle, in radians or with degrees=True in
+    degrees)."""
     a = _vectors(v, "v")
+    if not np.all(np.isfinite(a)):
+        raise InvalidInput(f"v: row {int(np.argmax(~np.all(np.isfinite(np.atleast_2d(a)), axis=1)))} is not finite")
+    if _flag(degrees, "degrees"):
+        a = np.radians(a)
     r = _core.exp(np.column_stack([np.zeros(len(np.atleast_2d(a))), np.atleast_2d(a) / 2]))
     return _out(_same_shape(r, a), order)
 
 
-def magnitude(q, order="wxyz"):
+@_keyword_options
+def magnitude(q, *, order="wxyz"):
     """The rotation angle in [0, pi] of each rotation (scipy's magnitude)."""
     a = _in(q, order)
     return geodesic_distance(a, identity())
 
 
-def rotate(q, v, order="wxyz"):
+@_keyword_options
+def rotate(q, v, *, order="wxyz"):
     """q v q^-1: the vectors v (N, 3) turned by the rotations q."""
     a, vectors = _in(q, order), _vectors(v, "v")
     r = _core.rotate(a, vectors)
     return r[0] if a.ndim == 1 and vectors.ndim == 1 else r
 
 
-def as_matrix(q, order="wxyz"):
+@_keyword_options
+def as_matrix(q, *, order="wxyz"):
     """Rotation matrices (N, 3, 3) of the quaternions."""
     a = _in(q, order)
     return _same_shape(_core.matrix(a), a)
 
 
-def from_matrix(matrices, order="wxyz", orthonormalize=False):
+@_keyword_options
+def from_matrix(matrices, *, order="wxyz", orthonormalize=False):
     """Unit quaternions (w >= 0) of rotation matrices (3, 3) or (N, 3, 3). A matrix more than 1e-6
     from a rotation is refused, as the CLI refuses it, unless orthonormalize=True, which takes the
     nearest rotation (by SVD) of any matrix with a positive determinant, as scipy does."""
@@ -276,15 +365,44 @@ def _convention(convention):
     return _core.from_scipy_sequence(convention)
 
 
-def as_euler(q, convention, degrees=False, order="wxyz"):
-    """Angles (N, 3) of the rotations in a convention: "euler:ZYX", "fixed:XYZ", or scipy's "ZYX" / "xyz"."""
+def _scipy_argument_order(first, second, function, data):
+    """scipy's from_euler(seq, angles) / as_euler(seq) habit, caught before it becomes a
+    confusing error."""
+    if isinstance(first, str) and ":" not in first and not isinstance(second, str):
+        raise TypeError(f"quatviz takes ({data}, convention), scipy takes (seq, ...): {function}({data}, {first!r})")
+
+
+def _warn_gimbal_lock(angles, convention):
+    """scipy's warning, where the middle angle of a triad is at its lock (the first and third
+    angles then turn about one axis and only their sum is determined)."""
+    axes = convention.partition(":")[2]
+    middle = np.atleast_2d(angles)[:, 1]
+    near = np.abs(np.sin(middle)) if axes[0] == axes[2] else np.abs(np.cos(middle))
+    locked = np.flatnonzero(near < 1e-7)
+    if len(locked):
+        warnings.warn(f"gimbal lock at row {int(locked[0])}" + (f" and {len(locked) - 1} more" if len(locked) > 1 else "") +
+                      f": the {convention} middle angle is at its lock; the first and third angles are split as the CLI splits them",
+                      QuatvizWarning, stacklevel=3)
+
+
+@_keyword_options
+def as_euler(q, convention, *, degrees=False, order="wxyz"):
+    """Angles (N, 3) of the rotations in a convention: "euler:ZYX", "fixed:XYZ", or scipy's "ZYX" / "xyz".
+    A QuatvizWarning says where a triad is at its gimbal lock, as scipy warns."""
+    _scipy_argument_order(q, convention, "as_euler", "q")
+    degrees = _flag(degrees, "degrees")
     given = _in(q, order)
-    a = _core.euler_angles(given, _convention(convention))
+    name = _convention(convention)
+    a = _core.euler_angles(given, name)
+    _warn_gimbal_lock(a, name)
     return _same_shape(np.degrees(a) if degrees else a, given)
 
 
-def from_euler(angles, convention, degrees=False, order="wxyz"):
+@_keyword_options
+def from_euler(angles, convention, *, degrees=False, order="wxyz"):
     """Rotations of angle triads in a convention ("euler:ZYX", "fixed:XYZ", scipy's "ZYX" / "xyz")."""
+    _scipy_argument_order(angles, convention, "from_euler", "angles")
+    degrees = _flag(degrees, "degrees")
     a = _vectors(angles, "angles")
     r = _core.from_euler_angles(np.radians(a) if degrees else a, _convention(convention))
     return _out(_same_shape(r, a), order)
@@ -302,12 +420,17 @@ def from_scipy_sequence(seq):
     return _convention(seq)
 
 
-def from_scipy(rotation, order="wxyz"):
+@_keyword_options
+def from_scipy(rotation, *, order="wxyz"):
     """The quaternions of a scipy.spatial.transform.Rotation (one or many)."""
+    if not _is_rotation_object(rotation):
+        raise InvalidInput(f"rotation must be a scipy Rotation, got {type(rotation).__name__} (quaternion arrays are taken as they are, "
+                           "with order='xyzw' for scipy's layout)")
     return _out(np.roll(np.asarray(rotation.as_quat(), dtype=float), 1, axis=-1), order)
 
 
-def to_scipy(q, order="wxyz"):
+@_keyword_options
+def to_scipy(q, *, order="wxyz"):
     """A scipy.spatial.transform.Rotation of the quaternions (needs scipy)."""
     from scipy.spatial.transform import Rotation
 
@@ -317,10 +440,11 @@ def to_scipy(q, order="wxyz"):
 # -- Methods ---------------------------------------------------------------------------------
 
 
-def sample(method, q0, q1, steps, long_path=False, order="wxyz"):
+@_keyword_options
+def sample(method, q0, q1, steps, *, long_path=False, order="wxyz"):
     """steps + 1 samples of a two-key method at t = i / steps, e.g.
     sample("slerp", "quat:1,0,0,0", "axis-angle:0,0,1,90", 4). Keys are ROT texts or quaternions."""
-    t, q = _core.sample(method, _key(q0, order, "q0"), _key(q1, order, "q1"), _whole(steps, "steps"), long_path)
+    t, q = _core.sample(method, _key(q0, order, "q0"), _key(q1, order, "q1"), _whole(steps, "steps"), _flag(long_path, "long_path"))
     return Samples(t, _out(q, order))
 
 
@@ -330,25 +454,29 @@ def _keys(keys, order):
     return [_key(k, order, f"keys[{i}]") for i, k in enumerate(keys)]
 
 
-def sample_keys(method, keys, steps, times=None, long_path=False, order="wxyz"):
+@_keyword_options
+def sample_keys(method, keys, steps, times=None, *, long_path=False, order="wxyz"):
     """steps + 1 samples over K keys (two-key methods segment by segment, curves through all keys);
     times default to evenly spread over [0, 1]."""
     t, q = _core.sample_keys(method, _keys(keys, order), _whole(steps, "steps"), None if times is None else list(times), long_path)
     return Samples(t, _out(q, order))
 
 
-def sample_at(method, keys, t, times=None, long_path=False, order="wxyz"):
+@_keyword_options
+def sample_at(method, keys, t, times=None, *, long_path=False, order="wxyz"):
     """The method through the keys at the times t (clamped to the key range)."""
     ts, q = _core.sample_keys_at(method, _keys(keys, order), np.atleast_1d(np.asarray(t, dtype=float)), None if times is None else list(times), long_path)
     return Samples(ts, _out(q, order))
 
 
-def metrics(q, t=None, order="wxyz"):
+@_keyword_options
+def metrics(q, t=None, *, order="wxyz"):
     """Step angles, angular speed, spacing ratio, coefficient of variation and norm error of sampled paths."""
     return _core.measure_path(_in(q, order), None if t is None else np.asarray(t, dtype=float))
 
 
-def project(q, projection="stereographic", pole=None, axis=None, order="wxyz"):
+@_keyword_options
+def project(q, *, projection="stereographic", pole=None, axis=None, order="wxyz"):
     """Points (N, 3) of S^3 in 3D and flags (1: clamped near the pole, 2: a new piece starts):
     "stereographic", "log-ball", "hemisphere" or "hopf"."""
     a = _in(q, order)
@@ -356,7 +484,8 @@ def project(q, projection="stereographic", pole=None, axis=None, order="wxyz"):
     return (points[0], flags[0]) if a.ndim == 1 else (points, flags)
 
 
-def unproject(points, projection="stereographic", pole=None, order="wxyz"):
+@_keyword_options
+def unproject(points, *, projection="stereographic", pole=None, order="wxyz"):
     """The quaternions the points of a projection show (not for the Hopf map, which forgets a fibre)."""
     p = _vectors(points, "points")
     return _out(_same_shape(_core.unproject(np.atleast_2d(p), projection, None if pole is None else _key(pole, order, "pole")), p), order)
@@ -400,66 +529,84 @@ def incremental(axis=(0, 0, 1), degrees_per_frame=1.0, frames=3600, precision="f
 # -- Sets and sequences ----------------------------------------------------------------------
 
 
-def geodesic_distance(a, b, order="wxyz"):
+@_keyword_options
+def geodesic_distance(a, b, *, order="wxyz"):
     """The angle (radians) of the rotation from a to b, row by row (a single row broadcasts)."""
     x, y, single = _pair(a, b, order)
     return _one(_core.geodesic_distance(x, y), single)
 
 
-def chordal_distance(a, b, order="wxyz"):
+@_keyword_options
+def chordal_distance(a, b, *, order="wxyz"):
     """||R(a) - R(b)||_F = 2 sqrt(2) sin(angle / 2), row by row (a single row broadcasts)."""
     x, y, single = _pair(a, b, order)
     return _one(_core.chordal_distance(x, y), single)
 
 
-def quaternion_distance(a, b, order="wxyz"):
+@_keyword_options
+def quaternion_distance(a, b, *, order="wxyz"):
     """min(|a - b|, |a + b|) of the normalized quaternions, row by row (a single row broadcasts)."""
     x, y, single = _pair(a, b, order)
     return _one(_core.quaternion_distance(x, y), single)
 
 
-def chordal_mean(q, weights=None, order="wxyz"):
+@_keyword_options
+def chordal_mean(q, weights=None, *, order="wxyz"):
     """The chordal L2 mean (minimizes the sum of ||R - R_i||_F^2; what scipy's Rotation.mean gives)."""
     return _out(_core.chordal_mean(np.atleast_2d(_in(q, order)), None if weights is None else np.asarray(weights, dtype=float)), order)
 
 
-def geodesic_mean(q, weights=None, tolerance=1e-14, max_iterations=200, order="wxyz"):
+@_keyword_options
+def geodesic_mean(q, weights=None, *, tolerance=1e-14, max_iterations=200, order="wxyz"):
     """The geodesic (Karcher) mean (minimizes the sum of squared rotation angles to the R_i)."""
     mean, _ = _core.geodesic_mean(np.atleast_2d(_in(q, order)), None if weights is None else np.asarray(weights, dtype=float), tolerance, _whole(max_iterations, "max_iterations"))
     return _out(mean, order)
 
 
-def random_rotations(count, seed, order="wxyz"):
-    """count rotations uniform on SO(3), the same for the same seed on every machine."""
+@_keyword_options
+def random_rotations(count, seed=None, *, order="wxyz"):
+    """count rotations uniform on SO(3). seed: a whole number (the same rotations for the same
+    seed on every machine), a numpy Generator (drawn from, as scipy's random does), or None (fresh
+    ones each call)."""
+    if seed is None:
+        seed = np.random.default_rng()
+    if isinstance(seed, np.random.Generator):
+        seed = int(seed.integers(0, 2**63, dtype=np.int64))
     seed = _count(seed, "seed", 2**64 - 1)
     return _out(_core.random_rotations(_count(count, "count", 100_000_000), seed), order)
 
 
-def angular_velocity(q, t, frame="world", order="wxyz"):
+@_keyword_options
+def angular_velocity(q, t, *, frame="world", order="wxyz"):
     """Angular velocity (N, 3), rad per unit t, at each sample: "world" (spatial) or "body" frame."""
     return _core.angular_velocity(_in(q, order), np.asarray(t, dtype=float), frame)
 
 
-def angular_acceleration(q, t, frame="world", order="wxyz"):
+@_keyword_options
+def angular_acceleration(q, t, *, frame="world", order="wxyz"):
     """Angular acceleration (N, 3) at each sample, the derivative of angular_velocity."""
     return _core.angular_acceleration(_in(q, order), np.asarray(t, dtype=float), frame)
 
 
-def slerp_angular_velocity(q0, q1, frame="world", long_path=False, order="wxyz"):
+@_keyword_options
+def slerp_angular_velocity(q0, q1, *, frame="world", long_path=False, order="wxyz"):
     """Slerp's constant angular velocity from q0 to q1 over a unit of time, in closed form."""
     return _core.slerp_angular_velocity(_key(q0, order), _key(q1, order), frame, long_path)
 
 
-def sign_continuous(q, order="wxyz"):
+@_keyword_options
+def sign_continuous(q, *, order="wxyz"):
     """The same rotations with q_i negated wherever it jumps to the other side of S^3 from q_{i-1}."""
     a = _in(q, order)
     fixed, _ = _core.sign_continuous(a)
     return _out(_same_shape(fixed, a), order)
 
 
-def unwrap_euler(angles, convention, degrees=False):
+@_keyword_options
+def unwrap_euler(angles, convention, *, degrees=False):
     """Euler or fixed triads made continuous (Blender's discontinuity filter): whole turns and the
     other solution of each rotation, whichever is nearest the triad before."""
+    degrees = _flag(degrees, "degrees")
     a = _vectors(angles, "angles")
     r = _same_shape(_core.unwrap_euler(np.radians(a) if degrees else a, _convention(convention)), a)
     return np.degrees(r) if degrees else r

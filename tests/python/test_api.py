@@ -23,7 +23,7 @@ def test_angular_velocity_converges_at_second_order_on_uneven_times_against_rota
     for n in (500, 1000):
         t = 0.5 + 3 * np.cumsum(np.r_[0, np.tile([0.5, 1.5], n)]) / (2 * n)
         q = qv.sign_continuous(qv.from_scipy(spline(t)))
-        errors.append(np.abs(qv.angular_velocity(q, t, "body") - spline(t, 1)).max())
+        errors.append(np.abs(qv.angular_velocity(q, t, frame="body") - spline(t, 1)).max())
     assert errors[0] / errors[1] > 3.5
 
 

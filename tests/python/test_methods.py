@@ -77,22 +77,22 @@ def test_the_angular_rate_of_scipys_rotation_spline_is_the_body_angular_velocity
     q = qv.sign_continuous(qv.from_scipy(spline(t)))
     rate = spline(t, 1)
     # Second-order differences at h = 1.5e-3: errors of order 1e-5 against rates of order 1.
-    assert np.abs(qv.angular_velocity(q, t, "body") - rate).max() < 5e-5
-    world = qv.angular_velocity(q, t, "world")
+    assert np.abs(qv.angular_velocity(q, t, frame="body") - rate).max() < 5e-5
+    world = qv.angular_velocity(q, t, frame="world")
     assert np.allclose(world, qv.rotate(q, rate), atol=5e-5)
     # Accelerations away from the knots, where the spline's third derivative jumps.
     away = np.min(np.abs(t[:, None] - np.arange(5)[None, :]), axis=1) > 0.01
     away[:2] = away[-2:] = False  # one-sided at the ends
-    assert np.abs(qv.angular_acceleration(q, t, "body") - spline(t, 2))[away].max() < 1e-3
+    assert np.abs(qv.angular_acceleration(q, t, frame="body") - spline(t, 2))[away].max() < 1e-3
 
 
 @pytest.mark.parametrize("frame", ["world", "body"])
 def test_slerps_angular_velocity_is_its_closed_form_and_constant(frame):
     q0, q1 = qv.random_rotations(2, 9)
     s = qv.sample("slerp", q0, q1, 50)
-    exact = qv.slerp_angular_velocity(q0, q1, frame)
-    assert np.abs(qv.angular_velocity(s.q, s.t, frame) - exact).max() < 1e-12
-    assert np.abs(qv.angular_acceleration(s.q, s.t, frame)).max() < 1e-9
+    exact = qv.slerp_angular_velocity(q0, q1, frame=frame)
+    assert np.abs(qv.angular_velocity(s.q, s.t, frame=frame) - exact).max() < 1e-12
+    assert np.abs(qv.angular_acceleration(s.q, s.t, frame=frame)).max() < 1e-9
     assert np.isclose(np.linalg.norm(exact), qv.geodesic_distance(q0, q1))
 
 
@@ -114,14 +114,14 @@ def test_metrics_show_lerps_uneven_spacing_and_slerps_even_one():
 @pytest.mark.parametrize("projection", ["stereographic", "log-ball", "hemisphere"])
 def test_projections_map_back_to_the_samples(projection):
     q = qv.sign_continuous(qv.sample("squad", "quat:1,0,0,0", "axis-angle:1,1,0,100", 20).q)
-    points, flags = qv.project(q, projection)
+    points, flags = qv.project(q, projection=projection)
     assert points.shape == (21, 3) and flags.shape == (21,)
-    assert same_rotation(qv.unproject(points, projection), q, 1e-9)
+    assert same_rotation(qv.unproject(points, projection=projection), q, 1e-9)
 
 
 def test_the_hopf_map_sends_a_rotation_to_where_it_takes_the_axis():
     q = qv.random_rotations(10, 2)
-    points, _ = qv.project(q, "hopf", axis=[0, 0, 1])
+    points, _ = qv.project(q, projection="hopf", axis=[0, 0, 1])
     assert np.allclose(points, qv.rotate(q, [0, 0, 1]), atol=1e-12)
 
 

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "lessons.hpp"
 #include "quatviz/viz/layout.hpp"
@@ -119,6 +120,142 @@ TEST(SlideFit, AGivenTextSizeIsKeptAtEveryCanvasSize) {
   }
   // Unset, as for a file: a share of the canvas.
   EXPECT_GT(layoutFigure(f, 1500, 1200).texts.front().size, 2.5 * layoutFigure(f, 500, 400).texts.front().size);
+}
+
+/// The pages the window gives its views: the centre and a dock of a 1024 x 640 window (as a laptop
+/// shows it, with the readouts taller or shorter) and of a 1600 x 1000 one, at the window's text
+/// size (13 px body text, none under 11).
+struct WindowPage {
+  int width, height;
+};
+constexpr WindowPage kWindowPages[] = {{448, 400}, {448, 352}, {302, 354}, {302, 310}, {708, 785}, {480, 750}};
+constexpr double kWindowText = 13, kWindowLeastText = 11;
+
+ViewOptions windowOptions(const Scene& scene, const WindowPage& page) {
+  ViewOptions o = ViewOptions::of(scene, double(page.width) / page.height);
+  o.pageHeight = page.height, o.minTextPixels = kWindowLeastText, o.textPixels = kWindowText;
+  return o;
+}
+
+FigureLayout windowLayout(const Figure& f, const WindowPage& page) {
+  LayoutOptions options;
+  options.minTextPixels = kWindowLeastText, options.textPixels = kWindowText;
+  return layoutFigure(f, page.width, page.height, options);
+}
+
+std::string windowPageName(const WindowPage& p) { return std::to_string(p.width) + "x" + std::to_string(p.height) + " in the window"; }
+
+/// Texts overlapping or crossing the page's edge (the window's text is smaller than a slide's
+/// share of the page by design, so that check is left out).
+std::vector<std::string> textProblems(const Figure& f, const FigureLayout& layout) {
+  std::vector<std::string> out;
+  for (auto& p : layoutProblems(f, layout)) {
+    if (p.find("overlaps") != std::string::npos || p.find("crosses the edge") != std::string::npos) out.push_back(std::move(p));
+  }
+  return out;
+}
+
+/// The figure of `view` for the scene, or none where the scene has no such figure.
+std::optional<Figure> windowFigure(const SampledScene& sampled, ViewKind view, const WindowPage& page) {
+  try {
+    return buildFigure(sampled, view, windowOptions(sampled.scene(), page));
+  } catch (const InvalidInput&) {
+    return std::nullopt;
+  }
+}
+
+TEST(WindowFit, ChartsKeepTheirTicksApartTheirDataAreaAndTheirTextOffTheCaption) {
+  int charts = 0;
+  for (const auto& file : lessons()) {
+    const Scene scene = loadScene(file);
+    const SampledScene sampled(scene);
+    for (const WindowPage& page : kWindowPages) {
+      const auto f = windowFigure(sampled, ViewKind::Plots, page);
+      if (!f) continue;
+      const FigureLayout layout = windowLayout(*f, page);
+      const std::string where = file.stem().string() + " plots at " + windowPageName(page);
+      // Tick labels apart (fewer ticks where there is no room), no chart text over the caption.
+      EXPECT_THAT(textProblems(*f, layout), testing::IsEmpty()) << where;
+      for (const ChartArea& c : layout.charts) {
+        // The curves seen: the data area a few text lines high at the least.
+        EXPECT_GE(c.data.height, 4.5 * kWindowLeastText) << where;
+        EXPECT_GE(c.data.width, 4.5 * kWindowLeastText) << where;
+        EXPECT_LE(c.data.bottom(), layout.plot.bottom()) << where;
+        ++charts;
+      }
+      // Every text of the charts inside the plot area: none reaches the caption or the legend.
+      for (const PageText& t : layout.texts) {
+        if (t.box.y >= layout.plot.y && t.box.y < layout.plot.bottom()) {
+          EXPECT_LE(t.box.bottom(), layout.plot.bottom() + 1) << where << ": " << t.text;
+        }
+      }
+    }
+  }
+  EXPECT_GT(charts, 40);
+}
+
+TEST(WindowFit, TheS3PictureKeepsOverHalfOfASmallView) {
+  int checked = 0;
+  for (const auto& file : lessons()) {
+    const Scene scene = loadScene(file);
+    const SampledScene sampled(scene);
+    for (const WindowPage& page : kWindowPages) {
+      for (ViewKind view : {ViewKind::S3, ViewKind::Circle, ViewKind::Projections}) {
+        const auto f = windowFigure(sampled, view, page);
+        if (!f) continue;
+        const FigureLayout layout = windowLayout(*f, page);
+        const std::string where = file.stem().string() + " " + viewName(view) + " at " + windowPageName(page);
+        // The title, notes, legend and caption give way: the picture keeps 55 % of the height.
+        EXPECT_GE(layout.plot.height, 0.55 * page.height - 1) << where;
+        EXPECT_THAT(textProblems(*f, layout), testing::IsEmpty()) << where;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(WindowFit, NamesInThePictureAreSetApart) {
+  // "q₀" beside "1" read as "q₀1", "−k" against "k": each name some way from the next.
+  int checked = 0;
+  for (const std::string name : {"default", "projections", "curves", "lerp-vs-slerp"}) {
+    const Scene scene = test::lesson(name);
+    const SampledScene sampled(scene);
+    for (const WindowPage& page : kWindowPages) {
+      for (ViewKind view : {ViewKind::S3, ViewKind::Circle, ViewKind::Projections}) {
+        const auto f = windowFigure(sampled, view, page);
+        if (!f) continue;
+        const FigureLayout layout = windowLayout(*f, page);
+        std::vector<const PageText*> names;
+        for (const PageText& t : layout.texts) {
+          if (t.backed) names.push_back(&t);
+        }
+        for (std::size_t i = 0; i < names.size(); ++i) {
+          for (std::size_t j = i + 1; j < names.size(); ++j) {
+            EXPECT_FALSE(names[i]->box.overlaps(names[j]->box, 0.45 * std::min(names[i]->size, names[j]->size)))
+                << name << " " << viewName(view) << " at " << windowPageName(page) << ": '" << names[i]->text << "' against '" << names[j]->text << "'";
+            ++checked;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(WindowFit, TextCutForThePictureEndsInAnEllipsis) {
+  Figure f = goodFigure();
+  f.caption = std::string(40, 'x') + " " + std::string(600, ' ');
+  for (int i = 0; i < 40; ++i) f.caption += "word" + std::to_string(i) + " ";
+  f.notes = {"a note that runs on and on over many words to take a few lines of the page's width"};
+  LayoutOptions window;
+  window.textPixels = kWindowText, window.minTextPixels = kWindowLeastText;
+  const FigureLayout layout = layoutFigure(f, 300, 320, window);
+  EXPECT_GE(layout.plot.height, 0.55 * 320 - 1);
+  EXPECT_FALSE(layout.dropped.empty());
+  EXPECT_TRUE(std::any_of(layout.texts.begin(), layout.texts.end(), [](const PageText& t) { return t.text.ends_with("…"); }));
+  // A figure exported to a file keeps all its text.
+  EXPECT_TRUE(layoutFigure(f, 1200, 900).dropped.empty());
 }
 
 TEST(Styles, NoTwoMethodsOfAFigureLookAlike) {

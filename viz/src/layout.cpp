@@ -19,6 +19,8 @@ constexpr double kMinTextShare = 0.018;
 constexpr double kMaxNotesShare = 0.25;
 /// With a text size given (the window's), the title is this much larger than the body text.
 constexpr double kTitleOverBody = 1.3;
+/// The least share of a view's height its picture keeps in the window, the text shortened if need be.
+constexpr double kLeastPlotShare = 0.55;
 
 /// The layout's running state: the page, its unit and the text placed so far.
 struct Page {
@@ -77,6 +79,24 @@ std::vector<std::string> wrap(const std::string& text, double size, double width
   return lines;
 }
 
+/// Lines cut to at most `count`, the last one ending in an ellipsis when some were cut; the lines
+/// cut are added to `dropped`.
+std::vector<std::string> cutLines(std::vector<std::string> lines, std::size_t count, double size, double width, bool bold,
+                                  std::vector<std::string>& dropped) {
+  if (lines.size() <= count) return lines;
+  for (std::size_t i = count; i < lines.size(); ++i) dropped.push_back(lines[i]);
+  lines.resize(count);
+  if (!lines.empty()) {
+    std::string& last = lines.back();
+    while (!last.empty() && textWidth(last + " …", size, bold) > width) {
+      const auto space = last.find_last_of(' ');
+      last.erase(space == std::string::npos ? 0 : space);
+    }
+    last += last.empty() ? "…" : " …";
+  }
+  return lines;
+}
+
 /// Tick values covering [lo, hi]: 1, 2 or 5 times a power of ten apart, about `count` of them.
 double niceStep(double lo, double hi, int count) {
   const double raw = std::max((hi - lo) / count, 1e-300);
@@ -119,11 +139,11 @@ struct LegendBlock {
 };
 
 /// The legend as one column at (x, top); returns its size. With `draw` false it only measures.
-LegendBlock legendColumn(Page& page, const Figure& f, double x, double top, bool draw) {
+LegendBlock legendColumn(Page& page, const Figure& f, const std::vector<LegendEntry>& legend, double x, double top, bool draw) {
   const double size = page.size(kLegendSize), swatch = 42 * page.tu, gap = 10 * page.tu;
   LegendBlock block;
   double y = top + 0.93 * size;
-  for (const auto& e : f.legend) {
+  for (const auto& e : legend) {
     if (draw) {
       addSwatch(page, x, y - 0.3 * size, swatch, e);
       PageText text = page.text(x + swatch + gap, y, e.text, size, f.theme.foreground);
@@ -138,12 +158,20 @@ LegendBlock legendColumn(Page& page, const Figure& f, double x, double top, bool
 }
 
 /// The legend as rows at the bottom, entries side by side; returns its height.
-double legendRows(Page& page, const Figure& f, double left, double right, double bottom, bool draw) {
+double legendRows(Page& page, const Figure& f, const std::vector<LegendEntry>& legend, double left, double right, double bottom, bool draw) {
   const double size = page.size(kLegendSize), swatch = 42 * page.tu, gap = 10 * page.tu, spacing = 28 * page.tu;
+  // An entry wider than a row is cut to it with an ellipsis.
+  std::vector<std::string> texts;
+  for (const auto& e : legend) {
+    std::vector<std::string> dropped;
+    const auto lines = cutLines(wrap(e.text, size, right - left - swatch - gap), 1, size, right - left - swatch - gap, false, dropped);
+    texts.push_back(lines.empty() ? e.text : lines.front());
+    if (draw && !dropped.empty()) page.out.dropped.push_back(e.text);
+  }
   std::vector<std::vector<std::size_t>> rows(1);
   double x = left;
-  for (std::size_t i = 0; i < f.legend.size(); ++i) {
-    const double w = swatch + gap + textWidth(f.legend[i].text, size);
+  for (std::size_t i = 0; i < legend.size(); ++i) {
+    const double w = swatch + gap + textWidth(texts[i], size);
     if (x > left && x + w > right) rows.emplace_back(), x = left;
     rows.back().push_back(i);
     x += w + spacing;
@@ -154,11 +182,11 @@ double legendRows(Page& page, const Figure& f, double left, double right, double
     for (const auto& row : rows) {
       x = left;
       for (std::size_t i : row) {
-        addSwatch(page, x, y - 0.3 * size, swatch, f.legend[i]);
-        PageText text = page.text(x + swatch + gap, y, f.legend[i].text, size, f.theme.foreground);
-        text.method = f.legend[i].method;
+        addSwatch(page, x, y - 0.3 * size, swatch, legend[i]);
+        PageText text = page.text(x + swatch + gap, y, texts[i], size, f.theme.foreground);
+        text.method = legend[i].method;
         page.add(text);
-        x += swatch + gap + textWidth(f.legend[i].text, size) + spacing;
+        x += swatch + gap + textWidth(texts[i], size) + spacing;
       }
       y += rowHeight;
     }
@@ -178,7 +206,8 @@ double colourBar(Page& page, const Figure& f, double x, double top, double maxHe
   const double barTop = y + 1.0 * size, barW = 18 * u;
   const double barH = std::clamp(maxHeight - (barTop - top) - size, 40 * u, 260 * u);
   page.out.rects.push_back({{x, barTop, barW, barH}, f.theme.foreground, 1, true, bar.scale});
-  const double step = niceStep(bar.minimum, bar.maximum, 4);
+  // As many ticks as stand apart on the bar.
+  const double step = niceStep(bar.minimum, bar.maximum, std::clamp(static_cast<int>(barH / (1.5 * size)), 1, 4));
   double width = barW;
   for (double v = std::ceil(bar.minimum / step - 1e-9) * step; v <= bar.maximum + step * 1e-9; v += step) {
     const double ty = barTop + barH * (1 - (v - bar.minimum) / std::max(bar.maximum - bar.minimum, 1e-300));
@@ -190,13 +219,26 @@ double colourBar(Page& page, const Figure& f, double x, double top, double maxHe
   return width;
 }
 
+/// The least height of a chart's data area: a few of its text lines, so that a small view still
+/// shows the curves.
+double leastChartDataHeight(double tick) { return 5 * tick; }
+
+/// The height a chart's cell needs beside its title and notes: the y label, the data area at its
+/// least, the x ticks and the x label.
+double chartFrameHeight(double tick, double pad) { return tick * 2.1 + leastChartDataHeight(tick) + tick * 3.4 + pad; }
+
 /// The charts in a grid over the plot area.
 void layoutCharts(Page& page, const Figure& f) {
   const Rect& area = page.out.plot;
   const std::size_t n = f.charts.size();
-  const int columns = n == 1 ? 1 : n == 2 ? (area.width > 1.1 * area.height ? 2 : 1) : 2;
-  const int rows = static_cast<int>((n + static_cast<std::size_t>(columns) - 1) / static_cast<std::size_t>(columns));
   const double u = page.u, tick = page.size(kTickSize), titleSize = page.size(kBodySize);
+  const double pad = 14 * page.tu;
+  // Two charts side by side on a wide area, or where stacked they would be too low to show
+  // their curves and side by side each still has room for its ticks.
+  const double leastCell = chartFrameHeight(tick, pad) + 2 * titleSize * 1.2;
+  const bool sideBySide = area.width > 1.1 * area.height || (area.height / 2 < leastCell && area.width / 2 >= 14 * tick);
+  const int columns = n == 1 ? 1 : n == 2 ? (sideBySide ? 2 : 1) : 2;
+  const int rows = static_cast<int>((n + static_cast<std::size_t>(columns) - 1) / static_cast<std::size_t>(columns));
   const Rgb& fg = f.theme.foreground;
   const Rgb muted = fade(fg, f.theme, 0.3);
   bool firstBox = true;
@@ -204,17 +246,28 @@ void layoutCharts(Page& page, const Figure& f) {
     const Chart& c = f.charts[k];
     const double cw = area.width / columns, ch = area.height / rows;
     const Rect cell{area.x + cw * double(k % static_cast<std::size_t>(columns)), area.y + ch * double(k / static_cast<std::size_t>(columns)), cw, ch};
-    const double pad = 14 * page.tu;
+    // The title and notes take what the frame and the least data area leave: notes first, then
+    // the title's later lines, give way (cut with an ellipsis), so that no chart's text reaches
+    // past its cell.
+    const double textRoom = std::max(cell.height - chartFrameHeight(tick, pad), 0.0);
+    std::vector<std::string> titleLines = wrap(c.title, titleSize, cell.width - 2 * pad, true);
+    titleLines = cutLines(std::move(titleLines), static_cast<std::size_t>(textRoom / (titleSize * 1.2)), titleSize, cell.width - 2 * pad, true,
+                          page.out.dropped);
+    std::vector<std::string> noteLines;
+    for (const auto& note : c.notes) {
+      for (auto& line : wrap(note, tick, cell.width - 2 * pad)) noteLines.push_back(std::move(line));
+    }
+    const double noteRoom = textRoom - titleSize * 1.2 * double(titleLines.size());
+    noteLines = cutLines(std::move(noteLines), static_cast<std::size_t>(std::max(noteRoom, 0.0) / (tick * 1.3)), tick, cell.width - 2 * pad, false,
+                         page.out.dropped);
     double top = cell.y;
-    for (const auto& line : wrap(c.title, titleSize, cell.width - 2 * pad, true)) {
+    for (const auto& line : titleLines) {
       top += titleSize * 1.2;
       page.add(page.text(cell.x + pad, top, line, titleSize, fg, true));
     }
-    for (const auto& note : c.notes) {
-      for (const auto& line : wrap(note, tick, cell.width - 2 * pad)) {
-        top += tick * 1.3;
-        page.add(page.text(cell.x + pad, top, line, tick, muted));
-      }
+    for (const auto& line : noteLines) {
+      top += tick * 1.3;
+      page.add(page.text(cell.x + pad, top, line, tick, muted));
     }
 
     // Ranges: fitted to the data, then widened to whole ticks.
@@ -233,11 +286,20 @@ void layoutCharts(Page& page, const Figure& f) {
     if (c.yRange && c.yRange->first < c.yRange->second) yLo = c.yRange->first, yHi = c.yRange->second;
     if (!(xLo < xHi)) xLo = (xLo < 1e299 ? xLo : 0) - 0.5, xHi = xLo + 1;
     std::vector<std::pair<double, std::string>> yTicks, xTicks;
+    // The data area's top and height, known before the ticks: as many ticks as have room.
+    top += tick * 1.5;
+    const double yLabelBaseline = top;
+    const double dataTop = top + 0.6 * tick;
+    // Never past the cell: the figure's text gives way so that the cell holds the least data area.
+    const double dataHeight = std::max(cell.bottom() - pad - tick * 3.4 - dataTop, 10.0);
+    // Tick labels at least this far apart, baseline to baseline.
+    const double yTickSpacing = 1.6 * tick;
     if (c.logY) {
       if (!(yLo <= yHi)) yLo = 1e-3, yHi = 1;
       int first = static_cast<int>(std::floor(std::log10(yLo) + 1e-9)), last = static_cast<int>(std::ceil(std::log10(yHi) - 1e-9));
       if (last <= first) last = first + 1;
-      const int stride = std::max(1, (last - first + 4) / 5);
+      const int room = std::max(1, static_cast<int>(dataHeight / yTickSpacing));
+      const int stride = std::max({1, (last - first + 4) / 5, (last - first + room - 1) / room});
       first = (first / stride) * stride - (first % stride < 0 ? stride : 0) * (first % stride != 0);
       yLo = std::pow(10, first), yHi = std::pow(10, last);
       for (int e = first; e <= last; e += stride) yTicks.push_back({std::pow(10, e), e == 0 ? "1" : "10" + superscript(e)});
@@ -250,23 +312,37 @@ void layoutCharts(Page& page, const Figure& f) {
       const double headroom = 0.05 * (yHi - yLo);
       yLo -= yLo >= 0 && yLo - headroom < 0 ? yLo : headroom;  // a range of positive values stops at 0
       yHi += headroom;
-      const double step = niceStep(yLo, yHi, 5);
-      yLo = std::floor(yLo / step + 1e-9) * step, yHi = std::ceil(yHi / step - 1e-9) * step;
-      for (double v = yLo; v <= yHi + step * 1e-6; v += step) yTicks.push_back({v, tickText(v, step)});
+      const double fittedLo = yLo, fittedHi = yHi;
+      for (int count = 5; count >= 1; --count) {
+        const double step = niceStep(fittedLo, fittedHi, count);
+        yLo = std::floor(fittedLo / step + 1e-9) * step, yHi = std::ceil(fittedHi / step - 1e-9) * step;
+        if (dataHeight * step / (yHi - yLo) >= yTickSpacing || count == 1) {
+          for (double v = yLo; v <= yHi + step * 1e-6; v += step) yTicks.push_back({v, tickText(v, step)});
+          break;
+        }
+      }
     }
-    const double xStep = niceStep(xLo, xHi, columns == 1 ? 8 : 5);
-    for (double v = std::ceil(xLo / xStep - 1e-9) * xStep; v <= xHi + xStep * 1e-6; v += xStep) xTicks.push_back({v, tickText(v, xStep)});
-
     double yTickWidth = 0;
     for (const auto& [v, s] : yTicks) yTickWidth = std::max(yTickWidth, textWidth(s, tick));
-    top += tick * 1.5;
-    const double yLabelBaseline = top;
-    const Rect box{cell.x + pad + yTickWidth + 10 * page.tu, top + 0.6 * tick,
-                   std::max(cell.right() - pad - (cell.x + pad + yTickWidth + 10 * page.tu) - 0.5 * textWidth(xTicks.empty() ? "" : xTicks.back().second, tick), 10.0),
-                   0};
-    Rect data = box;
-    data.height = std::max(cell.bottom() - pad - tick * 3.4 - data.y, 10.0);
-    page.add(page.text(data.x, yLabelBaseline, c.yLabel, tick, fg));
+    const double dataLeft = cell.x + pad + yTickWidth + 10 * page.tu;
+    // As many x ticks as leave their labels apart (a narrow chart has fewer).
+    double dataWidth = 10;
+    for (int count = columns == 1 ? 8 : 5; count >= 1; --count) {
+      const double xStep = niceStep(xLo, xHi, count);
+      std::vector<std::pair<double, std::string>> candidate;
+      double widest = 0;
+      for (double v = std::ceil(xLo / xStep - 1e-9) * xStep; v <= xHi + xStep * 1e-6; v += xStep) {
+        candidate.push_back({v, tickText(v, xStep)});
+        widest = std::max(widest, textWidth(candidate.back().second, tick));
+      }
+      dataWidth = std::max(cell.right() - pad - dataLeft - 0.5 * textWidth(candidate.empty() ? "" : candidate.back().second, tick), 10.0);
+      xTicks = std::move(candidate);
+      if (dataWidth * xStep / (xHi - xLo) >= widest + 0.8 * tick) break;
+    }
+    Rect data{dataLeft, dataTop, dataWidth, dataHeight};
+    // The y label within its cell (cut with an ellipsis in a narrow one).
+    const auto yLabel = cutLines(wrap(c.yLabel, tick, cell.right() - pad - data.x), 1, tick, cell.right() - pad - data.x, false, page.out.dropped);
+    if (!yLabel.empty()) page.add(page.text(data.x, yLabelBaseline, yLabel.front(), tick, fg));
     if (firstBox) page.out.dataBox = data, firstBox = false;
     else {
       Rect& d = page.out.dataBox;
@@ -492,6 +568,8 @@ void layout3D(Page& page, const Figure& f, const LayoutOptions& options) {
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return f.labels[a].priority > f.labels[b].priority; });
   for (const auto& t : out.texts) taken.add(t.box);
+  TakenBoxes placedLabels(plot, 48 * u);
+  const bool spaceNames = f.meshes.empty();
   const Rect inner{plot.x + 2 * u, plot.y + 2 * u, plot.width - 4 * u, plot.height - 4 * u};
   for (std::size_t index : order) {
     const Label& label = f.labels[index];
@@ -512,6 +590,9 @@ void layout3D(Page& page, const Figure& f, const LayoutOptions& options) {
       const PageText t = page.text(cx, cy + 0.345 * size, label.text, size, label.colour, false, Anchor::Centre, true);
       if (!t.box.inside(inner)) continue;
       if (taken.overlaps(t.box, 2 * u)) continue;
+      // Two names some way apart, so that each reads as its own ("q₀" and "1" not as "q₀1"); the
+      // bodies' and gimbals' figures place their labels in slots of their own.
+      if (spaceNames && placedLabels.overlaps(t.box, 0.5 * size)) continue;
       // Nearer places first; a place over the drawing only when the nearer ones are taken.
       const double ring = label.centred ? double(k + 7) / 8 : double(k / 8);
       const double cost = occupied.covered(t.box) * 1.0 + 12 * ring + 0.5 * double(k % 8);
@@ -523,6 +604,7 @@ void layout3D(Page& page, const Figure& f, const LayoutOptions& options) {
       continue;
     }
     taken.add(best->box);
+    placedLabels.add(best->box);
     out.texts.push_back(*best);
     // Labels belong to the drawing they name.
     Rect& d = out.dataBox;
@@ -563,69 +645,123 @@ FigureLayout layoutFigure(const Figure& f, int width, int height, const LayoutOp
   const Rgb& fg = f.theme.foreground;
   const Rgb muted = fade(fg, f.theme, 0.3);
 
-  double top = margin;
-  if (!f.title.empty()) {
-    const double size = options.textPixels ? std::max(kTitleOverBody * *options.textPixels, page.minText) : page.size(kTitleSize);
-    for (const auto& line : wrap(f.title, size, W - 2 * margin, true)) {
-      top += size * (top == margin ? 0.8 : 1.25);
-      page.add(page.text(margin, top, line, size, fg, true));
-    }
-    top += 0.35 * size;
+  // The text measured first: in a small view it gives way to the picture before it is placed.
+  const double titleSize = options.textPixels ? std::max(kTitleOverBody * *options.textPixels, page.minText) : page.size(kTitleSize);
+  const double bodySize = page.size(kBodySize), textWidthLeft = W - 2 * margin;
+  std::vector<std::string> titleLines = f.title.empty() ? std::vector<std::string>{} : wrap(f.title, titleSize, textWidthLeft, true);
+  std::vector<std::string> noteLines;
+  for (const auto& note : f.notes) {
+    for (auto& line : wrap(note, bodySize, textWidthLeft)) noteLines.push_back(std::move(line));
   }
-  {
-    // The notes take at most a quarter of the page: past that the drawing would have no room.
-    // What does not fit is cut with an ellipsis and counted as dropped.
-    const double size = page.size(kBodySize);
-    const auto budget = static_cast<std::size_t>(std::max(1.0, std::floor(kMaxNotesShare * H / (size * 1.3))));
-    std::vector<std::string> lines;
-    for (const auto& note : f.notes) {
-      for (auto& line : wrap(note, size, W - 2 * margin)) lines.push_back(std::move(line));
+  // The notes take at most a quarter of the page: past that the drawing would have no room.
+  // What does not fit is cut with an ellipsis and counted as dropped.
+  const auto notesBudget = static_cast<std::size_t>(std::max(1.0, std::floor(kMaxNotesShare * H / (bodySize * 1.3))));
+  noteLines = cutLines(std::move(noteLines), notesBudget, bodySize, textWidthLeft, false, page.out.dropped);
+  std::vector<std::string> captionLines = wrap(f.caption, bodySize, textWidthLeft);
+  // The legend's entries; those that key nothing drawn (notes such as "lerp = nlerp (same
+  // points)") may give way in a small view.
+  std::vector<LegendEntry> legend = f.legend;
+  const bool anyLegend = !f.legend.empty();
+  LegendBlock column = anyLegend ? legendColumn(page, f, legend, 0, 0, false) : LegendBlock{};
+  double legendRowsHeight = anyLegend ? legendRows(page, f, legend, margin, W - margin, 0, false) : 0;
+
+  auto topOf = [&](std::size_t titleCount, std::size_t noteCount) {
+    double t = margin;
+    if (titleCount > 0) t += titleSize * (0.8 + 1.25 * double(titleCount - 1)) + 0.35 * titleSize;
+    else if (!f.title.empty()) t += 0.35 * titleSize;
+    return t + bodySize * 1.3 * double(noteCount) + 0.6 * margin;
+  };
+  auto captionBottom = [&](std::size_t captionCount) {
+    return captionCount > 0 ? H - margin - bodySize * 1.3 * double(captionCount) - 0.4 * margin : H - margin;
+  };
+  // The legend beside the plot when that leaves the plot most of the page, else below it; beside
+  // only when the column fits the plot's height too (36 methods do not).
+  auto besideFits = [&](double besideShare, std::size_t titleCount, std::size_t noteCount, std::size_t captionCount) {
+    return !legend.empty() && f.charts.empty() && !f.legendBelow && column.width <= besideShare * W &&
+           column.height <= captionBottom(captionCount) - topOf(titleCount, noteCount);
+  };
+  double besideShare = 0.3;
+  auto plotHeight = [&](std::size_t titleCount, std::size_t noteCount, std::size_t captionCount) {
+    const bool beside = besideFits(besideShare, titleCount, noteCount, captionCount);
+    return captionBottom(captionCount) - (!legend.empty() && !beside ? legendRowsHeight + 0.5 * margin : 0) - topOf(titleCount, noteCount);
+  };
+  std::size_t titleCount = titleLines.size(), noteCount = noteLines.size(), captionCount = captionLines.size();
+  // Figures of bodies and gimbals (meshes) size their cells and text to the page themselves.
+  if (options.textPixels && f.meshes.empty()) {
+    // A view in the window: its text, at the window's size however small the view, gives way to
+    // the picture. The legend goes beside a picture on a wide view, where that leaves the
+    // picture larger; then the caption, the notes and the title are shortened, each cut with an
+    // ellipsis, until the picture has its share of the view.
+    const double tick = page.size(kTickSize);
+    // Charts: each row of the grid its frame and a line of title at the least.
+    const int chartRows = f.charts.empty() ? 0 : static_cast<int>((f.charts.size() + 1) / (f.charts.size() == 1 ? 1 : 2));
+    const double least = std::max(kLeastPlotShare * H, chartRows * (chartFrameHeight(tick, 14 * page.tu) + bodySize * 1.2));
+    auto squareSide = [&](double share) {
+      besideShare = share;
+      const double plotH = plotHeight(titleCount, noteCount, captionCount);
+      const double plotW = W - 2 * margin - (besideFits(share, titleCount, noteCount, captionCount) ? column.width + margin : 0);
+      return std::min(plotW, plotH);
+    };
+    if (W >= 1.2 * H && squareSide(0.45) <= squareSide(0.3)) besideShare = 0.3;
+    else if (W >= 1.2 * H) besideShare = 0.45;
+    // The legend's notes (entries that key nothing drawn) give way before the last line of notes.
+    auto dropLegendNotes = [&] {
+      const auto notes = std::remove_if(legend.begin(), legend.end(), [](const LegendEntry& e) { return e.opacity == 0 && !e.shape; });
+      for (auto e = notes; e != legend.end(); ++e) page.out.dropped.push_back(e->text);
+      legend.erase(notes, legend.end());
+      column = legendColumn(page, f, legend, 0, 0, false);
+      legendRowsHeight = legend.empty() ? 0 : legendRows(page, f, legend, margin, W - margin, 0, false);
+    };
+    const std::pair<std::size_t*, std::size_t> steps[] = {{&captionCount, 2}, {&noteCount, 1}, {&captionCount, 1}, {nullptr, 0},
+                                                          {&noteCount, 0},    {&titleCount, 1}, {&titleCount, 0},   {&captionCount, 0}};
+    for (const auto& [count, to] : steps) {
+      if (plotHeight(titleCount, noteCount, captionCount) >= least) break;
+      if (count) *count = std::min(*count, to);
+      else dropLegendNotes();
     }
-    if (lines.size() > budget) {
-      for (std::size_t i = budget; i < lines.size(); ++i) page.out.dropped.push_back(lines[i]);
-      lines.resize(budget);
-      std::string& last = lines.back();
-      while (!last.empty() && textWidth(last + " …", size) > W - 2 * margin) last.erase(last.find_last_of(' ') == std::string::npos ? 0 : last.find_last_of(' '));
-      last += " …";
-    }
-    for (const auto& line : lines) {
-      top += size * 1.3;
-      page.add(page.text(margin, top, line, size, muted));
-    }
+  }
+  titleLines = cutLines(std::move(titleLines), titleCount, titleSize, textWidthLeft, true, page.out.dropped);
+  noteLines = cutLines(std::move(noteLines), noteCount, bodySize, textWidthLeft, false, page.out.dropped);
+  captionLines = cutLines(std::move(captionLines), captionCount, bodySize, textWidthLeft, false, page.out.dropped);
+
+  double top = margin;
+  for (const auto& line : titleLines) {
+    top += titleSize * (top == margin ? 0.8 : 1.25);
+    page.add(page.text(margin, top, line, titleSize, fg, true));
+  }
+  if (!f.title.empty()) top += 0.35 * titleSize;
+  for (const auto& line : noteLines) {
+    top += bodySize * 1.3;
+    page.add(page.text(margin, top, line, bodySize, muted));
   }
   top += 0.6 * margin;
 
   double bottom = H - margin;
-  if (!f.caption.empty()) {
-    const double size = page.size(kBodySize);
-    const auto lines = wrap(f.caption, size, W - 2 * margin);
-    double y = bottom - 0.24 * size - size * 1.3 * double(lines.size() - 1);
-    for (const auto& line : lines) {
-      page.add(page.text(margin, y, line, size, fg));
-      y += size * 1.3;
+  if (!captionLines.empty()) {
+    double y = bottom - 0.24 * bodySize - bodySize * 1.3 * double(captionLines.size() - 1);
+    for (const auto& line : captionLines) {
+      page.add(page.text(margin, y, line, bodySize, fg));
+      y += bodySize * 1.3;
     }
-    bottom -= size * 1.3 * double(lines.size()) + 0.4 * margin;
+    bottom -= bodySize * 1.3 * double(captionLines.size()) + 0.4 * margin;
   }
 
-  // The legend beside the plot when that leaves the plot most of the page, else below it.
   double right = W - margin;
-  if (!f.legend.empty() || f.colourBar) {
-    const LegendBlock column = legendColumn(page, f, 0, 0, false);
-    // Beside the plot only when the column fits the plot's height too (36 methods do not).
-    const bool besides = f.charts.empty() && !f.legendBelow && column.width <= 0.3 * W && column.height <= bottom - top;
+  if (anyLegend || f.colourBar) {
+    const bool besides = besideFits(besideShare, titleLines.size(), noteLines.size(), captionLines.size());
     if (besides || f.colourBar) {
       double columnWidth = besides ? column.width : 0;
       const double x0 = W - margin - std::max(columnWidth, f.colourBar ? 190 * u : 0.0);
       double y = top;
       if (besides) {
-        legendColumn(page, f, x0, top, true);
+        legendColumn(page, f, legend, x0, top, true);
         y += column.height + 24 * page.tu;
       }
       if (f.colourBar) columnWidth = std::max(columnWidth, colourBar(page, f, x0, y, bottom - y, W - margin - x0));
       right = x0 - margin;
     }
-    if (!besides && !f.legend.empty()) {
-      const double h = legendRows(page, f, margin, W - margin, bottom, true);
+    if (!besides && !legend.empty()) {
+      const double h = legendRows(page, f, legend, margin, W - margin, bottom, true);
       bottom -= h + 0.5 * margin;
     }
   }

@@ -462,5 +462,57 @@ TEST(ProjectionsView, FourLargeBallsEachWithItsLandmarks) {
   }
 }
 
+TEST(S3View, TheNotesNameTheProjection) {
+  Scene scene = test::lesson("default");
+  const std::pair<ProjectionKind, std::string> named[] = {{ProjectionKind::Stereographic, "stereographic from −1"},
+                                                          {ProjectionKind::LogBall, "log ball"},
+                                                          {ProjectionKind::Hemisphere, "hemisphere"},
+                                                          {ProjectionKind::Hopf, "Hopf map of z"}};
+  for (const auto& [kind, name] : named) {
+    scene.projection.kind = kind;
+    const Figure f = buildS3Figure(SampledScene(scene), ViewOptions::of(scene, 4.0 / 3.0));
+    ASSERT_FALSE(f.notes.empty());
+    // First, so that a note shortened in a small view still says it.
+    EXPECT_TRUE(f.notes.front().starts_with(name)) << f.notes.front();
+  }
+  scene.projection.kind = ProjectionKind::Stereographic;
+  scene.projection.pole = Quaternion<double>(0, 0, 0, 1);
+  EXPECT_TRUE(buildS3Figure(SampledScene(scene), ViewOptions::of(scene, 4.0 / 3.0)).notes.front().starts_with("stereographic from k"));
+}
+
+TEST(S3View, TheHopfLegendSaysWhatTheSphereShows) {
+  Scene scene = test::lesson("lerp-vs-slerp");
+  scene.projection.kind = ProjectionKind::Hopf;
+  const Figure f = buildS3Figure(SampledScene(scene), ViewOptions::of(scene, 4.0 / 3.0));
+  auto has = [&](const std::string& text) {
+    return std::any_of(f.legend.begin(), f.legend.end(), [&](const LegendEntry& e) { return e.text == text; });
+  };
+  // Each point: where the rotation takes the reference axis; the turn about that axis is lost.
+  EXPECT_TRUE(has("sphere: where each rotation takes z"));
+  EXPECT_TRUE(has("its turn about z not shown"));
+  scene.projection.referenceAxis = Vector3<double>::UnitX();
+  const Figure fx = buildS3Figure(SampledScene(scene), ViewOptions::of(scene, 4.0 / 3.0));
+  EXPECT_TRUE(std::any_of(fx.legend.begin(), fx.legend.end(), [](const LegendEntry& e) { return e.text == "sphere: where each rotation takes x"; }));
+}
+
+TEST(ProjectionsView, EveryMapNamesEachKeyAndThePoleSitsUnderTheStereographicName) {
+  const Scene scene = test::lesson("projections");
+  const Figure f = buildFigure(SampledScene(scene), ViewKind::Projections, ViewOptions::of(scene, 4.0 / 3.0));
+  for (std::size_t i = 0; i < scene.keys.size(); ++i) {
+    const std::string key = "q" + detail::subscript(int(i));
+    const auto named = std::count_if(f.labels.begin(), f.labels.end(), [&](const Label& l) { return l.text == key || l.text == "−" + key; });
+    // In each of the four maps (the stereographic one leaves out what it sends far off).
+    EXPECT_GE(named, 3) << key;
+  }
+  const auto pole = std::find_if(f.labels.begin(), f.labels.end(), [](const Label& l) { return l.text == "−1 at ∞"; });
+  const auto stereographic = std::find_if(f.labels.begin(), f.labels.end(), [](const Label& l) { return l.text == "stereographic"; });
+  const auto hemisphere = std::find_if(f.labels.begin(), f.labels.end(), [](const Label& l) { return l.text == "hemisphere"; });
+  ASSERT_NE(pole, f.labels.end());
+  ASSERT_NE(stereographic, f.labels.end());
+  ASSERT_NE(hemisphere, f.labels.end());
+  // Nearer its own map's name than the name of the map below.
+  EXPECT_LT((pole->position - stereographic->position).norm(), 0.5 * (pole->position - hemisphere->position).norm());
+}
+
 }  // namespace
 }  // namespace quatviz::viz

@@ -221,6 +221,30 @@ void addInfinityArrow(Figure& f, const std::string& names, const std::vector<Poi
   f.labels.push_back({tail, names + " (at ∞)", f.theme.foreground, 21, 4});
 }
 
+/// The Hopf map's reference axis by name: x, y or z, else its components.
+std::string axisName(const Vector3<double>& axis) {
+  const Vector3<double> a = axis.normalized();
+  const char* names[] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(a[k] - 1) < 1e-9) return names[k];
+    if (std::abs(a[k] + 1) < 1e-9) return std::string("−") + names[k];
+  }
+  return "(" + formatFixed(a.x(), 2) + ", " + formatFixed(a.y(), 2) + ", " + formatFixed(a.z(), 2) + ")";
+}
+
+std::string poleName(const Quaternion<double>& pole);
+
+/// Which map of S³ to 3D the picture is drawn by, for the view's notes.
+std::string projectionNote(const Projection& projection) {
+  switch (projection.kind) {
+    case ProjectionKind::Stereographic: return "stereographic from " + poleName(projection.pole);
+    case ProjectionKind::LogBall: return "log ball";
+    case ProjectionKind::Hemisphere: return "hemisphere";
+    case ProjectionKind::Hopf: return "Hopf map of " + axisName(projection.referenceAxis);
+  }
+  return {};
+}
+
 /// What the reference sphere is and how the projection bends equal steps, as two legend entries.
 void addProjectionLegend(Figure& f, const Projection& projection) {
   const Rgb globe = fade(f.theme.faint, f.theme, 0.1);
@@ -238,10 +262,14 @@ void addProjectionLegend(Figure& f, const Projection& projection) {
       f.legend.push_back({.text = "sphere: w = 0", .colour = globe, .opacity = 1});
       f.legend.push_back({.text = "squeezed near w = 0", .colour = none, .opacity = 0});
       break;
-    case ProjectionKind::Hopf:
-      f.legend.push_back({.text = "sphere: where z goes", .colour = globe, .opacity = 1});
-      f.legend.push_back({.text = "turns about z unseen", .colour = none, .opacity = 0});
+    case ProjectionKind::Hopf: {
+      // Each point of the sphere is where a rotation takes the reference axis; what the rotation
+      // does about that axis is lost.
+      const std::string axis = axisName(projection.referenceAxis);
+      f.legend.push_back({.text = "sphere: where each rotation takes " + axis, .colour = globe, .opacity = 1});
+      f.legend.push_back({.text = "its turn about " + axis + " not shown", .colour = none, .opacity = 0});
       break;
+    }
   }
 }
 
@@ -942,7 +970,7 @@ Figure buildS3Figure(const SampledScene& sampled, const ViewOptions& options) {
   addNowMarkers(f, sampled, projection, styles, now, r);
   addProjectionLegend(f, projection);
   // The one line of notes (before the arrow, which is placed in the plot the notes leave).
-  f.notes.push_back(detail::formatNow(scene, now) + ";  " + state);
+  f.notes.push_back(projectionNote(projection) + ";  " + detail::formatNow(scene, now) + ";  " + state);
   cropToFrame(f, options, globeLines, r);
   // The stereographic pole is at infinity: an arrow at the edge of the plot points to it.
   if (projection.kind == ProjectionKind::Stereographic) {
@@ -1067,14 +1095,24 @@ Figure buildProjectionsFigure(const SampledScene& sampled, const ViewOptions& op
       }
     }
     const ProjectedPath<double>& keys = sampled.projectedKeys(projection);
+    // Each key named in every map, as in the S³ view (every n-th of many).
+    const std::size_t namedEvery = std::max<std::size_t>(1, (keys.points.size() + kMaxNamedKeys - 1) / kMaxNamedKeys);
+    MarkedKeys named;
     for (std::size_t i = 0; i < keys.points.size(); ++i) {
       if (keys.flags[i] & kClamped || keys.points[i].norm() * scale > kPanelReach) continue;
       f.glyphs.push_back({place(keys.points[i]), MarkerShape::Circle, f.theme.background, f.theme.foreground, 13});
+      if (i % namedEvery != 0 && i + 1 != keys.points.size()) continue;
+      const bool flipped = sampled.chainedKeys()[i].dot(scene.keys[i].rotation.quaternion()) < 0;
+      f.labels.push_back({place(keys.points[i]), keyPointName(i, flipped), f.theme.foreground, 20, 3});
+      named.insert({i, flipped});
     }
-    addAntipodalKeys(f, sampled, projection, place, kPanelReach / scale);
+    addAntipodalKeys(f, sampled, projection, place, kPanelReach / scale, named);
     // The panel's name in the top left corner of its square, beside the ball.
     f.labels.push_back({centre + up * 0.93 - right * 0.68, panels[k].name, f.theme.foreground, 22, 5, true});
-    if (projection.kind == ProjectionKind::Stereographic) f.labels.push_back({centre - up * 0.93 - right * 0.78, "−1 at ∞", f.theme.foreground, 20, 4, true});
+    // Where the pole went: under the map's name, clear of the map below.
+    if (projection.kind == ProjectionKind::Stereographic) {
+      f.labels.push_back({centre + up * 0.72 - right * 0.74, poleName(projection.pole) + " at ∞", f.theme.foreground, 20, 4, true});
+    }
     f.framing.fit.push_back(centre + (right + up) * 1.0);
     f.framing.fit.push_back(centre - (right + up) * 1.0);
   }

@@ -20,7 +20,7 @@ constexpr double kMaxNotesShare = 0.25;
 /// With a text size given (the window's), the title is this much larger than the body text.
 constexpr double kTitleOverBody = 1.3;
 /// The least share of a view's height its picture keeps in the window, the text shortened if need be.
-constexpr double kLeastPlotShare = 0.55;
+constexpr double kLeastPlotShare = 0.55, kLeastChartsShare = 0.45;
 
 /// The layout's running state: the page, its unit and the text placed so far.
 struct Page {
@@ -28,6 +28,8 @@ struct Page {
   /// Pixels per reference pixel of the drawing (`u`) and of the text and the room around it (`tu`):
   /// the same for a figure on its own page, the window's text size in a view.
   double u = 1, tu = 1, minText = 0, margin = 0;
+  /// The text at the window's size (a view in the window), not a share of the page.
+  bool windowText = false;
   const Theme* theme = nullptr;
 
   double size(double reference) const { return std::max(reference * tu, minText); }
@@ -249,10 +251,14 @@ void layoutCharts(Page& page, const Figure& f) {
     // The title and notes take what the frame and the least data area leave: notes first, then
     // the title's later lines, give way (cut with an ellipsis), so that no chart's text reaches
     // past its cell.
-    const double textRoom = std::max(cell.height - chartFrameHeight(tick, pad), 0.0);
+    // In the window a chart's curves keep 40 % of its cell: its notes, then its title's later
+    // lines, are cut first (two lines of title kept where the least data area leaves room).
+    const double leastData = page.windowText ? std::max(leastChartDataHeight(tick), 0.4 * cell.height) : leastChartDataHeight(tick);
+    const double textRoom = std::max(cell.height - chartFrameHeight(tick, pad) + leastChartDataHeight(tick) - leastData, 0.0);
+    const double hardRoom = std::max(cell.height - chartFrameHeight(tick, pad), 0.0);
+    const auto titleCount = std::max(static_cast<std::size_t>(textRoom / (titleSize * 1.2)), std::min<std::size_t>(2, static_cast<std::size_t>(hardRoom / (titleSize * 1.2))));
     std::vector<std::string> titleLines = wrap(c.title, titleSize, cell.width - 2 * pad, true);
-    titleLines = cutLines(std::move(titleLines), static_cast<std::size_t>(textRoom / (titleSize * 1.2)), titleSize, cell.width - 2 * pad, true,
-                          page.out.dropped);
+    titleLines = cutLines(std::move(titleLines), titleCount, titleSize, cell.width - 2 * pad, true, page.out.dropped);
     std::vector<std::string> noteLines;
     for (const auto& note : c.notes) {
       for (auto& line : wrap(note, tick, cell.width - 2 * pad)) noteLines.push_back(std::move(line));
@@ -637,6 +643,7 @@ FigureLayout layoutFigure(const Figure& f, int width, int height, const LayoutOp
   // the window has the window's text size, at any size of the view.
   page.tu = options.textPixels ? *options.textPixels / kBodySize : page.u;
   page.minText = options.textPixels ? options.minTextPixels : std::max(options.minTextPixels, kMinTextShare * H * 1.001);
+  page.windowText = options.textPixels.has_value();
   page.out.unit = page.u;
   page.out.textUnit = page.tu;
   page.theme = &f.theme;
@@ -693,9 +700,11 @@ FigureLayout layoutFigure(const Figure& f, int width, int height, const LayoutOp
     // picture larger; then the caption, the notes and the title are shortened, each cut with an
     // ellipsis, until the picture has its share of the view.
     const double tick = page.size(kTickSize);
-    // Charts: each row of the grid its frame and a line of title at the least.
     const int chartRows = f.charts.empty() ? 0 : static_cast<int>((f.charts.size() + 1) / (f.charts.size() == 1 ? 1 : 2));
-    const double least = std::max(kLeastPlotShare * H, chartRows * (chartFrameHeight(tick, 14 * page.tu) + bodySize * 1.2));
+    // Charts: each row of the grid its frame and a line of title at the least, and the grid
+    // somewhat less of the view than a picture (the charts' own text is cut to their cells).
+    const double least = f.charts.empty() ? kLeastPlotShare * H
+                                          : std::max(kLeastChartsShare * H, chartRows * (chartFrameHeight(tick, 14 * page.tu) + bodySize * 1.2));
     auto squareSide = [&](double share) {
       besideShare = share;
       const double plotH = plotHeight(titleCount, noteCount, captionCount);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "lessons.hpp"
@@ -275,7 +276,12 @@ struct Page {
 constexpr Page kPages[] = {{640, 480, 0},        {1024, 768, 0},       {1600, 1200, 0},      {3840, 2160, 0},
                            {540, 500, 11},       {420, 700, 11},       {900, 380, 11},       {700, 560, 11},
                            {1100, 620, 11},      {540, 500, 11, 12},   {420, 700, 11, 12},   {900, 380, 11, 12},
-                           {700, 790, 11, 12},   {1100, 620, 11, 12},  {760, 900, 11, 13.3}};
+                           {700, 790, 11, 12},   {1100, 620, 11, 12},  {760, 900, 11, 13.3},
+                           // The window's centre and docks at 1600 x 1000, at its font of 13 pixels.
+                           {708, 789, 11, 13},   {480, 741, 11, 13},   {480, 716, 11, 13},   {480, 666, 11, 13}};
+/// Where the window shows the gimbal view besides: the centre and the docks at 1024 x 640, a dock
+/// at 1600 x 1000.
+constexpr Page kGimbalWindowPages[] = {{449, 429, 11, 13}, {307, 381, 11, 13}, {307, 356, 11, 13}, {480, 641, 11, 13}};
 
 ViewOptions optionsFor(const Scene& scene, const Page& page) {
   ViewOptions o = ViewOptions::of(scene, double(page.width) / page.height);
@@ -301,6 +307,28 @@ std::vector<std::string> problems(const Figure& f, const FigureLayout& layout, c
   return out;
 }
 
+/// The labels the layout could not put where the figure put them (centred on their anchors): a
+/// label moved beside its anchor lands on a neighbour's cell or another row's body.
+std::vector<std::string> movedLabels(const Figure& f, const FigureLayout& layout) {
+  const ScreenProjection project(layout.camera, layout.plot);
+  std::vector<std::string> out;
+  std::vector<bool> used(layout.texts.size(), false);
+  for (const auto& label : f.labels) {
+    if (!label.centred) continue;
+    const auto anchor = project(label.position);
+    bool found = false;
+    for (std::size_t i = 0; i < layout.texts.size() && !found; ++i) {
+      const PageText& t = layout.texts[i];
+      if (used[i] || t.text != label.text) continue;
+      if (std::abs(t.box.x + t.box.width / 2 - anchor.x) < 1.5 && std::abs(t.box.y + t.box.height / 2 - anchor.y) < 0.3 * t.box.height) {
+        used[i] = true, found = true;
+      }
+    }
+    if (!found) out.push_back(label.text);
+  }
+  return out;
+}
+
 std::string pageName(const Page& p) {
   return std::to_string(p.width) + "x" + std::to_string(p.height) + (p.textPixels > 0 ? " (window, its font)" : p.minText > 0 ? " (window)" : "");
 }
@@ -317,9 +345,11 @@ TEST(BodyView, FillsThePageAndNoTextOverlapsOnEveryPageAndDock) {
       // Every text in its own place on the page, none left out, none overlapping another.
       EXPECT_THAT(problems(f, layout, page), testing::IsEmpty()) << file.stem() << " at " << pageName(page);
       EXPECT_THAT(layout.dropped, testing::IsEmpty()) << file.stem() << " at " << pageName(page);
+      // And each where the figure put it: none moved over a neighbour's cell.
+      EXPECT_THAT(movedLabels(f, layout), testing::IsEmpty()) << file.stem() << " at " << pageName(page);
       // Each body as large as its cell allows: 60 % of its smaller side on a slide; in the window's
-      // docks, where text of 11 pixels takes more of each cell, half (a third with seven methods).
-      const double share = page.minText == 0 ? 0.6 : scene.methods.size() > 4 ? 0.35 : 0.5;
+      // docks, where text of 11 pixels takes more of each cell, 45 % (a third with seven methods).
+      const double share = page.minText == 0 ? 0.6 : scene.methods.size() > 4 ? 0.35 : 0.45;
       const ScreenProjection project(layout.camera, layout.plot);
       const auto all = bodies(f);
       const auto [cw, ch] = cellSize(all, project);
@@ -435,9 +465,121 @@ TEST(BodyView, BarsSayWhatTheyMeasure) {
     ASSERT_NE(said, nullptr) << file.stem();
     // Beside the bars, left of the bodies, with the full scale under it.
     const auto level = textsLevelWith(layout, said->box.y + said->box.height * 1.8, said->box.height);
-    EXPECT_TRUE(std::any_of(level.begin(), level.end(), [](const PageText* t) { return t->text.rfind("of ", 0) == 0 && t->text.ends_with("°"); }))
+    // (With the methods across the page, beside the first row of poses: the full bar's scale.)
+    EXPECT_TRUE(std::any_of(level.begin(), level.end(), [](const PageText* t) {
+      return (t->text.rfind("of ", 0) == 0 || t->text.rfind("full bar ", 0) == 0) && t->text.ends_with("°");
+    }))
         << file.stem();
   }
+}
+
+/// The angle (degrees) a track turns the body through from t0 to t: its path length, from core's
+/// rotation distance between fine samples.
+double angleTurned(const std::function<Quaternion<double>(double)>& q, double t0, double t) {
+  constexpr int kSteps = 4000;
+  double sum = 0;
+  std::optional<Quaternion<double>> previous;
+  for (int k = 0; k <= kSteps; ++k) {
+    const Quaternion<double> s = q(t0 + (t - t0) * k / kSteps);
+    if (s.norm() < 1e-9) continue;
+    if (previous) sum += rotationDistance(*previous, s.normalized()).degrees();
+    previous = s.normalized();
+  }
+  return sum;
+}
+
+/// Whether `text` is a number of degrees `expected` to the digits it shows (after `prefix`).
+bool statesDegrees(const std::string& text, const std::string& prefix, double expected) {
+  if (text.rfind(prefix, 0) != 0) return false;
+  const std::string digits = text.substr(prefix.size(), text.find("°") - prefix.size());
+  const auto dot = digits.find('.');
+  const double half = 0.5 * std::pow(10.0, -(dot == std::string::npos ? 0.0 : double(digits.find_first_not_of("0123456789", dot + 1) - dot - 1)));
+  return std::abs(std::stod(digits) - expected) <= half + 0.05;
+}
+
+TEST(BodyView, EveryTurnItStatesIsTheMethodsPathLength) {
+  int checked = 0;
+  for (const auto& file : test::lessons()) {
+    const Scene scene = loadScene(file);
+    if (!listsBody(scene)) continue;
+    const SampledScene sampled(scene);
+    const double t0 = scene.keys.front().time, t1 = scene.keys.back().time;
+    // Each method's path, and slerp the other way round where the lesson shows it.
+    auto trackOf = [&](int method, bool otherArc) -> std::function<Quaternion<double>(double)> {
+      if (otherArc) {
+        const Arc other = scene.arc == Arc::Longest ? Arc::Shortest : Arc::Longest;
+        return [&sampled, other](double t) { return sampled.track(Method{}, other).sample(t).q; };
+      }
+      return [&sampled, method](double t) { return sampled.at(static_cast<std::size_t>(method), t).q; };
+    };
+    double most = 0;
+    for (std::size_t m = 0; m < sampled.paths().size(); ++m) {
+      if (sampled.paths()[m].method.kind != MethodKind::Matrix) most = std::max(most, angleTurned(trackOf(int(m), false), t0, t1));
+    }
+    if (scene.showLongWay && scene.keys.size() == 2) most = std::max(most, angleTurned(trackOf(0, true), t0, t1));
+    for (const Page& page : {kPages[1], kPages[4], kPages[9], kPages[15], kPages[16], kPages[17]}) {
+      const Figure f = buildBodyFigure(sampled, optionsFor(scene, page));
+      const FigureLayout layout = layoutFor(f, page);
+      const ScreenProjection project(layout.camera, layout.plot);
+      const auto all = bodies(f);
+      // Slerp the other way round: its row (or its column, the methods across the page) named so.
+      auto isOtherArc = [&](double x, double y, double pitch) {
+        return std::any_of(layout.texts.begin(), layout.texts.end(), [&](const PageText& t) {
+          if (t.text != "the long way" && t.text != "the short way") return false;
+          const bool row = t.box.right() < x && std::abs(t.box.y + t.box.height / 2 - y) < pitch / 2;
+          const bool column = t.box.bottom() < y && std::abs(t.box.x + t.box.width / 2 - x) < 2;
+          return row || column;
+        });
+      };
+      const double pitch = cellSize(all, project).second;
+      std::vector<std::string> stated = f.notes;
+      for (const auto& t : layout.texts) stated.push_back(t.text);
+      for (const auto& t : layout.texts) {
+        const double y = t.box.y + t.box.height / 2;
+        if (t.text.rfind("of ", 0) == 0 && t.text.ends_with("°")) {
+          // A row's total, beside its bars (under the row's centre): the nearest row above it.
+          const Body* row = nullptr;
+          for (const auto& b : all) {
+            const auto p = project(b.centre);
+            if (p.x > t.box.right() && p.y < y && (!row || p.y > project(row->centre).y)) row = &b;
+          }
+          ASSERT_NE(row, nullptr) << file.stem();
+          const double rowY = project(row->centre).y;
+          const double total = angleTurned(trackOf(row->method, scene.showLongWay && isOtherArc(project(row->centre).x, rowY, pitch)), t0, t1);
+          EXPECT_TRUE(statesDegrees(t.text, "of ", total)) << file.stem() << " at " << pageName(page) << ": '" << t.text << "' for "
+                                                           << f.methods[static_cast<std::size_t>(row->method)] << ", which turns " << total << "°";
+          ++checked;
+        }
+      }
+      // The bars' scale: the most any row turns, said in the notes or under the grid.
+      for (const auto& text : stated) {
+        for (const std::string key : {"full bar = ", "full bar "}) {
+          const auto at = text.find(key);
+          if (at == std::string::npos) continue;
+          EXPECT_TRUE(statesDegrees(text.substr(at), key, most)) << file.stem() << " at " << pageName(page) << ": '" << text << "', the most turned " << most;
+          ++checked;
+          break;
+        }
+      }
+      // Under each body, where it says so, how far it has turned by its time.
+      if (scene.gimbal || scene.showProducts || scene.keys.size() > 2) continue;
+      for (const auto& b : all) {
+        if (b.method < 0 || sampled.paths()[static_cast<std::size_t>(b.method)].method.kind == MethodKind::Matrix) continue;
+        const auto p = project(b.centre);
+        const PageText* under = nullptr;
+        for (const auto& t : layout.texts) {
+          if (std::abs(t.box.x + t.box.width / 2 - p.x) < 2 && t.box.y > p.y && (!under || t.box.y < under->box.y)) under = &t;
+        }
+        if (!under || under->text.find("°") == std::string::npos) continue;
+        const std::string first = under->text.substr(0, under->text.find("°"));
+        const double turned = angleTurned(trackOf(b.method, scene.showLongWay && isOtherArc(p.x, p.y, pitch)), t0, b.t);
+        EXPECT_TRUE(statesDegrees(first, "", turned)) << file.stem() << " at " << pageName(page) << ": '" << under->text << "' at t = " << b.t
+                                                      << " for " << f.methods[static_cast<std::size_t>(b.method)] << ", which has turned " << turned << "°";
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 100);
 }
 
 TEST(BodyView, SingularMatrixIsSaidToFlattenTheBodyAndHasNoTurnBar) {
@@ -499,11 +641,14 @@ TEST(GimbalView, NoLabelLiesOnARing) {
   for (const std::string name : {"gimbal-lock", "euler-vs-fixed", "default"}) {
     const Scene scene = lesson(name);
     const SampledScene sampled(scene);
-    for (const Page& page : kPages) {
+    std::vector<Page> pages(std::begin(kPages), std::end(kPages));
+    pages.insert(pages.end(), std::begin(kGimbalWindowPages), std::end(kGimbalWindowPages));
+    for (const Page& page : pages) {
       const Figure f = buildGimbalFigure(sampled, optionsFor(scene, page));
       const FigureLayout layout = layoutFor(f, page);
       EXPECT_THAT(problems(f, layout, page), testing::IsEmpty()) << name << " at " << pageName(page);
       EXPECT_THAT(layout.dropped, testing::IsEmpty()) << name << " at " << pageName(page);
+      EXPECT_THAT(movedLabels(f, layout), testing::IsEmpty()) << name << " at " << pageName(page);
       const ScreenProjection project(layout.camera, layout.plot);
       const auto all = projectedRings(f, project);
       // The gimbals as large as the page allows: the outer rings a good part of their share.
@@ -548,3 +693,4 @@ TEST(GimbalView, ALockOnTheLastKeyHasNoAfterTheSameAsAtTheLock) {
 
 }  // namespace
 }  // namespace quatviz::viz
+

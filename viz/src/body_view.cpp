@@ -102,13 +102,20 @@ double tableAt(const std::vector<double>& x, const std::vector<double>& y, doubl
   return y[i - 1] + (t - x[i - 1]) / (x[i] - x[i - 1]) * (y[i] - y[i - 1]);
 }
 
-void measureTurn(Lane& lane, double t0, double t1) {
-  constexpr int kSteps = 240;
+/// The angle turned from t0, summed over short steps that meet at every key (where a path may
+/// turn a corner a step across it would cut).
+void measureTurn(Lane& lane, double t0, double t1, const std::vector<double>& keyTimes) {
+  constexpr int kSteps = 480;
+  std::vector<double> times;
+  for (int k = 0; k <= kSteps; ++k) times.push_back(t0 + (t1 - t0) * k / kSteps);
+  for (double t : keyTimes) {
+    if (t > t0 && t < t1) times.push_back(t);
+  }
+  std::sort(times.begin(), times.end());
   Quaternion<double> previous;
   bool started = false;
   double sum = 0;
-  for (int k = 0; k <= kSteps; ++k) {
-    const double t = t0 + (t1 - t0) * k / kSteps;
+  for (double t : times) {
     const Quaternion<double> q = lane.sample(t).q;
     if (q.norm() > 1e-9) {
       const Quaternion<double> unit = q.normalized();
@@ -251,6 +258,8 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   // Text as large as the layout will draw it on this page: the cells and slots are made for it.
   const detail::PagePlan page = detail::pagePlan(options);
   auto px = [&page](double size) { return page.text(size); };
+  // A line's step, and the same measured from a size already on the page.
+  auto lineStep = [&page](double size, double spacing) { return detail::lineStep(page, size, spacing); };
 
   // The rows: every method, those that turn the body alike at every time in one row.
   std::vector<Method> methods;
@@ -291,12 +300,24 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     }
     lanes.push_back(std::move(lane));
   }
+  // The bars share one scale, so the rows can be compared: a full bar is the most any row turns.
   double mostTurned = 1e-9;
+  std::string mostTurnedBy;
+  std::vector<double> keyTimes;
+  for (const auto& key : scene.keys) keyTimes.push_back(key.time);
   // (Matrix interpolation turns no rotation: its bodies have no bar; det M says what they do.)
   for (auto& lane : lanes) {
-    measureTurn(lane, t0, t1);
-    if (lane.kind.kind != MethodKind::Matrix) mostTurned = std::max(mostTurned, lane.turned.back());
+    measureTurn(lane, t0, t1, keyTimes);
+    if (lane.kind.kind != MethodKind::Matrix && lane.turned.back() > mostTurned) {
+      mostTurned = lane.turned.back();
+      mostTurnedBy.clear();
+      for (const auto& [name, colour] : lane.names) {
+        if (name.rfind("= ", 0) == 0 || name.front() == '(') break;
+        mostTurnedBy += (mostTurnedBy.empty() ? "" : " ") + (name.back() == ',' ? name.substr(0, name.size() - 1) : name);
+      }
+    }
   }
+  const std::string fullBar = "full bar = " + detail::formatFixed(mostTurned, 0) + "°" + (mostTurnedBy.empty() ? "" : " (" + mostTurnedBy + ")");
 
   // The columns: the keys, the lesson's events and now, then evenly spaced times between them.
   std::vector<Pose> poses;
@@ -399,10 +420,15 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     if (std::abs(n2 - 1) > 1e-6) text += (stacked ? "\n‖q‖² " : ", ‖q‖² ") + detail::formatFixed(n2, 2);
     return text;
   };
+  bool rolesStacked = false;  // a header's roles on lines of their own (narrow cells) or on one
   auto header = [&](const Pose& p) {
     std::vector<std::string> lines = {"t = " + detail::formatFixed(p.t, 2)};
     std::string roles;
-    for (const auto& r : p.roles) roles += (roles.empty() ? "" : ", ") + r;
+    for (std::size_t k = 0; k < p.roles.size(); ++k) {
+      const bool last = k + 1 == p.roles.size();
+      if (rolesStacked) lines.push_back(p.roles[k] + (last ? "" : ","));
+      else roles += (roles.empty() ? "" : ", ") + p.roles[k];
+    }
     if (!roles.empty()) lines.push_back(roles);
     return lines;
   };
@@ -413,11 +439,11 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     const std::string axes = angles || scene.showProducts
                                  ? std::string("Axes: x nose (") + (dark ? "pink" : "wine") + "), y left wing (green), z fin (" + (dark ? "lavender" : "indigo") + "). "
                                  : std::string();
-    const std::string bar = "bar: the angle turned, of " + detail::formatFixed(mostTurned, 0) + "°";
+    const std::string bar = "bar: angle turned, " + fullBar;
     const std::string under = angles ? "Under each body its " + gimbal.name() + " angles; " + bar + "."
                               : scene.showProducts ? "Under each body the angle θ of q and its axis n (dashed); " + bar + "."
                               : multiKey ? "Arrows: angular velocity ω after (solid) and before (dashed) each pose, in °/unit of t; " + bar + "."
-                                         : "Under each body the angle turned so far; " + bar + "." +
+                                         : "Under each body the angle turned so far; " + fullBar + "." +
                                                (std::any_of(lanes.begin(), lanes.end(), [](const Lane& l) { return l.kind.kind == MethodKind::Matrix; })
                                                     ? " Matrix: det M, and the axes M x, M y, M z squashed with the body."
                                                     : "");
@@ -480,7 +506,7 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
       const auto lines = splitLines(r);
       readoutWidth = std::max(readoutWidth, widest(lines, px(kReadoutSize))), readoutLines = std::max(readoutLines, double(lines.size()));
     }
-    readoutPixels = kReadoutTop + readoutLines * px(kReadoutSize) * kReadoutLine + 3;
+    readoutPixels = kReadoutTop + readoutLines * lineStep(kReadoutSize, kReadoutLine) + 3;
   };
   // How far the drawing of a body reaches, over every pose it may be drawn in: the cells fit it.
   const double zoomLeast = scene.zoomTrack ? std::min(sampled.zoomAt(t0), sampled.zoomAt(t1)) : 1;
@@ -529,10 +555,25 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     for (const auto& [q, text] : productCells) include(bodyReach(nullptr, t0, matrixFromQuaternion(q.normalized()), standard));
   }
   const double underBody = reach.down + kGap * (reach.up + reach.down);
-  const auto area = detail::pagePlotArea(f, options);
+  const auto area = detail::pagePlotAreaOfMeshes(f, options);
   // What the bars under the bodies measure, said beside them in the label column.
   const bool anyBars = std::any_of(lanes.begin(), lanes.end(), [](const Lane& l) { return l.kind.kind != MethodKind::Matrix; });
-  const std::vector<std::string> barText = {"turned so far", "of " + detail::formatFixed(mostTurned, 0) + "°"};
+  // Each row's own total beside its bars (a row of poses, lanes across it: the full bar's).
+  auto barTextOf = [&](int gridRow, bool acrossLanes) -> std::vector<std::string> {
+    if (acrossLanes || laneNames.empty()) return {"turned so far", "full bar " + detail::formatFixed(mostTurned, 0) + "°"};
+    const auto lane = static_cast<std::size_t>(gridRow) % laneNames.size();
+    if (lane >= lanes.size()) return {"turned so far", "of " + detail::formatFixed(mostTurned, 0) + "°"};
+    return {"turned so far", "of " + detail::formatFixed(lanes[lane].turned.back(), 0) + "°"};
+  };
+  // Every row's two lines, for the label column's width.
+  auto barTexts = [&](bool acrossLanes) {
+    std::vector<std::string> all;
+    for (std::size_t k = 0; k < (acrossLanes ? 1 : lanes.size()); ++k) {
+      for (const auto& line : barTextOf(int(k), acrossLanes)) all.push_back(line);
+    }
+    return all;
+  };
+
   // The tracks' strips under the cells, a row each: its name, its band, its numbers (not for
   // the colour, which its band shows).
   struct Strip {
@@ -548,7 +589,8 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     return strip.name == "zoom" ? "×" + detail::formatFixed(strip.value(t), 2) : detail::formatFixed(strip.value(t), 2);
   };
   auto stripPixels = [&](const Strip& strip) {
-    return kClear + kBand + (strip.numbers ? kClear + 4 + px(kReadoutSize) * kReadoutLine : 0) + 0.5 * kClear;
+    // (At least its name's line: the names down the label column stay apart.)
+    return std::max(kClear + kBand, lineStep(kHeaderSize, kLine)) + (strip.numbers ? kClear + 4 + lineStep(kReadoutSize, kReadoutLine) : 0) + 0.5 * kClear;
   };
   double footerPixels = 0;
   for (const auto& strip : strips) footerPixels += stripPixels(strip);
@@ -558,20 +600,21 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   int bands = 1;
   // A row per lane and a column per pose, or (many lanes, few poses) the other way round.
   auto layoutFor = [&](bool transposed) {
+    rolesStacked = stackAll;
     poseHeaders = headersOf(poses);
     measureReadouts(transposed || stackAll);
     const std::vector<Lines>& side = transposed ? poseHeaders : laneNames;
     const std::vector<Lines>& top = transposed ? laneNames : poseHeaders;
     const double sideSize = px(transposed ? kHeaderSize : kRowLabelSize), topSize = px(kHeaderSize);
     double labelText = widestLine(side, sideSize);
-    if (anyBars && !barsSaidBelow) labelText = std::max(labelText, widest(barText, px(kReadoutSize)));
+    if (anyBars && !barsSaidBelow) labelText = std::max(labelText, widest(barTexts(transposed), px(kReadoutSize)));
     for (const auto& strip : strips) labelText = std::max(labelText, textWidth(strip.name, px(kHeaderSize)));
-    const double labelPixels = labelText + 28, headerPixels = tallest(top) * topSize * kLine + kClear + 8;
+    const double labelPixels = labelText + 28, headerPixels = tallest(top) * lineStep(kHeaderSize, kLine) + kClear + 8;
     const double cellText = std::max(readoutWidth, widestLine(top, topSize)) + 14;
     const int b = transposed ? 1 : bands, perBand = (int(poses.size()) + b - 1) / b;
     return fitGrid(int(transposed ? poses.size() : laneNames.size() * std::size_t(b)), int(transposed ? laneNames.size() : std::size_t(perBand)),
                    reach, area, labelPixels, headerPixels, readoutPixels, cellText,
-                   footerPixels + (barsSaidBelow ? kClear + px(kReadoutSize) * kReadoutLine : 0.0), b);
+                   footerPixels + (barsSaidBelow ? kClear + lineStep(kReadoutSize, kReadoutLine) : 0.0), b);
   };
   // Fewer evenly spaced columns while their text does not fit across the page.
   auto fits = [&](const Grid& g) { return g.width() * g.scale <= 0.965 * area.first; };
@@ -616,7 +659,9 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     // The same columns turned down the page, where that makes the bodies much larger (a tall
     // page) or only that fits.
     const Grid same = layoutFor(true);
-    transposed = fits(same) && (same.scale > 1.15 * grid.scale || (!fits(grid) && same.scale >= grid.scale));
+    // (A grid that does not fit across would be shrunk by the layout: its scale is not what it
+    // shows.)
+    transposed = fits(same) && (same.scale > 1.15 * grid.scale || !fits(grid));
   }
   grid = layoutFor(transposed);
   if (!transposed && !products && strips.empty()) {
@@ -628,7 +673,7 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
     Grid widest = grid;
     for (bands = 2; bands <= std::min<int>(4, int(poses.size())); ++bands) {
       const Grid wrapped = layoutFor(false);
-      if (fits(wrapped) && wrapped.scale > 1.1 * widest.scale) best = bands, widest = wrapped;
+      if (fits(wrapped) && (wrapped.scale > 1.1 * widest.scale || !fits(widest))) best = bands, widest = wrapped;
     }
     bands = best;
     if (best == 1) poses = kept;
@@ -645,12 +690,12 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
       return transposed ? poseHeaders[static_cast<std::size_t>(row)] : laneNames[static_cast<std::size_t>(row % laneRows)];
     };
     const double nameSize = px(transposed ? kHeaderSize : kRowLabelSize), size = px(kReadoutSize);
-    auto nameHalf = [&](int row) { return (0.5 * double(nameOf(row).size() - 1) * nameSize * kLine + 0.6 * nameSize) / grid.scale; };
+    auto nameHalf = [&](int row) { return (0.5 * double(nameOf(row).size() - 1) * lineStep(transposed ? kHeaderSize : kRowLabelSize, kLine) + 0.6 * nameSize) / grid.scale; };
     const double centre = grid.centre(gridRow, 0).second;
     const double barY = centre - underBody - 3 / grid.scale;
     // Its two lines either side of the bars, below the row's name.
-    const double first = std::min(barY + 0.5 * size * kReadoutLine / grid.scale, centre - nameHalf(gridRow) - (4 + 0.6 * size) / grid.scale);
-    const double bottom = first - (double(barText.size() - 1) * size * kReadoutLine + 0.6 * size) / grid.scale;
+    const double first = std::min(barY + 0.5 * lineStep(kReadoutSize, kReadoutLine) / grid.scale, centre - nameHalf(gridRow) - (4 + 0.6 * size) / grid.scale);
+    const double bottom = first - (lineStep(kReadoutSize, kReadoutLine) + 0.6 * size) / grid.scale;
     const bool lastOfBand = gridRow + 1 >= grid.rows || grid.bandOf(gridRow + 1) != grid.bandOf(gridRow);
     const double limit = !lastOfBand ? grid.centre(gridRow + 1, 0).second + nameHalf(gridRow + 1) + 4 / grid.scale : grid.bandBottom(grid.bandOf(gridRow));
     if (bottom < limit) return std::nullopt;
@@ -671,14 +716,14 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
 
   // The labels: the lanes' names (rows down the left, or over the columns) and the poses' headers.
   auto sideLabel = [&](int gridRow, const Lines& lines, double size) {
-    const double centre = grid.centre(gridRow, 0).second, step = px(size) * kLine / grid.scale;
+    const double centre = grid.centre(gridRow, 0).second, step = lineStep(size, kLine) / grid.scale;
     for (std::size_t n = 0; n < lines.size(); ++n) {
       const double y = centre + (0.5 * double(lines.size() - 1) - double(n)) * step;
       f.labels.push_back({plane.at(grid.labelWidth / 2, y), lines[n].first, lines[n].second, size, 5, true});
     }
   };
   auto topLabel = [&](int gridColumn, const Lines& lines, double size, int band) {
-    const double x = grid.labelWidth + (double(gridColumn) + 0.5) * grid.cellWidth, step = px(size) * kLine / grid.scale;
+    const double x = grid.labelWidth + (double(gridColumn) + 0.5) * grid.cellWidth, step = lineStep(size, kLine) / grid.scale;
     // The last line just over the cell (clear of the tallest body), the others above it.
     for (std::size_t n = 0; n < lines.size(); ++n) {
       const double y = grid.bandTop(band) - grid.headerHeight + (kClear + 0.6 * px(size)) / grid.scale + double(lines.size() - 1 - n) * step;
@@ -697,14 +742,15 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   // Beside each row of bars, what they measure: under the row's name, level with its bars.
   for (int gridRow = 0; gridRow < grid.rows && !barsSaidBelow; ++gridRow) {
     const auto first = barLabel(gridRow);
-    const double step = px(kReadoutSize) * kReadoutLine / grid.scale;
-    for (std::size_t n = 0; first && n < barText.size(); ++n) {
-      f.labels.push_back({plane.at(grid.labelWidth / 2, *first - double(n) * step), barText[n], muted, kReadoutSize, 5, true});
+    const double step = lineStep(kReadoutSize, kReadoutLine) / grid.scale;
+    const auto lines = barTextOf(gridRow, transposed);
+    for (std::size_t n = 0; first && n < lines.size(); ++n) {
+      f.labels.push_back({plane.at(grid.labelWidth / 2, *first - double(n) * step), lines[n], muted, kReadoutSize, 5, true});
     }
   }
   if (barsSaidBelow) {
-    const double y = -grid.height() + (0.5 * px(kReadoutSize) * kReadoutLine + 2) / grid.scale;
-    f.labels.push_back({plane.at(grid.labelWidth + 0.5 * grid.columns * grid.cellWidth, y), "bars: " + barText[0] + ", " + barText[1], muted, kReadoutSize, 5, true});
+    const double y = -grid.height() + (0.5 * lineStep(kReadoutSize, kReadoutLine) + 2) / grid.scale;
+    f.labels.push_back({plane.at(grid.labelWidth + 0.5 * grid.columns * grid.cellWidth, y), "bars: angle turned, full bar = " + detail::formatFixed(mostTurned, 0) + "°", muted, kReadoutSize, 5, true});
   }
 
   // The bodies.
@@ -729,7 +775,7 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
   auto addReadout = [&](double x, double y, const std::string& text) {
     const auto lines = splitLines(text);
     for (std::size_t n = 0; n < lines.size(); ++n) {
-      const double below = kReadoutTop + (double(n) + 0.5) * px(kReadoutSize) * kReadoutLine;
+      const double below = kReadoutTop + (double(n) + 0.5) * lineStep(kReadoutSize, kReadoutLine);
       f.labels.push_back({plane.at(x, y - underBody - below / grid.scale), lines[n], f.theme.foreground, kReadoutSize, 2, true});
     }
   };
@@ -877,7 +923,7 @@ Figure buildBodyFigure(const SampledScene& sampled, const ViewOptions& options) 
       f.lines.push_back({halo, f.theme.background, 7, 1});
       f.lines.push_back({mark, f.theme.foreground, 3, 1});
       if (strip.numbers) {
-        const double y = bandBottom - (kClear + 4 + 0.5 * px(kReadoutSize) * kReadoutLine) / grid.scale;
+        const double y = bandBottom - (kClear + 4 + 0.5 * lineStep(kReadoutSize, kReadoutLine)) / grid.scale;
         for (std::size_t c = 0; c < poses.size(); ++c) {
           f.labels.push_back({plane.at(columnX[c], y), stripNumber(strip, poses[c].t), f.theme.foreground, kReadoutSize, 2, true});
         }

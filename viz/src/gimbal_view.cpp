@@ -3,6 +3,10 @@
 // Side by side: one gimbal per Euler/fixed method of the scene, or before / at / after the lock.
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <tuple>
+#include <cstdio>
+#include <cstdlib>
 
 #include "quatviz/conversions.hpp"
 #include "quatviz/viz/layout.hpp"
@@ -47,14 +51,22 @@ struct GimbalLine {
 struct Gimbal {
   EulerAngles<double> triad;
   std::vector<GimbalLine> lines;
+  /// The caption on two lines (its name, then its time), for a page too narrow for it on one.
+  std::vector<GimbalLine> splitCaption;
 };
 
-/// The caption and the rings' names and angles, outer to inner, each in its ring's colour: under
-/// the gimbal, where no ring runs.
-Gimbal describeGimbal(const EulerAngles<double>& triad, const std::string& caption, const Theme& theme) {
+/// The caption ("name, time" or either alone) and the rings' names and angles, outer to inner,
+/// each in its ring's colour: under the gimbal, where no ring runs.
+Gimbal describeGimbal(const EulerAngles<double>& triad, const std::string& name, const std::string& time, const Theme& theme) {
   const EulerAngles<double> euler = asEulerConvention(triad);
   const char* names[3] = {"outer", "middle", "inner"};
-  Gimbal g{triad, {{caption + (locked(triad) ? ": locked" : ""), theme.foreground, kCaptionSize}}};
+  const std::string lockedNote = locked(triad) ? ": locked" : "";
+  const std::string caption = name.empty() ? time : time.empty() ? name : name + ", " + time;
+  Gimbal g{triad, {{caption + lockedNote, theme.foreground, kCaptionSize}}, {}};
+  if (!name.empty() && !time.empty()) {
+    // ("at the lock" says it is locked.)
+    g.splitCaption = {{name + ",", theme.foreground, kCaptionSize}, {time + (name == "at the lock" ? "" : lockedNote), theme.foreground, kCaptionSize}};
+  }
   for (int k = 0; k < 3; ++k) {
     const int axis = static_cast<int>(euler.order[k]);
     g.lines.push_back({std::string(names[k]) + " " + kAxisNames[axis] + " " + detail::formatSigned(euler.angles[k].degrees(), 1) + "°",
@@ -102,16 +114,20 @@ void addGimbal(Figure& f, const EulerAngles<double>& triad, const Point& centre)
 
 /// The gimbals side by side, each with its text under it in lines of their own, spaced and framed
 /// for the page the figure is drawn on (its text as large as the layout will make it).
-void placeGimbals(Figure& f, const std::vector<Gimbal>& gimbals, const ViewOptions& options) {
-  const Point toViewer = f.framing.direction.normalized();
-  const Point right = Point::UnitZ().cross(toViewer).normalized(), up = toViewer.cross(right).normalized();
-  const detail::PagePlan page = detail::pagePlan(options);
-  const auto [areaWidth, areaHeight] = detail::pagePlotArea(f, options);
+/// How the gimbals are placed on the page and how large they are drawn.
+enum class Arrangement { Row, Column, Beside };
+struct Placement {
+  Arrangement arrangement = Arrangement::Row;
+  double scale = 1e-6;  ///< reference pixels per scene unit
+  double textHeight = 0, widest = 0;
+};
+
+Placement planGimbals(const std::vector<Gimbal>& gimbals, const detail::PagePlan& page, double areaWidth, double areaHeight, double margin) {
   double textHeight = kClear, widest = 0;
-  for (const auto& line : gimbals.front().lines) textHeight += page.text(line.size) * kTextLine;
+  for (const auto& line : gimbals.front().lines) textHeight += detail::lineStep(page, line.size, kTextLine);
   for (const auto& g : gimbals)
     for (const auto& line : g.lines) widest = std::max(widest, textWidth(line.text, page.text(line.size)));
-  const double n = double(gimbals.size()), margin = f.framing.margin;
+  const double n = double(gimbals.size());
   // Pixels per scene unit: the row of gimbals as wide as the page allows and, under them, their
   // text; the gimbals at least as far apart as their widest text.
   // The page width the row takes at `s` pixels per unit grows with s: the largest s that fits is
@@ -133,11 +149,65 @@ void placeGimbals(Figure& f, const std::vector<Gimbal>& gimbals, const ViewOptio
   double byBeside = std::min((areaWidth / (1 + margin) - widest - 2 * kClear) / reachPixels,
                              (areaHeight / (1 + margin) - (n - 1) * kClear) / (n * reachPixels));
   if (byBeside * reachPixels < lines) byBeside = 0;  // the text taller than its gimbal: under it
-  enum class Arrangement { Row, Column, Beside } arrangement = Arrangement::Row;
+  Arrangement arrangement = Arrangement::Row;
   double scale = byRow;
   if (n > 1 && byColumn > scale) arrangement = Arrangement::Column, scale = byColumn;
   if (n > 1 && byBeside > scale) arrangement = Arrangement::Beside, scale = byBeside;
-  scale = std::max(scale, 1e-6);
+  return {arrangement, std::max(scale, 1e-6), textHeight, widest};
+}
+
+void placeGimbals(Figure& f, std::vector<Gimbal> gimbals, const ViewOptions& options, std::optional<std::size_t> lockNote) {
+  const Point toViewer = f.framing.direction.normalized();
+  const Point right = Point::UnitZ().cross(toViewer).normalized(), up = toViewer.cross(right).normalized();
+  const detail::PagePlan page = detail::pagePlan(options);
+  const double margin = f.framing.margin;
+  auto [areaWidth, areaHeight] = detail::pagePlotAreaOfMeshes(f, options);
+  // The gimbals' text as given, or each caption on two lines where that leaves them larger (a
+  // narrow page).
+  auto plan = [&](std::vector<Gimbal>& all) {
+    Placement best = planGimbals(all, page, areaWidth, areaHeight, margin);
+    if (all.front().splitCaption.empty()) return best;
+    std::vector<Gimbal> split = all;
+    for (auto& g : split) {
+      g.lines.erase(g.lines.begin());
+      g.lines.insert(g.lines.begin(), g.splitCaption.begin(), g.splitCaption.end());
+    }
+    const Placement narrower = planGimbals(split, page, areaWidth, areaHeight, margin);
+    if (narrower.scale > 1.1 * best.scale) best = narrower, all = std::move(split);
+    return best;
+  };
+  std::vector<Gimbal> given = gimbals;
+  Placement placed = plan(gimbals);
+  // A gimbal is worth drawing at 70 pixels across. On a smaller page the lock's note (the caption
+  // says it too) and the rings' colour keys (their labels are in those colours and name the
+  // axes) give way; then the rings' labels, the rings showing their angles.
+  auto tooSmall = [&](const Placement& p) { return 2 * kGimbalReach * p.scale * page.unit < 70; };
+  if (tooSmall(placed)) {
+    if (lockNote && *lockNote < f.notes.size()) f.notes.erase(f.notes.begin() + static_cast<long>(*lockNote));
+    f.legend.erase(std::remove_if(f.legend.begin(), f.legend.end(), [](const LegendEntry& e) { return e.text.rfind("ring about ", 0) == 0; }),
+                   f.legend.end());
+    for (auto& entry : f.legend) {
+      if (const auto at = entry.text.find(" ring's pivot"); at != std::string::npos) entry.text = entry.text.substr(0, at) + " pivot";
+    }
+    std::tie(areaWidth, areaHeight) = detail::pagePlotAreaOfMeshes(f, options);
+    gimbals = given;
+    placed = plan(gimbals);
+  }
+  if (tooSmall(placed)) {
+    gimbals = given;
+    for (auto& g : gimbals) g.lines.resize(1), g.splitCaption.clear();
+    std::vector<Gimbal> split = given;
+    for (auto& g : split) {
+      if (!g.splitCaption.empty()) g.lines = g.splitCaption;
+      else g.lines.resize(1);
+      g.splitCaption.clear();
+    }
+    const Placement one = planGimbals(gimbals, page, areaWidth, areaHeight, margin), two = planGimbals(split, page, areaWidth, areaHeight, margin);
+    placed = two.scale > 1.1 * one.scale ? two : one;
+    if (two.scale > 1.1 * one.scale) gimbals = std::move(split);
+  }
+  const Arrangement arrangement = placed.arrangement;
+  const double scale = placed.scale, textHeight = placed.textHeight, widest = placed.widest, lines = textHeight - kClear;
   const double half = std::max(kGimbalReach, 0.5 * (widest + 8) / scale);
   const double spacing = arrangement == Arrangement::Row      ? std::max(7.2, (widest + 24) / scale)
                          : arrangement == Arrangement::Column ? 2 * kGimbalReach + (textHeight + kClear) / scale
@@ -151,7 +221,7 @@ void placeGimbals(Figure& f, const std::vector<Gimbal>& gimbals, const ViewOptio
       const Point column = centre + right * (kGimbalReach + (kClear + 0.5 * (widest + 8)) / scale);
       double from = 0.5 * lines / scale;
       for (const auto& line : gimbals[i].lines) {
-        const double size = page.text(line.size) * kTextLine / scale;
+        const double size = detail::lineStep(page, line.size, kTextLine) / scale;
         f.labels.push_back({column + up * (from - 0.5 * size), line.text, line.colour, line.size, 3, true});
         from -= size;
       }
@@ -161,7 +231,7 @@ void placeGimbals(Figure& f, const std::vector<Gimbal>& gimbals, const ViewOptio
     }
     double below = kGimbalReach + kClear / scale;
     for (const auto& line : gimbals[i].lines) {
-      const double size = page.text(line.size) * kTextLine / scale;
+      const double size = detail::lineStep(page, line.size, kTextLine) / scale;
       f.labels.push_back({centre - up * (below + 0.5 * size), line.text, line.colour, line.size, 3, true});
       below += size;
     }
@@ -222,7 +292,7 @@ Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options
       return v;
     }();
     for (const auto& [t, name] : shown) {
-      gimbals.push_back(describeGimbal(triadAt(sampled, main, t, &interpolated), name + ", " + detail::formatTime(t), f.theme));
+      gimbals.push_back(describeGimbal(triadAt(sampled, main, t, &interpolated), name, detail::formatTime(t), f.theme));
     }
     anyLocked = true;
     const std::string which = before && after ? "Before, at and after" : before ? "Before and at" : after ? "At and after" : "At";
@@ -235,14 +305,14 @@ Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options
     for (std::size_t i = 0; i < triads.size(); ++i) {
       const EulerAngles<double> triad = triadAt(sampled, triads[i], now, &interpolated);
       anyLocked = anyLocked || locked(triad);
-      gimbals.push_back(describeGimbal(triad, triads[i].name(), f.theme));
+      gimbals.push_back(describeGimbal(triad, triads[i].name(), "", f.theme));
     }
     f.notes.push_back(detail::formatNow(scene, now) + ";  each gimbal turned by its own interpolated angles");
   } else {
     detail::addSceneText(f, sampled, ViewKind::Gimbal, "gimbal, " + main.name());
     const EulerAngles<double> triad = triadAt(sampled, main, now, &interpolated);
     anyLocked = locked(triad);
-    gimbals.push_back(describeGimbal(triad, detail::formatTime(now), f.theme));
+    gimbals.push_back(describeGimbal(triad, "", detail::formatTime(now), f.theme));
     f.notes.push_back(detail::formatNow(scene, now) + "; " + main.name() + (interpolated ? " angles interpolated" : " angles of the slerp orientation"));
   }
   f.legendBelow = gimbals.size() > 1;
@@ -253,13 +323,14 @@ Figure buildGimbalFigure(const SampledScene& sampled, const ViewOptions& options
     f.legend.push_back({.text = std::string(k == 0 ? "outer" : k == 1 ? "middle" : "inner") + " ring's pivot", .colour = f.theme.foreground,
                         .dash = kRingDashes[k]});
   }
+  std::optional<std::size_t> lockNote;
   if (anyLocked) {
-    f.notes.push_back("Gimbal lock: the outer and inner pivots line up (drawn heavy), so turning either ring turns the body about "
-                      "the same axis — one degree of freedom is lost.");
+    lockNote = f.notes.size();
+    f.notes.push_back("Gimbal lock: the outer and inner pivots (heavy) line up, so either ring turns the body about that one axis.");
   }
   if (scene.lightTrack) f.lightIntensity = sampled.lightTrack()->value(now);
   // Last: the gimbals are sized to the page the title, notes, legend and caption leave.
-  placeGimbals(f, gimbals, options);
+  placeGimbals(f, gimbals, options, lockNote);
   return f;
 }
 

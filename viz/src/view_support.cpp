@@ -143,11 +143,30 @@ PagePlan pagePlan(const ViewOptions& options) {
   return plan;
 }
 
+double lineStep(const PagePlan& page, double size, double spacing) {
+  const double text = page.text(size);
+  return std::max(spacing * text, 1.17 * text + 2.5);
+}
+
 std::pair<double, double> pagePlotArea(const Figure& figure, const ViewOptions& options) {
   const PagePlan plan = pagePlan(options);
   Figure text;
   text.title = figure.title, text.caption = figure.caption, text.notes = figure.notes, text.legend = figure.legend;
   text.legendBelow = figure.legendBelow, text.colourBar = figure.colourBar;
+  LayoutOptions layoutOptions;
+  layoutOptions.minTextPixels = options.minTextPixels;
+  layoutOptions.textPixels = options.textPixels;
+  const FigureLayout layout =
+      layoutFigure(text, static_cast<int>(std::lround(plan.width)), static_cast<int>(std::lround(plan.height)), layoutOptions);
+  return {layout.plot.width / layout.unit, layout.plot.height / layout.unit};
+}
+
+std::pair<double, double> pagePlotAreaOfMeshes(const Figure& figure, const ViewOptions& options) {
+  const PagePlan plan = pagePlan(options);
+  Figure text;
+  text.title = figure.title, text.caption = figure.caption, text.notes = figure.notes, text.legend = figure.legend;
+  text.legendBelow = figure.legendBelow, text.colourBar = figure.colourBar;
+  text.meshes.push_back({});  // no drawing, but a figure of meshes: its text is laid out in full
   LayoutOptions layoutOptions;
   layoutOptions.minTextPixels = options.minTextPixels;
   layoutOptions.textPixels = options.textPixels;

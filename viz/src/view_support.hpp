@@ -80,6 +80,14 @@ struct PagePlan {
   double text(double size) const { return textUnit > 0 ? std::max(size * textUnit, leastText) / unit : std::max(size, leastText / unit); }
 };
 PagePlan pagePlan(const ViewOptions& options);
+/// The step (reference pixels) between lines of text of reference size `size` set `spacing`
+/// sizes apart on that page, at least as far as the layout keeps two texts apart (its boxes of
+/// 1.17 sizes and a gap of 2 reference pixels): else it moves one of them aside.
+double lineStep(const PagePlan& page, double size, double spacing);
 /// pagePlotArea on the page of `options`, its text as large as the layout will make it.
 std::pair<double, double> pagePlotArea(const Figure& figure, const ViewOptions& options);
+/// pagePlotArea for a figure that draws bodies or gimbals (meshes): in the window the layout
+/// keeps all of such a figure's text (it sizes its own cells), where it would shorten a figure's
+/// of text alone.
+std::pair<double, double> pagePlotAreaOfMeshes(const Figure& figure, const ViewOptions& options);
 }  // namespace quatviz::viz::detail

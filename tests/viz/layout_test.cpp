@@ -243,6 +243,21 @@ TEST(WindowFit, NamesInThePictureAreSetApart) {
   EXPECT_GT(checked, 100);
 }
 
+TEST(WindowFit, OnAWideSmallViewTheLegendGoesBesideThePicture) {
+  Figure f = goodFigure();
+  f.caption = "A caption of a line or two under the picture, saying what it shows.";
+  for (const char* name : {"lerp", "nlerp", "slerp", "axis-angle", "euler:XYZ", "fixed:XYZ", "matrix", "lerp = nlerp (same points)"}) {
+    f.legend.push_back({.text = name, .colour = okabe_ito::blue});
+  }
+  LayoutOptions window;
+  window.textPixels = kWindowText, window.minTextPixels = kWindowLeastText;
+  const FigureLayout layout = layoutFigure(f, 640, 330, window);
+  const auto entry = std::find_if(layout.texts.begin(), layout.texts.end(), [](const PageText& t) { return t.text == "axis-angle"; });
+  ASSERT_NE(entry, layout.texts.end());
+  EXPECT_GE(entry->box.x, layout.plot.right());
+  EXPECT_GE(layout.plot.height, 0.55 * 330 - 1);
+}
+
 TEST(WindowFit, TextCutForThePictureEndsInAnEllipsis) {
   Figure f = goodFigure();
   f.caption = std::string(40, 'x') + " " + std::string(600, ' ');

@@ -601,8 +601,8 @@ std::vector<RenderJob> renderJobs(const Options& o, std::ostream& err) {
 }
 
 /// The figure options (--size, --scale, --theme, --t, --highlight), checked by viz as every
-/// front-end's are; a highlighted method must be one every scene compares.
-viz::RenderRequest renderRequest(const Options& o, const std::vector<RenderJob>& jobs) {
+/// front-end's are (viz::checkFigure: a highlighted method must be one the scene compares).
+viz::RenderRequest renderRequest(const Options& o) {
   viz::RenderRequest request;
   if (const auto size = o.get("size")) std::tie(request.width, request.height) = parseSize(*size);
   if (const auto scale = o.get("scale")) request.scale = parseNumber(*scale, "--scale");
@@ -614,22 +614,7 @@ viz::RenderRequest renderRequest(const Options& o, const std::vector<RenderJob>&
     }
   }
   if (const auto t = o.get("t")) request.time = parseNumber(*t, "--t");
-  if (const auto highlight = o.get("highlight")) {
-    // One of every scene's methods, as the scene names it.
-    std::string name;
-    try {
-      name = Method::parse(*highlight).name();
-    } catch (const InvalidInput& e) {
-      throw InvalidInput(std::string("--highlight: ") + e.what());
-    }
-    for (const auto& j : jobs) {
-      const auto& methods = j.scene->scene().methods;
-      if (std::none_of(methods.begin(), methods.end(), [&](const Method& m) { return m.name() == name; })) {
-        throw InvalidInput("--highlight: " + j.stem + " does not compare " + name);
-      }
-    }
-    request.highlight = name;
-  }
+  if (const auto highlight = o.get("highlight")) request.highlight = *highlight;
   asOptions([&] { viz::validate(request); }, {{"time", "--t"}});
   return request;
 }
@@ -680,7 +665,7 @@ class RenderOutputs {
 int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err) {
   // Everything is read and checked before the first figure is drawn: bad input writes nothing.
   const std::vector<RenderJob> jobs = renderJobs(o, err);
-  viz::RenderRequest request = renderRequest(o, jobs);
+  viz::RenderRequest request = renderRequest(o);
   const RenderOutputs outputs(o, jobs);
   if (outputs.png()) viz::requireDisplay();
   outputs.prepare();
@@ -708,6 +693,7 @@ int render(const Options& o, std::istream&, std::ostream& out, std::ostream& err
       try {
         viz::checkFigure(*j.scene, request);
       } catch (const InvalidInput& e) {
+        if (e.field() == "highlight") throw InvalidInput("--highlight", j.stem + ": " + e.problem());
         // The view's own message names it ("the curve view needs a curve").
         const std::string what = e.what(), named = "the " + viewName(view) + " view";
         throw InvalidInput(j.source + ": " + (what.starts_with(named) ? what : named + ": " + what));

@@ -712,6 +712,13 @@ void bindFigures(py::module_& m) {
     return output;
   }, py::arg("scene"), py::arg("output"), py::arg("view"), py::arg("width"), py::arg("height"), py::arg("scale") = 1.0, py::arg("theme") = std::nullopt,
      py::arg("time") = std::nullopt, py::arg("highlight") = "");
+  m.def("_view_names", [] { return viewNames().names(); });
+  m.def("_check_figure", [request](const PyScene& s, const std::string& view, int width, int height, double scale,
+                                   const std::optional<std::string>& theme, const std::optional<double>& time, const std::string& highlight) {
+    // What render would refuse, refused when the figure is made rather than when it is shown.
+    viz::checkFigure(SampledScene(forFigures(s.scene)), request(view, width, height, scale, theme, time, highlight));
+  }, py::arg("scene"), py::arg("view"), py::arg("width"), py::arg("height"), py::arg("scale") = 1.0, py::arg("theme") = std::nullopt,
+     py::arg("time") = std::nullopt, py::arg("highlight") = "");
   m.def("_animate", [request](const PyScene& s, const std::filesystem::path& output, const std::string& view, int frames, int width, int height,
                               const std::optional<std::string>& theme) {
     if (frames < 2 || frames > 10000) throw InvalidInput("frames", "must be in [2, 10000], got " + std::to_string(frames));

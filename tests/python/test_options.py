@@ -99,3 +99,48 @@ def test_random_rotations_take_a_seed_a_generator_or_nothing():
     assert np.array_equal(a, b) and a.shape == (5, 4)
     assert not np.array_equal(qv.random_rotations(5), qv.random_rotations(5))
     assert np.allclose(np.linalg.norm(qv.random_rotations(100), axis=1), 1, atol=1e-15)
+
+
+def test_a_figure_is_checked_when_it_is_made():
+    with pytest.raises(qv.InvalidInput, match="^view: "):
+        qv.figure("lerp-vs-slerp", view="bogus")
+    with pytest.raises(qv.InvalidInput, match=r"^highlight: .*slurp"):
+        qv.figure("lerp-vs-slerp", highlight="slurp")
+    with pytest.raises(qv.InvalidInput, match=r"^highlight: the scene does not compare squad"):
+        qv.figure("lerp-vs-slerp", highlight="squad")
+    with pytest.raises(qv.InvalidInput, match="^size: "):
+        qv.figure("lerp-vs-slerp", size=(10, 10))
+    with pytest.raises(TypeError, match="unexpected options"):
+        qv.figure("lerp-vs-slerp", colour="red")
+
+
+def test_figures_of_lessons_keys_and_every_view():
+    lesson = qv.figure("lerp-vs-slerp")
+    assert lesson.view == "circle"
+    every = qv.figure(qv.lesson("default"), view="all")
+    assert [f.view for f in every] == qv.lesson("default").views
+    mine = qv.figure(keys=["quat:1,0,0,0", [0.7071067811865476, 0, 0, 0.7071067811865476]], methods=["slerp", "nlerp"], steps=np.int64(8))
+    assert mine.scene.methods == ["slerp", "nlerp"] and mine.scene.steps == 8
+    assert "nlerp" in mine.svg()
+    with pytest.raises(TypeError, match="a scene or keys="):
+        qv.figure("default", keys=["quat:1,0,0,0"])
+
+
+def test_a_figure_shows_inline_in_one_format():
+    f = qv.figure("lerp-vs-slerp", size=(400, 300))
+    assert f._repr_png_() is None and f._repr_svg_().startswith("<?xml")
+    assert qv.figure("lerp-vs-slerp", format="png")._repr_svg_() is None
+    with pytest.raises(qv.InvalidInput, match="^format: "):
+        qv.figure("lerp-vs-slerp", format="gif")
+
+
+def test_numpy_numbers_are_taken_in_a_scene_dict():
+    scene = qv.Scene.from_dict({"keys": [{"rotation": "quat:1,0,0,0", "time": np.int64(0)}, {"rotation": "axis-angle:0,0,1,90", "time": np.float64(2)}],
+                                "steps": np.int64(12)})
+    assert scene.steps == 12 and scene.keys[1][1] == 2
+
+
+def test_an_animation_is_refused_where_it_cannot_be_written(tmp_path):
+    with pytest.raises(qv.InvalidInput, match=r"^path: .*anim\.mp4.*\.ogv"):
+        qv.animate("default", tmp_path / "anim.mp4")
+    assert not (tmp_path / "anim.mp4").exists()

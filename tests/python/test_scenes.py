@@ -86,9 +86,10 @@ def test_a_png_figure_is_the_size_asked_for(tmp_path, display):
 
 
 def test_a_figure_shows_inline_in_a_notebook(display):
+    # In one format: SVG by default, PNG when asked (with a display).
     f = qv.figure(qv.lesson("lerp-vs-slerp"), view="circle", size=(640, 480))
-    assert f._repr_svg_().lstrip().startswith("<?xml")
-    assert f._repr_png_()[:4] == b"\x89PNG"
+    assert f._repr_svg_().lstrip().startswith("<?xml") and f._repr_png_() is None
+    assert qv.figure(qv.lesson("lerp-vs-slerp"), view="circle", size=(640, 480), format="png")._repr_png_()[:4] == b"\x89PNG"
 
 
 def test_an_unknown_view_is_refused_by_name():

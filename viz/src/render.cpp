@@ -1,4 +1,5 @@
 #include "quatviz/viz/render.hpp"
+#include "quatviz/text_format.hpp"
 
 #include <X11/Xlib.h>
 #include <vtkImageData.h>
@@ -197,6 +198,22 @@ bool renderAnimation(const SampledScene& scene, RenderRequest request, int frame
 
 void checkFigure(const SampledScene& scene, const RenderRequest& request) {
   validate(request);
+  // A highlight names a method the scene compares (as any spelling of it: "Euler:zyx").
+  if (!request.highlight.empty()) {
+    const std::string name = [&] {
+      try {
+        return Method::parse(request.highlight).name();
+      } catch (const InvalidInput& e) {
+        throw e.within("highlight");
+      }
+    }();
+    const auto& methods = scene.scene().methods;
+    if (std::none_of(methods.begin(), methods.end(), [&](const Method& m) { return m.name() == name; })) {
+      std::vector<std::string> names;
+      for (const Method& m : methods) names.push_back(m.name());
+      throw InvalidInput("highlight", "the scene does not compare " + name + " (it compares " + joinedNames(names) + ")");
+    }
+  }
   (void)buildFigure(scene, request.view, optionsFor(scene.scene(), request));
 }
 

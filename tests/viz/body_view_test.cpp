@@ -280,8 +280,9 @@ constexpr Page kPages[] = {{640, 480, 0},        {1024, 768, 0},       {1600, 12
                            // The window's centre and docks at 1600 x 1000, at its font of 13 pixels.
                            {708, 789, 11, 13},   {480, 741, 11, 13},   {480, 716, 11, 13},   {480, 666, 11, 13}};
 /// Where the window shows the gimbal view besides: the centre and the docks at 1024 x 640, a dock
-/// at 1600 x 1000.
-constexpr Page kGimbalWindowPages[] = {{449, 429, 11, 13}, {307, 381, 11, 13}, {307, 356, 11, 13}, {480, 641, 11, 13}};
+/// at 1600 x 1000 and the centre at 3840 x 2160 (where the window's text is small beside the
+/// gimbals and the layout's room between texts is large).
+constexpr Page kGimbalWindowPages[] = {{449, 429, 11, 13}, {307, 381, 11, 13}, {307, 356, 11, 13}, {480, 641, 11, 13}, {2230, 1940, 11, 13}};
 
 ViewOptions optionsFor(const Scene& scene, const Page& page) {
   ViewOptions o = ViewOptions::of(scene, double(page.width) / page.height);

@@ -24,25 +24,20 @@ Errors:
 The checks are core's, the same as the CLI's: this package converts arguments and results only.
 """
 
-import collections
-import functools
-import inspect
-import json
-import os
-import sys
-import tempfile
-import warnings
+# The standard modules under private names: the package's namespace is its API.
+import collections as _collections
+import functools as _functools
+import inspect as _inspect
+import json as _json
+import os as _os
+import tempfile as _tempfile
+import warnings as _warnings
 
 try:
-    import numpy as np
-except ImportError:  # pragma: no cover - depends on the interpreter
-    # The module is built for Debian's Python, whose numpy and scipy come from apt. Another CPython
-    # of the same version first on PATH (pyenv's, say) can use those too.
-    _debian = "/usr/lib/python3/dist-packages"
-    if not os.path.isdir(_debian):
-        raise
-    sys.path.append(_debian)
-    import numpy as np
+    import numpy as _np
+except ImportError as _missing:  # pragma: no cover - depends on the interpreter
+    raise ImportError("quatviz needs numpy: it is built for Debian's python3 (/usr/bin/python3), whose numpy comes from "
+                      "apt (python3-numpy); run it with that interpreter, or install numpy for this one") from _missing
 
 from . import _core
 from ._core import InvalidInput, IoError, Unavailable, __version__, easings, formats, methods
@@ -59,32 +54,32 @@ __all__ = [
     "lesson", "lessons", "render", "figure", "animate",
 ]
 
-Samples = collections.namedtuple("Samples", ["t", "q"])
+Samples = _collections.namedtuple("Samples", ["t", "q"])
 Samples.__doc__ = "Samples of a path: times t (N,) and unit quaternions q (N, 4) in the order asked for."
 
 _ORDERS = ("wxyz", "xyzw")
 
 
 class QuatvizWarning(UserWarning):
-    """What the CLI says as a warning: a ROT normalized, a gimbal lock met (``warnings.warn``)."""
+    """What the CLI says as a warning: a ROT normalized, a gimbal lock met (``_warnings.warn``)."""
 
 
 def _keyword_options(function):
     """The options after a function's data are keyword-only. Given by position (scipy's habit,
     ``from_euler(angles, "xyz", "xyzw")``) they are a TypeError naming the keyword meant, never
     silently taken for another option."""
-    parameters = inspect.signature(function).parameters.values()
+    parameters = _inspect.signature(function).parameters.values()
     positional = [p.name for p in parameters if p.kind in (p.POSITIONAL_ONLY, p.POSITIONAL_OR_KEYWORD)]
     options = [p.name for p in parameters if p.kind == p.KEYWORD_ONLY]
 
     def meant(value, index):
         if "order" in options and isinstance(value, str) and value in _ORDERS:
             return "order"
-        if "degrees" in options and isinstance(value, (bool, np.bool_)):
+        if "degrees" in options and isinstance(value, (bool, _np.bool_)):
             return "degrees"
         return options[index] if index < len(options) else "?"
 
-    @functools.wraps(function)
+    @_functools.wraps(function)
     def checked(*args, **kwargs):
         if len(args) > len(positional):
             extra = args[len(positional):]
@@ -98,7 +93,7 @@ def _keyword_options(function):
 
 def _flag(value, name):
     """A bool option (degrees=, long_path=): anything else is a TypeError, not a truth value."""
-    if not isinstance(value, (bool, np.bool_)):
+    if not isinstance(value, (bool, _np.bool_)):
         raise TypeError(f"{name} must be True or False, got {value!r}")
     return bool(value)
 
@@ -119,7 +114,7 @@ def _rot(text, name="rot"):
             raise
         raise InvalidInput(f"{name}: {e}") from None
     for message in _core.rotation_warnings(text):
-        warnings.warn((message if name == "rot" else f"{name}: {message.removeprefix('warning: ')}"), QuatvizWarning, stacklevel=3)
+        _warnings.warn((message if name == "rot" else f"{name}: {message.removeprefix('warning: ')}"), QuatvizWarning, stacklevel=3)
     return q
 
 
@@ -132,24 +127,24 @@ def _in(q, order, name="q"):
     (one, or a list of them), or a scipy Rotation (taken as it is)."""
     _check_order(order)
     if _is_rotation_object(q):
-        return np.roll(np.asarray(q.as_quat(), dtype=float), 1, axis=-1)
+        return _np.roll(_np.asarray(q.as_quat(), dtype=float), 1, axis=-1)
     if isinstance(q, str):
         return _rot(q, name)
     if isinstance(q, (list, tuple)) and len(q) > 0 and all(isinstance(r, str) for r in q):
-        return np.array([_rot(r, f"{name}[{i}]") for i, r in enumerate(q)])
+        return _np.array([_rot(r, f"{name}[{i}]") for i, r in enumerate(q)])
     try:
-        a = np.asarray(q, dtype=float)
+        a = _np.asarray(q, dtype=float)
     except (TypeError, ValueError):
         raise InvalidInput(f"{name} must be quaternions: an array of shape (N, 4) or (4,), or a scipy Rotation") from None
     if a.ndim not in (1, 2) or a.shape[-1] != 4:
         raise InvalidInput(f"{name} must be an array of shape (N, 4) or (4,), got shape {a.shape}")
-    return a if order == "wxyz" else np.roll(a, 1, axis=-1)
+    return a if order == "wxyz" else _np.roll(a, 1, axis=-1)
 
 
 def _vectors(v, name, width=3):
     """An array of rows of `width` numbers, or InvalidInput naming it."""
     try:
-        a = np.asarray(v, dtype=float)
+        a = _np.asarray(v, dtype=float)
     except (TypeError, ValueError):
         raise InvalidInput(f"{name} must be an array of shape (N, {width}) or ({width},)") from None
     if a.ndim not in (1, 2) or a.shape[-1] != width:
@@ -162,7 +157,7 @@ LIMITS = dict(_core.limits)
 
 
 def _integer(n, name):
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) and not (isinstance(n, float) and n.is_integer()):
+    if isinstance(n, bool) or not isinstance(n, (int, _np.integer)) and not (isinstance(n, float) and n.is_integer()):
         raise InvalidInput(f"{name}: must be a whole number, got {n!r}")
     return int(n)
 
@@ -184,7 +179,7 @@ def _count(n, name, largest, smallest=0):
 
 def _out(q, order):
     _check_order(order)
-    return q if order == "wxyz" else np.roll(q, -1, axis=-1)
+    return q if order == "wxyz" else _np.roll(q, -1, axis=-1)
 
 
 def _key(k, order, name="key"):
@@ -193,18 +188,18 @@ def _key(k, order, name="key"):
 
 def _same_shape(result, given):
     """One row in, one row out: a 1-D input gives a 1-D result (or a number)."""
-    return result[0] if np.ndim(given) == 1 else result
+    return result[0] if _np.ndim(given) == 1 else result
 
 
 def _pair(a, b, order):
     """Two quaternion arrays of the same number of rows, a single row broadcast to the other's, and
     whether both were single quaternions (then a result is one row)."""
     x0, y0 = _in(a, order, "a"), _in(b, order, "b")
-    x, y = np.atleast_2d(x0), np.atleast_2d(y0)
+    x, y = _np.atleast_2d(x0), _np.atleast_2d(y0)
     if len(x) != len(y) and 1 not in (len(x), len(y)):
         raise InvalidInput(f"a and b must have the same number of rows, or one row: {len(x)} and {len(y)}")
     n = max(len(x), len(y))
-    return np.ascontiguousarray(np.broadcast_to(x, (n, 4))), np.ascontiguousarray(np.broadcast_to(y, (n, 4))), x0.ndim == 1 and y0.ndim == 1
+    return _np.ascontiguousarray(_np.broadcast_to(x, (n, 4))), _np.ascontiguousarray(_np.broadcast_to(y, (n, 4))), x0.ndim == 1 and y0.ndim == 1
 
 
 def _one(result, single):
@@ -233,7 +228,7 @@ def convert(rot, to, *, order="wxyz"):
 @_keyword_options
 def identity(count=None, *, order="wxyz"):
     """The identity rotation (4,), or count of them (count, 4)."""
-    q = np.array([1.0, 0, 0, 0]) if count is None else np.tile([1.0, 0, 0, 0], (_count(count, "count", 10**9), 1))
+    q = _np.array([1.0, 0, 0, 0]) if count is None else _np.tile([1.0, 0, 0, 0], (_count(count, "count", 10**9), 1))
     return _out(q, order)
 
 
@@ -287,10 +282,10 @@ def as_rotvec(q, *, degrees=False, order="wxyz"):
     [0, pi]) of the rotations, as scipy's as_rotvec."""
     degrees = _flag(degrees, "degrees")
     a = _in(q, order)
-    unit = np.atleast_2d(_core.normalize(a))
-    unit = unit * np.where(unit[:, :1] < 0, -1.0, 1.0)
-    v = _same_shape(2 * np.atleast_2d(_core.log(unit))[:, 1:], a)
-    return np.degrees(v) if degrees else v
+    unit = _np.atleast_2d(_core.normalize(a))
+    unit = unit * _np.where(unit[:, :1] < 0, -1.0, 1.0)
+    v = _same_shape(2 * _np.atleast_2d(_core.log(unit))[:, 1:], a)
+    return _np.degrees(v) if degrees else v
 
 
 @_keyword_options
@@ -298,11 +293,11 @@ def from_rotvec(v, *, degrees=False, order="wxyz"):
     """Unit quaternions of rotation vectors (axis times angle, in radians or with degrees=True in
     degrees)."""
     a = _vectors(v, "v")
-    if not np.all(np.isfinite(a)):
-        raise InvalidInput(f"v: row {int(np.argmax(~np.all(np.isfinite(np.atleast_2d(a)), axis=1)))} is not finite")
+    if not _np.all(_np.isfinite(a)):
+        raise InvalidInput(f"v: row {int(_np.argmax(~_np.all(_np.isfinite(_np.atleast_2d(a)), axis=1)))} is not finite")
     if _flag(degrees, "degrees"):
-        a = np.radians(a)
-    r = _core.exp(np.column_stack([np.zeros(len(np.atleast_2d(a))), np.atleast_2d(a) / 2]))
+        a = _np.radians(a)
+    r = _core.exp(_np.column_stack([_np.zeros(len(_np.atleast_2d(a))), _np.atleast_2d(a) / 2]))
     return _out(_same_shape(r, a), order)
 
 
@@ -334,21 +329,21 @@ def from_matrix(matrices, *, order="wxyz", orthonormalize=False):
     from a rotation is refused, as the CLI refuses it, unless orthonormalize=True, which takes the
     nearest rotation (by SVD) of any matrix with a positive determinant, as scipy does."""
     try:
-        m = np.asarray(matrices, dtype=float)
+        m = _np.asarray(matrices, dtype=float)
     except (TypeError, ValueError):
         raise InvalidInput("matrices must be an array of shape (3, 3) or (N, 3, 3)") from None
     if m.shape[-2:] != (3, 3) or m.ndim not in (2, 3):
         raise InvalidInput(f"matrices must be an array of shape (3, 3) or (N, 3, 3), got shape {m.shape}")
     stack = m.reshape(-1, 3, 3)
     if orthonormalize:
-        if not np.all(np.isfinite(stack)):
+        if not _np.all(_np.isfinite(stack)):
             raise InvalidInput("matrices must be finite")
-        u, _, vt = np.linalg.svd(stack)
-        if np.any(np.linalg.det(stack) <= 0):
-            bad = int(np.argmax(np.linalg.det(stack) <= 0))
+        u, _, vt = _np.linalg.svd(stack)
+        if _np.any(_np.linalg.det(stack) <= 0):
+            bad = int(_np.argmax(_np.linalg.det(stack) <= 0))
             raise InvalidInput(f"matrix {bad} has a determinant <= 0: no rotation is near it")
         stack = u @ vt
-    r = _core.from_matrix(np.ascontiguousarray(stack))
+    r = _core.from_matrix(_np.ascontiguousarray(stack))
     return _out(r[0] if m.ndim == 2 else r, order)
 
 
@@ -376,11 +371,11 @@ def _warn_gimbal_lock(angles, convention):
     """scipy's warning, where the middle angle of a triad is at its lock (the first and third
     angles then turn about one axis and only their sum is determined)."""
     axes = convention.partition(":")[2]
-    middle = np.atleast_2d(angles)[:, 1]
-    near = np.abs(np.sin(middle)) if axes[0] == axes[2] else np.abs(np.cos(middle))
-    locked = np.flatnonzero(near < 1e-7)
+    middle = _np.atleast_2d(angles)[:, 1]
+    near = _np.abs(_np.sin(middle)) if axes[0] == axes[2] else _np.abs(_np.cos(middle))
+    locked = _np.flatnonzero(near < 1e-7)
     if len(locked):
-        warnings.warn(f"gimbal lock at row {int(locked[0])}" + (f" and {len(locked) - 1} more" if len(locked) > 1 else "") +
+        _warnings.warn(f"gimbal lock at row {int(locked[0])}" + (f" and {len(locked) - 1} more" if len(locked) > 1 else "") +
                       f": the {convention} middle angle is at its lock; the first and third angles are split as the CLI splits them",
                       QuatvizWarning, stacklevel=3)
 
@@ -395,7 +390,7 @@ def as_euler(q, convention, *, degrees=False, order="wxyz"):
     name = _convention(convention)
     a = _core.euler_angles(given, name)
     _warn_gimbal_lock(a, name)
-    return _same_shape(np.degrees(a) if degrees else a, given)
+    return _same_shape(_np.degrees(a) if degrees else a, given)
 
 
 @_keyword_options
@@ -404,7 +399,7 @@ def from_euler(angles, convention, *, degrees=False, order="wxyz"):
     _scipy_argument_order(angles, convention, "from_euler", "angles")
     degrees = _flag(degrees, "degrees")
     a = _vectors(angles, "angles")
-    r = _core.from_euler_angles(np.radians(a) if degrees else a, _convention(convention))
+    r = _core.from_euler_angles(_np.radians(a) if degrees else a, _convention(convention))
     return _out(_same_shape(r, a), order)
 
 
@@ -426,7 +421,7 @@ def from_scipy(rotation, *, order="wxyz"):
     if not _is_rotation_object(rotation):
         raise InvalidInput(f"rotation must be a scipy Rotation, got {type(rotation).__name__} (quaternion arrays are taken as they are, "
                            "with order='xyzw' for scipy's layout)")
-    return _out(np.roll(np.asarray(rotation.as_quat(), dtype=float), 1, axis=-1), order)
+    return _out(_np.roll(_np.asarray(rotation.as_quat(), dtype=float), 1, axis=-1), order)
 
 
 @_keyword_options
@@ -434,7 +429,7 @@ def to_scipy(q, *, order="wxyz"):
     """A scipy.spatial.transform.Rotation of the quaternions (needs scipy)."""
     from scipy.spatial.transform import Rotation
 
-    return Rotation.from_quat(np.roll(_in(q, order), -1, axis=-1))
+    return Rotation.from_quat(_np.roll(_in(q, order), -1, axis=-1))
 
 
 # -- Methods ---------------------------------------------------------------------------------
@@ -464,15 +459,19 @@ def sample_keys(method, keys, steps, times=None, *, long_path=False, order="wxyz
 
 @_keyword_options
 def sample_at(method, keys, t, times=None, *, long_path=False, order="wxyz"):
-    """The method through the keys at the times t (clamped to the key range)."""
-    ts, q = _core.sample_keys_at(method, _keys(keys, order), np.atleast_1d(np.asarray(t, dtype=float)), None if times is None else list(times), long_path)
+    """The method through the keys at the times t (clamped to the key range). A scalar t gives
+    one sample: t a number and q of shape (4,), as scipy's Slerp does."""
+    ts, q = _core.sample_keys_at(method, _keys(keys, order), _np.atleast_1d(_np.asarray(t, dtype=float)), None if times is None else list(times),
+                                 _flag(long_path, "long_path"))
+    if _np.ndim(t) == 0:
+        return Samples(float(ts[0]), _out(q[0], order))
     return Samples(ts, _out(q, order))
 
 
 @_keyword_options
 def metrics(q, t=None, *, order="wxyz"):
     """Step angles, angular speed, spacing ratio, coefficient of variation and norm error of sampled paths."""
-    return _core.measure_path(_in(q, order), None if t is None else np.asarray(t, dtype=float))
+    return _core.measure_path(_in(q, order), None if t is None else _np.asarray(t, dtype=float))
 
 
 @_keyword_options
@@ -488,7 +487,7 @@ def project(q, *, projection="stereographic", pole=None, axis=None, order="wxyz"
 def unproject(points, *, projection="stereographic", pole=None, order="wxyz"):
     """The quaternions the points of a projection show (not for the Hopf map, which forgets a fibre)."""
     p = _vectors(points, "points")
-    return _out(_same_shape(_core.unproject(np.atleast_2d(p), projection, None if pole is None else _key(pole, order, "pole")), p), order)
+    return _out(_same_shape(_core.unproject(_np.atleast_2d(p), projection, None if pole is None else _key(pole, order, "pole")), p), order)
 
 
 def arc_length(points, method="gauss", tolerance=None, samples=None):
@@ -505,7 +504,7 @@ def reparameterize(points, steps, ease="linear", k1=0.25, k2=0.75):
 
 def ease(name, t, k1=0.25, k2=0.75):
     """Distance along the path at times t for an easing: linear, smoothstep, smootherstep, sine, parabolic."""
-    a = np.asarray(t, dtype=float)
+    a = _np.asarray(t, dtype=float)
     s = _core.ease(name, a.reshape(-1), k1, k2)
     return float(s[0]) if a.ndim == 0 else s.reshape(a.shape)
 
@@ -515,10 +514,10 @@ def track(times, values, t, interpolation="linear", ease="linear", kind="values"
     "linear" or "cubic" (Catmull-Rom) from key to key, each segment eased. kind "zoom" (positive,
     in log space), "intensity" (never below 0), "colour-linear-rgb" or "colour-oklab" (sRGB keys
     in [0, 1], mixed in that space) as the scenes' tracks are; "values" for any numbers."""
-    v = np.asarray(values, dtype=float)
-    out = _core.track(np.asarray(times, dtype=float), v, np.atleast_1d(np.asarray(t, dtype=float)), interpolation, ease, kind)
+    v = _np.asarray(values, dtype=float)
+    out = _core.track(_np.asarray(times, dtype=float), v, _np.atleast_1d(_np.asarray(t, dtype=float)), interpolation, ease, kind)
     out = out[:, 0] if v.ndim == 1 else out
-    return out[0] if np.ndim(t) == 0 else out
+    return out[0] if _np.ndim(t) == 0 else out
 
 
 def incremental(axis=(0, 0, 1), degrees_per_frame=1.0, frames=3600, precision="float"):
@@ -553,13 +552,13 @@ def quaternion_distance(a, b, *, order="wxyz"):
 @_keyword_options
 def chordal_mean(q, weights=None, *, order="wxyz"):
     """The chordal L2 mean (minimizes the sum of ||R - R_i||_F^2; what scipy's Rotation.mean gives)."""
-    return _out(_core.chordal_mean(np.atleast_2d(_in(q, order)), None if weights is None else np.asarray(weights, dtype=float)), order)
+    return _out(_core.chordal_mean(_np.atleast_2d(_in(q, order)), None if weights is None else _np.asarray(weights, dtype=float)), order)
 
 
 @_keyword_options
 def geodesic_mean(q, weights=None, *, tolerance=1e-14, max_iterations=200, order="wxyz"):
     """The geodesic (Karcher) mean (minimizes the sum of squared rotation angles to the R_i)."""
-    mean, _ = _core.geodesic_mean(np.atleast_2d(_in(q, order)), None if weights is None else np.asarray(weights, dtype=float), tolerance, _whole(max_iterations, "max_iterations"))
+    mean, _ = _core.geodesic_mean(_np.atleast_2d(_in(q, order)), None if weights is None else _np.asarray(weights, dtype=float), tolerance, _whole(max_iterations, "max_iterations"))
     return _out(mean, order)
 
 
@@ -569,23 +568,32 @@ def random_rotations(count, seed=None, *, order="wxyz"):
     seed on every machine), a numpy Generator (drawn from, as scipy's random does), or None (fresh
     ones each call)."""
     if seed is None:
-        seed = np.random.default_rng()
-    if isinstance(seed, np.random.Generator):
-        seed = int(seed.integers(0, 2**63, dtype=np.int64))
+        seed = _np.random.default_rng()
+    if isinstance(seed, _np.random.Generator):
+        seed = int(seed.integers(0, 2**63, dtype=_np.int64))
     seed = _count(seed, "seed", 2**64 - 1)
     return _out(_core.random_rotations(_count(count, "count", 100_000_000), seed), order)
 
 
 @_keyword_options
+def _sample_times(t, count):
+    """The samples' times: given one by one (N,), or as the step dt between evenly spaced ones."""
+    a = _np.asarray(t, dtype=float)
+    return _np.arange(count) * float(a) if a.ndim == 0 else a
+
+
 def angular_velocity(q, t, *, frame="world", order="wxyz"):
-    """Angular velocity (N, 3), rad per unit t, at each sample: "world" (spatial) or "body" frame."""
-    return _core.angular_velocity(_in(q, order), np.asarray(t, dtype=float), frame)
+    """Angular velocity (N, 3), rad per unit t, at each sample: "world" (spatial) or "body" frame.
+    t: the samples' times (N,), or a number, the step between evenly spaced samples."""
+    a = _in(q, order)
+    return _core.angular_velocity(a, _sample_times(t, len(_np.atleast_2d(a))), frame)
 
 
 @_keyword_options
 def angular_acceleration(q, t, *, frame="world", order="wxyz"):
-    """Angular acceleration (N, 3) at each sample, the derivative of angular_velocity."""
-    return _core.angular_acceleration(_in(q, order), np.asarray(t, dtype=float), frame)
+    """Angular acceleration (N, 3) at each sample, the derivative of angular_velocity; t as there."""
+    a = _in(q, order)
+    return _core.angular_acceleration(a, _sample_times(t, len(_np.atleast_2d(a))), frame)
 
 
 @_keyword_options
@@ -608,8 +616,8 @@ def unwrap_euler(angles, convention, *, degrees=False):
     other solution of each rotation, whichever is nearest the triad before."""
     degrees = _flag(degrees, "degrees")
     a = _vectors(angles, "angles")
-    r = _same_shape(_core.unwrap_euler(np.radians(a) if degrees else a, _convention(convention)), a)
-    return np.degrees(r) if degrees else r
+    r = _same_shape(_core.unwrap_euler(_np.radians(a) if degrees else a, _convention(convention)), a)
+    return _np.degrees(r) if degrees else r
 
 
 # -- Scenes ----------------------------------------------------------------------------------
@@ -623,7 +631,7 @@ class Scene:
 
     @classmethod
     def load(cls, path):
-        return cls(_core._load_scene(os.fspath(path)))
+        return cls(_core._load_scene(_os.fspath(path)))
 
     @classmethod
     def from_json(cls, text, source="scene"):
@@ -633,7 +641,7 @@ class Scene:
     def from_dict(cls, d, source="scene"):
         """A scene from a dict as the scene file holds it; numpy numbers and arrays are taken as
         the numbers and lists they hold."""
-        return cls.from_json(json.dumps(d, default=_plain), source)
+        return cls.from_json(_json.dumps(d, default=_plain), source)
 
     name = property(lambda self: self._scene.name)
     captions = property(lambda self: self._scene.captions,
@@ -651,11 +659,11 @@ class Scene:
         return self._scene.text
 
     def to_dict(self):
-        return json.loads(self._scene.text)
+        return _json.loads(self._scene.text)
 
     def save(self, path):
         """Writes the scene's JSON atomically (an existing file is replaced only by a complete one)."""
-        self._scene.save(os.fspath(path))
+        self._scene.save(_os.fspath(path))
 
     def sample(self, order="wxyz"):
         """Every method's samples: {method name: Samples}."""
@@ -692,10 +700,10 @@ def lesson(name):
 
 
 def _plain(value):
-    """numpy's numbers and arrays as JSON's (json.dumps' default=)."""
-    if isinstance(value, np.ndarray):
+    """numpy's numbers and arrays as JSON's (_json.dumps' default=)."""
+    if isinstance(value, _np.ndarray):
         return value.tolist()
-    if isinstance(value, (np.integer, np.floating, np.bool_)):
+    if isinstance(value, (_np.integer, _np.floating, _np.bool_)):
         return value.item()
     raise TypeError(f"{type(value).__name__} is not a number, text or list")
 
@@ -711,7 +719,7 @@ def _scene_of(scene):
         return Scene.from_dict(scene)
     if isinstance(scene, str) and scene in lessons():
         return lesson(scene)
-    if not isinstance(scene, (str, os.PathLike)):
+    if not isinstance(scene, (str, _os.PathLike)):
         raise InvalidInput(f"scene must be a Scene, a dict, a lesson's name or a scene file, got {type(scene).__name__}")
     return Scene.load(scene)
 
@@ -723,7 +731,7 @@ def _keys_scene(keys, methods, times, steps, order):
     texts = [k if isinstance(k, str) else _core.convert(_in(k, order, f"keys[{i}]"), "quat") for i, k in enumerate(_keys(keys, order))]
     d = {"name": "keys", "keys": [{"rotation": t} for t in texts], "methods": list(methods or ["slerp"]), "steps": steps}
     if times is not None:
-        for key, t in zip(d["keys"], np.asarray(times, dtype=float).tolist()):
+        for key, t in zip(d["keys"], _np.asarray(times, dtype=float).tolist()):
             key["time"] = t
     return Scene.from_dict(d)
 
@@ -739,12 +747,12 @@ def render(scene, path, view=None, size=(1200, 900), scale=1.0, theme=None, time
     _require_figures()
     s = _scene_of(scene)
     width, height = _size(size)
-    return _core._render(s._scene, os.fspath(path), view or s.views[0], width, height, _number(scale, "scale"),
+    return _core._render(s._scene, _os.fspath(path), view or s.views[0], width, height, _number(scale, "scale"),
                          theme, None if time is None else _number(time, "time"), highlight)
 
 
 def _number(x, name):
-    if isinstance(x, bool) or not isinstance(x, (int, float, np.integer, np.floating)):
+    if isinstance(x, bool) or not isinstance(x, (int, float, _np.integer, _np.floating)):
         raise InvalidInput(f"{name}: must be a number, got {x!r}")
     return float(x)
 
@@ -766,14 +774,14 @@ def animate(scene, path, view=None, frames=60, size=(800, 600), theme=None):
     _require_figures()
     s = _scene_of(scene)
     width, height = _size(size)
-    extension = os.path.splitext(os.fspath(path))[1].lower()
+    extension = _os.path.splitext(_os.fspath(path))[1].lower()
     if extension not in ("", ".ogv"):
-        raise InvalidInput(f"path: {os.fspath(path)!r}: an animation is written as PNG frames into a folder (a path without an "
+        raise InvalidInput(f"path: {_os.fspath(path)!r}: an animation is written as PNG frames into a folder (a path without an "
                            f"extension) or as an Ogg Theora video (.ogv), not as {extension}")
-    parent = os.path.dirname(os.path.abspath(os.fspath(path)))
-    if not os.path.isdir(parent):
-        raise InvalidInput(f"{os.fspath(path)}: no directory {parent}")
-    return _core._animate(s._scene, os.fspath(path), view or s.views[0], _whole(frames, "frames", 32), width, height, theme)
+    parent = _os.path.dirname(_os.path.abspath(_os.fspath(path)))
+    if not _os.path.isdir(parent):
+        raise InvalidInput(f"{_os.fspath(path)}: no directory {parent}")
+    return _core._animate(s._scene, _os.fspath(path), view or s.views[0], _whole(frames, "frames", 32), width, height, theme)
 
 
 class Figure:
@@ -799,8 +807,8 @@ class Figure:
                             None if time is None else _number(time, "time"), options.get("highlight", ""))
 
     def _drawn(self, extension):
-        with tempfile.TemporaryDirectory() as d:
-            path = os.path.join(d, "figure." + extension)
+        with _tempfile.TemporaryDirectory() as d:
+            path = _os.path.join(d, "figure." + extension)
             render(self.scene, path, self.view, self.size, **self.options)
             with open(path, "rb") as f:
                 return f.read()

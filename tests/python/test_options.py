@@ -144,3 +144,19 @@ def test_an_animation_is_refused_where_it_cannot_be_written(tmp_path):
     with pytest.raises(qv.InvalidInput, match=r"^path: .*anim\.mp4.*\.ogv"):
         qv.animate("default", tmp_path / "anim.mp4")
     assert not (tmp_path / "anim.mp4").exists()
+
+
+def test_scipy_call_shapes_a_scalar_time_and_a_step():
+    keys = ["quat:1,0,0,0", "axis-angle:0,0,1,90"]
+    one = qv.sample_at("slerp", keys, 0.5)
+    assert one.q.shape == (4,) and one.t == 0.5
+    assert np.allclose(one.q, qv.sample_at("slerp", keys, [0.5]).q[0], atol=0)
+    s = qv.sample("slerp", *keys, 8)
+    assert np.allclose(qv.angular_velocity(s.q, 1 / 8), qv.angular_velocity(s.q, s.t), atol=1e-12)
+    assert np.allclose(qv.angular_acceleration(s.q, 1 / 8), qv.angular_acceleration(s.q, s.t), atol=1e-9)
+
+
+def test_the_namespace_is_the_api():
+    public = {name for name in dir(qv) if not name.startswith("_")}
+    assert not public & {"np", "os", "json", "sys", "tempfile", "warnings", "collections", "functools", "inspect"}
+    assert set(qv.__all__) <= public

@@ -48,7 +48,7 @@ MethodStyle ownStyle(const Method& method, const Theme& theme) {
     case MethodKind::Lerp: return {vermillion, Dash::Solid, MarkerShape::Square};
     case MethodKind::Squad: return {vermillion, Dash::Dashed, MarkerShape::Diamond};
     case MethodKind::Nlerp: return {orange, Dash::Dashed, MarkerShape::TriangleUp};
-    case MethodKind::Bezier: return {orange, Dash::DashDot, MarkerShape::Diamond};
+    case MethodKind::Bezier: return {bluishGreen, Dash::Dashed, MarkerShape::TriangleDown};
     case MethodKind::AxisAngle: return {bluishGreen, Dash::DashDot, MarkerShape::Diamond};
     case MethodKind::Euler: return {reddishPurple, Dash::Solid, MarkerShape::TriangleDown};
     case MethodKind::BSpline: return {reddishPurple, Dash::Dotted, MarkerShape::Circle};

@@ -66,6 +66,8 @@ namespace quatviz::gui {
 namespace {
 
 constexpr int kSliderSteps = 1000;
+/// A method's swatch in the Methods panel and the Readouts: wide enough for its line's pattern.
+constexpr int kSwatchWidth = 40, kSwatchHeight = 14;
 /// At 1x the whole motion, first key to last, plays in this many seconds of wall-clock time.
 constexpr double kPlaySeconds = 4.0;
 
@@ -123,16 +125,18 @@ QString viewTitle(ViewKind kind) {
 /// A method's look as the figures draw it: a short line in its colour and pattern through its
 /// marker.
 QPixmap swatch(const viz::MethodStyle& style, const viz::Theme& theme) {
-  constexpr int w = 28, h = 14;
+  constexpr int w = kSwatchWidth, h = kSwatchHeight;
   QPixmap p(w, h);
   p.fill(Qt::transparent);
   QPainter painter(&p);
   painter.setRenderHint(QPainter::Antialiasing);
   const QColor colour = QColor::fromRgbF(style.colour.r, style.colour.g, style.colour.b);
-  QPen pen(colour, 2.2);
-  static const std::map<viz::Dash, Qt::PenStyle> patterns{
-      {viz::Dash::Solid, Qt::SolidLine}, {viz::Dash::Dashed, Qt::DashLine}, {viz::Dash::Dotted, Qt::DotLine}, {viz::Dash::DashDot, Qt::DashDotLine}};
-  pen.setStyle(patterns.at(style.dash));
+  QPen pen(colour, 2);
+  // Patterns short enough to show twice on each side of the marker, in units of the pen's width.
+  static const std::map<viz::Dash, QVector<qreal>> patterns{
+      {viz::Dash::Dashed, {2.5, 1.5}}, {viz::Dash::Dotted, {0.5, 1.5}}, {viz::Dash::DashDot, {2.5, 1.2, 0.5, 1.2}}};
+  if (style.dash != viz::Dash::Solid) pen.setDashPattern(patterns.at(style.dash));
+  pen.setCapStyle(Qt::FlatCap);
   painter.setPen(pen);
   painter.drawLine(QPointF(1, h / 2.0), QPointF(w - 1, h / 2.0));
   painter.setPen(QPen(QColor::fromRgbF(theme.background.r, theme.background.g, theme.background.b), 1));
@@ -385,6 +389,7 @@ MainWindow::~MainWindow() {
 
 void MainWindow::buildViews() {
   auto* main = new ViewWidget(ViewKind::S3, this);
+  main->setTeaching(true);
   central_ = main;
   centralKind_ = ViewKind::S3;
   connectView(main);
@@ -1389,7 +1394,7 @@ void MainWindow::refresh() {
   std::vector<std::string> methods;
   for (const Method& m : document_.scene().methods) methods.push_back(m.name());
   if (methods != readoutMethods_) {
-    readouts_->setIconSize(QSize(28, 14));
+    readouts_->setIconSize(QSize(kSwatchWidth, kSwatchHeight));
     readouts_->resizeColumnsToContents();
     fitLayout();
     readoutMethods_ = std::move(methods);
@@ -1459,13 +1464,17 @@ void MainWindow::refreshMethods() {
       methodBoxes_->addWidget(box, n / 2, n % 2);
     }
     // A method of the scene looks as every view draws it (two Euler orders apart); the others as
-    // they would when checked alone. An icon set again would repaint the box on every edit.
+    // they would once checked. An icon set again would repaint the box on every edit.
     const auto shownAt = std::find(scene.methods.begin(), scene.methods.end(), m);
     const bool checked = shownAt != scene.methods.end();
-    const viz::MethodStyle style = checked ? styles[static_cast<std::size_t>(shownAt - scene.methods.begin())] : viz::methodStyles({m}, theme_).front();
+    const viz::MethodStyle style = checked ? styles[static_cast<std::size_t>(shownAt - scene.methods.begin())] : [&] {
+      std::vector<Method> withIt = scene.methods;
+      withIt.push_back(m);
+      return viz::methodStyles(withIt, theme_).back();
+    }();
     if (box->property("style").toString() != styleKey(style)) {
       box->setIcon(swatch(style, theme_));
-      box->setIconSize(QSize(28, 14));
+      box->setIconSize(QSize(kSwatchWidth, kSwatchHeight));
       box->setProperty("style", styleKey(style));
     }
     if (box->isChecked() != checked) box->setChecked(checked);

@@ -348,7 +348,7 @@ void ViewWidget::followCamera() {
 
 viz::ViewLayoutOptions ViewWidget::pageOptions() const {
   // The window's text size, however large or small the view; never under 11 points.
-  return viz::ViewLayoutOptions{userCamera_ || dragHoldsCamera_, 11 * devicePixelRatioF(), windowTextPixels(*this)};
+  return viz::ViewLayoutOptions{userCamera_ || dragHoldsCamera_, 11 * devicePixelRatioF(), windowTextPixels(*this), teaching_};
 }
 
 viz::ViewOptions ViewWidget::figureOptions() const {
@@ -385,6 +385,14 @@ void ViewWidget::rebuild(bool render) {
     figure_.theme = theme_;
     figure_.title = viewName(view_) + " view";
     figure_.notes = {e.what()};
+  }
+  // A drag's own edits keep the caption the drag began with, so the page does not reflow under
+  // the pointer (an edited scene's caption is another text); the caption follows at the release.
+  if (dragHoldsCamera_ && heldCaption_) {
+    figure_.caption = heldCaption_->caption;
+    figure_.captionNumbers = heldCaption_->numbers;
+  } else {
+    heldCaption_ = HeldCaption{figure_.caption, figure_.captionNumbers};
   }
   figureView_.update(figure_, width, height, layoutOptions);
   renderers_ = figureView_.renderers();

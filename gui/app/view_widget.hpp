@@ -69,6 +69,9 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   void setOnScreen(bool onScreen);
   /// Draws `method` forward and the others faded (empty: all alike).
   void setHighlight(const std::string& method);
+  /// The window's teaching view (its centre): its caption, the lesson's point, is kept whole
+  /// however small the view.
+  void setTeaching(bool teaching) { teaching_ = teaching; }
   /// The method's sample nearest `at` (widget coordinates) within a few points, if any.
   struct SampleAt {
     QString method;
@@ -169,6 +172,13 @@ class ViewWidget : public QVTKOpenGLStereoWidget {
   bool userCamera_ = false;
   /// A drag (a key, the pole) holds the camera it began with until the scene changes otherwise.
   bool dragHoldsCamera_ = false, showingDrag_ = false;
+  bool teaching_ = false;
+  /// The caption last shown before a drag (held while the drag's edits are shown).
+  struct HeldCaption {
+    std::string caption;
+    std::vector<app::StatedNumber> numbers;
+  };
+  std::optional<HeldCaption> heldCaption_;
   std::shared_ptr<const SampledScene> scene_;
   double time_ = 0;
   viz::Theme theme_ = viz::Theme::light();

@@ -12,23 +12,32 @@ int main(int argc, char** argv) {
   QStandardPaths::setTestModeEnabled(true);  // settings of its own, never the user's
   QCoreApplication::setApplicationName("quatviz-test");
   quatviz::gui::Application app(argc, argv);
-  // The test functions named on the command line (the arguments that are not options).
-  QStringList wanted;
-  for (int i = 1; i < argc; ++i) {
-    if (argv[i][0] != '-') wanted << QString(argv[i]).section(':', 0, 0);
-  }
+  // The test functions named on the command line run in the classes that have them, each class
+  // given only its own (QTest refuses a name it does not know); other arguments go to every class.
+  std::vector<std::unique_ptr<QObject>> tests;
+  for (const auto& make : quatviz::gui_test::testClasses()) tests.push_back(make());
+  auto functionsOf = [](const QObject& test) {
+    QStringList names;
+    const QMetaObject* meta = test.metaObject();
+    for (int m = meta->methodOffset(); m < meta->methodCount(); ++m) names << QString::fromLatin1(meta->method(m).name());
+    return names;
+  };
+  QStringList everyFunction;
+  for (const auto& test : tests) everyFunction << functionsOf(*test);
+  const auto named = [&](const char* arg) { return everyFunction.contains(QString(arg).section(':', 0, 0)); };
+  bool anyNamed = false;
+  for (int i = 1; i < argc; ++i) anyNamed = anyNamed || named(argv[i]);
   int failed = 0;
-  for (const auto& make : quatviz::gui_test::testClasses()) {
-    const std::unique_ptr<QObject> test = make();
-    if (!wanted.isEmpty()) {
-      const QMetaObject* meta = test->metaObject();
-      bool has = false;
-      for (int m = meta->methodOffset(); m < meta->methodCount(); ++m) {
-        has = has || wanted.contains(QString::fromLatin1(meta->method(m).name()));
-      }
-      if (!has) continue;
+  for (const auto& test : tests) {
+    const QStringList own = functionsOf(*test);
+    std::vector<char*> args{argv[0]};
+    bool mine = false;
+    for (int i = 1; i < argc; ++i) {
+      if (!named(argv[i])) args.push_back(argv[i]);
+      else if (own.contains(QString(argv[i]).section(':', 0, 0))) args.push_back(argv[i]), mine = true;
     }
-    failed += QTest::qExec(test.get(), argc, argv);
+    if (anyNamed && !mine) continue;
+    failed += QTest::qExec(test.get(), static_cast<int>(args.size()), args.data());
   }
   return failed;
 }

@@ -43,6 +43,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "app/animation_dialog.hpp"
 #include "app/application.hpp"
@@ -380,14 +381,14 @@ class MainWindowTest : public QObject {
     gui::ViewWidget* plots = window_->view(ViewKind::Plots);
     QVERIFY(drawn({plots}));
     QVERIFY(!plots->layout().charts.empty());
-    const viz::ChartArea& speed = plots->layout().charts.front();
+    const viz::ChartArea speed = plots->layout().charts.front();  // a copy: the click lays the page out again
     QVERIFY(speed.time.has_value());
     // Where t = 0.7 is on the angular speed chart's x axis.
     const double x = speed.data.x + (0.7 - speed.xLo) / (speed.xHi - speed.xLo) * speed.data.width;
     const double ratio = plots->devicePixelRatioF();
     QTest::mouseClick(plots->embeddedOpenGLWindow(), Qt::LeftButton, Qt::NoModifier,
                       QPoint(int(std::lround(x / ratio)), int(std::lround((speed.data.y + speed.data.height / 2) / ratio))));
-    QVERIFY2(std::abs(window_->time() - 0.7) < 2.0 / speed.data.width + 1e-3, qPrintable(QString::number(window_->time())));
+    QVERIFY2(std::abs(window_->time() - 0.7) < 2.0 / speed.data.width + 1e-3, qPrintable(QString("%1, width %2, x %3..%4").arg(window_->time()).arg(speed.data.width).arg(speed.xLo).arg(speed.xHi)));
   }
 
   void hoveringASampleSaysWhatItIs() {
@@ -621,6 +622,14 @@ class MainWindowTest : public QObject {
       QVERIFY(holder->width() < main->width());
     }
     for (const char* panel : {"keys", "methods"}) QVERIFY(window_->findChild<QDockWidget*>(panel)->width() < main->width());
+    // The teaching view's caption, the lesson's point, whole at every size.
+    QVERIFY(drawn({main}));
+    if (main->figure().meshes.empty()) {
+      std::string onPage;
+      for (const auto& t : main->layout().texts) onPage += " " + t.text;
+      std::istringstream words(main->figure().caption);
+      for (std::string w; words >> w;) QVERIFY2(onPage.find(w) != std::string::npos, w.c_str());
+    }
     // The readouts as tall as their rows, under a quarter of the window.
     QTableWidget* readouts = window_->findChild<QTableWidget*>("readouts-table");
     QVERIFY(readouts->height() < window_->height() / 4);
@@ -638,7 +647,7 @@ class MainWindowTest : public QObject {
     gui::ViewWidget* s3 = window_->view(ViewKind::S3);
     QVERIFY(drawn({s3}));
     const viz::Figure& figure = s3->figure();
-    auto pixelAtMarker = [](const QIcon& icon) { return icon.pixmap(QSize(28, 14)).toImage().pixelColor(14, 7); };
+    auto pixelAtMarker = [](const QIcon& icon) { return icon.pixmap(QSize(40, 14)).toImage().pixelColor(20, 7); };
     QTableWidget* readouts = window_->findChild<QTableWidget*>("readouts-table");
     int compared = 0;
     for (const viz::LegendEntry& entry : figure.legend) {

@@ -1,5 +1,6 @@
 // Every lesson's figures fit for a slide at every size: checked on the laid-out figure, and each
 // check shown to catch a figure broken on purpose.
+#include <sstream>
 #include <gmock/gmock.h>
 
 #include <filesystem>
@@ -213,6 +214,37 @@ TEST(WindowFit, TheS3PictureKeepsOverHalfOfASmallView) {
     }
   }
   EXPECT_GT(checked, 100);
+}
+
+// The window's teaching view keeps its caption whole at the smallest window's centre (448 x 352
+// at 1024 x 640): the caption states the lesson's point; only the notes and title give way.
+TEST(WindowFit, TheTeachingViewKeepsItsCaptionWhole) {
+  int checked = 0;
+  for (const auto& file : lessons()) {
+    const Scene scene = loadScene(file);
+    const SampledScene sampled(scene);
+    const ViewKind view = scene.views.front();
+    for (const WindowPage& page : {kWindowPages[0], kWindowPages[1]}) {
+      const auto f = windowFigure(sampled, view, page);
+      // Figures of bodies and spheres (meshes) plan their own text and keep their captions.
+      if (!f || f->caption.empty() || !f->meshes.empty()) continue;
+      LayoutOptions options;
+      options.minTextPixels = kWindowLeastText, options.textPixels = kWindowText, options.keepCaption = true;
+      const FigureLayout layout = layoutFigure(*f, page.width, page.height, options);
+      // Every word of it is on the page, and no line of it was cut short.
+      std::string onPage;
+      for (const PageText& t : layout.texts) onPage += " " + t.text;
+      std::istringstream words(f->caption);
+      for (std::string w; words >> w;) EXPECT_NE(onPage.find(w), std::string::npos) << file.stem() << " at " << windowPageName(page) << ": '" << w << "'";
+      for (const PageText& t : layout.texts) {
+        if (!t.text.ends_with("…")) continue;
+        EXPECT_EQ(f->caption.find(t.text.substr(0, t.text.size() - std::string(" …").size())), std::string::npos) << t.text;
+      }
+      EXPECT_THAT(textProblems(*f, layout), testing::IsEmpty()) << file.stem() << " at " << windowPageName(page);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 15);
 }
 
 TEST(WindowFit, NamesInThePictureAreSetApart) {

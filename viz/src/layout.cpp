@@ -725,6 +725,7 @@ FigureLayout layoutFigure(const Figure& f, int width, int height, const LayoutOp
                                                           {&noteCount, 0},    {&titleCount, 1}, {&titleCount, 0},   {&captionCount, 0}};
     for (const auto& [count, to] : steps) {
       if (plotHeight(titleCount, noteCount, captionCount) >= least) break;
+      if (count == &captionCount && options.keepCaption) continue;
       if (count) *count = std::min(*count, to);
       else dropLegendNotes();
     }

@@ -42,13 +42,14 @@ MethodStyle ownStyle(const Method& method, const Theme& theme) {
   const Rgb matrixColour = theme.kind == ThemeKind::Light ? Rgb{0.45, 0.45, 0.45} : yellow;
   switch (method.kind) {
     case MethodKind::Slerp: return {blue, Dash::Solid, MarkerShape::Circle};
-    case MethodKind::PiecewiseSlerp: return {blue, Dash::DashDot, MarkerShape::TriangleUp};
+    case MethodKind::PiecewiseSlerp: return {blue, Dash::Dashed, MarkerShape::TriangleUp};
     case MethodKind::SlerpPower: return {skyBlue, Dash::Dashed, MarkerShape::Diamond};
     case MethodKind::Incremental: return {skyBlue, Dash::Dotted, MarkerShape::Square};
     case MethodKind::Lerp: return {vermillion, Dash::Solid, MarkerShape::Square};
-    case MethodKind::Squad: return {vermillion, Dash::Dashed, MarkerShape::Diamond};
+    // Squad apart from every method of the default lesson (lerp is vermillion) it is shown with.
+    case MethodKind::Squad: return {skyBlue, Dash::DashDot, MarkerShape::TriangleDown};
     case MethodKind::Nlerp: return {orange, Dash::Dashed, MarkerShape::TriangleUp};
-    case MethodKind::Bezier: return {bluishGreen, Dash::Dashed, MarkerShape::TriangleDown};
+    case MethodKind::Bezier: return {bluishGreen, Dash::Dashed, MarkerShape::Square};
     case MethodKind::AxisAngle: return {bluishGreen, Dash::DashDot, MarkerShape::Diamond};
     case MethodKind::Euler: return {reddishPurple, Dash::Solid, MarkerShape::TriangleDown};
     case MethodKind::BSpline: return {reddishPurple, Dash::Dotted, MarkerShape::Circle};

@@ -345,6 +345,7 @@ void FigureView::update(const Figure& figure, int width, int height, const ViewL
   LayoutOptions layoutOptions;
   layoutOptions.minTextPixels = options.minTextPixels;
   layoutOptions.textPixels = options.textPixels;
+  layoutOptions.keepCaption = options.keepCaption;
   if (options.keepCamera) layoutOptions.camera = cameraSpecOf(scene->GetActiveCamera());
   layout_ = layoutFigure(figure, width, height, layoutOptions);
   const FigureLayout& layout = layout_;

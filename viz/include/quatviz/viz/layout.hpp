@@ -128,6 +128,10 @@ struct LayoutOptions {
   std::optional<double> textPixels = std::nullopt;
   /// The camera to project through instead of the figure's framing (the window's, once moved).
   std::optional<CameraSpec> camera;
+  /// With textPixels: the caption is never shortened to give the picture room (the window's
+  /// teaching view, whose caption states the lesson's point); the notes, legend notes and title
+  /// still give way.
+  bool keepCaption = false;
 };
 
 FigureLayout layoutFigure(const Figure& figure, int width, int height, const LayoutOptions& options = {});

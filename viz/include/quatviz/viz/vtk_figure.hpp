@@ -33,6 +33,8 @@ struct ViewLayoutOptions {
   /// The body text's size in pixels (the window's), whatever the size of the view; unset: a
   /// share of the canvas, as on a page of its own.
   std::optional<double> textPixels = std::nullopt;
+  /// The caption is kept whole however small the view (LayoutOptions::keepCaption).
+  bool keepCaption = false;
 };
 
 /// The two renderers of a figure drawn into a window of `width` x `height` pixels.

@@ -362,6 +362,7 @@ viz::ViewOptions ViewWidget::figureOptions() const {
   options.pageHeight = height;
   options.minTextPixels = page.minTextPixels;
   options.textPixels = page.textPixels;
+  options.keepCaption = page.keepCaption;
   return options;
 }
 

@@ -1,4 +1,5 @@
 // The quaternion explorer: q dragged on S³ or by its w, x, y, z sliders, v dragged, and the point, the turned v and the body moving together, against core. Runs under Xvfb with the xcb platform.
+#include <optional>
 #include <QDockWidget>
 #include <QSlider>
 #include <QTableWidget>
@@ -68,15 +69,32 @@ Vector3<double> sphereUnder(const viz::CameraSpec& camera, const viz::Rect& plot
   return nearest + back * std::sqrt(1 - d2);
 }
 
+/// Where v is drawn on the rotate view (in widget points), with the view's camera, plot and
+/// device pixel ratio at that moment; nothing when no glyph marks v.
+struct GrabbedV {
+  QPoint at;
+  viz::CameraSpec camera;
+  viz::Rect plot;
+  double ratio = 1;
+};
+
+std::optional<GrabbedV> grabV(const gui::ViewWidget& view, const Vector3<double>& v) {
+  for (const auto& g : view.layout().glyphs) {
+    if ((g.anchor - v.normalized()).norm() < 1e-12) {
+      const double ratio = view.devicePixelRatioF();
+      return GrabbedV{QPoint(int(std::lround(g.x / ratio)), int(std::lround(g.y / ratio))), view.camera(), view.layout().plot, ratio};
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 class ExplorerTest : public QObject {
   Q_OBJECT
  private slots:
   void init() {
-    window_ = std::make_unique<gui::MainWindow>();
-    window_->resize(1400, 900);
-    window_->show();
+    window_ = shownWindow();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
     QVERIFY(window_->openScene(lesson("quaternion")));
     QCOMPARE(window_->mainView(), ViewKind::Rotate);
@@ -86,10 +104,7 @@ class ExplorerTest : public QObject {
     QVERIFY(panel_->isVisible());
     QCOMPARE(panel_->key(), 1);
   }
-  void cleanup() {
-    window_->document().undoStack()->setClean();
-    window_.reset();
-  }
+  void cleanup() { closeWindow(window_); }
 
   void aComponentMovedKeepsQUnitAndTheOthersInProportion() {
     const Quaternion<double> q(0.5, 0.1, -0.3, 0.8);
@@ -151,15 +166,9 @@ class ExplorerTest : public QObject {
     gui::ViewWidget* rotateView = window_->view(ViewKind::Rotate);
     QVERIFY(drawn({rotateView}));
     const Vector3<double> before = window_->document().scene().vector;
-    const viz::PageGlyph* v = nullptr;
-    for (const auto& g : rotateView->layout().glyphs) {
-      if ((g.anchor - before.normalized()).norm() < 1e-12) v = &g;
-    }
-    QVERIFY(v);
-    const double ratio = rotateView->devicePixelRatioF();
-    const QPoint start(int(std::lround(v->x / ratio)), int(std::lround(v->y / ratio)));
-    const viz::CameraSpec camera = rotateView->camera();
-    const viz::Rect plot = rotateView->layout().plot;
+    const auto grab = grabV(*rotateView, before);
+    QVERIFY(grab);
+    const auto& [start, camera, plot, ratio] = *grab;
     // Toward the middle of the sphere: the front of the sphere is under the pointer.
     const auto centre = viz::ScreenProjection(camera, plot)(Vector3<double>::Zero());
     const QPoint end(int(std::lround(0.6 * start.x() + 0.4 * centre.x / ratio)), int(std::lround(0.6 * start.y() + 0.4 * centre.y / ratio)));
@@ -188,15 +197,9 @@ class ExplorerTest : public QObject {
     gui::ViewWidget* rotateView = window_->view(ViewKind::Rotate);
     QVERIFY(drawn({rotateView}));
     const Vector3<double> before = window_->document().scene().vector;
-    const viz::PageGlyph* v = nullptr;
-    for (const auto& g : rotateView->layout().glyphs) {
-      if ((g.anchor - before.normalized()).norm() < 1e-12) v = &g;
-    }
-    QVERIFY(v);
-    const double ratio = rotateView->devicePixelRatioF();
-    const QPoint start(int(std::lround(v->x / ratio)), int(std::lround(v->y / ratio)));
-    const viz::CameraSpec camera = rotateView->camera();
-    const viz::Rect plot = rotateView->layout().plot;
+    const auto grab = grabV(*rotateView, before);
+    QVERIFY(grab);
+    const auto& [start, camera, plot, ratio] = *grab;
     // Straight up, past the top of the sphere's outline.
     const auto centre = viz::ScreenProjection(camera, plot)(Vector3<double>::Zero());
     const double radius = plot.height / (2 * camera.halfHeight) / ratio;

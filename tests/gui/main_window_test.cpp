@@ -61,16 +61,10 @@ class MainWindowTest : public QObject {
   Q_OBJECT
  private slots:
   void init() {
-    window_ = std::make_unique<gui::MainWindow>();
-    window_->resize(1400, 900);
-    window_->show();
+    window_ = shownWindow();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
   }
-  void cleanup() {
-    // Nothing to save in a test: leave without the unsaved-changes prompt.
-    window_->document().undoStack()->setClean();
-    window_.reset();
-  }
+  void cleanup() { closeWindow(window_); }
 
   void opensALessonWithItsNameInTheTitle() {
     QVERIFY(window_->openScene(lesson("gimbal-lock")));

@@ -61,15 +61,10 @@ class ViewTest : public QObject {
   Q_OBJECT
  private slots:
   void init() {
-    window_ = std::make_unique<gui::MainWindow>();
-    window_->resize(1400, 900);
-    window_->show();
+    window_ = shownWindow();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
   }
-  void cleanup() {
-    window_->document().undoStack()->setClean();
-    window_.reset();
-  }
+  void cleanup() { closeWindow(window_); }
 
   void theS3CameraFollowsTheProjectionAndTheArc() {
     QVERIFY(window_->openScene(lesson("lerp-vs-slerp")));

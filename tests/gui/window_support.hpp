@@ -13,6 +13,9 @@
 #include <string>
 #include <vector>
 
+#include <QUndoStack>
+
+#include "app/main_window.hpp"
 #include "app/view_widget.hpp"
 #include "quatviz/viz/figure.hpp"
 
@@ -76,6 +79,20 @@ inline std::string readFile(const QString& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+
+/// A window as each test opens it: 1400 x 900, shown (wait for it to be exposed).
+inline std::unique_ptr<gui::MainWindow> shownWindow() {
+  auto window = std::make_unique<gui::MainWindow>();
+  window->resize(1400, 900);
+  window->show();
+  return window;
+}
+
+/// Closes a test's window without the unsaved-changes prompt: nothing to save in a test.
+inline void closeWindow(std::unique_ptr<gui::MainWindow>& window) {
+  window->document().undoStack()->setClean();
+  window.reset();
+}
 
 /// The test classes of the program, run in turn by its main.
 inline std::vector<std::function<std::unique_ptr<QObject>()>>& testClasses() {

@@ -1,6 +1,7 @@
 #include "quatviz/viz/layout.hpp"
 
 #include "quatviz/text_format.hpp"
+#include "clip.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -434,19 +435,10 @@ class Occupancy {
   /// Liang-Barsky: the segment's part inside the area, if any (non-finite ends: none).
   std::optional<std::pair<XY, XY>> clip(double x0, double y0, double x1, double y1) const {
     if (!std::isfinite(x0) || !std::isfinite(y0) || !std::isfinite(x1) || !std::isfinite(y1)) return std::nullopt;
+    const auto part = detail::clipSegment(x0, y0, x1, y1, area_.x, area_.y, area_.right(), area_.bottom());
+    if (!part) return std::nullopt;
     const double dx = x1 - x0, dy = y1 - y0;
-    double t0 = 0, t1 = 1;
-    for (auto [p, q] : {XY{-dx, x0 - area_.x}, XY{dx, area_.right() - x0}, XY{-dy, y0 - area_.y}, XY{dy, area_.bottom() - y0}}) {
-      if (p == 0) {
-        if (q < 0) return std::nullopt;
-        continue;
-      }
-      const double t = q / p;
-      if (p < 0) t0 = std::max(t0, t);
-      else t1 = std::min(t1, t);
-      if (t0 > t1) return std::nullopt;
-    }
-    return std::pair{XY{x0 + t0 * dx, y0 + t0 * dy}, XY{x0 + t1 * dx, y0 + t1 * dy}};
+    return std::pair{XY{x0 + part->first * dx, y0 + part->first * dy}, XY{x0 + part->second * dx, y0 + part->second * dy}};
   }
   // Clamped before the conversion: a point projected far off the page stays a valid index.
   static int index(double k, int count) { return std::isnan(k) ? -1 : static_cast<int>(std::clamp(k, -1.0, double(count))); }

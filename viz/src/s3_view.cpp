@@ -14,6 +14,7 @@
 #include "quatviz/rotation_set.hpp"
 #include "quatviz/viz/layout.hpp"
 #include "view_support.hpp"
+#include "clip.hpp"
 
 namespace quatviz::viz {
 
@@ -753,22 +754,10 @@ void cropToFrame(Figure& f, const ViewOptions& options, std::size_t globeLines, 
     return std::abs(x) <= hw && std::abs(y) <= hh;
   };
   // The part [t0, t1] of the segment from a to b inside the frame (Liang-Barsky), if any.
-  auto clip = [&](const Point& a, const Point& b) -> std::optional<std::pair<double, double>> {
+  auto clip = [&](const Point& a, const Point& b) {
     const auto [ax, ay] = screen(a);
     const auto [bx, by] = screen(b);
-    const double dx = bx - ax, dy = by - ay;
-    double t0 = 0, t1 = 1;
-    for (const auto& [p, q] : {std::pair{-dx, ax + hw}, {dx, hw - ax}, {-dy, ay + hh}, {dy, hh - ay}}) {
-      if (p == 0) {
-        if (q < 0) return std::nullopt;
-        continue;
-      }
-      const double t = q / p;
-      if (p < 0) t0 = std::max(t0, t);
-      else t1 = std::min(t1, t);
-    }
-    if (t0 > t1) return std::nullopt;
-    return std::pair{t0, t1};
+    return detail::clipSegment(ax, ay, bx, by, -hw, -hh, hw, hh);
   };
   std::vector<Polyline> lines;
   for (std::size_t l = 0; l < f.lines.size(); ++l) {

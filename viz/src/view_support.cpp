@@ -148,31 +148,29 @@ double lineStep(const PagePlan& page, double size, double spacing) {
   return std::max(spacing * text, 1.17 * text + 2.5);
 }
 
-std::pair<double, double> pagePlotArea(const Figure& figure, const ViewOptions& options) {
+namespace {
+
+/// The plot area the layout leaves a figure's text (title, notes, legend, caption) on the page;
+/// `ofMeshes`: as for a figure of meshes, whose text is laid out in full.
+std::pair<double, double> plotAreaOfText(const Figure& figure, const ViewOptions& options, bool ofMeshes) {
   const PagePlan plan = pagePlan(options);
   Figure text;
   text.title = figure.title, text.caption = figure.caption, text.notes = figure.notes, text.legend = figure.legend;
   text.legendBelow = figure.legendBelow, text.colourBar = figure.colourBar;
+  if (ofMeshes) text.meshes.push_back({});  // no drawing, but a figure of meshes
   LayoutOptions layoutOptions;
   layoutOptions.minTextPixels = options.minTextPixels;
   layoutOptions.textPixels = options.textPixels;
+  layoutOptions.keepCaption = options.keepCaption;
   const FigureLayout layout =
       layoutFigure(text, static_cast<int>(std::lround(plan.width)), static_cast<int>(std::lround(plan.height)), layoutOptions);
   return {layout.plot.width / layout.unit, layout.plot.height / layout.unit};
 }
 
-std::pair<double, double> pagePlotAreaOfMeshes(const Figure& figure, const ViewOptions& options) {
-  const PagePlan plan = pagePlan(options);
-  Figure text;
-  text.title = figure.title, text.caption = figure.caption, text.notes = figure.notes, text.legend = figure.legend;
-  text.legendBelow = figure.legendBelow, text.colourBar = figure.colourBar;
-  text.meshes.push_back({});  // no drawing, but a figure of meshes: its text is laid out in full
-  LayoutOptions layoutOptions;
-  layoutOptions.minTextPixels = options.minTextPixels;
-  layoutOptions.textPixels = options.textPixels;
-  const FigureLayout layout =
-      layoutFigure(text, static_cast<int>(std::lround(plan.width)), static_cast<int>(std::lround(plan.height)), layoutOptions);
-  return {layout.plot.width / layout.unit, layout.plot.height / layout.unit};
-}
+}  // namespace
+
+std::pair<double, double> pagePlotArea(const Figure& figure, const ViewOptions& options) { return plotAreaOfText(figure, options, false); }
+
+std::pair<double, double> pagePlotAreaOfMeshes(const Figure& figure, const ViewOptions& options) { return plotAreaOfText(figure, options, true); }
 
 }  // namespace quatviz::viz::detail

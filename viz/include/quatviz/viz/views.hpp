@@ -23,6 +23,8 @@ struct ViewOptions {
   double pageHeight = 0, minTextPixels = 0;
   /// The window's body text size in pixels (LayoutOptions::textPixels), when it sets one.
   std::optional<double> textPixels = std::nullopt;
+  /// The caption is laid out whole (LayoutOptions::keepCaption: the window's teaching view).
+  bool keepCaption = false;
   /// A method brought forward, the others faded (highlightMethod); empty for none.
   std::string highlight;
 

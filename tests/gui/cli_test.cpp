@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "quatviz/interpolation.hpp"
+#include "quatviz/number_text.hpp"
 #include "quatviz/rotation_text.hpp"
 
 namespace quatviz {
@@ -90,7 +91,7 @@ TEST(Cli, ConvertPrintsEveryFormatAsAReadableRot) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto rows = lines(r.out);
   EXPECT_EQ(rows.size(), 27u);
-  EXPECT_THAT(rows[0], StartsWith("quat:0.70710678118654757,0,0,0.70710678118654"));
+  EXPECT_THAT(rows[0], StartsWith("quat:0.7071067811865476,0,0,0.707106781186547"));
   EXPECT_THAT(rows[2], StartsWith("axis-angle:0,0,1,"));
   for (const auto& row : rows) EXPECT_NO_THROW(parseRotation(row)) << row;
   const Result one = run({"convert", "fixed:XYZ:10,20,30", "--to", "euler:ZYX"});
@@ -113,8 +114,9 @@ TEST(Cli, SampleCsvHasTheContractedColumnsAndFullPrecision) {
   EXPECT_EQ(mid[0], 0.5);
   EXPECT_NEAR(mid[1], std::cos(Constants<double>::pi / 8), 4e-16);
   EXPECT_NEAR(mid[4], std::sin(Constants<double>::pi / 8), 4e-16);
-  // 17 significant digits, so the printed number reads back to the same double.
-  EXPECT_EQ(rows[3].size(), std::string("0.5,0.92387953251128685,0,0,0.38268343236508978").size());
+  // Each number in the fewest digits that read back to the same double (formatNumber).
+  for (const std::string& field : splitFields(rows[3], ',')) EXPECT_EQ(formatNumber(std::stod(field)), field);
+  EXPECT_EQ(rows[3], "0.5," + formatNumber(mid[1]) + ",0,0," + formatNumber(mid[4]));
 }
 
 TEST(Cli, LerpIsRawMatrixHasExtraColumnsLongPathGoesAround) {
